@@ -1,0 +1,16 @@
+# orbit_app: the `orbit` command (subcommands and CLI parsing); the executable is main.cpp.
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+
+add_library(orbit_app STATIC
+  rotation_spec.cpp
+  json_output.cpp
+  rotation_commands.cpp
+  cli.cpp)
+target_include_directories(orbit_app PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
+target_link_libraries(orbit_app
+  PUBLIC orbit::math nlohmann_json::nlohmann_json
+  PRIVATE CLI11::CLI11 orbit_warnings)
+
+add_executable(orbit main.cpp)
+target_link_libraries(orbit PRIVATE orbit_app orbit_warnings)

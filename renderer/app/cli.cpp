@@ -1,0 +1,135 @@
+#include "app/cli.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <new>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "app/rotation_commands.hpp"
+#include "app/rotation_spec.hpp"
+#include "math/error.hpp"
+
+namespace orbit::app {
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitRuntime = 1;
+constexpr int kExitBadInput = 2;
+
+const char* const kSpecHelp =
+    "quat:w,x,y,z | matrix:r00,r01,r02,r10,r11,r12,r20,r21,r22 (row by row) | "
+    "axis-angle:x,y,z,DEG | rotvec:x,y,z (radians) | euler:SEQ:A,B,C (degrees; SEQ as in "
+    "scipy: xyz..zyz extrinsic, XYZ..ZYZ intrinsic)";
+
+/// One line, whatever the message holds: a newline in user input must not split the error.
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+void fail(const std::string& message) { std::fprintf(stderr, "orbit: %s\n", oneLine(message).c_str()); }
+
+/// Writes the whole text to stdout or throws: a full disk or closed pipe is a runtime failure.
+void emit(const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+    throw std::runtime_error("cannot write to standard output");
+}
+
+struct RotationArgs {
+  std::string spec;
+  std::string to;
+};
+
+struct SlerpArgs {
+  std::vector<std::string> specs;
+  std::string t;
+  bool longWay = false;
+};
+
+void runRotation(const RotationArgs& args) {
+  const math::Quat q = parseRotationSpec(args.spec);
+  std::optional<math::EulerSequence> seq;
+  if (!args.to.empty()) {
+    try {
+      seq = parseTarget(args.to);
+    } catch (const InputError& e) {
+      throw InputError(std::string("bad --to: ") + e.what());
+    }
+  }
+  emit(rotationReport(q, seq));
+}
+
+void runSlerp(const SlerpArgs& args) {
+  const math::Quat a = parseRotationSpec(args.specs.at(0));
+  const math::Quat b = parseRotationSpec(args.specs.at(1));
+  const double t = parseNumber(args.t, "--t");
+  emit(slerpReport(a, b, t, args.longWay ? math::Path::Long : math::Path::Short));
+}
+
+}  // namespace
+
+int runCli(int argc, char** argv) {
+  CLI::App app{"Orbit: a Vulkan renderer built around rotations done right.", "orbit"};
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  orbit rotation axis-angle:0,0,1,90 --to euler:xyz\n"
+      "  orbit slerp quat:1,0,0,0 euler:ZYX:90,0,0 --t 0.5\n"
+      "Run 'orbit SUBCOMMAND --help' for the options of one subcommand.");
+
+  RotationArgs rotation;
+  CLI::App* rotationCmd = app.add_subcommand(
+      "rotation", "Convert a rotation into every form: quaternion, matrix, axis/angle, rotation "
+                  "vector and (with --to) Euler angles; prints JSON");
+  rotationCmd->add_option("SPEC", rotation.spec, kSpecHelp)->required();
+  rotationCmd->add_option("--to", rotation.to, "Also print Euler angles: euler:SEQ (all 24 sequences)");
+  rotationCmd->footer(
+      "Example:\n"
+      "  orbit rotation euler:XYZ:0,30,0 --to euler:zyx\n"
+      "prints quat_wxyz (w >= 0), matrix (row by row), axis_angle (degrees), rotvec (radians)\n"
+      "and euler (degrees, with gimbal_lock) as one JSON object.");
+
+  SlerpArgs slerp;
+  CLI::App* slerpCmd = app.add_subcommand(
+      "slerp", "Spherical linear interpolation between two rotations; prints {\"quat_wxyz\": [...]}");
+  slerpCmd->add_option("SPEC", slerp.specs, std::string("Two rotations, each ") + kSpecHelp)
+      ->expected(2)
+      ->required();
+  slerpCmd->add_option("--t", slerp.t, "Interpolation parameter: 0 gives the first, 1 the second")
+      ->required();
+  slerpCmd->add_flag("--long", slerp.longWay, "Take the long way round instead of the short way");
+  slerpCmd->footer(
+      "Example:\n"
+      "  orbit slerp quat:1,0,0,0 axis-angle:0,1,0,90 --t 0.25\n"
+      "prints the rotation a quarter of the way: 22.5 degrees about +Y.");
+
+  try {
+    app.parse(argc, argv);
+    if (rotationCmd->parsed()) runRotation(rotation);
+    if (slerpCmd->parsed()) runSlerp(slerp);
+    return kExitOk;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fail(std::string(e.what()) + " (see orbit --help)");
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    fail(e.what());
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    fail("out of memory");
+    return kExitRuntime;
+  } catch (const std::exception& e) {
+    fail(e.what());
+    return kExitRuntime;
+  }
+}
+
+}  // namespace orbit::app

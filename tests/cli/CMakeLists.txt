@@ -1,0 +1,12 @@
+# Tests of the `orbit` process itself: exit status, stdout, stderr.
+orbit_gtest(orbit_cli_tests cli cli_test.cpp)
+target_link_libraries(orbit_cli_tests PRIVATE orbit_math nlohmann_json::nlohmann_json)
+target_compile_definitions(orbit_cli_tests PRIVATE ORBIT_EXECUTABLE="$<TARGET_FILE:orbit>")
+add_dependencies(orbit_cli_tests orbit)
+
+# The independent oracle: scipy.spatial.transform (Debian's python3-scipy, in /usr/bin/python3).
+find_program(ORBIT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME cli.scipy_oracle
+         COMMAND "${ORBIT_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/scipy_oracle.py"
+                 "$<TARGET_FILE:orbit>")
+set_tests_properties(cli.scipy_oracle PROPERTIES LABELS cli)

@@ -1,0 +1,9 @@
+orbit_gtest(orbit_unit_tests unit
+  course_notes_test.cpp
+  quaternion_test.cpp
+  axis_angle_frame_test.cpp
+  matrix_test.cpp
+  euler_test.cpp
+  interpolation_test.cpp
+  rotation_spec_test.cpp)
+target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_app)
