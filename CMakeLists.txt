@@ -19,6 +19,7 @@ option(ORBIT_BUILD_BENCH "Build the benchmarks" ON)
 
 include(cmake/warnings.cmake)
 include(cmake/layering.cmake)
+include(cmake/dependencies.cmake)
 if(ORBIT_SANITIZE)
   include(cmake/sanitizers.cmake)
 endif()

@@ -1,13 +1,12 @@
 # CTest labels (DESIGN.md, "Tests"): unit, gpu, cli, viewer. gpu and viewer arrive with the
 # issues that build them.
-find_package(GTest REQUIRED CONFIG)
 include(GoogleTest)
 
 # A GoogleTest binary whose cases become CTest tests carrying `label`.
 function(orbit_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main orbit_warnings)
-  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_MODE PRE_TEST)
 endfunction()
 

@@ -1,6 +1,4 @@
 # orbit_app: the `orbit` command (subcommands and CLI parsing); the executable is main.cpp.
-find_package(nlohmann_json 3.10 REQUIRED CONFIG)
-find_package(CLI11 2.1 REQUIRED CONFIG)
 
 add_library(orbit_app STATIC
   rotation_spec.cpp

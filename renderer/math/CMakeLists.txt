@@ -8,7 +8,6 @@ add_library(orbit_math STATIC
   frame.cpp
   interpolation.cpp)
 add_library(orbit::math ALIAS orbit_math)
-find_package(glm REQUIRED CONFIG)
 target_include_directories(orbit_math PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_math PUBLIC glm::glm PRIVATE orbit_warnings)
 # GLM leaves its types uninitialized unless told otherwise; a default Quat is the identity.

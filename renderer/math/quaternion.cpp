@@ -118,18 +118,24 @@ Quat rotationBetween(const Vec3& from, const Vec3& to) {
   const double nf = glm::length(from), nt = glm::length(to);
   if (nf == 0.0 || nt == 0.0) throw InputError("rotationBetween: vector is zero");
   const Vec3 u = from / nf, v = to / nt;
-  // The half-way vector h gives q = <u·h, u × h>, which maps u onto v. Unlike the textbook
-  // <1 + u·v, u × v> it keeps full precision up to 180°: even when u + v is tiny its direction,
-  // and so the image of u, is accurate to rounding.
-  const Vec3 s = u + v;
-  const double sn = std::hypot(s.x, std::hypot(s.y, s.z));
-  if (sn < 1e-300) {
+  const Vec3 cross = glm::cross(u, v);
+  const double sine = std::hypot(cross.x, std::hypot(cross.y, cross.z));
+  const double cosine = glm::dot(u, v);
+  if (sine < 1e-300) {
+    if (cosine > 0.0) return Quat(1.0, 0.0, 0.0, 0.0);
     // Exactly opposite: every axis perpendicular to u gives a shortest (half-turn) rotation.
     const Vec3 axis = anyPerpendicular(u);
     return Quat(0.0, axis.x, axis.y, axis.z);
   }
-  const Vec3 h = s / sn;
-  return normalize(fromParts(glm::dot(u, h), glm::cross(u, h)));
+  // Near 180° the direction of u × v is only known to rounding / sin θ, and any tilt of the
+  // axis towards u moves the image of u by twice that tilt. Making the axis exactly
+  // perpendicular to u leaves only errors that sin θ scales down, so u lands on v to rounding
+  // at every angle (the half-way-vector and <1 + u·v, u × v> forms lose ~1e-13 there).
+  Vec3 axis = cross - glm::dot(cross, u) * u;
+  axis /= std::hypot(axis.x, std::hypot(axis.y, axis.z));
+  const double half = 0.5 * std::atan2(sine, cosine);
+  const double sh = std::sin(half);
+  return Quat(std::cos(half), axis.x * sh, axis.y * sh, axis.z * sh);
 }
 
 }  // namespace orbit::math

@@ -1,0 +1,11 @@
+# Every dependency is a Debian package that scripts/setup.sh installs; they are found here,
+# once, so that every folder sees the same imported targets. Nothing is downloaded.
+find_package(glm REQUIRED CONFIG)                  # libglm-dev
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)   # nlohmann-json3-dev
+find_package(CLI11 2.1 REQUIRED CONFIG)            # libcli11-dev
+if(ORBIT_BUILD_TESTS)
+  find_package(GTest REQUIRED CONFIG)              # libgtest-dev
+endif()
+if(ORBIT_BUILD_BENCH)
+  find_package(benchmark REQUIRED CONFIG)          # libbenchmark-dev
+endif()

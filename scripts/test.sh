@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The whole test suite: set up, build, run every CTest label; then the same suite again in the
+# sanitizer build (AddressSanitizer + UndefinedBehaviorSanitizer). Exits non-zero on any failure.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+bash "$root/scripts/setup.sh"
+jobs=$(nproc)
+
+echo "== build (RelWithDebInfo)"
+bash "$root/scripts/build.sh" "$root/build"
+echo "== build (ORBIT_SANITIZE=ON)"
+bash "$root/scripts/build.sh" "$root/build-sanitize" -DORBIT_SANITIZE=ON -DORBIT_BUILD_BENCH=OFF
+
+status=0
+echo "== tests"
+ctest --test-dir "$root/build" -j "$jobs" --output-on-failure || status=1
+echo "== tests under sanitizers"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$root/build-sanitize" -j "$jobs" --output-on-failure || status=1
+exit $status

@@ -1,0 +1,62 @@
+#pragma once
+// Helpers shared by the rotation tests: seeded random rotations and distances between them.
+
+#include <cmath>
+#include <algorithm>
+#include <random>
+
+#include "math/quaternion.hpp"
+#include "math/types.hpp"
+
+namespace orbit::testing {
+
+using math::Mat3;
+using math::Quat;
+using math::Vec3;
+
+/// A fixed-seed source of random rotations, so that a failure reproduces.
+class RandomRotations {
+ public:
+  explicit RandomRotations(unsigned seed = 20261212u) : rng_(seed) {}
+
+  /// A rotation drawn uniformly (Haar measure): a normalized 4D Gaussian sample.
+  Quat quat() {
+    std::normal_distribution<double> n;
+    Quat q(n(rng_), n(rng_), n(rng_), n(rng_));
+    return math::normalize(q);
+  }
+  /// A uniformly distributed unit vector.
+  Vec3 unitVector() {
+    std::normal_distribution<double> n;
+    Vec3 v(n(rng_), n(rng_), n(rng_));
+    return v / std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  }
+  /// Uniform in [lo, hi).
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  std::mt19937_64& engine() { return rng_; }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+/// Largest absolute difference between two matrices' entries.
+inline double maxAbsDiff(const Mat3& a, const Mat3& b) {
+  double worst = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
+  return worst;
+}
+
+/// Largest absolute difference between two quaternions taken as the same rotation (q ~ -q).
+inline double rotationDiff(const Quat& a, const Quat& b) {
+  const double s = math::dot(a, b) < 0.0 ? -1.0 : 1.0;
+  return std::max({std::abs(a.w - s * b.w), std::abs(a.x - s * b.x), std::abs(a.y - s * b.y),
+                   std::abs(a.z - s * b.z)});
+}
+
+/// Largest absolute component difference of two vectors.
+inline double maxAbsDiff(const Vec3& a, const Vec3& b) {
+  return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
+}
+
+}  // namespace orbit::testing
