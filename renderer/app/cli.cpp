@@ -109,6 +109,17 @@ int runCli(int argc, char** argv) {
       "prints the rotation a quarter of the way: 22.5 degrees about +Y.");
 
   try {
+    // CLI11 would call an unknown first word a missing subcommand; name it instead.
+    if (argc >= 2 && argv[1][0] != '-') {
+      std::string known;
+      bool found = false;
+      for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+        found = found || sub->get_name() == argv[1];
+        known += (known.empty() ? "" : ", ") + sub->get_name();
+      }
+      if (!found)
+        throw InputError(std::string("unknown subcommand '") + argv[1] + "' (expected one of " + known + ")");
+    }
     app.parse(argc, argv);
     if (rotationCmd->parsed()) runRotation(rotation);
     if (slerpCmd->parsed()) runSlerp(slerp);

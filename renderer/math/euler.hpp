@@ -24,9 +24,13 @@
 namespace orbit::math {
 
 /// Middle-angle distance (radians) from a singular value within which a rotation is reported
-/// as gimbal-locked. 1e-7 rad is about the resolution of single-precision angles; the rotation
-/// returned at lock differs from the input by at most about twice this angle.
-inline constexpr double kGimbalLockTolerance = 1e-7;
+/// as gimbal-locked. Zeroing the third angle there moves the rotation by up to about twice the
+/// distance, so the tolerance is kept small: 1e-10 rad keeps every round trip within 2e-10 rad
+/// while still catching rotations that are at lock up to rounding (those land within ~1e-15).
+/// Outside it the angles come from the quaternion directly and the rotation is exact to rounding
+/// however close to lock it is (the first and third angles are then individually ill-conditioned,
+/// as the singularity makes them).
+inline constexpr double kGimbalLockTolerance = 1e-10;
 
 enum class Axis : unsigned char { X = 0, Y = 1, Z = 2 };
 

@@ -27,8 +27,17 @@ Quat arc(const Quat& a, const Quat& b, double t) {
   // acos(dot) loses half its digits.
   const double theta = 2.0 * std::atan2(norm(difference(b, a)), norm(sum(b, a)));
   if (theta < 1e-6) return normalize(sum(scaled(a, 1.0 - t), scaled(b, t)));
-  // Orthonormal basis {a, u} of the circle's plane; u from b's component perpendicular to a.
-  Quat u = difference(b, scaled(a, dot(a, b)));
+  // Orthonormal basis {a, u} of the circle's plane; u is b's component perpendicular to a,
+  // b - (a·b) a, written as (b ∓ a) ± (|b ∓ a|² / 2) a so that no digits cancel when b is
+  // close to a or to -a (for unit a, b: 1 ∓ a·b = |b ∓ a|² / 2).
+  Quat u;
+  if (dot(a, b) >= 0.0) {
+    const Quat d = difference(b, a);
+    u = sum(d, scaled(a, 0.5 * dot(d, d)));
+  } else {
+    const Quat s = sum(b, a);
+    u = difference(s, scaled(a, 0.5 * dot(s, s)));
+  }
   const double un = norm(u);
   if (un < 1e-300) {
     // b = -a exactly: every great circle through a reaches it; take one through a unit

@@ -25,9 +25,13 @@ Tolerances (absolute):
 "Away from lock" means the middle angle is at least 1e-3 rad from its singular value
 (±90° Tait-Bryan, 0°/180° proper Euler). Closer than that, scipy 1.10's own Euler extraction
 (matrix based, arccos of a matrix entry) loses digits like eps/distance, so the angles are not
-compared there; the rotations are. Where the distance is below 1e-8 rad orbit must report
-gimbal_lock true and print 0 as the third angle; where it is above 1e-5 rad it must report
-false. In between, either answer is accepted (orbit's own threshold is an implementation choice).
+compared there; the rotations are: the rotation built (by scipy) from orbit's printed angles must
+be within 1e-9 rad of the input. Where the distance is below 1e-14 rad (the deliberate locks, like
+euler:xyz:a,90,c, are ~1e-16 away) orbit must report gimbal_lock true; wherever it reports true,
+the third angle must be exactly 0; where the distance is above 1e-5 rad it must report false.
+In between, either answer is accepted: orbit's lock threshold is its own choice, but note that
+snapping to the lock at distance d moves the printed rotation by up to about 2d, so the 1e-9 rad
+rotation tolerance only holds for a threshold of about 5e-10 rad or less.
 """
 
 import json
@@ -69,7 +73,7 @@ DESCRIPTION = {
     "slerp_norm": "| |slerp quat| - 1 |",
 }
 LOCK_DIST_COMPARE = 1e-3     # below: compare rotations, not angles
-LOCK_DIST_MUST = 1e-8        # below: gimbal_lock must be true
+LOCK_DIST_MUST = 1e-14       # below: gimbal_lock must be true (deliberate locks are ~1e-16 away)
 LOCK_DIST_MUST_NOT = 1e-5    # above: gimbal_lock must be false
 NEAR_PI = 1e-9               # rotation angles within this of pi: rotvec compared up to sign
 
@@ -235,7 +239,7 @@ for seq in SEQS:
                 add_rotation("euler:lock", "quat:" + nums(wxyz(ref)), ref, seq)
             if k == 0:
                 add_rotation("euler:lock", "euler:%s:%s" % (seq, nums(ang)), ref, swap_case(seq))
-    # The examples from the brief, literally.
+# The textbook examples, literally.
 for spec, seq in [("euler:xyz:30,90,40", "xyz"), ("euler:ZXZ:30,0,40", "ZXZ"), ("euler:ZXZ:30,180,40", "ZXZ"),
                   ("euler:XYZ:10,90,30", "XYZ"), ("euler:zyx:-170,-90,120", "zyx")]:
     s, body = spec.split(":")[1], spec.split(":")[2]
@@ -313,6 +317,7 @@ def run_orbit(binary, args):
 
 maxdiff = {k: (0.0, None) for k in DESCRIPTION}
 euler_class_counts = {"away": 0, "near": 0, "lock": 0}
+lock_flag_span = {"max_true": 0.0, "min_false": math.inf, "max_deliberate": 0.0}
 
 
 def record(quantity, value, case, fails, what=""):
@@ -355,6 +360,12 @@ def check_euler(case, out, fails):
     ref = case["ref"]
     dist = lock_distance(ref.as_matrix(), seq)
     case["lock_dist"] = dist
+    if lock is True:
+        lock_flag_span["max_true"] = max(lock_flag_span["max_true"], dist)
+    elif lock is False:
+        lock_flag_span["min_false"] = min(lock_flag_span["min_false"], dist)
+    if case["cat"] == "euler:lock":
+        lock_flag_span["max_deliberate"] = max(lock_flag_span["max_deliberate"], dist)
     if dist < LOCK_DIST_MUST and lock is not True:
         fails.append("gimbal_lock false %.3g rad from the lock" % dist)
     if dist > LOCK_DIST_MUST_NOT and lock is not False:
@@ -475,10 +486,13 @@ def main():
     for cat in sorted(per_cat):
         ok, bad = per_cat[cat]
         print("  %-26s %5d/%d" % (cat, ok, ok + bad))
-    print("euler conversions: %d away from lock (angles compared), %d near lock (1e-8..1e-3 rad, "
-          "rotations compared), %d at lock (< 1e-8 rad)" % (euler_class_counts["away"],
+    print("euler conversions: %d away from lock (angles compared), %d near lock (1e-14..1e-3 rad, "
+          "rotations compared), %d at lock (< 1e-14 rad)" % (euler_class_counts["away"],
                                                             euler_class_counts["near"],
                                                             euler_class_counts["lock"]))
+    print("gimbal_lock reported true up to %.3g rad from the lock, false from %.3g rad; deliberate "
+          "lock cases are at most %.3g rad away" % (lock_flag_span["max_true"], lock_flag_span["min_false"],
+                                                 lock_flag_span["max_deliberate"]))
     print("largest absolute differences:")
     for q, desc in DESCRIPTION.items():
         v, case = maxdiff[q]

@@ -149,21 +149,27 @@ TEST(EulerAngles, ExactlyAtGimbalLockKeepsTheRotationAndZeroesTheThirdAngle) {
   }
 }
 
-TEST(EulerAngles, WithinOneNanoradianOfGimbalLockTheRotationSurvives) {
+TEST(EulerAngles, NearGimbalLockTheRotationSurvives) {
+  // Within the stated tolerance the rotation is flagged and its third angle zeroed, which moves
+  // it by at most about twice the distance from lock; beyond it, however close (1e-9 rad), the
+  // angles reproduce the rotation to rounding.
   RandomRotations rnd;
   for (const EulerSequence& s : allEulerSequences()) {
     for (double middle : singularMiddles(s)) {
-      for (double offset : {-1e-9, -1e-12, 1e-12, 1e-9, 3e-10}) {
+      for (double offset : {-1e-9, -1e-12, 1e-12, 1e-9, 0.5 * kGimbalLockTolerance, -1e-7}) {
         const double m = middle + offset;
+        if (s.isProperEuler() && (m < 0.0 || m > kPi)) continue;  // outside the canonical range
+        const bool locked = std::abs(offset) <= kGimbalLockTolerance;
         for (int i = 0; i < 1000; ++i) {
           const Quat q = toQuat(EulerAngles{s, {rnd.uniform(-kPi, kPi), m, rnd.uniform(-kPi, kPi)}});
           const EulerAngles out = toEuler(q, s);
-          ASSERT_TRUE(out.gimbalLock) << s.name() << " offset " << offset;
-          ASSERT_EQ(out.angles[2], 0.0);
+          ASSERT_EQ(out.gimbalLock, locked) << s.name() << " offset " << offset;
+          if (locked) {
+            ASSERT_EQ(out.angles[2], 0.0);
+          }
           expectInRange(out);
-          // Zeroing the third angle at lock moves the rotation by at most ~2 x the distance
-          // from lock.
-          ASSERT_LT(angleBetween(toQuat(out), q), 2.0 * std::abs(offset) + 1e-14) << s.name();
+          const double allowed = (locked ? 2.0 * std::abs(offset) : 0.0) + 1e-14;
+          ASSERT_LT(angleBetween(toQuat(out), q), allowed) << s.name() << " offset " << offset;
         }
       }
     }
