@@ -31,7 +31,13 @@ Quat conjugate(const Quat& q) { return Quat(q.w, -q.x, -q.y, -q.z); }
 
 double dot(const Quat& a, const Quat& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
 
-double norm(const Quat& q) { return std::hypot(std::hypot(q.w, q.x), std::hypot(q.y, q.z)); }
+double norm(const Quat& q) {
+  const double squared = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  // The plain formula is exact to rounding unless the squares overflow or underflow; only then
+  // pay for hypot's rescaling (it is several times slower).
+  if (squared > 1e-290 && squared < 1e290) return std::sqrt(squared);
+  return std::hypot(std::hypot(q.w, q.x), std::hypot(q.y, q.z));
+}
 
 bool isFinite(const Quat& q) {
   return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);

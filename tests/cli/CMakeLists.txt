@@ -6,7 +6,12 @@ add_dependencies(orbit_cli_tests orbit)
 
 # The independent oracle: scipy.spatial.transform (Debian's python3-scipy, in /usr/bin/python3).
 find_program(ORBIT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+# Under the sanitizers each process starts ~20x slower: check a deterministic eighth of the cases.
+set(oracle_subset "")
+if(ORBIT_SANITIZE)
+  set(oracle_subset --every 8)
+endif()
 add_test(NAME cli.scipy_oracle
          COMMAND "${ORBIT_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/scipy_oracle.py"
-                 "$<TARGET_FILE:orbit>")
+                 "$<TARGET_FILE:orbit>" ${oracle_subset})
 set_tests_properties(cli.scipy_oracle PROPERTIES LABELS cli)

@@ -81,10 +81,12 @@ TEST(CliRotation, KeysComeInTheDesignOrder) {
 }
 
 TEST(CliRotation, NumbersRoundTripToTheLastBit) {
-  // What is printed parses back to exactly the doubles the library computes.
+  // What is printed parses back to exactly the doubles the library computes (the command
+  // normalizes the parsed rotation and takes the w >= 0 representative).
   const std::string spec = "axis-angle:0.3,-0.8,0.52,123.456";
   const json j = okJson({"rotation", spec});
-  const m::Quat q = m::canonical(m::toQuat(m::AxisAngle{m::Vec3(0.3, -0.8, 0.52), m::radians(123.456)}));
+  const m::Quat q =
+      m::canonical(m::normalize(m::toQuat(m::AxisAngle{m::Vec3(0.3, -0.8, 0.52), m::radians(123.456)})));
   EXPECT_EQ(j["quat_wxyz"].get<std::vector<double>>(), (std::vector<double>{q.w, q.x, q.y, q.z}));
   const m::Mat3 mat = m::toMat3(q);
   EXPECT_EQ(j["matrix"][1][2].get<double>(), m::at(mat, 1, 2));

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Independent oracle for `orbit rotation` and `orbit slerp`: scipy.spatial.transform.
 
-Usage: /usr/bin/python3 tests/cli/scipy_oracle.py /path/to/orbit
+Usage: /usr/bin/python3 tests/cli/scipy_oracle.py /path/to/orbit [--every N]
 
 Runs the orbit binary on a fixed, seeded set of rotations (every SPEC form, all 24 Euler
 sequences, gimbal-lock and near-lock cases, slerp pairs) and compares every printed field with
@@ -449,10 +449,19 @@ def command_line(binary, case):
 
 
 def main():
-    if len(sys.argv) != 2:
-        print("usage: %s /path/to/orbit" % sys.argv[0], file=sys.stderr)
+    global cases
+    args = sys.argv[1:]
+    every = 1
+    if len(args) == 3 and args[1] == "--every" and args[2].isdigit() and int(args[2]) > 0:
+        every = int(args[2])
+        args = args[:1]
+    if len(args) != 1:
+        print("usage: %s /path/to/orbit [--every N]" % sys.argv[0], file=sys.stderr)
         return 2
-    binary = sys.argv[1]
+    binary = args[0]
+    # --every N runs every Nth case only: the sanitizer build, where each process is ~20x
+    # slower to start, checks memory and UB on a deterministic subset of the same cases.
+    cases = cases[::every]
     if not os.access(binary, os.X_OK):
         print("scipy_oracle: %s is not an executable" % binary, file=sys.stderr)
         return 2
