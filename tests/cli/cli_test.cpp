@@ -10,12 +10,14 @@
 
 #include "math/convert.hpp"
 #include "math/euler.hpp"
+#include "rotation_testing.hpp"
 #include "subprocess.hpp"
 
 namespace {
 
 using nlohmann::json;
 using orbit::testing::ProcessResult;
+using orbit::testing::rotationDiff;
 using orbit::testing::runProcess;
 namespace m = orbit::math;
 
@@ -36,11 +38,6 @@ m::Quat quatOf(const json& j) {
   return m::Quat(v.at(0), v.at(1), v.at(2), v.at(3));
 }
 
-double quatDiff(const m::Quat& a, const m::Quat& b) {
-  const double s = m::dot(a, b) < 0 ? -1.0 : 1.0;
-  return std::max({std::abs(a.w - s * b.w), std::abs(a.x - s * b.x), std::abs(a.y - s * b.y), std::abs(a.z - s * b.z)});
-}
-
 const double kHalf = std::sqrt(0.5);
 
 TEST(CliRotation, EverySpecFormNamesTheSameQuarterTurnAboutZ) {
@@ -55,7 +52,7 @@ TEST(CliRotation, EverySpecFormNamesTheSameQuarterTurnAboutZ) {
     std::vector<std::string> keys;
     for (const auto& [k, v] : j.items()) keys.push_back(k);
     EXPECT_EQ(keys, (std::vector<std::string>{"axis_angle", "matrix", "quat_wxyz", "rotvec"})) << spec;
-    EXPECT_LT(quatDiff(quatOf(j), m::Quat(kHalf, 0, 0, kHalf)), 1e-15) << spec;
+    EXPECT_LT(rotationDiff(quatOf(j), m::Quat(kHalf, 0, 0, kHalf)), 1e-15) << spec;
     EXPECT_GE(j["quat_wxyz"][0].get<double>(), 0.0);
     const auto rows = j["matrix"].get<std::vector<std::vector<double>>>();
     const double expected[3][3] = {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}};
@@ -107,7 +104,7 @@ TEST(CliRotation, EveryEulerConventionReproducesTheRotation) {
     const m::Mat3 b = m::axisRotation(seq.axes[1], m::radians(deg[1]));
     const m::Mat3 c = m::axisRotation(seq.axes[2], m::radians(deg[2]));
     const m::Mat3 rebuilt = seq.intrinsic ? a * b * c : c * b * a;
-    EXPECT_LT(quatDiff(m::toQuat(rebuilt), q), 1e-14) << seq.name();
+    EXPECT_LT(rotationDiff(m::toQuat(rebuilt), q), 1e-14) << seq.name();
     EXPECT_LE(std::abs(deg[0]), 180.0);
     EXPECT_LE(std::abs(deg[2]), 180.0);
     if (seq.isProperEuler()) {
@@ -131,13 +128,13 @@ TEST(CliRotation, ReportsGimbalLock) {
 TEST(CliSlerp, KnownValuesShortAndLong) {
   // A quarter of the way from identity to 90° about +y is 22.5° about +y...
   const m::Quat q = quatOf(okJson({"slerp", "quat:1,0,0,0", "axis-angle:0,1,0,90", "--t", "0.25"}));
-  EXPECT_LT(quatDiff(q, m::Quat(std::cos(m::radians(11.25)), 0, std::sin(m::radians(11.25)), 0)), 1e-15);
+  EXPECT_LT(rotationDiff(q, m::Quat(std::cos(m::radians(11.25)), 0, std::sin(m::radians(11.25)), 0)), 1e-15);
   // ...and the long way, a quarter of 270° about -y.
   const m::Quat l = quatOf(okJson({"slerp", "quat:1,0,0,0", "axis-angle:0,1,0,90", "--t", "0.25", "--long"}));
-  EXPECT_LT(quatDiff(l, m::Quat(std::cos(m::radians(33.75)), 0, -std::sin(m::radians(33.75)), 0)), 1e-15);
+  EXPECT_LT(rotationDiff(l, m::Quat(std::cos(m::radians(33.75)), 0, -std::sin(m::radians(33.75)), 0)), 1e-15);
   // Negative t extrapolates; the sign of a quaternion input does not change the short way.
   const m::Quat e = quatOf(okJson({"slerp", "quat:1,0,0,0", "quat:-0.7071067811865476,0,-0.7071067811865476,0", "--t", "-0.5"}));
-  EXPECT_LT(quatDiff(e, m::Quat(std::cos(m::radians(-22.5)), 0, std::sin(m::radians(-22.5)), 0)), 1e-15);
+  EXPECT_LT(rotationDiff(e, m::Quat(std::cos(m::radians(-22.5)), 0, std::sin(m::radians(-22.5)), 0)), 1e-15);
   const ProcessResult raw = orbit({"slerp", "quat:1,0,0,0", "axis-angle:0,1,0,90", "--t=1"});
   EXPECT_EQ(raw.out.rfind("{\"quat_wxyz\": [", 0), 0u) << raw.out;
 }

@@ -54,6 +54,11 @@ inline double rotationDiff(const Quat& a, const Quat& b) {
                    std::abs(a.z - s * b.z)});
 }
 
+/// Largest absolute difference between two quaternions' components, sign included.
+inline double componentDiff(const Quat& a, const Quat& b) {
+  return std::max({std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
+}
+
 /// Largest absolute component difference of two vectors.
 inline double maxAbsDiff(const Vec3& a, const Vec3& b) {
   return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});

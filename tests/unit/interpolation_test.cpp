@@ -15,14 +15,11 @@
 namespace {
 
 using namespace orbit::math;
+using orbit::testing::componentDiff;
 using orbit::testing::RandomRotations;
 using orbit::testing::rotationDiff;
 
 Quat negated(const Quat& q) { return Quat(-q.w, -q.x, -q.y, -q.z); }
-
-double componentDiff(const Quat& a, const Quat& b) {
-  return std::max({std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
-}
 
 TEST(Slerp, UnitLengthExactEndsAndAngleLinearInT) {
   RandomRotations rnd;

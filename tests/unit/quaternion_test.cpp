@@ -16,13 +16,10 @@
 namespace {
 
 using namespace orbit::math;
+using orbit::testing::componentDiff;
 using orbit::testing::maxAbsDiff;
 using orbit::testing::RandomRotations;
 using orbit::testing::rotationDiff;
-
-double quatDiff(const Quat& a, const Quat& b) {
-  return std::max({std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
-}
 
 TEST(Quaternion, HamiltonBasisIdentities) {
   const Quat one(1, 0, 0, 0), i(0, 1, 0, 0), j(0, 0, 1, 0), k(0, 0, 0, 1), minusOne(-1, 0, 0, 0);
@@ -39,7 +36,7 @@ TEST(Quaternion, ProductMatchesGlmAndAppliesTheRightFactorFirst) {
   RandomRotations rnd;
   for (int i = 0; i < 10000; ++i) {
     const Quat a = rnd.quat(), b = rnd.quat();
-    ASSERT_LT(quatDiff(multiply(a, b), a * b), 1e-15);  // GLM's operator*: an independent Hamilton product
+    ASSERT_LT(componentDiff(multiply(a, b), a * b), 1e-15);  // GLM's operator*: an independent Hamilton product
     const Vec3 v = rnd.unitVector();
     ASSERT_LT(maxAbsDiff(rotate(multiply(a, b), v), rotate(a, rotate(b, v))), 4e-15);
   }
@@ -55,11 +52,11 @@ TEST(Quaternion, ConjugateInverseNorm) {
   for (int i = 0; i < 1000; ++i) {
     const Quat u = rnd.quat();
     const double s = rnd.uniform(0.01, 100.0);
-    const Quat q(s * u.w, s * u.x, s * u.y, s * u.z);
+    const Quat q = u * s;  // GLM's scalar product
     ASSERT_NEAR(norm(q), s, 1e-13 * s);
-    ASSERT_LT(quatDiff(multiply(q, inverse(q)), Quat(1, 0, 0, 0)), 4e-16 * 8);
-    ASSERT_LT(quatDiff(multiply(inverse(q), q), Quat(1, 0, 0, 0)), 4e-16 * 8);
-    ASSERT_LT(quatDiff(inverse(u), conjugate(u)), 1e-15);
+    ASSERT_LT(componentDiff(multiply(q, inverse(q)), Quat(1, 0, 0, 0)), 4e-16 * 8);
+    ASSERT_LT(componentDiff(multiply(inverse(q), q), Quat(1, 0, 0, 0)), 4e-16 * 8);
+    ASSERT_LT(componentDiff(inverse(u), conjugate(u)), 1e-15);
     ASSERT_NEAR(norm(normalize(q)), 1.0, 4e-16);
     ASSERT_NEAR(dot(u, u), 1.0, 1e-15);
   }
@@ -97,8 +94,8 @@ TEST(Quaternion, ExpAndLogAreInverses) {
   for (int i = 0; i < 10000; ++i) {
     const Quat u = rnd.quat();
     const double s = rnd.uniform(0.1, 10.0);
-    const Quat q(s * u.w, s * u.x, s * u.y, s * u.z);
-    ASSERT_LT(quatDiff(exp(log(q)), q), 1e-14 * s);
+    const Quat q = u * s;
+    ASSERT_LT(componentDiff(exp(log(q)), q), 1e-14 * s);
     // The log of a unit quaternion is the pure quaternion (0, axis · angle / 2).
     const AxisAngle aa = toAxisAngle(u);
     const Quat l = log(u.w < 0 ? Quat(-u.w, -u.x, -u.y, -u.z) : u);
@@ -112,7 +109,7 @@ TEST(Quaternion, ExpAndLogAreInverses) {
   EXPECT_DOUBLE_EQ(tiny.x, 1e-9);
   EXPECT_DOUBLE_EQ(log(tiny).x, 1e-9);
   // The negative reals: log(-1) is π about some axis, and exp brings it back.
-  EXPECT_LT(quatDiff(exp(log(Quat(-2, 0, 0, 0))), Quat(-2, 0, 0, 0)), 1e-15);
+  EXPECT_LT(componentDiff(exp(log(Quat(-2, 0, 0, 0))), Quat(-2, 0, 0, 0)), 1e-15);
 }
 
 TEST(Quaternion, PowScalesTheAngle) {
