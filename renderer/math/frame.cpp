@@ -36,7 +36,10 @@ Quat lookRotation(const Vec3& forward, const Vec3& up) {
   const Vec3 side = glm::cross(f, u);
   const double sideLength = glm::length(side);
   if (sideLength < 1e-12) return rotationBetween(Vec3(0.0, 0.0, -1.0), f);
-  const Vec3 right = side / sideLength;
+  // cross(f, u) is perpendicular to f only to rounding / sin(angle between them); remove what
+  // is left along f, or the nearest-rotation projection below would tilt the view off forward.
+  const Vec3 r0 = side / sideLength;
+  const Vec3 right = glm::normalize(r0 - glm::dot(r0, f) * f);
   const Vec3 cameraUp = glm::cross(right, f);
   // Columns: camera +X (right), +Y (up), +Z (backwards, since the camera looks down -Z).
   return toQuat(Mat3(right, cameraUp, -f));

@@ -39,6 +39,19 @@ class RandomRotations {
   std::mt19937_64 rng_;
 };
 
+/// A unit vector perpendicular to the unit vector a, built from a random direction.
+inline Vec3 perpendicularTo(const Vec3& a, RandomRotations& rnd) {
+  for (;;) {
+    const Vec3 r = rnd.unitVector();
+    const Vec3 p = r - (r.x * a.x + r.y * a.y + r.z * a.z) * a;
+    const double n = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+    if (n > 0.1) return p / n;
+  }
+}
+
+/// A scale factor spread over twelve orders of magnitude.
+inline double randomScale(RandomRotations& rnd) { return std::pow(10.0, rnd.uniform(-6.0, 6.0)); }
+
 /// Largest absolute difference between two matrices' entries.
 inline double maxAbsDiff(const Mat3& a, const Mat3& b) {
   double worst = 0.0;

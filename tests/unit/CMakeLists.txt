@@ -1,7 +1,9 @@
 orbit_gtest(orbit_unit_tests unit
-  course_notes_test.cpp
+  course_notes_matrices_test.cpp
+  course_notes_quaternions_test.cpp
   quaternion_test.cpp
-  axis_angle_frame_test.cpp
+  axis_angle_test.cpp
+  frame_test.cpp
   matrix_test.cpp
   euler_test.cpp
   interpolation_test.cpp
