@@ -24,6 +24,7 @@ if(ORBIT_SANITIZE)
   include(cmake/sanitizers.cmake)
 endif()
 
+add_subdirectory(shaders)
 add_subdirectory(renderer)
 
 if(ORBIT_BUILD_TESTS)

@@ -9,3 +9,5 @@ endif()
 if(ORBIT_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)          # libbenchmark-dev
 endif()
+find_package(Vulkan 1.2 REQUIRED COMPONENTS glslangValidator)  # libvulkan-dev, glslang-tools
+find_package(Threads REQUIRED)

@@ -1,4 +1,5 @@
 # One library target per folder; dependencies point one way: math <- camera <- scene <- gpu <- app.
-# camera, scene, gpu and image arrive with the issues that build them.
+# camera, scene and image arrive with the issues that build them.
 add_subdirectory(math)
+add_subdirectory(gpu)
 add_subdirectory(app)

@@ -1,0 +1,45 @@
+#pragma once
+// Recording and submitting work: a command pool with one primary command buffer and a fence,
+// for "record, submit, wait" use (offscreen work, tests, benchmarks); and timestamp queries.
+
+#include <cstdint>
+#include <functional>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu/context.hpp"
+#include "gpu/unique_handle.hpp"
+
+namespace orbit::gpu {
+
+class CommandRunner {
+ public:
+  explicit CommandRunner(const Context& context);
+
+  /// Records with `record` into a fresh command buffer, submits it, and waits for the fence.
+  /// Throws GpuError on failure (including a lost device).
+  void run(const std::function<void(VkCommandBuffer)>& record);
+
+ private:
+  const Context* context_;
+  UniqueCommandPool pool_;  // frees command_ with it
+  UniqueFence fence_;
+  VkCommandBuffer command_ = VK_NULL_HANDLE;
+};
+
+/// Two GPU timestamps around recorded work; elapsed time in nanoseconds after it has run.
+class TimestampPair {
+ public:
+  explicit TimestampPair(const Context& context);
+  void reset(VkCommandBuffer cmd) const;
+  void begin(VkCommandBuffer cmd) const;
+  void end(VkCommandBuffer cmd) const;
+  /// Nanoseconds between begin and end, from the last completed submission.
+  double elapsedNs() const;
+
+ private:
+  const Context* context_;
+  UniqueQueryPool pool_;
+};
+
+}  // namespace orbit::gpu

@@ -1,0 +1,51 @@
+#include "gpu/context.hpp"
+
+#include <cstdlib>
+#include <vector>
+
+#include "gpu/vulkan_error.hpp"
+
+namespace orbit::gpu {
+
+ContextOptions contextOptionsFromEnvironment(const std::string& deviceFlag) {
+  ContextOptions options;
+  options.validation = validationRequestedByEnvironment();
+  if (!deviceFlag.empty()) {
+    options.device = deviceFlag;
+  } else if (const char* env = std::getenv("ORBIT_DEVICE")) {
+    options.device = env;
+  }
+  return options;
+}
+
+Context::Context(const ContextOptions& options)
+    : instance_(std::make_unique<Instance>(options.validation)),
+      info_(selectDevice(enumerateDevices(instance_->get()), options.device)) {
+  vkGetPhysicalDeviceProperties(info_.handle, &properties_);
+  vkGetPhysicalDeviceMemoryProperties(info_.handle, &memory_);
+  std::uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(info_.handle, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(info_.handle, &count, families.data());
+  timestampBits_ = families.at(info_.computeQueueFamily).timestampValidBits;
+
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queue.queueFamilyIndex = info_.computeQueueFamily;
+  queue.queueCount = 1;
+  queue.pQueuePriorities = &priority;
+  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queue;
+  check(vkCreateDevice(info_.handle, &info, nullptr, &device_), "vkCreateDevice");
+  vkGetDeviceQueue(device_, info_.computeQueueFamily, 0, &queue_);
+}
+
+Context::~Context() {
+  if (device_ != VK_NULL_HANDLE) {
+    vkDeviceWaitIdle(device_);
+    vkDestroyDevice(device_, nullptr);
+  }
+}
+
+}  // namespace orbit::gpu

@@ -1,0 +1,53 @@
+#pragma once
+// The GPU context: instance, the chosen physical device, a logical device and its queue. No
+// window system is involved. Members are declared in destruction order's reverse: the device
+// goes before the instance.
+
+#include <memory>
+#include <string>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu/instance.hpp"
+#include "gpu/physical_device.hpp"
+
+namespace orbit::gpu {
+
+struct ContextOptions {
+  bool validation = false;  ///< Khronos validation layer, messages to stderr
+  std::string device;       ///< --device NAME|INDEX; empty: pick by type
+};
+
+/// Options from the environment: ORBIT_VALIDATION=1 and ORBIT_DEVICE; `deviceFlag`, when not
+/// empty, overrides ORBIT_DEVICE.
+ContextOptions contextOptionsFromEnvironment(const std::string& deviceFlag = "");
+
+class Context {
+ public:
+  explicit Context(const ContextOptions& options);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  VkDevice device() const { return device_; }
+  VkPhysicalDevice physicalDevice() const { return info_.handle; }
+  VkQueue queue() const { return queue_; }
+  std::uint32_t queueFamily() const { return info_.computeQueueFamily; }
+  const DeviceInfo& info() const { return info_; }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  const VkPhysicalDeviceMemoryProperties& memory() const { return memory_; }
+  /// True when the queue can write timestamps (for `orbit bench`).
+  bool timestamps() const { return timestampBits_ > 0 && properties_.limits.timestampComputeAndGraphics; }
+  const Instance& instance() const { return *instance_; }
+
+ private:
+  std::unique_ptr<Instance> instance_;
+  DeviceInfo info_;
+  VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceMemoryProperties memory_{};
+  std::uint32_t timestampBits_ = 0;
+  VkDevice device_ = VK_NULL_HANDLE;  // destroyed in ~Context, before instance_
+  VkQueue queue_ = VK_NULL_HANDLE;
+};
+
+}  // namespace orbit::gpu

@@ -1,0 +1,11 @@
+#include "gpu/embedded_shaders.hpp"
+
+#include "shaders/rotate_baseline_comp.h"
+#include "shaders/rotate_comp.h"
+
+namespace orbit::gpu::shaders {
+
+std::span<const std::uint32_t> rotate() { return orbit_rotate_comp; }
+std::span<const std::uint32_t> rotateBaseline() { return orbit_rotate_baseline_comp; }
+
+}  // namespace orbit::gpu::shaders

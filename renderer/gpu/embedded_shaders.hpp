@@ -1,0 +1,12 @@
+#pragma once
+// SPIR-V compiled from shaders/ at build time and carried in the binary.
+
+#include <cstdint>
+#include <span>
+
+namespace orbit::gpu::shaders {
+
+std::span<const std::uint32_t> rotate();
+std::span<const std::uint32_t> rotateBaseline();
+
+}  // namespace orbit::gpu::shaders

@@ -1,0 +1,53 @@
+#pragma once
+// RAII ownership of Vulkan handles (DESIGN.md: every handle owned by an RAII object). A
+// DeviceObject destroys its handle with the device that made it; move-only.
+
+#include <utility>
+
+#include <vulkan/vulkan.h>
+
+namespace orbit::gpu {
+
+template <class Handle, auto Destroy>
+class DeviceObject {
+ public:
+  DeviceObject() = default;
+  DeviceObject(VkDevice device, Handle handle) : device_(device), handle_(handle) {}
+  ~DeviceObject() { reset(); }
+  DeviceObject(const DeviceObject&) = delete;
+  DeviceObject& operator=(const DeviceObject&) = delete;
+  DeviceObject(DeviceObject&& other) noexcept
+      : device_(other.device_), handle_(std::exchange(other.handle_, Handle{VK_NULL_HANDLE})) {}
+  DeviceObject& operator=(DeviceObject&& other) noexcept {
+    if (this != &other) {
+      reset();
+      device_ = other.device_;
+      handle_ = std::exchange(other.handle_, Handle{VK_NULL_HANDLE});
+    }
+    return *this;
+  }
+
+  Handle get() const { return handle_; }
+  explicit operator bool() const { return handle_ != Handle{VK_NULL_HANDLE}; }
+  void reset() {
+    if (handle_ != Handle{VK_NULL_HANDLE}) Destroy(device_, handle_, nullptr);
+    handle_ = Handle{VK_NULL_HANDLE};
+  }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  Handle handle_ = VK_NULL_HANDLE;
+};
+
+using UniqueBuffer = DeviceObject<VkBuffer, vkDestroyBuffer>;
+using UniqueMemory = DeviceObject<VkDeviceMemory, vkFreeMemory>;
+using UniqueShaderModule = DeviceObject<VkShaderModule, vkDestroyShaderModule>;
+using UniqueDescriptorSetLayout = DeviceObject<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
+using UniqueDescriptorPool = DeviceObject<VkDescriptorPool, vkDestroyDescriptorPool>;
+using UniquePipelineLayout = DeviceObject<VkPipelineLayout, vkDestroyPipelineLayout>;
+using UniquePipeline = DeviceObject<VkPipeline, vkDestroyPipeline>;
+using UniqueCommandPool = DeviceObject<VkCommandPool, vkDestroyCommandPool>;
+using UniqueFence = DeviceObject<VkFence, vkDestroyFence>;
+using UniqueQueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
+
+}  // namespace orbit::gpu

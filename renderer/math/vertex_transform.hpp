@@ -1,0 +1,51 @@
+#pragma once
+// Posing vertices: p' = s R p + t and n' = R n for a rotation R (unit quaternion), uniform scale
+// s > 0 and translation t. The double-precision form is the oracle that GPU results are judged
+// by; the float form is the fast CPU path (vectorized, split across threads). Convention: see
+// types.hpp; R rotates by q p q*.
+
+#include <cstdint>
+#include <span>
+
+#include <glm/vec4.hpp>
+
+#include "math/types.hpp"
+
+namespace orbit::math {
+
+/// A vertex as the GPU stores it: 32 bytes, std430-compatible. In the batched form,
+/// position.w holds the vertex's object index as the bits of a uint32 (see objectIndexBits()).
+struct PackedVertex {
+  glm::vec4 position{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec4 normal{0.0f, 0.0f, 1.0f, 0.0f};
+};
+static_assert(sizeof(PackedVertex) == 32, "PackedVertex must match the shaders' std430 layout");
+
+/// The float whose bits are the uint32 `index` (the shader reads it back with floatBitsToUint).
+float objectIndexBits(std::uint32_t index);
+
+struct RigidTransform {
+  Quat rotation{1.0, 0.0, 0.0, 0.0};  ///< need not be unit: checked() normalizes it
+  Vec3 translation{0.0, 0.0, 0.0};
+  double scale = 1.0;
+};
+
+/// The transform with its rotation normalized. Throws InputError for a zero, NaN or infinite
+/// quaternion, a non-finite translation, or a scale that is not finite and positive.
+RigidTransform checked(const RigidTransform& t);
+
+/// Position and normal posed in double precision from the float inputs (w of each ignored):
+/// the reference for the GPU and the float path. `t` must be checked().
+struct PosedVertex {
+  Vec3 position;
+  Vec3 normal;
+};
+PosedVertex poseReference(const RigidTransform& t, const PackedVertex& v);
+
+/// out[i] = t applied to in[i] in float (position w = 1, normal w = 0), split across `threads`
+/// threads (0: all hardware threads). `t` is checked() first (throws as above); in and out must
+/// have the same size and may not overlap.
+void poseVertices(std::span<const PackedVertex> in, std::span<PackedVertex> out, const RigidTransform& t,
+                  unsigned threads = 0);
+
+}  // namespace orbit::math

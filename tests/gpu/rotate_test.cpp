@@ -1,0 +1,207 @@
+// The compute rotation against the double-precision CPU reference: every vertex count the
+// issue names, awkward quaternions, both kernels, the batched form, and refusal of bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "gpu/buffer.hpp"
+#include "gpu/commands.hpp"
+#include "gpu/rotate_pass.hpp"
+#include "gpu_fixture.hpp"
+#include "math/error.hpp"
+#include "math/quaternion.hpp"
+#include "math/vertex_transform.hpp"
+
+namespace {
+
+using namespace orbit;
+using math::PackedVertex;
+using math::Quat;
+using math::RigidTransform;
+using math::Vec3;
+
+/// One float ULP at magnitude m (the spacing of floats in [2^e, 2^(e+1))).
+double ulp(double m) {
+  if (m < 1.17549435e-38) return 1.4e-45;
+  int e = 0;
+  std::frexp(m, &e);
+  return std::ldexp(1.0, e - 24);
+}
+
+double length(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+
+std::vector<PackedVertex> randomVertices(std::size_t n, unsigned seed, std::uint32_t objects = 0) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), mag(-3.0f, 3.0f);
+  std::vector<PackedVertex> v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float s = std::pow(10.0f, mag(rng));  // magnitudes from 1e-3 to 1e3
+    glm::vec4 nrm(u(rng), u(rng), u(rng), 0.0f);
+    const float len = std::sqrt(nrm.x * nrm.x + nrm.y * nrm.y + nrm.z * nrm.z);
+    nrm = len > 1e-3f ? nrm / len : glm::vec4(0, 0, 1, 0);
+    const float w = objects ? math::objectIndexBits(static_cast<std::uint32_t>(rng() % objects)) : 1.0f;
+    v[i] = {glm::vec4(s * u(rng), s * u(rng), s * u(rng), w), nrm};
+  }
+  return v;
+}
+
+/// The transforms the issue asks for: identity, half turns, tiny angles, non-unit and random.
+std::vector<RigidTransform> awkwardTransforms() {
+  std::vector<RigidTransform> t;
+  t.push_back({Quat(1, 0, 0, 0), Vec3(0), 1.0});
+  t.push_back({Quat(0, 0, 1, 0), Vec3(0), 1.0});                   // 180° about y
+  t.push_back({Quat(0, 0.6, 0, -0.8), Vec3(1, 2, 3), 2.0});        // 180° about an oblique axis
+  t.push_back({Quat(1, 1e-7, 0, 0), Vec3(0), 1.0});                // 2e-7 rad
+  t.push_back({Quat(1, 3e-9, -2e-9, 1e-9), Vec3(0), 0.5});         // a few nanoradians
+  t.push_back({Quat(3, -4, 12, 0.5), Vec3(-5, 0.25, 40), 1.0});    // not normalized (|q| = 13.4)
+  t.push_back({Quat(-0.01, 0.002, 0.3, -0.2), Vec3(100, -100, 7), 3.5});
+  std::mt19937_64 rng(99);
+  std::normal_distribution<double> g;
+  for (int i = 0; i < 5; ++i)
+    t.push_back({Quat(g(rng), g(rng), g(rng), g(rng)), Vec3(g(rng), g(rng), g(rng)) * 10.0, std::exp(g(rng))});
+  return t;
+}
+
+struct ErrorReport {
+  double positionUlps = 0, normalUlps = 0, normalLengthUlps = 0;
+};
+
+/// Largest error of `out` against the double reference, in float ULPs of the larger of the
+/// input's and the output's magnitude.
+ErrorReport compare(const std::vector<PackedVertex>& in, const std::vector<PackedVertex>& out,
+                    const std::vector<RigidTransform>& transforms, bool batched) {
+  ErrorReport r;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    std::uint32_t object = 0;
+    if (batched) std::memcpy(&object, &in[i].position.w, sizeof object);
+    const math::PosedVertex ref = math::poseReference(math::checked(transforms.at(object)), in[i]);
+    const Vec3 p(out[i].position.x, out[i].position.y, out[i].position.z);
+    const Vec3 n(out[i].normal.x, out[i].normal.y, out[i].normal.z);
+    const Vec3 pin(in[i].position.x, in[i].position.y, in[i].position.z);
+    const Vec3 nin(in[i].normal.x, in[i].normal.y, in[i].normal.z);
+    const double pu = ulp(std::max(length(pin), length(ref.position)));
+    const double nu = ulp(std::max(length(nin), length(ref.normal)));
+    for (int k = 0; k < 3; ++k) {
+      r.positionUlps = std::max(r.positionUlps, std::abs(p[k] - ref.position[k]) / pu);
+      r.normalUlps = std::max(r.normalUlps, std::abs(n[k] - ref.normal[k]) / nu);
+    }
+    r.normalLengthUlps = std::max(r.normalLengthUlps, std::abs(length(n) - length(nin)) / ulp(1.0));
+    if (out[i].position.w != 1.0f || out[i].normal.w != 0.0f) r.positionUlps = INFINITY;  // w is fixed
+  }
+  return r;
+}
+
+class Rotate : public orbit::testing::GpuTest {
+ protected:
+  /// Runs the pass over `in` and returns the output.
+  std::vector<PackedVertex> run(gpu::RotatePass& pass, const std::vector<PackedVertex>& in,
+                                const RigidTransform& t) {
+    const VkDeviceSize bytes = in.size() * sizeof(PackedVertex);
+    gpu::Buffer src(context(), bytes, gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
+    gpu::Buffer dst(context(), bytes, gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
+    gpu::upload(context(), src, in.data(), bytes);
+    gpu::CommandRunner(context()).run([&](VkCommandBuffer cmd) { pass.record(cmd, src, dst, in.size(), t); });
+    std::vector<PackedVertex> out(in.size());
+    gpu::download(context(), dst, out.data(), bytes);
+    return out;
+  }
+};
+
+TEST_F(Rotate, MatchesTheDoublePrecisionReferenceAtEveryVertexCount) {
+  gpu::RotatePass fast(context());
+  gpu::RotatePass baseline(context(), gpu::RotateKernel::Baseline);
+  const std::uint64_t beyondOneRange = fast.verticesPerRange() + 77;
+  ErrorReport worst;
+  const std::uint64_t counts[] = {0, 1, 2, 3, 5, 63, 64, 65, 1000003, beyondOneRange};
+  for (std::uint64_t count : counts) {
+    const auto in = randomVertices(count, static_cast<unsigned>(count));
+    const auto transforms = awkwardTransforms();
+    // Large counts: a few transforms suffice; small ones see them all.
+    const std::size_t used = count > 100000 ? 2 : transforms.size();
+    for (std::size_t k = 0; k < used; ++k) {
+      for (gpu::RotatePass* pass : {&fast, &baseline}) {
+        const auto out = run(*pass, in, transforms[k]);
+        const ErrorReport e = compare(in, out, {transforms[k]}, false);
+        ASSERT_LE(e.positionUlps, 4.0) << "count " << count << " transform " << k;
+        ASSERT_LE(e.normalUlps, 4.0) << "count " << count << " transform " << k;
+        ASSERT_LE(e.normalLengthUlps, 4.0) << "count " << count << " transform " << k;
+        worst.positionUlps = std::max(worst.positionUlps, e.positionUlps);
+        worst.normalUlps = std::max(worst.normalUlps, e.normalUlps);
+        worst.normalLengthUlps = std::max(worst.normalLengthUlps, e.normalLengthUlps);
+      }
+    }
+  }
+  std::printf("largest GPU error: positions %.2f ULPs, normals %.2f ULPs, normal length %.2f ULPs\n",
+              worst.positionUlps, worst.normalUlps, worst.normalLengthUlps);
+}
+
+TEST_F(Rotate, CountsBeyondOneDispatchAreSplit) {
+  // One vertex per invocation and 16 per workgroup: maxComputeWorkGroupCount[0] x 16 vertices
+  // per dispatch, so this count takes more than one.
+  gpu::RotatePass pass(context(), gpu::RotateKernel::Fast, {16, 1});
+  const std::uint64_t perDispatch = std::uint64_t{context().properties().limits.maxComputeWorkGroupCount[0]} * 16;
+  const auto in = randomVertices(perDispatch + 1234, 5);
+  const RigidTransform t{Quat(0.9, 0.1, -0.3, 0.2), Vec3(1, -2, 3), 1.5};
+  const ErrorReport e = compare(in, run(pass, in, t), {t}, false);
+  EXPECT_LE(e.positionUlps, 4.0);
+  EXPECT_LE(e.normalUlps, 4.0);
+}
+
+TEST_F(Rotate, BatchedFormEqualsThePerObjectForm) {
+  gpu::RotatePass pass(context());
+  const auto transforms = awkwardTransforms();
+  const auto objects = static_cast<std::uint32_t>(transforms.size());
+  const auto in = randomVertices(100003, 7, objects);
+
+  std::vector<gpu::GpuTransform> gpuTransforms;
+  for (const RigidTransform& t : transforms) gpuTransforms.push_back(gpu::toGpu(t));
+  gpu::Buffer objectBuffer(context(), gpuTransforms.size() * sizeof(gpu::GpuTransform),
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           gpu::MemoryUse::Device);
+  gpu::upload(context(), objectBuffer, gpuTransforms.data(), objectBuffer.size());
+  const VkDeviceSize bytes = in.size() * sizeof(PackedVertex);
+  gpu::Buffer src(context(), bytes, gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
+  gpu::Buffer dst(context(), bytes, gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
+  gpu::upload(context(), src, in.data(), bytes);
+  gpu::CommandRunner(context()).run(
+      [&](VkCommandBuffer cmd) { pass.recordBatched(cmd, src, dst, in.size(), objectBuffer, objects); });
+  std::vector<PackedVertex> batched(in.size());
+  gpu::download(context(), dst, batched.data(), bytes);
+
+  const ErrorReport e = compare(in, batched, transforms, true);
+  EXPECT_LE(e.positionUlps, 4.0);
+  EXPECT_LE(e.normalUlps, 4.0);
+  // Each object's vertices equal, bit for bit, the single-transform form of the same shader.
+  for (std::uint32_t k = 0; k < objects; ++k) {
+    const auto single = run(pass, in, transforms[k]);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      std::uint32_t object = 0;
+      std::memcpy(&object, &in[i].position.w, sizeof object);
+      if (object != k) continue;
+      ASSERT_EQ(std::memcmp(&single[i], &batched[i], sizeof(PackedVertex)), 0) << "vertex " << i << " object " << k;
+    }
+  }
+}
+
+TEST_F(Rotate, RefusesBadQuaternionsBeforeTheGpu) {
+  gpu::RotatePass pass(context());
+  gpu::Buffer buf(context(), 64 * sizeof(PackedVertex), gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
+  for (const Quat& bad : {Quat(0, 0, 0, 0), Quat(NAN, 0, 0, 1), Quat(1, INFINITY, 0, 0)}) {
+    EXPECT_THROW(gpu::toGpu({bad, Vec3(0), 1.0}), InputError);
+    bool recorded = false;
+    EXPECT_THROW(gpu::CommandRunner(context()).run([&](VkCommandBuffer cmd) {
+      pass.record(cmd, buf, buf, 64, {bad, Vec3(0), 1.0});
+      recorded = true;
+    }),
+                 InputError);
+    EXPECT_FALSE(recorded);
+  }
+  EXPECT_THROW(gpu::toGpu({Quat(1, 0, 0, 0), Vec3(0), 0.0}), InputError);
+  EXPECT_THROW(gpu::toGpu({Quat(1, 0, 0, 0), Vec3(NAN, 0, 0), 1.0}), InputError);
+}
+
+}  // namespace
