@@ -1,5 +1,6 @@
 #include "app/cli.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -9,8 +10,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/devices_command.hpp"
+#include "app/rotate_benchmark.hpp"
 #include "app/rotation_commands.hpp"
 #include "app/rotation_spec.hpp"
+#include "gpu/context.hpp"
 #include "math/error.hpp"
 
 namespace orbit::app {
@@ -51,6 +55,31 @@ struct SlerpArgs {
   bool longWay = false;
 };
 
+struct BenchRotateArgs {
+  std::string vertices = "4000000";
+  std::string repeat = "10";
+  std::string device;
+  bool json = false;
+};
+
+/// A whole number in [lo, hi] from a command-line argument.
+std::uint64_t parseCount(const std::string& text, const std::string& what, std::uint64_t lo, std::uint64_t hi) {
+  const double v = parseNumber(text, what);
+  if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
+    throw InputError(what + " '" + text + "' must be a whole number from " + std::to_string(lo) + " to " +
+                     std::to_string(hi));
+  return static_cast<std::uint64_t>(v);
+}
+
+void runBenchRotate(const BenchRotateArgs& args) {
+  RotateBenchmarkOptions options;
+  options.vertices = parseCount(args.vertices, "--vertices", 1, 4'000'000'000ull);
+  options.repeat = static_cast<unsigned>(parseCount(args.repeat, "--repeat", 1, 10'000));
+  const gpu::Context context(gpu::contextOptionsFromEnvironment(args.device));
+  const RotateBenchmarkResult result = runRotateBenchmark(context, options);
+  emit(args.json ? formatJson(result) : formatTable(result));
+}
+
 void runRotation(const RotationArgs& args) {
   const math::Quat q = parseRotationSpec(args.spec);
   std::optional<math::EulerSequence> seq;
@@ -80,6 +109,8 @@ int runCli(int argc, char** argv) {
       "Examples:\n"
       "  orbit rotation axis-angle:0,0,1,90 --to euler:xyz\n"
       "  orbit slerp quat:1,0,0,0 euler:ZYX:90,0,0 --t 0.5\n"
+      "  orbit devices\n"
+      "  orbit bench rotate --vertices 16000000\n"
       "Run 'orbit SUBCOMMAND --help' for the options of one subcommand.");
 
   RotationArgs rotation;
@@ -108,6 +139,20 @@ int runCli(int argc, char** argv) {
       "  orbit slerp quat:1,0,0,0 axis-angle:0,1,0,90 --t 0.25\n"
       "prints the rotation a quarter of the way: 22.5 degrees about +Y.");
 
+  app.add_subcommand("devices", "List the Vulkan devices with type, driver and API version")
+      ->footer("Example:\n  orbit devices\nThe default device is marked; choose another with --device or ORBIT_DEVICE.");
+
+  BenchRotateArgs benchRotate;
+  CLI::App* benchCmd = app.add_subcommand("bench", "Benchmarks");
+  benchCmd->require_subcommand(1);
+  CLI::App* benchRotateCmd = benchCmd->add_subcommand(
+      "rotate", "Pose vertices on the GPU (fast and baseline shaders) and the CPU (1 and all threads)");
+  benchRotateCmd->add_option("--vertices", benchRotate.vertices, "Vertex count (default 4000000)");
+  benchRotateCmd->add_option("--repeat", benchRotate.repeat, "Runs per path; medians are reported (default 10)");
+  benchRotateCmd->add_option("--device", benchRotate.device, "Vulkan device: index or part of its name (orbit devices)");
+  benchRotateCmd->add_flag("--json", benchRotate.json, "Print JSON instead of a table");
+  benchRotateCmd->footer("Example:\n  orbit bench rotate --vertices 16000000 --repeat 10");
+
   try {
     // CLI11 would call an unknown first word a missing subcommand; name it instead.
     if (argc >= 2 && argv[1][0] != '-') {
@@ -123,6 +168,8 @@ int runCli(int argc, char** argv) {
     app.parse(argc, argv);
     if (rotationCmd->parsed()) runRotation(rotation);
     if (slerpCmd->parsed()) runSlerp(slerp);
+    if (app.got_subcommand("devices")) emit(devicesReport());
+    if (benchRotateCmd->parsed()) runBenchRotate(benchRotate);
     return kExitOk;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -29,14 +29,15 @@ CommandRunner::CommandRunner(const Context& context) : context_(&context) {
   fence_ = UniqueFence(device, fence);
 }
 
-void CommandRunner::run(const std::function<void(VkCommandBuffer)>& record) {
+void CommandRunner::record(const std::function<void(VkCommandBuffer)>& record) {
   check(vkResetCommandBuffer(command_, 0), "vkResetCommandBuffer");
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   check(vkBeginCommandBuffer(command_, &begin), "vkBeginCommandBuffer");
   record(command_);
   check(vkEndCommandBuffer(command_), "vkEndCommandBuffer");
+}
 
+void CommandRunner::submitAndWait() {
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &command_;

@@ -18,7 +18,15 @@ class CommandRunner {
 
   /// Records with `record` into a fresh command buffer, submits it, and waits for the fence.
   /// Throws GpuError on failure (including a lost device).
-  void run(const std::function<void(VkCommandBuffer)>& record);
+  void run(const std::function<void(VkCommandBuffer)>& record) {
+    this->record(record);
+    submitAndWait();
+  }
+
+  /// Records the command buffer (replacing what it held) without submitting it.
+  void record(const std::function<void(VkCommandBuffer)>& record);
+  /// Submits what was recorded last and waits for it; may be called again to rerun it.
+  void submitAndWait();
 
  private:
   const Context* context_;

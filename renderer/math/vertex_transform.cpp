@@ -58,6 +58,38 @@ PosedVertex poseReference(const RigidTransform& t, const PackedVertex& v) {
   return {t.scale * rotate(t.rotation, p) + t.translation, rotate(t.rotation, n)};
 }
 
+double floatUlp(double m) {
+  m = std::abs(m);
+  if (m < 1.1754943508222875e-38) return 1.401298464324817e-45;  // subnormal spacing
+  int e = 0;
+  std::frexp(m, &e);  // m = f 2^e, f in [0.5, 1): floats there are 2^(e - 24) apart
+  return std::ldexp(1.0, e - 24);
+}
+
+void PoseError::merge(const PoseError& o) {
+  positionUlps = std::max(positionUlps, o.positionUlps);
+  normalUlps = std::max(normalUlps, o.normalUlps);
+  normalLengthUlps = std::max(normalLengthUlps, o.normalLengthUlps);
+}
+
+double PoseError::worst() const { return std::max({positionUlps, normalUlps, normalLengthUlps}); }
+
+PoseError poseError(const RigidTransform& t, const PackedVertex& in, const PackedVertex& out) {
+  const PosedVertex ref = poseReference(t, in);
+  const Vec3 p(out.position.x, out.position.y, out.position.z), n(out.normal.x, out.normal.y, out.normal.z);
+  const Vec3 pin(in.position.x, in.position.y, in.position.z), nin(in.normal.x, in.normal.y, in.normal.z);
+  const double pu = floatUlp(std::max(glm::length(pin), glm::length(ref.position)));
+  const double nu = floatUlp(std::max(glm::length(nin), glm::length(ref.normal)));
+  PoseError e;
+  for (int k = 0; k < 3; ++k) {
+    e.positionUlps = std::max(e.positionUlps, std::abs(p[k] - ref.position[k]) / pu);
+    e.normalUlps = std::max(e.normalUlps, std::abs(n[k] - ref.normal[k]) / nu);
+  }
+  e.normalLengthUlps = std::abs(glm::length(n) - glm::length(nin)) / floatUlp(1.0);
+  if (out.position.w != 1.0f || out.normal.w != 0.0f) e.positionUlps = INFINITY;
+  return e;
+}
+
 void poseVertices(std::span<const PackedVertex> in, std::span<PackedVertex> out, const RigidTransform& transform,
                   unsigned threads) {
   if (in.size() != out.size()) throw InputError("poseVertices: input and output sizes differ");

@@ -42,6 +42,23 @@ struct PosedVertex {
 };
 PosedVertex poseReference(const RigidTransform& t, const PackedVertex& v);
 
+/// One float ULP at magnitude m: the spacing of floats in [2^e, 2^(e+1)) that holds m.
+double floatUlp(double magnitude);
+
+/// How far a posed vertex is from the double-precision reference, in float ULPs of the larger
+/// of the input's and the output's magnitude (positions and normals separately), and how far
+/// the normal's length moved, in ULPs of 1.
+struct PoseError {
+  double positionUlps = 0.0;
+  double normalUlps = 0.0;
+  double normalLengthUlps = 0.0;
+  /// The larger of each field.
+  void merge(const PoseError& other);
+  double worst() const;
+};
+/// `t` must be checked(). A w other than 1 (position) or 0 (normal) counts as infinitely wrong.
+PoseError poseError(const RigidTransform& t, const PackedVertex& in, const PackedVertex& out);
+
 /// out[i] = t applied to in[i] in float (position w = 1, normal w = 0), split across `threads`
 /// threads (0: all hardware threads). `t` is checked() first (throws as above); in and out must
 /// have the same size and may not overlap.

@@ -24,16 +24,6 @@ using math::Quat;
 using math::RigidTransform;
 using math::Vec3;
 
-/// One float ULP at magnitude m (the spacing of floats in [2^e, 2^(e+1))).
-double ulp(double m) {
-  if (m < 1.17549435e-38) return 1.4e-45;
-  int e = 0;
-  std::frexp(m, &e);
-  return std::ldexp(1.0, e - 24);
-}
-
-double length(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
-
 std::vector<PackedVertex> randomVertices(std::size_t n, unsigned seed, std::uint32_t objects = 0) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f), mag(-3.0f, 3.0f);
@@ -66,33 +56,19 @@ std::vector<RigidTransform> awkwardTransforms() {
   return t;
 }
 
-struct ErrorReport {
-  double positionUlps = 0, normalUlps = 0, normalLengthUlps = 0;
-};
-
-/// Largest error of `out` against the double reference, in float ULPs of the larger of the
-/// input's and the output's magnitude.
-ErrorReport compare(const std::vector<PackedVertex>& in, const std::vector<PackedVertex>& out,
-                    const std::vector<RigidTransform>& transforms, bool batched) {
-  ErrorReport r;
+/// Largest error of `out` against the double reference; in.position.w names the object when
+/// batched.
+math::PoseError compare(const std::vector<PackedVertex>& in, const std::vector<PackedVertex>& out,
+                        const std::vector<RigidTransform>& transforms, bool batched) {
+  std::vector<RigidTransform> checkedTransforms;
+  for (const RigidTransform& t : transforms) checkedTransforms.push_back(math::checked(t));
+  math::PoseError worst;
   for (std::size_t i = 0; i < in.size(); ++i) {
     std::uint32_t object = 0;
     if (batched) std::memcpy(&object, &in[i].position.w, sizeof object);
-    const math::PosedVertex ref = math::poseReference(math::checked(transforms.at(object)), in[i]);
-    const Vec3 p(out[i].position.x, out[i].position.y, out[i].position.z);
-    const Vec3 n(out[i].normal.x, out[i].normal.y, out[i].normal.z);
-    const Vec3 pin(in[i].position.x, in[i].position.y, in[i].position.z);
-    const Vec3 nin(in[i].normal.x, in[i].normal.y, in[i].normal.z);
-    const double pu = ulp(std::max(length(pin), length(ref.position)));
-    const double nu = ulp(std::max(length(nin), length(ref.normal)));
-    for (int k = 0; k < 3; ++k) {
-      r.positionUlps = std::max(r.positionUlps, std::abs(p[k] - ref.position[k]) / pu);
-      r.normalUlps = std::max(r.normalUlps, std::abs(n[k] - ref.normal[k]) / nu);
-    }
-    r.normalLengthUlps = std::max(r.normalLengthUlps, std::abs(length(n) - length(nin)) / ulp(1.0));
-    if (out[i].position.w != 1.0f || out[i].normal.w != 0.0f) r.positionUlps = INFINITY;  // w is fixed
+    worst.merge(math::poseError(checkedTransforms.at(object), in[i], out[i]));
   }
-  return r;
+  return worst;
 }
 
 class Rotate : public orbit::testing::GpuTest {
@@ -115,7 +91,7 @@ TEST_F(Rotate, MatchesTheDoublePrecisionReferenceAtEveryVertexCount) {
   gpu::RotatePass fast(context());
   gpu::RotatePass baseline(context(), gpu::RotateKernel::Baseline);
   const std::uint64_t beyondOneRange = fast.verticesPerRange() + 77;
-  ErrorReport worst;
+  math::PoseError worst;
   const std::uint64_t counts[] = {0, 1, 2, 3, 5, 63, 64, 65, 1000003, beyondOneRange};
   for (std::uint64_t count : counts) {
     const auto in = randomVertices(count, static_cast<unsigned>(count));
@@ -125,13 +101,11 @@ TEST_F(Rotate, MatchesTheDoublePrecisionReferenceAtEveryVertexCount) {
     for (std::size_t k = 0; k < used; ++k) {
       for (gpu::RotatePass* pass : {&fast, &baseline}) {
         const auto out = run(*pass, in, transforms[k]);
-        const ErrorReport e = compare(in, out, {transforms[k]}, false);
+        const math::PoseError e = compare(in, out, {transforms[k]}, false);
         ASSERT_LE(e.positionUlps, 4.0) << "count " << count << " transform " << k;
         ASSERT_LE(e.normalUlps, 4.0) << "count " << count << " transform " << k;
         ASSERT_LE(e.normalLengthUlps, 4.0) << "count " << count << " transform " << k;
-        worst.positionUlps = std::max(worst.positionUlps, e.positionUlps);
-        worst.normalUlps = std::max(worst.normalUlps, e.normalUlps);
-        worst.normalLengthUlps = std::max(worst.normalLengthUlps, e.normalLengthUlps);
+        worst.merge(e);
       }
     }
   }
@@ -146,7 +120,7 @@ TEST_F(Rotate, CountsBeyondOneDispatchAreSplit) {
   const std::uint64_t perDispatch = std::uint64_t{context().properties().limits.maxComputeWorkGroupCount[0]} * 16;
   const auto in = randomVertices(perDispatch + 1234, 5);
   const RigidTransform t{Quat(0.9, 0.1, -0.3, 0.2), Vec3(1, -2, 3), 1.5};
-  const ErrorReport e = compare(in, run(pass, in, t), {t}, false);
+  const math::PoseError e = compare(in, run(pass, in, t), {t}, false);
   EXPECT_LE(e.positionUlps, 4.0);
   EXPECT_LE(e.normalUlps, 4.0);
 }
@@ -172,7 +146,7 @@ TEST_F(Rotate, BatchedFormEqualsThePerObjectForm) {
   std::vector<PackedVertex> batched(in.size());
   gpu::download(context(), dst, batched.data(), bytes);
 
-  const ErrorReport e = compare(in, batched, transforms, true);
+  const math::PoseError e = compare(in, batched, transforms, true);
   EXPECT_LE(e.positionUlps, 4.0);
   EXPECT_LE(e.normalUlps, 4.0);
   // Each object's vertices equal, bit for bit, the single-transform form of the same shader.
