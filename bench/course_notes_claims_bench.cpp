@@ -224,10 +224,7 @@ const Data<T>& data(std::size_t n) {
     slot = std::make_unique<Data<T>>();
     std::mt19937_64 rng(7);
     std::normal_distribution<double> g;
-    auto randomQuat = [&] {
-      const QuatD q = renormalize(QuatD(g(rng), g(rng), g(rng), g(rng)));
-      return q;
-    };
+    auto randomQuat = [&] { return renormalize(QuatD(g(rng), g(rng), g(rng), g(rng))); };
     for (std::size_t i = 0; i < n; ++i) {
       const QuatD a = randomQuat();
       const QuatD b = randomQuat();
@@ -310,7 +307,8 @@ bool agreesWithLibrary(const Data<typename Method::Scalar>& d) {
   const auto& r = rotations<typename Method::Rotation>(d);
   for (std::size_t i = 0; i < std::min<std::size_t>(d.v.size(), 256); ++i) {
     const V3<T> got = Method::apply(Method::prepare(r[i]), d.v[i]);
-    const orbit::math::Vec3 want = orbit::math::rotate(orbit::math::Quat(d.q[i]), orbit::math::Vec3(d.v[i]));
+    const orbit::math::Vec3 want =
+        orbit::math::rotate(orbit::math::Quat(d.q[i]), orbit::math::Vec3(d.v[i]));
     const double scale = std::max(1.0, glm::length(want));
     for (int k = 0; k < 3; ++k) {
       if (std::abs(static_cast<double>(got[k]) - want[k]) > tolerance * scale) return false;
@@ -373,8 +371,10 @@ struct LQuat {
 using LMat = LD[3][3];  // row-major here: a[r][c]
 
 LQuat lmul(const LQuat& a, const LQuat& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
 /// The rotation by `angle` about the unit `axis`.
@@ -407,7 +407,8 @@ DriftStep driftStep(std::uint64_t seed) {
   std::uniform_real_distribution<double> a(0.005, 0.02);
   DriftStep s{};
   const double x = g(rng), y = g(rng), z = g(rng);
-  const LD len = std::sqrt(static_cast<LD>(x) * x + static_cast<LD>(y) * y + static_cast<LD>(z) * z);
+  const LD len =
+      std::sqrt(static_cast<LD>(x) * x + static_cast<LD>(y) * y + static_cast<LD>(z) * z);
   s.axis[0] = x / len;
   s.axis[1] = y / len;
   s.axis[2] = z / len;
@@ -574,6 +575,7 @@ constexpr std::int64_t kInCache = 4096;
 constexpr std::int64_t kInMemory = 1 << 20;
 
 #define ORBIT_SIZES Arg(kInCache)->Arg(kInMemory)
+#define ORBIT_ONCE_PER_SEED DenseRange(1, 5)->Iterations(1)->Unit(benchmark::kMillisecond)
 
 BENCHMARK_TEMPLATE(ComposeChain, QuatF)->ORBIT_SIZES;
 BENCHMARK_TEMPLATE(ComposeChain, MatF)->ORBIT_SIZES;
@@ -603,13 +605,13 @@ BENCHMARK_TEMPLATE(RotateShared, Sandwich<double>)->ORBIT_SIZES;
 BENCHMARK_TEMPLATE(RotateShared, CrossProductForm<double>)->ORBIT_SIZES;
 BENCHMARK_TEMPLATE(RotateShared, MatrixFromQuat<double>)->ORBIT_SIZES;
 
-BENCHMARK_TEMPLATE(Drift, QuatF)->DenseRange(1, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(Drift, MatF)->DenseRange(1, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(Drift, QuatD)->DenseRange(1, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(Drift, MatD)->DenseRange(1, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(DriftRenormalized, QuatF)->DenseRange(1, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(DriftRenormalized, MatF)->DenseRange(1, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(DriftRenormalized, QuatD)->DenseRange(1, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(DriftRenormalized, MatD)->DenseRange(1, 5)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(Drift, QuatF)->ORBIT_ONCE_PER_SEED;
+BENCHMARK_TEMPLATE(Drift, MatF)->ORBIT_ONCE_PER_SEED;
+BENCHMARK_TEMPLATE(Drift, QuatD)->ORBIT_ONCE_PER_SEED;
+BENCHMARK_TEMPLATE(Drift, MatD)->ORBIT_ONCE_PER_SEED;
+BENCHMARK_TEMPLATE(DriftRenormalized, QuatF)->ORBIT_ONCE_PER_SEED;
+BENCHMARK_TEMPLATE(DriftRenormalized, MatF)->ORBIT_ONCE_PER_SEED;
+BENCHMARK_TEMPLATE(DriftRenormalized, QuatD)->ORBIT_ONCE_PER_SEED;
+BENCHMARK_TEMPLATE(DriftRenormalized, MatD)->ORBIT_ONCE_PER_SEED;
 
 }  // namespace

@@ -9,33 +9,27 @@
 #include <glm/geometric.hpp>
 
 #include "math/error.hpp"
+#include "math/matrix.hpp"
 #include "math/quaternion.hpp"
 
 namespace orbit::math {
 namespace {
 
-/// The float form of a checked transform, laid out for the inner loop.
-struct FloatTransform {
-  float qx, qy, qz, qw, tx, ty, tz, s;
-};
-
 /// The inner loop, written as plain float arithmetic on restrict pointers so that the compiler
-/// vectorizes it (this file is built with -O3).
+/// vectorizes it (this file is built with -O3). Same rows, same order of operations as the
+/// shader's applyRows, but without fused multiply-adds (not in the baseline x86-64 ISA).
 void poseRange(const PackedVertex* __restrict in, PackedVertex* __restrict out, std::size_t count,
-               const FloatTransform f) {
+               const PosingRows& rows) {
+  const auto& p = rows.position;
+  const auto& n = rows.normal;
   for (std::size_t i = 0; i < count; ++i) {
-    const glm::vec4 p = in[i].position, n = in[i].normal;
-    // t = 2 u × p; p' = p + w t + u × t (the cross-product form of q p q*).
-    const float tpx = 2.0f * (f.qy * p.z - f.qz * p.y), tpy = 2.0f * (f.qz * p.x - f.qx * p.z),
-                tpz = 2.0f * (f.qx * p.y - f.qy * p.x);
-    const float rpx = p.x + f.qw * tpx + (f.qy * tpz - f.qz * tpy);
-    const float rpy = p.y + f.qw * tpy + (f.qz * tpx - f.qx * tpz);
-    const float rpz = p.z + f.qw * tpz + (f.qx * tpy - f.qy * tpx);
-    const float tnx = 2.0f * (f.qy * n.z - f.qz * n.y), tny = 2.0f * (f.qz * n.x - f.qx * n.z),
-                tnz = 2.0f * (f.qx * n.y - f.qy * n.x);
-    out[i].position = glm::vec4(f.s * rpx + f.tx, f.s * rpy + f.ty, f.s * rpz + f.tz, 1.0f);
-    out[i].normal = glm::vec4(n.x + f.qw * tnx + (f.qy * tnz - f.qz * tny), n.y + f.qw * tny + (f.qz * tnx - f.qx * tnz),
-                              n.z + f.qw * tnz + (f.qx * tny - f.qy * tnx), 0.0f);
+    const glm::vec4 a = in[i].position, b = in[i].normal;
+    out[i].position = glm::vec4(p[0][0] * a.x + (p[0][1] * a.y + (p[0][2] * a.z + p[0][3])),
+                                p[1][0] * a.x + (p[1][1] * a.y + (p[1][2] * a.z + p[1][3])),
+                                p[2][0] * a.x + (p[2][1] * a.y + (p[2][2] * a.z + p[2][3])), 1.0f);
+    out[i].normal = glm::vec4(n[0][0] * b.x + (n[0][1] * b.y + n[0][2] * b.z),
+                              n[1][0] * b.x + (n[1][1] * b.y + n[1][2] * b.z),
+                              n[2][0] * b.x + (n[2][1] * b.y + n[2][2] * b.z), 0.0f);
   }
 }
 
@@ -90,14 +84,25 @@ PoseError poseError(const RigidTransform& t, const PackedVertex& in, const Packe
   return e;
 }
 
+PosingRows posingRows(const RigidTransform& transform) {
+  const RigidTransform t = checked(transform);
+  const Mat3 r = toMat3(t.rotation);
+  PosingRows rows{};
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) {
+      rows.position[row][col] = static_cast<float>(t.scale * at(r, row, col));
+      rows.normal[row][col] = static_cast<float>(at(r, row, col));
+    }
+    rows.position[row][3] = static_cast<float>(t.translation[row]);
+    rows.normal[row][3] = 0.0f;
+  }
+  return rows;
+}
+
 void poseVertices(std::span<const PackedVertex> in, std::span<PackedVertex> out, const RigidTransform& transform,
                   unsigned threads) {
   if (in.size() != out.size()) throw InputError("poseVertices: input and output sizes differ");
-  const RigidTransform t = checked(transform);
-  const FloatTransform f{static_cast<float>(t.rotation.x), static_cast<float>(t.rotation.y),
-                         static_cast<float>(t.rotation.z), static_cast<float>(t.rotation.w),
-                         static_cast<float>(t.translation.x), static_cast<float>(t.translation.y),
-                         static_cast<float>(t.translation.z), static_cast<float>(t.scale)};
+  const PosingRows f = posingRows(transform);
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   // Below ~64k vertices a thread costs more to start than it saves.
   const std::size_t perThread = std::max<std::size_t>(65536, (in.size() + threads - 1) / threads);

@@ -34,6 +34,19 @@ struct RigidTransform {
 /// quaternion, a non-finite translation, or a scale that is not finite and positive.
 RigidTransform checked(const RigidTransform& t);
 
+/// The transform as float rows, computed in double and rounded once: [sR | t] for positions
+/// and [R | 0] for normals, R the matrix of the unit quaternion. The GPU and the CPU float path
+/// both apply these (std430 layout of the shaders' Transform). Rounding the matrix once keeps
+/// the posed vertices within ~2 float ULPs of the double reference; evaluating the quaternion
+/// formula in float instead reaches 5 to 8.
+struct PosingRows {
+  float position[3][4];
+  float normal[3][4];
+};
+static_assert(sizeof(PosingRows) == 96);
+/// Throws as checked() does.
+PosingRows posingRows(const RigidTransform& t);
+
 /// Position and normal posed in double precision from the float inputs (w of each ignored):
 /// the reference for the GPU and the float path. `t` must be checked().
 struct PosedVertex {

@@ -26,9 +26,22 @@ struct ProcessResult {
 };
 
 /// Runs argv[0] with the given arguments. When `stdoutPath` is set, stdout goes to that file
-/// instead of being captured (e.g. /dev/full to make writes fail).
+/// instead of being captured (e.g. /dev/full to make writes fail). `env` entries ("NAME=value")
+/// are added to this process's environment, replacing variables of the same name.
 inline ProcessResult runProcess(const std::vector<std::string>& argv,
-                                const std::optional<std::string>& stdoutPath = std::nullopt) {
+                                const std::optional<std::string>& stdoutPath = std::nullopt,
+                                const std::vector<std::string>& env = {}) {
+  std::vector<std::string> environment(env.begin(), env.end());
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry(*e);
+    const std::string name = entry.substr(0, entry.find('='));
+    bool replaced = false;
+    for (const std::string& added : env) replaced = replaced || added.substr(0, added.find('=')) == name;
+    if (!replaced) environment.push_back(entry);
+  }
+  std::vector<char*> envp;
+  for (std::string& e : environment) envp.push_back(e.data());
+  envp.push_back(nullptr);
   std::array<int, 2> outPipe{}, errPipe{};
   if (pipe(outPipe.data()) != 0 || pipe(errPipe.data()) != 0) throw std::runtime_error("pipe failed");
   posix_spawn_file_actions_t actions;
@@ -45,7 +58,7 @@ inline ProcessResult runProcess(const std::vector<std::string>& argv,
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   close(outPipe[1]);
   close(errPipe[1]);

@@ -7,5 +7,6 @@ orbit_gtest(orbit_unit_tests unit
   matrix_test.cpp
   euler_test.cpp
   interpolation_test.cpp
-  rotation_spec_test.cpp)
+  rotation_spec_test.cpp
+  vertex_transform_test.cpp)
 target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_app)
