@@ -77,11 +77,10 @@ inline Q<T> mul(const Q<T>& a, const Q<T>& b) {
               a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w);
 }
 
-// With GLM_FORCE_CTOR_INIT (set by orbit_math) GLM's constructors and copies are user-provided:
-// a matrix copy or column constructor becomes a loop over its three columns that GCC -O2 does
-// not unroll and runs through the stack. That would charge the matrix for GLM's bookkeeping,
-// not for its arithmetic (measured: 13.9 against 5.0 ns per float composition), so matrices
-// here are built and copied column by column.
+// Matrices are built and copied column by column. With GLM_FORCE_CTOR_INIT (which the project
+// used to set) GLM's copies are user-provided and a matrix copy became a stack round trip that
+// GCC -O2 does not unroll (13.9 against 5.0 ns per float composition); written this way the
+// matrix is charged for its arithmetic only, whatever GLM's configuration.
 
 /// The matrix with these columns.
 template <class T>

@@ -52,25 +52,43 @@ double sampledError(const math::RigidTransform& t, const std::vector<math::Packe
   return worst.worst();
 }
 
-/// memcpy across all threads: the machine's copy bandwidth, bytes read + written per second.
+/// A plain vector copy loop, the access pattern of the posing loop without its arithmetic.
+/// GCC would turn it into a memcpy call; glibc's memcpy streams large copies with
+/// non-temporal stores, which on some machines is slower than ordinary stores, so it is timed
+/// as written too and the copy bandwidth is the better of the two.
+__attribute__((optimize("no-tree-loop-distribute-patterns"))) void copyLoop(const math::PackedVertex* __restrict in,
+                                                                             math::PackedVertex* __restrict out,
+                                                                             std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = in[i];
+}
+
+/// The machine's copy bandwidth on all threads, in bytes read + written per second: the best
+/// of memcpy and the plain loop, medians of `repeat` runs each.
 double copyBandwidth(const std::vector<math::PackedVertex>& src, std::vector<math::PackedVertex>& dst,
                      unsigned threads, unsigned repeat) {
-  const std::size_t bytes = src.size() * sizeof(math::PackedVertex);
-  std::vector<double> times;
-  for (unsigned r = 0; r < repeat; ++r) {
-    times.push_back(seconds([&] {
-      std::vector<std::jthread> workers;
-      const std::size_t chunk = (bytes + threads - 1) / threads;
-      for (unsigned k = 0; k < threads; ++k) {
-        const std::size_t begin = std::min(bytes, k * chunk), end = std::min(bytes, begin + chunk);
-        workers.emplace_back([&, begin, end] {
-          std::memcpy(reinterpret_cast<char*>(dst.data()) + begin, reinterpret_cast<const char*>(src.data()) + begin,
-                      end - begin);
-        });
-      }
-    }));
+  const std::size_t n = src.size();
+  const auto parallel = [&](bool useMemcpy) {
+    std::vector<std::jthread> workers;
+    const std::size_t chunk = (n + threads - 1) / threads;
+    for (unsigned k = 0; k < threads; ++k) {
+      const std::size_t begin = std::min(n, k * chunk), end = std::min(n, begin + chunk);
+      workers.emplace_back([&, begin, end, useMemcpy] {
+        if (useMemcpy) {
+          std::memcpy(static_cast<void*>(dst.data() + begin), src.data() + begin,
+                      (end - begin) * sizeof(math::PackedVertex));
+        } else {
+          copyLoop(src.data() + begin, dst.data() + begin, end - begin);
+        }
+      });
+    }
+  };
+  double best = 0.0;
+  for (bool useMemcpy : {true, false}) {
+    std::vector<double> times;
+    for (unsigned r = 0; r < repeat; ++r) times.push_back(seconds([&] { parallel(useMemcpy); }));
+    best = std::max(best, 2.0 * static_cast<double>(n * sizeof(math::PackedVertex)) / median(times));
   }
-  return 2.0 * static_cast<double>(bytes) / median(times);
+  return best;
 }
 
 BenchmarkPath finish(std::string name, double t, std::uint64_t n, double copy, double error) {
@@ -145,7 +163,8 @@ std::string formatTable(const RotateBenchmarkResult& r) {
                 "%u runs each, medians; device %s\n", static_cast<unsigned long long>(r.vertices), r.repeat,
                 r.device.c_str());
   s += line;
-  std::snprintf(line, sizeof line, "copy bandwidth (memcpy, %u threads): %.1f GB/s\n\n", r.threads, r.copyGigabytesPerSecond);
+  std::snprintf(line, sizeof line, "copy bandwidth (best of memcpy and a copy loop, %u threads): %.1f GB/s\n\n", r.threads,
+                r.copyGigabytesPerSecond);
   s += line;
   std::snprintf(line, sizeof line, "%-16s %10s %12s %10s %9s %11s %10s\n", "path", "time ms", "Mvertices/s", "GB/s",
                 "of copy", "submit ms", "max ULPs");

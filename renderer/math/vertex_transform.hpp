@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <span>
+#include <type_traits>
 
 #include <glm/vec4.hpp>
 
@@ -20,6 +21,7 @@ struct PackedVertex {
   glm::vec4 normal{0.0f, 0.0f, 1.0f, 0.0f};
 };
 static_assert(sizeof(PackedVertex) == 32, "PackedVertex must match the shaders' std430 layout");
+static_assert(std::is_trivially_copyable_v<PackedVertex>, "vertex arrays are copied with memcpy");
 
 /// The float whose bits are the uint32 `index` (the shader reads it back with floatBitsToUint).
 float objectIndexBits(std::uint32_t index);
