@@ -55,7 +55,8 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
     throw GpuError("cannot allocate " + std::to_string(req.size) + " bytes of GPU memory: " + resultName(result));
   memory_ = UniqueMemory(device, memory);
   check(vkBindBufferMemory(device, raw, memory, 0), "vkBindBufferMemory");
-  if ((mem.memoryTypes[*type].propertyFlags & kMappable) == kMappable)
+  const bool hidden = use == MemoryUse::Device && context.forceStaging();
+  if ((mem.memoryTypes[*type].propertyFlags & kMappable) == kMappable && !hidden)
     check(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
 }
 

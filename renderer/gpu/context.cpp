@@ -20,7 +20,8 @@ ContextOptions contextOptionsFromEnvironment(const std::string& deviceFlag) {
 
 Context::Context(const ContextOptions& options)
     : instance_(std::make_unique<Instance>(options.validation)),
-      info_(selectDevice(enumerateDevices(instance_->get()), options.device)) {
+      info_(selectDevice(enumerateDevices(instance_->get()), options.device)),
+      forceStaging_(options.forceStaging) {
   vkGetPhysicalDeviceProperties(info_.handle, &properties_);
   vkGetPhysicalDeviceMemoryProperties(info_.handle, &memory_);
   std::uint32_t count = 0;

@@ -16,6 +16,9 @@ namespace orbit::gpu {
 struct ContextOptions {
   bool validation = false;  ///< Khronos validation layer, messages to stderr
   std::string device;       ///< --device NAME|INDEX; empty: pick by type
+  /// Treat device-local memory as if the host could not see it, so that uploads and downloads
+  /// go through staging buffers as on a discrete GPU: lets tests run that path on lavapipe.
+  bool forceStaging = false;
 };
 
 /// Options from the environment: ORBIT_VALIDATION=1 and ORBIT_DEVICE; `deviceFlag`, when not
@@ -39,6 +42,7 @@ class Context {
   /// True when the queue can write timestamps (for `orbit bench`).
   bool timestamps() const { return timestampBits_ > 0 && properties_.limits.timestampComputeAndGraphics; }
   const Instance& instance() const { return *instance_; }
+  bool forceStaging() const { return forceStaging_; }
 
  private:
   std::unique_ptr<Instance> instance_;
@@ -46,6 +50,7 @@ class Context {
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_{};
   std::uint32_t timestampBits_ = 0;
+  bool forceStaging_ = false;
   VkDevice device_ = VK_NULL_HANDLE;  // destroyed in ~Context, before instance_
   VkQueue queue_ = VK_NULL_HANDLE;
 };

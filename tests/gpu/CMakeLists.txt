@@ -1,5 +1,5 @@
 # GPU tests: lavapipe (or any Vulkan 1.2 device), validation layer on, silent.
-orbit_gtest(orbit_gpu_tests gpu rotate_test.cpp validation_test.cpp)
+orbit_gtest(orbit_gpu_tests gpu rotate_test.cpp staging_test.cpp validation_test.cpp)
 target_link_libraries(orbit_gpu_tests PRIVATE orbit_gpu)
 target_compile_options(orbit_gpu_tests PRIVATE -Wno-missing-field-initializers)
 
