@@ -10,16 +10,26 @@
 #include <cmath>
 #include <cstddef>
 
+#include "math/axis_angle.hpp"
 #include "math/euler.hpp"
 #include "math/types.hpp"
+#include "rotation_testing.hpp"
 
 namespace orbit::testing::notes {
 
+// What the tests compare the formulas with, so that `using namespace orbit::testing::notes`
+// brings all they need: the library's types, and the distances and random draws of
+// rotation_testing.hpp.
+using math::AxisAngle;
 using math::EulerAngles;
 using math::EulerSequence;
+using math::kPi;
 using math::Mat3;
 using math::Quat;
 using math::Vec3;
+using orbit::testing::maxAbsDiff;
+using orbit::testing::RandomRotations;
+using orbit::testing::rotationDiff;
 
 inline constexpr int kSamples = 1000;
 inline constexpr double kTol = 1e-12;
@@ -147,21 +157,19 @@ inline Rows product(const Rows& a, const Rows& b) {
   return out;
 }
 
-inline double maxDiff(const Rows& a, const Rows& b) {
-  double worst = 0.0;
-  for (std::size_t r = 0; r < 3; ++r)
-    for (std::size_t c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a[r][c] - b[r][c]));
-  return worst;
+/// The same matrix in GLM's layout, which indexes column first: row r, column c is m[c][r].
+inline Mat3 fromRows(const Rows& rows) {
+  Mat3 m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m[c][r] = rows[r][c];
+  return m;
 }
 
+inline double maxDiff(const Rows& a, const Rows& b) { return maxAbsDiff(fromRows(a), fromRows(b)); }
+
 /// Largest entry-wise difference between the notes' matrix and m, row r column c against row r
-/// column c (GLM indexes column first: m[c][r]).
-inline double maxDiff(const Rows& notes, const Mat3& m) {
-  double worst = 0.0;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(notes[r][c] - m[c][r]));
-  return worst;
-}
+/// column c.
+inline double maxDiff(const Rows& notes, const Mat3& m) { return maxAbsDiff(fromRows(notes), m); }
 
 /// The notes' row-vector product v M.
 inline Vec3 rowTimes(const Vec3& v, const Rows& m) {
@@ -175,10 +183,6 @@ inline Vec3 timesColumn(const Rows& m, const Vec3& v) {
   return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
           m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
           m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
-}
-
-inline double maxDiff(const Vec3& a, const Vec3& b) {
-  return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
 }
 
 /// Component-wise difference, not up to sign: the formulas pick a definite representative.

@@ -1,10 +1,13 @@
 #pragma once
-// Helpers shared by the rotation tests: seeded random rotations and distances between them.
+// Helpers shared by the rotation tests: seeded random rotations, distances between them, and
+// the constants the tests keep writing.
 
 #include <cmath>
 #include <algorithm>
+#include <limits>
 #include <random>
 
+#include "math/axis_angle.hpp"
 #include "math/quaternion.hpp"
 #include "math/types.hpp"
 
@@ -13,6 +16,11 @@ namespace orbit::testing {
 using math::Mat3;
 using math::Quat;
 using math::Vec3;
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+/// The basis vectors.
+inline const Vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
 
 /// A fixed-seed source of random rotations, so that a failure reproduces.
 class RandomRotations {
@@ -30,6 +38,12 @@ class RandomRotations {
     std::normal_distribution<double> n;
     Vec3 v(n(rng_), n(rng_), n(rng_));
     return v / std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  }
+  /// A uniformly distributed unit axis, then an angle uniform in [-2π, 2π), past a half turn
+  /// either way: `const auto [a, t] = rr.axisAngle();`.
+  math::AxisAngle axisAngle() {
+    const Vec3 axis = unitVector();
+    return {axis, uniform(-2 * math::kPi, 2 * math::kPi)};
   }
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }

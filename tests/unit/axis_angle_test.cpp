@@ -9,7 +9,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <variant>
 #include <vector>
 
@@ -27,19 +26,9 @@
 #include "rotation_testing.hpp"
 
 using namespace orbit::math;
+using namespace orbit::testing;
 
 namespace {
-
-using orbit::testing::componentDiff;
-using orbit::testing::maxAbsDiff;
-using orbit::testing::perpendicularTo;
-using orbit::testing::randomScale;
-using orbit::testing::RandomRotations;
-using orbit::testing::rotationDiff;
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
-const Vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
 
 /// Checks that r rotates the unit axis a onto itself and turns the unit vector p ⊥ a by
 /// `angle` counter-clockwise about a: p·Rp = cos angle and p × Rp = sin angle · a.
@@ -72,8 +61,7 @@ TEST(AxisAngle, KnownQuaternions) {
 TEST(AxisAngle, NonUnitAxisGivesTheSameRotationAsTheUnitAxis) {
   RandomRotations rr(2001u);
   for (int i = 0; i < 10000; ++i) {
-    const Vec3 a = rr.unitVector();
-    const double angle = rr.uniform(-2 * kPi, 2 * kPi);
+    const auto [a, angle] = rr.axisAngle();
     const Quat unit = toQuat(AxisAngle{a, angle});
     // Scaling the axis keeps its direction, so even the sign of the quaternion must not change.
     for (const double k : {randomScale(rr), 1e-300, 1e300}) {
@@ -202,8 +190,7 @@ TEST(AxisAngle, RodriguesMatrixEqualsTheQuaternionMatrix) {
 TEST(AxisAngle, FixesTheAxisAndTurnsPerpendicularsByTheAngle) {
   RandomRotations rr(2006u);
   for (int i = 0; i < 10000; ++i) {
-    const Vec3 a = rr.unitVector();
-    const double angle = rr.uniform(-2 * kPi, 2 * kPi);
+    const auto [a, angle] = rr.axisAngle();
     const Vec3 p = perpendicularTo(a, rr);
     const Mat3 m = toMat3(AxisAngle{a, angle});
     // Rp carries the rounding of entries as large as 1 - cos θ ≈ 2, and p × Rp adds two such

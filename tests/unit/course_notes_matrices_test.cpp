@@ -26,19 +26,8 @@
 #include "math/types.hpp"
 #include "rotation_testing.hpp"
 
-namespace {
-
+// The notes' formulas, and with them the library types and test helpers they are compared with.
 using namespace orbit::testing::notes;
-using orbit::math::AxisAngle;
-using orbit::math::EulerAngles;
-using orbit::math::EulerSequence;
-using orbit::math::kPi;
-using orbit::math::Mat3;
-using orbit::math::Quat;
-using orbit::math::Vec3;
-using orbit::testing::RandomRotations;
-
-}  // namespace
 
 // "Matrix for Euler Angles": each of the notes' elementary matrices is the transpose of ours,
 // and the notes' row-vector v Rx(θ) is our column-vector Rx(θ) v.
@@ -58,7 +47,7 @@ TEST(CourseNotes, ElementaryRotationsAreTransposesOfOurs) {
     ASSERT_LT(maxDiff(notesRx(t), glm::transpose(orbit::math::axisRotation(Axis::X, t))), kTol);
     ASSERT_LT(maxDiff(notesRy(t), glm::transpose(orbit::math::axisRotation(Axis::Y, t))), kTol);
     ASSERT_LT(maxDiff(notesRz(t), glm::transpose(orbit::math::axisRotation(Axis::Z, t))), kTol);
-    ASSERT_LT(maxDiff(rowTimes(v, notesRy(t)), orbit::math::rotationY(t) * v), 10 * kTol);
+    ASSERT_LT(maxAbsDiff(rowTimes(v, notesRy(t)), orbit::math::rotationY(t) * v), 10 * kTol);
     untransposed = std::max(untransposed, maxDiff(notesRx(t), orbit::math::rotationX(t)));
   }
   EXPECT_GT(untransposed, kClearlyDifferent) << "the notes' Rx equals ours untransposed";
@@ -92,7 +81,7 @@ TEST(CourseNotes, EulerIjkIsTransposeOfExtrinsicXyz) {
     ASSERT_LT(maxDiff(notes, glm::transpose(orbit::math::toMat3(orbit::math::toQuat(e)))), kTol)
         << "angles " << a << ", " << b << ", " << c;
     const Vec3 v = rr.unitVector();
-    ASSERT_LT(maxDiff(rowTimes(v, notes), ours * v), kTol);
+    ASSERT_LT(maxAbsDiff(rowTimes(v, notes), ours * v), kTol);
     untransposed = std::max(untransposed, maxDiff(notes, ours));
     intrinsic = std::max(
         intrinsic, maxDiff(notes, glm::transpose(orbit::math::toMat3(euler("XYZ", a, b, c)))));
@@ -120,8 +109,7 @@ TEST(CourseNotes, AxisAngleMatrixIsTransposeOfOurs) {
   RandomRotations rr(1005u);
   double untransposed = 0.0;
   for (int i = 0; i < kSamples; ++i) {
-    const Vec3 axis = rr.unitVector();
-    const double t = rr.uniform(-2 * kPi, 2 * kPi);
+    const auto [axis, t] = rr.axisAngle();
     const Rows notes = notesAxisAngle(triple(axis), t);
     const AxisAngle aa{axis, t};
     const Mat3 ours = orbit::math::toMat3(aa);
@@ -138,9 +126,9 @@ TEST(CourseNotes, AxisAngleMatrixIsTransposeOfOurs) {
 // takes +x to +y, in the notes' row form and in our column form alike.
 TEST(CourseNotes, AxisAngleTurnsCounterClockwise) {
   const Rows notes = notesAxisAngle({0, 0, 1}, kPi / 2);
-  EXPECT_LT(maxDiff(rowTimes(Vec3(1, 0, 0), notes), Vec3(0, 1, 0)), kTol);
-  EXPECT_LT(maxDiff(orbit::math::toMat3(AxisAngle{Vec3(0, 0, 1), kPi / 2}) * Vec3(1, 0, 0),
-                    Vec3(0, 1, 0)),
+  EXPECT_LT(maxAbsDiff(rowTimes(Vec3(1, 0, 0), notes), Vec3(0, 1, 0)), kTol);
+  EXPECT_LT(maxAbsDiff(orbit::math::toMat3(AxisAngle{Vec3(0, 0, 1), kPi / 2}) * Vec3(1, 0, 0),
+                       Vec3(0, 1, 0)),
             kTol);
 }
 
@@ -180,24 +168,24 @@ TEST(CourseNotes, DirectMatrixIsTransposeOfFrame) {
     const Vec3 c(cc[0], cc[1], cc[2]);
     // The slide's conditions on the frame.
     const Triple bxc = notesCross(triple(b), triple(c)), cxa = notesCross(triple(c), triple(a));
-    ASSERT_LT(maxDiff(Vec3(bxc[0], bxc[1], bxc[2]), a), kTol);
-    ASSERT_LT(maxDiff(Vec3(cxa[0], cxa[1], cxa[2]), b), kTol);
+    ASSERT_LT(maxAbsDiff(Vec3(bxc[0], bxc[1], bxc[2]), a), kTol);
+    ASSERT_LT(maxAbsDiff(Vec3(cxa[0], cxa[1], cxa[2]), b), kTol);
 
     const Rows notes{{{a.x, a.y, a.z}, {b.x, b.y, b.z}, {c.x, c.y, c.z}}};
-    ASSERT_LT(maxDiff(timesColumn(notes, a), x), kTol);
-    ASSERT_LT(maxDiff(timesColumn(notes, b), y), kTol);
-    ASSERT_LT(maxDiff(timesColumn(notes, c), z), kTol);
+    ASSERT_LT(maxAbsDiff(timesColumn(notes, a), x), kTol);
+    ASSERT_LT(maxAbsDiff(timesColumn(notes, b), y), kTol);
+    ASSERT_LT(maxAbsDiff(timesColumn(notes, c), z), kTol);
 
     const Mat3 frame = orbit::math::frameFromAxes(a, b, c);
     ASSERT_LT(maxDiff(notes, glm::transpose(frame)), kTol);
-    ASSERT_LT(maxDiff(frame * x, a), kTol);
-    ASSERT_LT(maxDiff(frame * y, b), kTol);
-    ASSERT_LT(maxDiff(frame * z, c), kTol);
-    ASSERT_LT(maxDiff(glm::transpose(frame) * a, x), kTol);
-    ASSERT_LT(maxDiff(glm::transpose(frame) * b, y), kTol);
-    ASSERT_LT(maxDiff(glm::transpose(frame) * c, z), kTol);
-    ASSERT_LT(maxDiff(rowTimes(x, notes), a), kTol);
-    ASSERT_LT(maxDiff(orbit::math::rotate(orbit::math::toQuat(frame), x), a), kTol);
+    ASSERT_LT(maxAbsDiff(frame * x, a), kTol);
+    ASSERT_LT(maxAbsDiff(frame * y, b), kTol);
+    ASSERT_LT(maxAbsDiff(frame * z, c), kTol);
+    ASSERT_LT(maxAbsDiff(glm::transpose(frame) * a, x), kTol);
+    ASSERT_LT(maxAbsDiff(glm::transpose(frame) * b, y), kTol);
+    ASSERT_LT(maxAbsDiff(glm::transpose(frame) * c, z), kTol);
+    ASSERT_LT(maxAbsDiff(rowTimes(x, notes), a), kTol);
+    ASSERT_LT(maxAbsDiff(orbit::math::rotate(orbit::math::toQuat(frame), x), a), kTol);
   }
 }
 
@@ -231,8 +219,7 @@ TEST(CourseNotes, GimbalLockDependsOnlyOnTheSum) {
     const double shift = rr.uniform(-kPi, kPi);
     const Mat3 m = orbit::math::toMat3(euler("XYZ", alpha, kPi / 2, gamma));
     const Mat3 other = orbit::math::toMat3(euler("XYZ", alpha + shift, kPi / 2, gamma - shift));
-    ASSERT_LT(orbit::testing::maxAbsDiff(m, other), kTol)
-        << "alpha " << alpha << " gamma " << gamma;
+    ASSERT_LT(maxAbsDiff(m, other), kTol) << "alpha " << alpha << " gamma " << gamma;
     ASSERT_LT(maxDiff(notesGimbalProduct(alpha + gamma, 0.0), m), kTol);
 
     for (const Quat& q :
@@ -243,7 +230,7 @@ TEST(CourseNotes, GimbalLockDependsOnlyOnTheSum) {
       ASSERT_NEAR(e.angles[1], kPi / 2, kTol);
       ASSERT_NEAR(std::remainder(e.angles[0] - (alpha + gamma), 2 * kPi), 0.0, kTol);
       ASSERT_LE(std::abs(e.angles[0]), kPi);
-      ASSERT_LT(orbit::testing::maxAbsDiff(orbit::math::toMat3(e), m), kTol);
+      ASSERT_LT(maxAbsDiff(orbit::math::toMat3(e), m), kTol);
     }
   }
 }

@@ -19,24 +19,15 @@
 #include "math/types.hpp"
 #include "rotation_testing.hpp"
 
-namespace {
-
+// The notes' formulas, and with them the library types and test helpers they are compared with.
 using namespace orbit::testing::notes;
-using orbit::math::AxisAngle;
-using orbit::math::kPi;
-using orbit::math::Quat;
-using orbit::math::Vec3;
-using orbit::testing::RandomRotations;
-
-}  // namespace
 
 // "Unit Quaternions as Rotations": <cos θ/2, a sin θ/2> is our axis/angle quaternion, and has
 // unit norm whenever a does (the slide's derivation). A non-unit axis is normalized first.
 TEST(CourseNotes, AxisAngleQuaternionHasUnitNorm) {
   RandomRotations rr(1007u);
   for (int i = 0; i < kSamples; ++i) {
-    const Vec3 a = rr.unitVector();
-    const double t = rr.uniform(-2 * kPi, 2 * kPi);
+    const auto [a, t] = rr.axisAngle();
     const Quat q = orbit::math::toQuat(AxisAngle{a, t});
     const NotesQuat n = notesFromAxisAngle(triple(a), t);
     ASSERT_LT(maxDiff(n, q), kTol) << "angle " << t;
@@ -51,8 +42,7 @@ TEST(CourseNotes, AxisAngleQuaternionHasUnitNorm) {
 TEST(CourseNotes, ConjugationPerformsRotation) {
   RandomRotations rr(1008u);
   for (int i = 0; i < kSamples; ++i) {
-    const Vec3 a = rr.unitVector();
-    const double t = rr.uniform(-2 * kPi, 2 * kPi);
+    const auto [a, t] = rr.axisAngle();
     const double length = rr.uniform(0.1, 10.0);
     const Vec3 v = rr.unitVector() * length;  // need not be unit, the slide says
     const double tol = kTol * length;
@@ -66,11 +56,11 @@ TEST(CourseNotes, ConjugationPerformsRotation) {
         orbit::math::multiply(orbit::math::multiply(q, Quat(0.0, v.x, v.y, v.z)), inv);
     const Vec3 w(turned.x, turned.y, turned.z);
     ASSERT_LT(std::abs(turned.w), tol) << "q v q^-1 is not a pure quaternion";
-    ASSERT_LT(maxDiff(w, orbit::math::toMat3(q) * v), tol) << "angle " << t;
-    ASSERT_LT(maxDiff(w, orbit::math::rotate(q, v)), tol);
-    ASSERT_LT(maxDiff(w, orbit::math::rotateFast(q, v)), tol);
+    ASSERT_LT(maxAbsDiff(w, orbit::math::toMat3(q) * v), tol) << "angle " << t;
+    ASSERT_LT(maxAbsDiff(w, orbit::math::rotate(q, v)), tol);
+    ASSERT_LT(maxAbsDiff(w, orbit::math::rotateFast(q, v)), tol);
     // The notes' row form gives the same vector: v M with M their quaternion matrix.
-    ASSERT_LT(maxDiff(w, rowTimes(v, notesQuatMatrix(q.w, q.x, q.y, q.z))), tol);
+    ASSERT_LT(maxAbsDiff(w, rowTimes(v, notesQuatMatrix(q.w, q.x, q.y, q.z))), tol);
   }
 }
 
@@ -79,8 +69,7 @@ TEST(CourseNotes, ConjugationPerformsRotation) {
 TEST(CourseNotes, InverseOfScaledQuaternionDividesByNormSquared) {
   RandomRotations rr(1009u);
   for (int i = 0; i < kSamples; ++i) {
-    const Vec3 a = rr.unitVector();
-    const double t = rr.uniform(-2 * kPi, 2 * kPi);
+    const auto [a, t] = rr.axisAngle();
     const double k = rr.uniform(0.1, 10.0);
     const NotesQuat u = notesFromAxisAngle(triple(a), t);
     const Quat scaled(k * u.s, k * u.v[0], k * u.v[1], k * u.v[2]);
@@ -118,10 +107,9 @@ TEST(CourseNotes, ProductAppliesRightFactorFirst) {
     const Quat ab = orbit::math::multiply(a, b);
     const Vec3 v = rr.unitVector();
     ASSERT_LT(
-        maxDiff(orbit::math::rotate(ab, v), orbit::math::rotate(a, orbit::math::rotate(b, v))),
+        maxAbsDiff(orbit::math::rotate(ab, v), orbit::math::rotate(a, orbit::math::rotate(b, v))),
         kTol);
-    ASSERT_LT(orbit::testing::maxAbsDiff(orbit::math::toMat3(ab),
-                                         orbit::math::toMat3(a) * orbit::math::toMat3(b)),
+    ASSERT_LT(maxAbsDiff(orbit::math::toMat3(ab), orbit::math::toMat3(a) * orbit::math::toMat3(b)),
               kTol);
     ASSERT_LT(
         maxDiff(notesQuatMatrix(ab.w, ab.x, ab.y, ab.z),
@@ -140,10 +128,9 @@ TEST(CourseNotes, ProductIsNotCommutative) {
   const Quat ab = orbit::math::multiply(a, b), ba = orbit::math::multiply(b, a);
   EXPECT_LT(maxDiff(NotesQuat{0.5, {0.5, 0.5, 0.5}}, ab), kTol);
   EXPECT_LT(maxDiff(NotesQuat{0.5, {0.5, 0.5, -0.5}}, ba), kTol);
-  EXPECT_LT(maxDiff(orbit::math::rotate(ab, Vec3(0, 0, 1)), Vec3(1, 0, 0)), kTol);
-  EXPECT_LT(maxDiff(orbit::math::rotate(ba, Vec3(0, 0, 1)), Vec3(0, -1, 0)), kTol);
-  EXPECT_GT(orbit::testing::maxAbsDiff(orbit::math::toMat3(ab), orbit::math::toMat3(ba)),
-            kClearlyDifferent);
+  EXPECT_LT(maxAbsDiff(orbit::math::rotate(ab, Vec3(0, 0, 1)), Vec3(1, 0, 0)), kTol);
+  EXPECT_LT(maxAbsDiff(orbit::math::rotate(ba, Vec3(0, 0, 1)), Vec3(0, -1, 0)), kTol);
+  EXPECT_GT(maxAbsDiff(orbit::math::toMat3(ab), orbit::math::toMat3(ba)), kClearlyDifferent);
 }
 
 // "Spherical Linear Interpolation": for ends on one hemisphere (a·b > 0) the notes' formula is our
@@ -186,9 +173,8 @@ TEST(CourseNotes, SlerpNegatesOneEndWhenTheDotIsNegative) {
         << "t " << t;
     const Quat sameSide = orbit::math::alignHemisphere(a, b);
     ASSERT_LE(std::acos(std::clamp(orbit::math::dot(a, sameSide), -1.0, 1.0)), kPi / 2);
-    differs = std::max(differs, orbit::testing::rotationDiff(
-                                    orbit::math::slerp(a, b, 0.5),
-                                    orbit::math::slerp(a, b, 0.5, orbit::math::Path::Long)));
+    const Quat longWay = orbit::math::slerp(a, b, 0.5, orbit::math::Path::Long);
+    differs = std::max(differs, rotationDiff(orbit::math::slerp(a, b, 0.5), longWay));
     ++tested;
   }
   EXPECT_GT(tested, kSamples * 9 / 10);

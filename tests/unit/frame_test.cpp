@@ -4,7 +4,6 @@
 // units of double rounding (2.2e-16) unless a test says why it needs more.
 
 #include <cmath>
-#include <limits>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -17,20 +16,7 @@
 #include "rotation_testing.hpp"
 
 using namespace orbit::math;
-
-namespace {
-
-using orbit::testing::maxAbsDiff;
-using orbit::testing::perpendicularTo;
-using orbit::testing::randomScale;
-using orbit::testing::RandomRotations;
-using orbit::testing::rotationDiff;
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
-const Vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
-
-}  // namespace
+using namespace orbit::testing;
 
 // ---- Frames --------------------------------------------------------------------------------
 
