@@ -1,9 +1,11 @@
 #pragma once
-// A compute pipeline whose descriptor set 0 holds `storageBuffers` storage buffers at bindings
-// 0..n-1, with push constants and specialization constants 0..m-1 (each 32 bits).
+// Compute pipelines and their descriptors. A ComputeLayout is set 0 (one descriptor per
+// binding, of the given types) plus push constants, shared by the specializations of a shader;
+// each specialization is a pipeline of its own (constant_id 0, 1, ..., 32 bits each).
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -12,40 +14,48 @@
 
 namespace orbit::gpu {
 
-struct ComputePipelineDesc {
-  std::span<const std::uint32_t> spirv;
-  std::uint32_t storageBuffers = 0;
-  std::uint32_t pushConstantBytes = 0;
-  std::span<const std::uint32_t> specialization;  ///< values of constant_id 0, 1, ...
-};
-
-class ComputePipeline {
+class ComputeLayout {
  public:
-  ComputePipeline(const Context& context, const ComputePipelineDesc& desc);
+  /// bindings[i] is the type of binding i of set 0, visible to the compute stage.
+  ComputeLayout(const Context& context, std::span<const VkDescriptorType> bindings, std::uint32_t pushConstantBytes);
 
-  VkPipeline get() const { return pipeline_.get(); }
-  VkPipelineLayout layout() const { return layout_.get(); }
-  VkDescriptorSetLayout setLayout() const { return setLayout_.get(); }
+  VkDescriptorSetLayout set() const { return set_.get(); }
+  VkPipelineLayout pipeline() const { return layout_.get(); }
+  std::span<const VkDescriptorType> bindings() const { return bindings_; }
 
  private:
-  UniqueDescriptorSetLayout setLayout_;
-  UniquePipelineLayout layout_;
-  UniquePipeline pipeline_;  // destroyed first
+  std::vector<VkDescriptorType> bindings_;
+  UniqueDescriptorSetLayout set_;
+  UniquePipelineLayout layout_;  // destroyed before the set layout it names
 };
 
-/// A descriptor pool for up to `sets` sets of `buffersPerSet` storage buffers, reset as a whole.
-class StorageDescriptorPool {
+UniqueShaderModule makeShaderModule(const Context& context, std::span<const std::uint32_t> spirv);
+
+/// The pipeline of `module`'s main with the given specialization constants.
+UniquePipeline makeComputePipeline(const Context& context, const ComputeLayout& layout, VkShaderModule module,
+                                   std::span<const std::uint32_t> specialization);
+
+/// A view of buffer bytes [offset, offset + range) as texels of `format`.
+UniqueBufferView makeBufferView(const Context& context, VkBuffer buffer, VkFormat format, VkDeviceSize offset,
+                                VkDeviceSize range);
+
+/// Sets of one ComputeLayout, allocated from a pool that grows on demand and is reset as a whole.
+class DescriptorSets {
  public:
-  StorageDescriptorPool(const Context& context, std::uint32_t sets, std::uint32_t buffersPerSet);
-  /// Frees every set allocated so far (none may be in use by the GPU).
-  void reset();
-  /// A set of `layout` whose bindings 0..n-1 refer to the given buffer ranges.
-  VkDescriptorSet allocate(VkDescriptorSetLayout layout, std::span<const VkDescriptorBufferInfo> buffers);
-  std::uint32_t capacity() const { return sets_; }
+  DescriptorSets(const Context& context, const ComputeLayout& layout, std::uint32_t capacity);
+  /// Frees every set and makes room for `sets` of them; none may still be in use by the GPU.
+  void reset(std::uint32_t sets);
+  /// A set whose bindings still have to be written (write()).
+  VkDescriptorSet allocate();
+  /// Points binding `binding` of `set` at a buffer range, or at a texel view when the binding
+  /// is a texel buffer (then `view` is used and `range` ignored).
+  void write(VkDescriptorSet set, std::uint32_t binding, const VkDescriptorBufferInfo& range,
+             VkBufferView view = VK_NULL_HANDLE) const;
 
  private:
-  VkDevice device_;
-  std::uint32_t sets_;
+  const Context* context_;
+  const ComputeLayout* layout_;
+  std::uint32_t capacity_ = 0;
   UniqueDescriptorPool pool_;
 };
 

@@ -2,16 +2,20 @@
 
 #include <algorithm>
 #include <array>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "gpu/embedded_shaders.hpp"
 #include "gpu/vulkan_error.hpp"
-#include "math/matrix.hpp"
 
 namespace orbit::gpu {
 namespace {
 
 constexpr VkDeviceSize kVertexBytes = sizeof(math::PackedVertex);
+// The fast kernel's view of its input: two texels (position, normal) per vertex, bits as stored.
+constexpr VkFormat kInputTexelFormat = VK_FORMAT_R32G32B32A32_UINT;
+constexpr std::uint64_t kTexelsPerVertex = kVertexBytes / (4 * sizeof(std::uint32_t));
 
 void barrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
              VkPipelineStageFlags dstStage, VkAccessFlags dstAccess) {
@@ -21,51 +25,58 @@ void barrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStage, VkAccessFlags s
   vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 1, &b, 0, nullptr, 0, nullptr);
 }
 
-}  // namespace
-
-GpuTransform toGpu(const math::RigidTransform& transform) {
-  const math::RigidTransform t = math::checked(transform);
-  const math::Mat3 r = math::toMat3(t.rotation);
-  GpuTransform g{};
-  for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 3; ++col) {
-      g.position[row][col] = static_cast<float>(t.scale * math::at(r, row, col));
-      g.normal[row][col] = static_cast<float>(math::at(r, row, col));
-    }
-    g.position[row][3] = static_cast<float>(t.translation[row]);
-    g.normal[row][3] = 0.0f;
-  }
-  return g;
+std::array<VkDescriptorType, 3> bindingsFor(RotateKernel kernel) {
+  return {kernel == RotateKernel::Fast ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
 }
+
+RotateTuning tuningFor(RotateKernel kernel, RotateTuning requested) {
+  return kernel == RotateKernel::Baseline ? RotateTuning{64, 1} : requested;
+}
+
+}  // namespace
 
 RotatePass::RotatePass(const Context& context, RotateKernel kernel, RotateTuning tuning)
     : context_(&context),
       kernel_(kernel),
-      tuning_(kernel == RotateKernel::Baseline ? RotateTuning{64, 1} : tuning),
+      tuning_(tuningFor(kernel, tuning)),
+      layout_(context, bindingsFor(kernel), sizeof(Push)),
+      descriptors_(context, layout_, 4),
       dummyObjects_(context, sizeof(GpuTransform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Device) {
   const VkPhysicalDeviceLimits& limits = context.properties().limits;
   if (tuning_.localSize == 0 || tuning_.localSize > limits.maxComputeWorkGroupSize[0] ||
       tuning_.localSize > limits.maxComputeWorkGroupInvocations || tuning_.verticesPerInvocation == 0)
     throw GpuError("rotate pass: unsupported tuning (local size " + std::to_string(tuning_.localSize) + ")");
+  std::uint64_t rangeLimit = limits.maxStorageBufferRange / kVertexBytes;  // vertices
+  if (kernel_ == RotateKernel::Fast) {
+    // Mandatory in Vulkan for this format; checked so that a driver without it fails clearly.
+    VkFormatProperties format{};
+    vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), kInputTexelFormat, &format);
+    if (!(format.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
+      throw GpuError("rotate pass: the device cannot read R32G32B32A32_UINT uniform texel buffers");
+    rangeLimit = std::min<std::uint64_t>(rangeLimit, limits.maxTexelBufferElements / kTexelsPerVertex);
+  }
   // Ranges start at multiples of 4096 vertices (128 KiB), which satisfies any
-  // minStorageBufferOffsetAlignment a device may report.
-  perRange_ = std::max<std::uint64_t>(4096, (limits.maxStorageBufferRange / kVertexBytes) / 4096 * 4096);
+  // minStorageBufferOffsetAlignment and minTexelBufferOffsetAlignment a device may report. A
+  // range stays below 2^27 vertices (maxStorageBufferRange is 32-bit), so texel indices fit the
+  // shader's int.
+  perRange_ = std::max<std::uint64_t>(4096, rangeLimit / 4096 * 4096);
   maxGroups_ = limits.maxComputeWorkGroupCount[0];
 
-  for (int batched = 0; batched < 2; ++batched) {
-    for (int tail = 0; tail < 2; ++tail) {
-      if (kernel_ == RotateKernel::Baseline && (batched || tail)) continue;  // single, bounds-checked
-      const std::array<std::uint32_t, 3> spec{tuning_.localSize, tail ? 1u : tuning_.verticesPerInvocation,
-                                              static_cast<std::uint32_t>(batched)};
-      ComputePipelineDesc desc;
-      desc.spirv = kernel_ == RotateKernel::Baseline ? shaders::rotateBaseline() : shaders::rotate();
-      desc.storageBuffers = 3;
-      desc.pushConstantBytes = sizeof(Push);
-      if (kernel_ == RotateKernel::Fast) desc.specialization = spec;
-      pipelines_[batched][tail] = std::make_unique<ComputePipeline>(context, desc);
+  const UniqueShaderModule module =
+      makeShaderModule(context, kernel_ == RotateKernel::Baseline ? shaders::rotateBaseline() : shaders::rotate());
+  if (kernel_ == RotateKernel::Baseline) {
+    pipelines_[0][0] = makeComputePipeline(context, layout_, module.get(), {});  // single, bounds-checked
+  } else {
+    for (std::uint32_t batched = 0; batched < 2; ++batched) {
+      for (std::uint32_t tail = 0; tail < 2; ++tail) {
+        // constant_id 0..3: local size, vertices per invocation, BATCHED, BOUNDS_CHECK.
+        const std::array<std::uint32_t, 4> spec{tuning_.localSize, tail ? 1u : tuning_.verticesPerInvocation,
+                                                batched, tail};
+        pipelines_[batched][tail] = makeComputePipeline(context, layout_, module.get(), spec);
+      }
     }
   }
-  descriptors_ = std::make_unique<StorageDescriptorPool>(context, 4, 3);
 }
 
 void RotatePass::record(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, std::uint64_t count,
@@ -92,12 +103,8 @@ void RotatePass::recordRanges(VkCommandBuffer cmd, const Buffer& in, const Buffe
   if (in.size() < count * kVertexBytes || out.size() < count * kVertexBytes)
     throw GpuError("rotate pass: a buffer is smaller than " + std::to_string(count) + " vertices");
   if (count == 0) return;
-  const std::uint64_t ranges = (count + perRange_ - 1) / perRange_;
-  if (ranges > descriptors_->capacity()) {
-    descriptors_ = std::make_unique<StorageDescriptorPool>(*context_, static_cast<std::uint32_t>(ranges), 3);
-  } else {
-    descriptors_->reset();
-  }
+  descriptors_.reset(static_cast<std::uint32_t>((count + perRange_ - 1) / perRange_));
+  inputViews_.clear();  // the previous recording has finished executing (see record())
 
   // Writes by the host or by transfers (uploads) must be visible to the shader.
   barrier(cmd, VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
@@ -107,28 +114,35 @@ void RotatePass::recordRanges(VkCommandBuffer cmd, const Buffer& in, const Buffe
   const std::uint64_t vpi = tuning_.verticesPerInvocation, local = tuning_.localSize;
   for (std::uint64_t start = 0; start < count; start += perRange_) {
     const std::uint64_t n = std::min(perRange_, count - start);
-    const std::array<VkDescriptorBufferInfo, 3> infos{
+    const std::array<VkDescriptorBufferInfo, 3> buffers{
         VkDescriptorBufferInfo{in.get(), start * kVertexBytes, n * kVertexBytes},
         VkDescriptorBufferInfo{out.get(), start * kVertexBytes, n * kVertexBytes},
         VkDescriptorBufferInfo{objects.get(), 0, VK_WHOLE_SIZE}};
-    const VkDescriptorSet set = descriptors_->allocate(pipelines_[batched][0]->setLayout(), infos);
+    VkBufferView inputView = VK_NULL_HANDLE;
+    if (kernel_ == RotateKernel::Fast) {
+      inputViews_.push_back(makeBufferView(*context_, in.get(), kInputTexelFormat, buffers[0].offset, buffers[0].range));
+      inputView = inputViews_.back().get();
+    }
+    const VkDescriptorSet set = descriptors_.allocate();
+    for (std::uint32_t b = 0; b < buffers.size(); ++b) descriptors_.write(set, b, buffers[b], b == 0 ? inputView : VK_NULL_HANDLE);
 
-    // The whole invocations, then (fast kernel) the remainder one vertex per invocation.
-    const std::uint64_t whole = kernel_ == RotateKernel::Fast ? n / vpi * vpi : n;
+    // Fast kernel: whole workgroups, then the remainder one vertex per invocation with a bounds
+    // check. The baseline checks bounds itself and takes everything in the first piece.
+    const std::uint64_t whole = kernel_ == RotateKernel::Fast ? n / (local * vpi) * (local * vpi) : n;
     const std::array<std::uint64_t, 2> pieces{whole, n - whole};
     std::uint64_t first = 0;
     for (int tail = 0; tail < 2; ++tail) {
       if (pieces[tail] == 0) continue;
-      const ComputePipeline& pipeline = *pipelines_[batched][tail];
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.get());
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
+      const VkPipeline pipeline = pipelines_[batched][tail].get();
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.pipeline(), 0, 1, &set, 0, nullptr);
       const std::uint64_t perInvocation = tail ? 1 : vpi;
       const std::uint64_t perDispatch = maxGroups_ * local * perInvocation;
       for (std::uint64_t done = 0; done < pieces[tail]; done += perDispatch) {
         const std::uint64_t m = std::min(perDispatch, pieces[tail] - done);
         push.first = static_cast<std::uint32_t>(first + done);
         push.count = static_cast<std::uint32_t>(m);
-        vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+        vkCmdPushConstants(cmd, layout_.pipeline(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
         const std::uint64_t invocations = (m + perInvocation - 1) / perInvocation;
         vkCmdDispatch(cmd, static_cast<std::uint32_t>((invocations + local - 1) / local), 1, 1);
       }

@@ -3,61 +3,66 @@
 // an output buffer, p' = s R p + t, n' = R n, with one transform, or batched with a transform
 // per object (position.w of each input vertex holds its object index as uint bits). Any count
 // works: 0, counts that are no multiple of the workgroup, counts past the dispatch limit
-// (several dispatches) and buffers past maxStorageBufferRange (split into bound ranges).
-// The output buffer can be bound directly as a vertex buffer: create it with outputUsage()
-// and the barrier recorded after the dispatch makes it readable as vertex input, by transfers,
-// by the host and by later compute work.
+// (several dispatches) and buffers past maxStorageBufferRange or maxTexelBufferElements (split
+// into bound ranges). Create the input and output buffers with kVertexStreamUsage: the fast
+// kernel reads its input through a uniform texel buffer view (see shaders/rotate.comp for why),
+// and the output can be bound directly as a vertex buffer: the barrier recorded after the
+// dispatch makes it readable as vertex input, by transfers, by the host and by later compute
+// work.
 
 #include <cstdint>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
 #include "gpu/buffer.hpp"
 #include "gpu/compute_pipeline.hpp"
 #include "gpu/context.hpp"
+#include "gpu/unique_handle.hpp"
 #include "math/vertex_transform.hpp"
 
 namespace orbit::gpu {
 
 /// A transform as the shaders read it (std430): the rows of [sR | t] for positions, then of
-/// [R | 0] for normals, R the matrix of the unit quaternion. Computed in double and rounded to
-/// float once, which keeps the GPU within 2 float ULPs of the double reference (the quaternion
-/// formula evaluated in float reaches 5.4; see shaders/rotate_common.glsl). Built only by
-/// toGpu(), which checks and normalizes.
-struct GpuTransform {
-  float position[3][4];
-  float normal[3][4];
-};
-static_assert(sizeof(GpuTransform) == 96);
+/// [R | 0] for normals, computed in double and rounded once (see math::posingRows and
+/// shaders/rotate_common.glsl for why a matrix).
+using GpuTransform = math::PosingRows;
 
 /// Throws InputError for a zero, NaN or infinite quaternion (and bad translation or scale)
 /// before anything reaches the GPU.
-GpuTransform toGpu(const math::RigidTransform& t);
+inline GpuTransform toGpu(const math::RigidTransform& t) { return math::posingRows(t); }
 
 enum class RotateKernel {
-  Fast,      ///< several vertices per invocation, no per-vertex bounds check
+  Fast,      ///< input through a texel buffer, several vertices per invocation, whole workgroups
+             ///< without a bounds check (see shaders/rotate.comp)
   Baseline,  ///< the straightforward shader: one vertex per invocation, local_size_x = 64
 };
 
-/// Usage flags for buffers the pass reads and writes.
+/// Usage flags for buffers the pass reads and writes (uniform texel: the fast kernel's input).
 constexpr VkBufferUsageFlags kVertexStreamUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                                  VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
                                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
                                                   VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
+/// The fast kernel's shape. The defaults are the fastest measured on lavapipe (2 cores, AVX2):
+/// bench/rotate_shader_notes.md. Vertex counts that are no multiple of localSize x
+/// verticesPerInvocation leave a remainder for a one-vertex-per-invocation tail dispatch.
 struct RotateTuning {
-  std::uint32_t localSize = 64;
-  std::uint32_t verticesPerInvocation = 4;
+  std::uint32_t localSize = 512;
+  std::uint32_t verticesPerInvocation = 2;
 };
 
 class RotatePass {
  public:
   explicit RotatePass(const Context& context, RotateKernel kernel = RotateKernel::Fast,
                       RotateTuning tuning = {});
+  RotatePass(const RotatePass&) = delete;  // descriptors_ points into layout_
+  RotatePass& operator=(const RotatePass&) = delete;
 
   /// Records the single-transform form. `in` and `out` hold at least count PackedVertex.
-  /// The previous recording of this pass must have finished executing (descriptor sets are
-  /// reused).
+  /// The previous recording of this pass must have finished executing (its descriptor sets
+  /// and input views are reused or destroyed).
   void record(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, std::uint64_t count,
               const math::RigidTransform& transform);
 
@@ -65,7 +70,8 @@ class RotatePass {
   void recordBatched(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, std::uint64_t count,
                      const Buffer& objects, std::uint32_t objectCount);
 
-  /// Vertices bound per descriptor range (maxStorageBufferRange / 32, rounded down).
+  /// Vertices bound per descriptor range (what maxStorageBufferRange and, for the fast kernel,
+  /// maxTexelBufferElements allow, rounded down to a multiple of 4096).
   std::uint64_t verticesPerRange() const { return perRange_; }
 
  private:
@@ -81,9 +87,15 @@ class RotatePass {
   RotateTuning tuning_;
   std::uint64_t perRange_;
   std::uint64_t maxGroups_;
-  // Pipelines: [batched][tail]; the tail pipelines handle count % verticesPerInvocation.
-  std::unique_ptr<ComputePipeline> pipelines_[2][2];
-  std::unique_ptr<StorageDescriptorPool> descriptors_;
+  // Binding 0, the input, is a uniform texel buffer (fast kernel) or a storage buffer
+  // (baseline); 1, the output, and 2, the objects, are storage buffers.
+  ComputeLayout layout_;
+  // [batched][tail]; the tail pipelines handle what whole workgroups leave, one vertex per
+  // invocation with a bounds check. The baseline kernel has only [0][0]. Destroyed before
+  // layout_ (declared after it).
+  UniquePipeline pipelines_[2][2];
+  DescriptorSets descriptors_;                // one set per bound range, reset at each recording
+  std::vector<UniqueBufferView> inputViews_;  // the fast kernel's, one per range of the last recording
   Buffer dummyObjects_;  // bound at binding 2 by the single-transform form
 };
 

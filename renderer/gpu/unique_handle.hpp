@@ -49,5 +49,6 @@ using UniquePipeline = DeviceObject<VkPipeline, vkDestroyPipeline>;
 using UniqueCommandPool = DeviceObject<VkCommandPool, vkDestroyCommandPool>;
 using UniqueFence = DeviceObject<VkFence, vkDestroyFence>;
 using UniqueQueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
+using UniqueBufferView = DeviceObject<VkBufferView, vkDestroyBufferView>;
 
 }  // namespace orbit::gpu
