@@ -145,6 +145,7 @@ int runCli(int argc, char** argv) {
   BenchRotateArgs benchRotate;
   CLI::App* benchCmd = app.add_subcommand("bench", "Benchmarks");
   benchCmd->require_subcommand(1);
+  benchCmd->footer("Example:\n  orbit bench rotate --vertices 16000000 --repeat 10 --json");
   CLI::App* benchRotateCmd = benchCmd->add_subcommand(
       "rotate", "Pose vertices on the GPU (fast and baseline shaders) and the CPU (1 and all threads)");
   benchRotateCmd->add_option("--vertices", benchRotate.vertices, "Vertex count (default 4000000)");

@@ -141,7 +141,8 @@ TEST(CliSlerp, KnownValuesShortAndLong) {
 
 TEST(CliHelp, TopLevelAndSubcommandsShowUsageWithAnExample) {
   for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"--help"}, {"rotation", "--help"}, {"slerp", "--help"}}) {
+           {"--help"}, {"rotation", "--help"}, {"slerp", "--help"}, {"devices", "--help"}, {"bench", "--help"},
+           {"bench", "rotate", "--help"}}) {
     const ProcessResult r = orbit(args);
     EXPECT_EQ(r.exitStatus, 0);
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
