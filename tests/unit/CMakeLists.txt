@@ -8,5 +8,8 @@ orbit_gtest(orbit_unit_tests unit
   euler_test.cpp
   interpolation_test.cpp
   rotation_spec_test.cpp
-  vertex_transform_test.cpp)
-target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_app)
+  vertex_transform_test.cpp
+  mesh_test.cpp)
+target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_scene orbit_app)
+# Real meshes, when ../shared is beside the checkout; the tests that need them skip otherwise.
+target_compile_definitions(orbit_unit_tests PRIVATE ORBIT_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")

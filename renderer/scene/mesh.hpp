@@ -1,0 +1,56 @@
+#pragma once
+// Triangle meshes as the renderer consumes them: indexed triangles with a position, a normal
+// and a texture coordinate per vertex, and a material per triangle. Units and axes are those of
+// the file or generator (right-handed, counter-clockwise front faces, as DESIGN.md's world).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace orbit::scene {
+
+struct Material {
+  std::string name;
+  glm::vec3 diffuse{0.8f, 0.8f, 0.8f};  ///< sRGB, 0..1 (OBJ Kd)
+  std::string diffuseTexture;           ///< path of map_Kd, resolved against the .mtl's folder; empty if none
+};
+
+/// An axis-aligned box; empty (min > max) until a point is added.
+struct Bounds {
+  glm::vec3 min{1e30f, 1e30f, 1e30f};
+  glm::vec3 max{-1e30f, -1e30f, -1e30f};
+
+  bool empty() const { return min.x > max.x; }
+  void add(const glm::vec3& p);
+  void add(const Bounds& b);
+  glm::vec3 center() const;
+  /// Radius of the sphere around center() that holds the box (half its diagonal).
+  float radius() const;
+};
+
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;   ///< unit length, one per position
+  std::vector<glm::vec2> uvs;       ///< one per position (zero where the source has none)
+  std::vector<std::uint32_t> indices;  ///< three per triangle
+  std::vector<std::uint32_t> triangleMaterial;  ///< index into materials, one per triangle
+  std::vector<Material> materials;  ///< at least one
+
+  std::size_t triangleCount() const { return indices.size() / 3; }
+  Bounds bounds() const;
+};
+
+/// Area-weighted smooth normals: each vertex gets the normalized sum of the (unnormalized,
+/// hence area-weighted) face normals of the triangles that use it. Vertices no non-degenerate
+/// triangle uses get (0, 0, 1).
+std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices);
+
+/// Throws InputError naming `what` when the mesh is not well formed: index out of range, a
+/// count that is no multiple of three, attribute arrays of different lengths, a non-finite
+/// position, or a material index past the materials.
+void validate(const Mesh& mesh, const std::string& what);
+
+}  // namespace orbit::scene
