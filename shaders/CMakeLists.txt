@@ -2,16 +2,18 @@
 # --vn), so the binary carries its shaders and nothing depends on the working directory.
 set(ORBIT_SHADER_DIR "${CMAKE_CURRENT_BINARY_DIR}/include" CACHE INTERNAL "generated shader headers")
 set(shader_headers "")
-foreach(name IN ITEMS rotate rotate_baseline)
-  set(source "${CMAKE_CURRENT_SOURCE_DIR}/${name}.comp")
-  set(header "${ORBIT_SHADER_DIR}/shaders/${name}_comp.h")
+# Each source NAME.STAGE becomes shaders/NAME_STAGE.h holding the array orbit_NAME_STAGE.
+foreach(source_name IN ITEMS rotate.comp rotate_baseline.comp mesh.vert mesh.frag)
+  string(REPLACE "." "_" symbol "${source_name}")
+  set(source "${CMAKE_CURRENT_SOURCE_DIR}/${source_name}")
+  set(header "${ORBIT_SHADER_DIR}/shaders/${symbol}.h")
   add_custom_command(
     OUTPUT "${header}"
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${ORBIT_SHADER_DIR}/shaders"
     COMMAND Vulkan::glslangValidator -V --target-env vulkan1.2 --quiet
-            --vn "orbit_${name}_comp" -o "${header}" "${source}"
-    DEPENDS "${source}" "${CMAKE_CURRENT_SOURCE_DIR}/rotate_common.glsl"
-    COMMENT "Compiling ${name}.comp to SPIR-V"
+            --vn "orbit_${symbol}" -o "${header}" "${source}"
+    DEPENDS "${source}" "${CMAKE_CURRENT_SOURCE_DIR}/rotate_common.glsl" "${CMAKE_CURRENT_SOURCE_DIR}/mesh_interface.glsl"
+    COMMENT "Compiling ${source_name} to SPIR-V"
     VERBATIM)
   list(APPEND shader_headers "${header}")
 endforeach()

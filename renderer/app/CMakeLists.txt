@@ -6,10 +6,13 @@ add_library(orbit_app STATIC
   rotation_commands.cpp
   devices_command.cpp
   rotate_benchmark.cpp
+  scene_loading.cpp
+  frame_setup.cpp
+  render_command.cpp
   cli.cpp)
 target_include_directories(orbit_app PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_app
-  PUBLIC orbit::math orbit::gpu nlohmann_json::nlohmann_json
+  PUBLIC orbit::math orbit::camera orbit::scene orbit::image orbit::gpu nlohmann_json::nlohmann_json
   PRIVATE CLI11::CLI11 orbit_warnings)
 
 add_executable(orbit main.cpp)

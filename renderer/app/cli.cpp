@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/devices_command.hpp"
+#include "app/render_command.hpp"
 #include "app/rotate_benchmark.hpp"
 #include "app/rotation_commands.hpp"
 #include "app/rotation_spec.hpp"
@@ -100,6 +101,17 @@ void runSlerp(const SlerpArgs& args) {
   emit(slerpReport(a, b, t, args.longWay ? math::Path::Long : math::Path::Short));
 }
 
+/// The render and camera options every rendering command shares (DESIGN.md).
+void addRenderOptions(CLI::App& cmd, RenderOverrides& o) {
+  cmd.add_option("--size", o.size, "Image size WxH, e.g. 1024x768");
+  cmd.add_option("--samples", o.samples, "Samples per pixel: 1 or 4 (MSAA)");
+  cmd.add_option("--background", o.background, "#rrggbb (sRGB) or transparent (writes RGBA)");
+  cmd.add_option("--azimuth", o.azimuth, "Camera azimuth in degrees (0: on +Z; positive toward +X)");
+  cmd.add_option("--elevation", o.elevation, "Camera elevation in degrees, -90 to 90");
+  cmd.add_option("--distance", o.distance, "Camera distance from the target (default: fit the scene)");
+  cmd.add_option("--orientation", o.orientation, "Camera-to-world rotation w,x,y,z (replaces azimuth/elevation)");
+}
+
 }  // namespace
 
 int runCli(int argc, char** argv) {
@@ -107,11 +119,32 @@ int runCli(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Examples:\n"
+      "  orbit render -o default.png\n"
+      "  orbit render model.obj --size 1024x1024 --azimuth 45 --elevation 30 -o model.png\n"
       "  orbit rotation axis-angle:0,0,1,90 --to euler:xyz\n"
       "  orbit slerp quat:1,0,0,0 euler:ZYX:90,0,0 --t 0.5\n"
       "  orbit devices\n"
       "  orbit bench rotate --vertices 16000000\n"
       "Run 'orbit SUBCOMMAND --help' for the options of one subcommand.");
+
+  RenderArgs render;
+  CLI::App* renderCmd = app.add_subcommand(
+      "render", "Render a scene (JSON), an OBJ mesh or the built-in default scene offscreen to a PNG");
+  renderCmd->add_option("SCENE", render.scene,
+                        "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
+  renderCmd->add_option("-o,--output", render.output,
+                        "PNG to write (default: SCENE's name with .png, in the working directory; - for stdout)");
+  addRenderOptions(*renderCmd, render.overrides);
+  renderCmd->add_option("--device", render.device, "Vulkan device: index or part of its name (orbit devices)");
+  renderCmd->add_option("--posing", render.posing,
+                        "Who poses the vertices: gpu (the compute shader, default) or cpu (the reference)");
+  renderCmd->add_flag("--timings", render.timings, "Print where the time went, on stderr");
+  renderCmd->footer(
+      "Examples:\n"
+      "  orbit render -o default.png\n"
+      "  orbit render scenes/primitives.json --size 512x512 --samples 4 -o primitives.png\n"
+      "  orbit render bunny.obj --azimuth 90 --elevation 30 --background transparent -o - > bunny.png\n"
+      "Options on the command line override the scene.");
 
   RotationArgs rotation;
   CLI::App* rotationCmd = app.add_subcommand(
@@ -167,6 +200,7 @@ int runCli(int argc, char** argv) {
         throw InputError(std::string("unknown subcommand '") + argv[1] + "' (expected one of " + known + ")");
     }
     app.parse(argc, argv);
+    if (renderCmd->parsed()) runRender(render);
     if (rotationCmd->parsed()) runRotation(rotation);
     if (slerpCmd->parsed()) runSlerp(slerp);
     if (app.got_subcommand("devices")) emit(devicesReport());

@@ -1,5 +1,5 @@
 # orbit_gpu: Vulkan (C API behind small RAII owners): context, buffers, commands, compute
-# pipelines and the rotation pass. No window system.
+# pipelines, the rotation pass, offscreen images and the raster pass. No window system.
 add_library(orbit_gpu STATIC
   vulkan_error.cpp
   instance.cpp
@@ -9,10 +9,17 @@ add_library(orbit_gpu STATIC
   commands.cpp
   compute_pipeline.cpp
   embedded_shaders.cpp
-  rotate_pass.cpp)
+  rotate_pass.cpp
+  memory.cpp
+  image.cpp
+  texture.cpp
+  offscreen_target.cpp
+  mesh_pipeline.cpp
+  scene_geometry.cpp
+  offscreen_renderer.cpp)
 add_library(orbit::gpu ALIAS orbit_gpu)
 add_dependencies(orbit_gpu orbit_shaders)
 target_include_directories(orbit_gpu PUBLIC "${PROJECT_SOURCE_DIR}/renderer" PRIVATE "${ORBIT_SHADER_DIR}")
-target_link_libraries(orbit_gpu PUBLIC orbit::math Vulkan::Vulkan PRIVATE orbit_warnings)
+target_link_libraries(orbit_gpu PUBLIC orbit::math orbit::scene orbit::image Vulkan::Vulkan PRIVATE orbit_warnings)
 # Vulkan structs are written {sType} with the rest zero-initialized, the API's idiom.
 target_compile_options(orbit_gpu PRIVATE -Wno-missing-field-initializers)

@@ -1,25 +1,14 @@
 #include "gpu/buffer.hpp"
 
 #include <cstring>
-#include <optional>
 #include <string>
+#include <utility>
 
 #include "gpu/commands.hpp"
+#include "gpu/memory.hpp"
 #include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {
-namespace {
-
-std::optional<std::uint32_t> findType(const VkPhysicalDeviceMemoryProperties& mem, std::uint32_t allowed,
-                                      VkMemoryPropertyFlags want) {
-  for (std::uint32_t i = 0; i < mem.memoryTypeCount; ++i)
-    if ((allowed & (1u << i)) && (mem.memoryTypes[i].propertyFlags & want) == want) return i;
-  return std::nullopt;
-}
-
-constexpr VkMemoryPropertyFlags kMappable = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-
-}  // namespace
 
 Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use) : size_(size) {
   VkDevice device = context.device();
@@ -33,30 +22,17 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
 
   VkMemoryRequirements req{};
   vkGetBufferMemoryRequirements(device, raw, &req);
-  const VkPhysicalDeviceMemoryProperties& mem = context.memory();
-  std::optional<std::uint32_t> type;
-  if (use == MemoryUse::Device) {
-    // Device-local and mappable where there is such a type (lavapipe, integrated GPUs, ReBAR).
-    type = findType(mem, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | kMappable);
-    if (!type) type = findType(mem, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  } else {
-    type = findType(mem, req.memoryTypeBits, kMappable);
-  }
-  if (!type) throw GpuError("no suitable memory type for a buffer of " + std::to_string(size) + " bytes");
-  if (req.size > mem.memoryHeaps[mem.memoryTypes[*type].heapIndex].size)
-    throw GpuError("a buffer of " + std::to_string(size) + " bytes is larger than the device's memory heap");
-
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = *type;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  const VkResult result = vkAllocateMemory(device, &alloc, nullptr, &memory);
-  if (result != VK_SUCCESS)
-    throw GpuError("cannot allocate " + std::to_string(req.size) + " bytes of GPU memory: " + resultName(result));
-  memory_ = UniqueMemory(device, memory);
+  // Device: device-local and mappable where there is such a type (lavapipe, integrated GPUs,
+  // ReBAR), else device-local alone. Staging: mappable.
+  Allocation allocation =
+      use == MemoryUse::Device
+          ? allocateMemory(context, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | kMappable, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "a buffer")
+          : allocateMemory(context, req, kMappable, kMappable, "a buffer");
+  memory_ = std::move(allocation.memory);
+  VkDeviceMemory memory = memory_.get();
   check(vkBindBufferMemory(device, raw, memory, 0), "vkBindBufferMemory");
   const bool hidden = use == MemoryUse::Device && context.forceStaging();
-  if ((mem.memoryTypes[*type].propertyFlags & kMappable) == kMappable && !hidden)
+  if ((allocation.properties & kMappable) == kMappable && !hidden)
     check(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
 }
 

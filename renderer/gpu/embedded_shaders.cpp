@@ -1,5 +1,7 @@
 #include "gpu/embedded_shaders.hpp"
 
+#include "shaders/mesh_frag.h"
+#include "shaders/mesh_vert.h"
 #include "shaders/rotate_baseline_comp.h"
 #include "shaders/rotate_comp.h"
 
@@ -7,5 +9,7 @@ namespace orbit::gpu::shaders {
 
 std::span<const std::uint32_t> rotate() { return orbit_rotate_comp; }
 std::span<const std::uint32_t> rotateBaseline() { return orbit_rotate_baseline_comp; }
+std::span<const std::uint32_t> meshVertex() { return orbit_mesh_vert; }
+std::span<const std::uint32_t> meshFragment() { return orbit_mesh_frag; }
 
 }  // namespace orbit::gpu::shaders

@@ -50,5 +50,10 @@ using UniqueCommandPool = DeviceObject<VkCommandPool, vkDestroyCommandPool>;
 using UniqueFence = DeviceObject<VkFence, vkDestroyFence>;
 using UniqueQueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
 using UniqueBufferView = DeviceObject<VkBufferView, vkDestroyBufferView>;
+using UniqueImage = DeviceObject<VkImage, vkDestroyImage>;
+using UniqueImageView = DeviceObject<VkImageView, vkDestroyImageView>;
+using UniqueSampler = DeviceObject<VkSampler, vkDestroySampler>;
+using UniqueRenderPass = DeviceObject<VkRenderPass, vkDestroyRenderPass>;
+using UniqueFramebuffer = DeviceObject<VkFramebuffer, vkDestroyFramebuffer>;
 
 }  // namespace orbit::gpu

@@ -1,10 +1,20 @@
-# orbit_scene: meshes (OBJ through tinyobjloader, built-in generators) and, later, scene files.
-# math only: no Vulkan, no GLFW (checked at build).
+# orbit_scene: meshes (OBJ through tinyobjloader, built-in generators, textures through
+# stb_image) and scene files (JSON through nlohmann-json). math only: no Vulkan, no GLFW
+# (checked at build).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # libstb-dev
 add_library(orbit_scene STATIC
   mesh.cpp
   builtin_meshes.cpp
-  obj_loader.cpp)
+  teapot.cpp
+  obj_loader.cpp
+  texture.cpp
+  rotation_json.cpp
+  scene_json.cpp
+  default_scene.cpp)
 add_library(orbit::scene ALIAS orbit_scene)
 target_include_directories(orbit_scene PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
-target_link_libraries(orbit_scene PUBLIC orbit::math PRIVATE tinyobjloader::tinyobjloader orbit_warnings)
+target_link_libraries(orbit_scene
+  PUBLIC orbit::math orbit::camera nlohmann_json::nlohmann_json
+  PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB orbit_warnings)
 orbit_forbid_gpu_includes(orbit_scene)

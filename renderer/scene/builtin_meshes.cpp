@@ -12,7 +12,7 @@
 namespace orbit::scene {
 namespace {
 
-constexpr std::array<std::string_view, 3> kNames{"cube", "sphere", "torus"};
+constexpr std::array<std::string_view, 4> kNames{"cube", "sphere", "torus", "teapot"};
 
 Mesh withDefaultMaterial(Mesh m) {
   m.materials = {Material{"default", glm::vec3(0.8f), ""}};
@@ -40,6 +40,7 @@ Mesh builtinMesh(std::string_view name) {
   if (name == "cube") return makeCube();
   if (name == "sphere") return makeSphere();
   if (name == "torus") return makeTorus();
+  if (name == "teapot") return makeTeapot();
   std::string known;
   for (std::string_view n : kNames) known += (known.empty() ? "" : ", ") + std::string(n);
   throw InputError("unknown built-in mesh '" + std::string(name) + "' (known: " + known + ")");

@@ -6,10 +6,11 @@
 #include <string_view>
 
 #include "scene/mesh.hpp"
+#include "scene/teapot.hpp"  // makeTeapot()
 
 namespace orbit::scene {
 
-/// The names builtinMesh() knows: "cube", "sphere", "torus".
+/// The names builtinMesh() knows: "cube", "sphere", "torus", "teapot" (teapot.hpp).
 std::span<const std::string_view> builtinMeshNames();
 
 /// The mesh called `name` (without the "builtin:" prefix). Throws InputError naming the known

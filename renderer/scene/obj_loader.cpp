@@ -1,8 +1,11 @@
 #include "scene/obj_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -13,6 +16,8 @@
 namespace orbit::scene {
 namespace {
 
+namespace fs = std::filesystem;
+
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
@@ -21,37 +26,88 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
+/// Reads each `mtllib` relative to the OBJ's folder, as tinyobjloader's own reader does, and
+/// remembers which folder every material came from: map_Kd names are relative to their .mtl
+/// file, which need not sit beside the OBJ ("mtllib materials/a.mtl"). Unlike tinyobjloader's
+/// reader it does not split the folder at ':' (a search-path separator there).
+class MtlReader : public tinyobj::MaterialReader {
+ public:
+  explicit MtlReader(fs::path objFolder) : objFolder_(std::move(objFolder)) {}
+
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* materialIndex, std::string* warn, std::string* err) override {
+    const fs::path file = objFolder_ / name;
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+      if (warn) *warn += "material file '" + file.string() + "' not found; faces drawn with the default material\n";
+      return false;
+    }
+    tinyobj::LoadMtl(materialIndex, materials, &in, warn, err);
+    folderOf.resize(materials->size(), file.parent_path());
+    return true;
+  }
+
+  std::vector<fs::path> folderOf;  ///< of each material, by index
+
+ private:
+  fs::path objFolder_;
+};
+
+/// The file `name` (a map_Kd entry) names relative to `folder`, or nothing when there is no
+/// such file. Files written on Windows may separate folders with backslashes.
+std::optional<fs::path> findTexture(const fs::path& folder, std::string name) {
+  std::error_code ec;
+  fs::path candidate = folder / name;
+  if (fs::is_regular_file(candidate, ec)) return candidate;
+  if (name.find('\\') == std::string::npos) return std::nullopt;
+  std::replace(name.begin(), name.end(), '\\', '/');
+  candidate = folder / name;
+  if (fs::is_regular_file(candidate, ec)) return candidate;
+  return std::nullopt;
+}
+
 }  // namespace
 
 LoadedMesh loadObj(const std::string& path) {
-  namespace fs = std::filesystem;
   const std::string what = "OBJ '" + path + "'";
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(what + ": no such file");
   if (fs::is_directory(path, ec)) throw InputError(what + " is a directory, not a file");
 
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  config.vertex_color = false;
-  config.mtl_search_path = fs::path(path).parent_path().string();
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config)) {
-    const std::vector<std::string> errors = lines(reader.Error());
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(what + ": cannot be opened");
+  MtlReader mtlReader(fs::path(path).parent_path());
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warning, error;
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, &mtlReader, /*triangulate=*/true,
+                        /*default_vcols_fallback=*/false)) {
+    const std::vector<std::string> errors = lines(error);
     throw InputError(what + ": " + (errors.empty() ? std::string("cannot be read") : errors.front()));
   }
   LoadedMesh out;
-  out.warnings = lines(reader.Warning());
+  out.warnings = lines(warning);
   for (std::string& w : out.warnings) w = what + ": " + w;
 
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const std::size_t positionCount = attrib.vertices.size() / 3;
   const std::size_t normalCount = attrib.normals.size() / 3;
   const std::size_t uvCount = attrib.texcoords.size() / 2;
 
   Mesh& mesh = out.mesh;
-  for (const tinyobj::material_t& m : reader.GetMaterials()) {
+  // A texture file that is missing is a warning, as a missing .mtl is: the material keeps its
+  // Kd colour and an empty diffuseTexture, so a non-empty one names a file that exists.
+  for (std::size_t i = 0; i < materials.size(); ++i) {
+    const tinyobj::material_t& m = materials[i];
     Material mat{m.name, glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]), ""};
-    if (!m.diffuse_texname.empty()) mat.diffuseTexture = (fs::path(config.mtl_search_path) / m.diffuse_texname).string();
+    if (!m.diffuse_texname.empty()) {
+      const fs::path folder = i < mtlReader.folderOf.size() ? mtlReader.folderOf[i] : fs::path(path).parent_path();
+      if (const std::optional<fs::path> texture = findTexture(folder, m.diffuse_texname))
+        mat.diffuseTexture = texture->string();
+      else
+        out.warnings.push_back(what + ": material '" + m.name + "': texture '" + (folder / m.diffuse_texname).string() +
+                               "' not found; drawn with its Kd colour");
+    }
     mesh.materials.push_back(mat);
   }
   const auto fallbackMaterial = static_cast<std::uint32_t>(mesh.materials.size());
@@ -63,7 +119,7 @@ LoadedMesh loadObj(const std::string& path) {
   std::vector<std::uint32_t> positionIndex;  // of each output vertex
   std::vector<std::uint32_t> trianglePositions;
   bool allHaveNormals = true;
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+  for (const tinyobj::shape_t& shape : shapes) {
     const std::vector<tinyobj::index_t>& idx = shape.mesh.indices;
     for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
       if (shape.mesh.num_face_vertices[f] != 3) throw InputError(what + ": a face could not be triangulated");

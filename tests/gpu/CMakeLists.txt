@@ -1,9 +1,15 @@
 # GPU tests: lavapipe (or any Vulkan 1.2 device), validation layer on, silent.
-orbit_gtest(orbit_gpu_tests gpu rotate_test.cpp staging_test.cpp validation_test.cpp)
-target_link_libraries(orbit_gpu_tests PRIVATE orbit_gpu)
+orbit_gtest(orbit_gpu_tests gpu rotate_test.cpp staging_test.cpp validation_test.cpp render_test.cpp)
+target_link_libraries(orbit_gpu_tests PRIVATE orbit_gpu orbit_app)
+# Golden images and example scenes from the source tree; failed image comparisons write their
+# actual, expected and diff PNGs under the build tree; real meshes when ../shared is there.
+target_compile_definitions(orbit_gpu_tests PRIVATE
+  ORBIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ORBIT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+  ORBIT_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
 target_compile_options(orbit_gpu_tests PRIVATE -Wno-missing-field-initializers)
 
-orbit_gtest(orbit_gpu_cli_tests gpu gpu_cli_test.cpp)
+orbit_gtest(orbit_gpu_cli_tests gpu gpu_cli_test.cpp render_cli_test.cpp)
 target_link_libraries(orbit_gpu_cli_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(orbit_gpu_cli_tests PRIVATE ORBIT_EXECUTABLE="$<TARGET_FILE:orbit>")
 add_dependencies(orbit_gpu_cli_tests orbit)

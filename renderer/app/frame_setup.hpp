@@ -1,0 +1,40 @@
+#pragma once
+// From a scene and its loaded meshes to what one frame needs: each instance's transform at time
+// t (orientation, then spin; scale; position), the world bounds they occupy, the camera that
+// DESIGN.md's camera geometry puts there ("auto" target and distance from those bounds), and the
+// lights in linear colour (a headlight when the scene has none).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "camera/camera_geometry.hpp"
+#include "gpu/offscreen_renderer.hpp"
+#include "math/vertex_transform.hpp"
+#include "scene/mesh.hpp"
+#include "scene/scene.hpp"
+
+namespace orbit::app {
+
+/// p' = scale · R(t) · p + position with R(t) = spin(t) · orientation: the spin turns the
+/// object about its axis (world space, through the object's origin) at deg_per_s.
+math::RigidTransform instanceTransform(const scene::MeshInstance& instance, double time);
+
+/// The box, in world space, that holds every instance's mesh bounds after its transform (the
+/// transformed corners of each mesh's box: exact without rotation, a little loose with it).
+scene::Bounds worldBounds(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes, double time);
+
+struct CameraView {
+  camera::Pose pose;
+  double fovY = 0.0;  ///< radians
+  camera::DepthRange depth{0.1, 100.0};
+  math::Mat4 viewProjection{1.0};
+};
+
+/// The camera of `settings` for an image of `aspect` (width / height) looking at `bounds`.
+CameraView resolveCamera(const scene::CameraSettings& settings, const scene::Bounds& bounds, double aspect);
+
+/// Everything the renderer needs for the frame at `time`.
+gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, double time);
+
+}  // namespace orbit::app

@@ -1,0 +1,34 @@
+#pragma once
+// What `orbit render` and its siblings load before any GPU work: the scene (a JSON file, an OBJ
+// wrapped in the default scene, or the built-in default scene), then each distinct mesh once
+// (built-in or OBJ) and each distinct texture once.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gpu/scene_geometry.hpp"
+#include "scene/mesh.hpp"
+#include "scene/scene.hpp"
+
+namespace orbit::app {
+
+/// SCENE as the command line gives it: empty for the built-in default scene; a path ending in
+/// .json (any case) for a scene file; any other path for an OBJ mesh. Throws InputError.
+scene::Scene loadScene(const std::string& sceneArgument);
+
+struct LoadedMeshes {
+  std::map<std::string, scene::Mesh> meshes;            ///< by MeshInstance::source
+  std::map<std::string, gpu::TextureSource> textures;   ///< by resolved path
+  std::vector<std::string> warnings;                    ///< each once, for the caller to print
+};
+
+/// Loads what the scene's instances name. A texture that cannot be read is a warning (the
+/// material's colour is used instead), as a missing .mtl is.
+LoadedMeshes loadMeshes(const scene::Scene& scene);
+
+/// The objects to draw, one per scene instance, pointing into `loaded`.
+std::vector<gpu::GeometryObject> geometryObjects(const scene::Scene& scene, const LoadedMeshes& loaded);
+
+}  // namespace orbit::app

@@ -1,0 +1,46 @@
+#pragma once
+// 2D images and their memory, one allocation each, with a view of the whole image: colour and
+// depth attachments of the offscreen target, and sampled textures.
+
+#include <cstdint>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu/context.hpp"
+#include "gpu/unique_handle.hpp"
+
+namespace orbit::gpu {
+
+struct ImageDesc {
+  std::uint32_t width = 1;
+  std::uint32_t height = 1;
+  VkFormat format = VK_FORMAT_R8G8B8A8_SRGB;
+  VkImageUsageFlags usage = 0;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+};
+
+class Image {
+ public:
+  /// Device-local, optimal tiling, one mip level, one layer. Throws GpuError on failure.
+  Image(const Context& context, const ImageDesc& desc);
+
+  VkImage get() const { return image_.get(); }
+  VkImageView view() const { return view_.get(); }
+  const ImageDesc& desc() const { return desc_; }
+
+ private:
+  // Destroyed in reverse: the view, then the image, then the memory it is bound to.
+  ImageDesc desc_;
+  UniqueMemory memory_;
+  UniqueImage image_;
+  UniqueImageView view_;
+};
+
+/// Records a layout transition of the whole image (one mip, one layer) with the given stages
+/// and accesses on both sides.
+void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                     VkImageLayout to, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
+                     VkPipelineStageFlags dstStage, VkAccessFlags dstAccess);
+
+}  // namespace orbit::gpu

@@ -1,0 +1,54 @@
+#pragma once
+// The graphics pipeline of shaders/mesh.vert and mesh.frag and its layout. Vertex input:
+// binding 0 the posed vertices (math::PackedVertex, world space), binding 1 the texture
+// coordinates (vec2); triangles, no culling (open meshes show their insides), counter-clockwise
+// front faces, depth test and write (less), no blending. Viewport and scissor are dynamic.
+
+#include <cstdint>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+#include <vulkan/vulkan.h>
+
+#include "gpu/context.hpp"
+#include "gpu/unique_handle.hpp"
+
+namespace orbit::gpu {
+
+inline constexpr std::uint32_t kMaxLights = 4;
+
+/// std140 block `Frame` of shaders/mesh_interface.glsl.
+struct FrameUniforms {
+  glm::mat4 viewProjection;
+  glm::vec4 eye;
+  glm::vec4 ambient;
+  glm::vec4 lightDirection[kMaxLights];
+  glm::vec4 lightColor[kMaxLights];
+  glm::uvec4 counts;
+};
+static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 + 64 + 64 + 16);
+
+/// Push constants `Material` of shaders/mesh_interface.glsl.
+struct MaterialPush {
+  glm::vec4 color;
+  std::uint32_t textured;
+  std::uint32_t pad[3];
+};
+static_assert(sizeof(MaterialPush) == 32);
+
+class MeshPipeline {
+ public:
+  MeshPipeline(const Context& context, VkRenderPass renderPass, VkSampleCountFlagBits samples);
+
+  VkPipeline get() const { return pipeline_.get(); }
+  VkPipelineLayout layout() const { return layout_.get(); }
+  /// Set 0: binding 0 the Frame uniform buffer, binding 1 the material's texture.
+  VkDescriptorSetLayout setLayout() const { return setLayout_.get(); }
+
+ private:
+  UniqueDescriptorSetLayout setLayout_;
+  UniquePipelineLayout layout_;  // destroyed before the set layout it names
+  UniquePipeline pipeline_;
+};
+
+}  // namespace orbit::gpu

@@ -1,0 +1,163 @@
+#include "gpu/offscreen_renderer.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <string>
+
+#include "gpu/vulkan_error.hpp"
+#include "math/error.hpp"
+
+namespace orbit::gpu {
+namespace {
+
+constexpr std::uint8_t kWhite[4] = {255, 255, 255, 255};
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+UniqueDescriptorPool makePool(const Context& context, std::uint32_t sets) {
+  const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
+                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets}};
+  VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  info.maxSets = sets;
+  info.poolSizeCount = 2;
+  info.pPoolSizes = sizes;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  check(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool), "vkCreateDescriptorPool");
+  return UniqueDescriptorPool(context.device(), pool);
+}
+
+}  // namespace
+
+OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry& geometry, std::uint32_t width,
+                                     std::uint32_t height, std::uint32_t samples, Posing posing)
+    : context_(&context),
+      geometry_(&geometry),
+      posing_(posing),
+      target_(context, width, height, samples),
+      pipeline_(context, target_.renderPass(), target_.samples()),
+      rotate_(posing == Posing::Gpu ? std::make_unique<RotatePass>(context) : nullptr),
+      objects_(context, geometry.objects().size() * sizeof(GpuTransform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+               MemoryUse::Staging),
+      frameUniforms_(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Staging),
+      white_(context, 1, 1, kWhite),
+      sampler_(makeTextureSampler(context)),
+      pool_(makePool(context, 1 + static_cast<std::uint32_t>(geometry.textures().size()))),
+      runner_(context) {
+  if (posing == Posing::Cpu) cpuPosed_.resize(geometry.vertices().size());
+  std::vector<VkImageView> views{white_.view()};
+  for (const auto& t : geometry.textures()) views.push_back(t->view());
+  std::vector<VkDescriptorSetLayout> layouts(views.size(), pipeline_.setLayout());
+  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = pool_.get();
+  alloc.descriptorSetCount = static_cast<std::uint32_t>(layouts.size());
+  alloc.pSetLayouts = layouts.data();
+  sets_.resize(layouts.size());
+  check(vkAllocateDescriptorSets(context.device(), &alloc, sets_.data()), "vkAllocateDescriptorSets");
+  for (std::size_t i = 0; i < sets_.size(); ++i) {
+    const VkDescriptorBufferInfo uniforms{frameUniforms_.get(), 0, sizeof(FrameUniforms)};
+    const VkDescriptorImageInfo texture{sampler_.get(), views[i], VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet writes[2]{};
+    writes[0].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    writes[0].dstSet = sets_[i];
+    writes[0].dstBinding = 0;
+    writes[0].descriptorCount = 1;
+    writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    writes[0].pBufferInfo = &uniforms;
+    writes[1] = writes[0];
+    writes[1].dstBinding = 1;
+    writes[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    writes[1].pBufferInfo = nullptr;
+    writes[1].pImageInfo = &texture;
+    vkUpdateDescriptorSets(context.device(), 2, writes, 0, nullptr);
+  }
+}
+
+void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms) {
+  const auto objects = geometry_->objects();
+  if (transforms.size() != objects.size())
+    throw InputError("a frame needs " + std::to_string(objects.size()) + " object transforms, got " +
+                     std::to_string(transforms.size()));
+  if (posing_ == Posing::Gpu) {
+    std::vector<GpuTransform> rows;
+    rows.reserve(transforms.size());
+    for (const math::RigidTransform& t : transforms) rows.push_back(toGpu(t));
+    std::memcpy(objects_.mapped(), rows.data(), rows.size() * sizeof(GpuTransform));
+    runner_.run([&](VkCommandBuffer cmd) {
+      rotate_->recordBatched(cmd, geometry_->source(), geometry_->posed(), geometry_->vertices().size(), objects_,
+                             static_cast<std::uint32_t>(objects.size()));
+    });
+    return;
+  }
+  const auto in = geometry_->vertices();
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    math::poseVertices(in.subspan(objects[i].firstVertex, objects[i].vertexCount),
+                       std::span(cpuPosed_).subspan(objects[i].firstVertex, objects[i].vertexCount), transforms[i]);
+  upload(*context_, geometry_->posed(), cpuPosed_.data(), cpuPosed_.size() * sizeof(math::PackedVertex));
+}
+
+void OffscreenRenderer::writeFrameUniforms(const FrameParams& frame) {
+  if (frame.lights.size() > kMaxLights)
+    throw InputError("at most " + std::to_string(kMaxLights) + " lights, got " + std::to_string(frame.lights.size()));
+  FrameUniforms u{};
+  u.viewProjection = glm::mat4(frame.viewProjection);
+  u.eye = glm::vec4(glm::vec3(frame.eye), 1.0f);
+  u.ambient = glm::vec4(frame.ambient, 0.0f);
+  for (std::size_t i = 0; i < frame.lights.size(); ++i) {
+    u.lightDirection[i] = glm::vec4(frame.lights[i].direction, 0.0f);
+    u.lightColor[i] = glm::vec4(frame.lights[i].color, 0.0f);
+  }
+  u.counts = glm::uvec4(static_cast<std::uint32_t>(frame.lights.size()), 0u, 0u, 0u);
+  std::memcpy(frameUniforms_.mapped(), &u, sizeof u);
+}
+
+image::Image OffscreenRenderer::render(const FrameParams& frame, FrameTimings* timings) {
+  auto start = std::chrono::steady_clock::now();
+  pose(frame.transforms);
+  if (timings) timings->poseMs = millisecondsSince(start);
+
+  start = std::chrono::steady_clock::now();
+  writeFrameUniforms(frame);
+  runner_.run([&](VkCommandBuffer cmd) {
+    VkClearValue clears[2]{};
+    clears[0].color = {{frame.clear.r, frame.clear.g, frame.clear.b, frame.clear.a}};
+    clears[1].depthStencil = {1.0f, 0};
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderPass = target_.renderPass();
+    begin.framebuffer = target_.framebuffer();
+    begin.renderArea = {{0, 0}, target_.extent()};
+    begin.clearValueCount = 2;
+    begin.pClearValues = clears;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+    const VkExtent2D extent = target_.extent();
+    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    const VkBuffer vertexBuffers[2] = {geometry_->posed().get(), geometry_->uvs().get()};
+    const VkDeviceSize offsets[2] = {0, 0};
+    vkCmdBindVertexBuffers(cmd, 0, 2, vertexBuffers, offsets);
+    vkCmdBindIndexBuffer(cmd, geometry_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
+    for (const Draw& draw : geometry_->draws()) {
+      const VkDescriptorSet set = sets_[static_cast<std::size_t>(draw.texture + 1)];
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set, 0, nullptr);
+      MaterialPush push{};
+      push.color = draw.linearColor;
+      push.textured = draw.texture >= 0 ? 1u : 0u;
+      vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+      vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
+    }
+    vkCmdEndRenderPass(cmd);
+  });
+  if (timings) timings->drawMs = millisecondsSince(start);
+
+  start = std::chrono::steady_clock::now();
+  runner_.run([&](VkCommandBuffer cmd) { target_.recordReadback(cmd); });
+  image::Image picture = target_.readback();
+  if (timings) timings->readbackMs = millisecondsSince(start);
+  return picture;
+}
+
+}  // namespace orbit::gpu

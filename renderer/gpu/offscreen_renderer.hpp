@@ -1,0 +1,87 @@
+#pragma once
+// Renders frames of a SceneGeometry offscreen: poses every object's vertices for the frame (on
+// the GPU with the batched compute pass, or on the CPU with the float reference path, to prove
+// they agree), draws them with the mesh pipeline into the offscreen target, and reads the
+// picture back. Three submissions per frame (pose, draw, read back), each waited for, so that
+// the time of each is known.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "gpu/buffer.hpp"
+#include "gpu/commands.hpp"
+#include "gpu/context.hpp"
+#include "gpu/mesh_pipeline.hpp"
+#include "gpu/offscreen_target.hpp"
+#include "gpu/rotate_pass.hpp"
+#include "gpu/scene_geometry.hpp"
+#include "gpu/texture.hpp"
+#include "image/image.hpp"
+#include "math/types.hpp"
+#include "math/vertex_transform.hpp"
+
+namespace orbit::gpu {
+
+enum class Posing {
+  Gpu,  ///< shaders/rotate.comp, batched: one transform per object
+  Cpu,  ///< math::poseVertices, then uploaded
+};
+
+/// A directional light in linear colour (intensity folded in); light travels along direction.
+struct FrameLight {
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};
+  glm::vec3 color{1.0f};
+};
+
+struct FrameParams {
+  math::Mat4 viewProjection{1.0};  ///< world -> Vulkan clip space
+  math::Vec3 eye{0.0};
+  std::vector<FrameLight> lights;  ///< at most kMaxLights
+  glm::vec3 ambient{0.03f};        ///< linear
+  glm::vec4 clear{0.0f, 0.0f, 0.0f, 1.0f};  ///< linear rgb, alpha
+  std::vector<math::RigidTransform> transforms;  ///< one per object of the geometry
+};
+
+struct FrameTimings {
+  double poseMs = 0.0;
+  double drawMs = 0.0;
+  double readbackMs = 0.0;
+};
+
+class OffscreenRenderer {
+ public:
+  /// Throws InputError for a bad size or sample count (see OffscreenTarget).
+  OffscreenRenderer(const Context& context, const SceneGeometry& geometry, std::uint32_t width, std::uint32_t height,
+                    std::uint32_t samples, Posing posing = Posing::Gpu);
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  /// Throws InputError when the transforms do not match the objects, a transform is bad (see
+  /// math::checked) or there are too many lights.
+  image::Image render(const FrameParams& frame, FrameTimings* timings = nullptr);
+
+ private:
+  void pose(const std::vector<math::RigidTransform>& transforms);
+  void writeFrameUniforms(const FrameParams& frame);
+
+  const Context* context_;
+  const SceneGeometry* geometry_;
+  Posing posing_;
+  OffscreenTarget target_;
+  MeshPipeline pipeline_;
+  std::unique_ptr<RotatePass> rotate_;  // Posing::Gpu only
+  Buffer objects_;                      // GpuTransform per object, read by the rotate pass
+  Buffer frameUniforms_;
+  std::vector<math::PackedVertex> cpuPosed_;  // Posing::Cpu only
+  Texture white_;                        // bound where a draw has no texture
+  UniqueSampler sampler_;
+  UniqueDescriptorPool pool_;            // frees sets_ with it
+  std::vector<VkDescriptorSet> sets_;    // [0]: white; [1 + i]: geometry texture i
+  CommandRunner runner_;
+};
+
+}  // namespace orbit::gpu

@@ -1,0 +1,54 @@
+#pragma once
+// The offscreen target a frame is drawn into: a colour attachment (R8G8B8A8_SRGB, so shaders
+// write linear colour and the hardware encodes sRGB), a depth attachment, with 4x MSAA a
+// multisampled colour image resolved into the single-sample one, the render pass and the
+// framebuffer over them, and a host-visible buffer the resolved image is copied into.
+
+#include <cstdint>
+#include <memory>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu/buffer.hpp"
+#include "gpu/context.hpp"
+#include "gpu/image.hpp"
+#include "gpu/unique_handle.hpp"
+#include "image/image.hpp"
+
+namespace orbit::gpu {
+
+class OffscreenTarget {
+ public:
+  /// Throws InputError for a size of zero, a size past the device's maxImageDimension2D or
+  /// framebuffer limits, or a sample count other than 1 or 4 (or one the device lacks).
+  OffscreenTarget(const Context& context, std::uint32_t width, std::uint32_t height, std::uint32_t samples);
+  OffscreenTarget(const OffscreenTarget&) = delete;
+  OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+  VkRenderPass renderPass() const { return renderPass_.get(); }
+  VkFramebuffer framebuffer() const { return framebuffer_.get(); }
+  VkExtent2D extent() const { return {width_, height_}; }
+  VkSampleCountFlagBits samples() const { return samples_; }
+
+  /// Records, after the render pass has ended, the copy of the resolved colour image into the
+  /// readback buffer and the barrier that makes it visible to the host.
+  void recordReadback(VkCommandBuffer cmd) const;
+  /// The image from the readback buffer, once the recorded work has completed.
+  image::Image readback() const;
+
+ private:
+  const Context* context_;
+  std::uint32_t width_;
+  std::uint32_t height_;
+  VkSampleCountFlagBits samples_;
+  VkFormat depthFormat_;
+  // Destruction runs bottom-up: the framebuffer before the render pass and the images it names.
+  Image color_;                       // single-sample: drawn into, or resolved into with MSAA
+  std::unique_ptr<Image> multisampled_;  // MSAA colour, when samples > 1
+  Image depth_;
+  Buffer readback_;
+  UniqueRenderPass renderPass_;
+  UniqueFramebuffer framebuffer_;
+};
+
+}  // namespace orbit::gpu

@@ -1,0 +1,51 @@
+#pragma once
+// PNG encoding and decoding through libpng, in memory. Follows image.hpp: 8-bit RGBA, row 0 is
+// the top of the picture (PNG stores rows top first, so no flip), colour values sRGB-encoded.
+// Written files carry an sRGB chunk. Reading accepts every PNG colour type and bit depth
+// (grey, grey + alpha, palette, RGB, RGBA; 1 to 16 bits; interlaced or not) and converts it to
+// 8-bit RGBA: 16-bit samples are scaled with rounding (v * 255 / 65535), a palette or tRNS chunk
+// gives alpha, and alpha is 255 where the file has none. Gamma chunks are ignored: the samples
+// are taken to be sRGB already.
+//
+// Errors: bad or truncated PNG data is an orbit::InputError whose one-line message starts with
+// the name of the file ("<path>: not a PNG file"); an image that cannot be encoded (empty, or a
+// pixel buffer of the wrong size) is an InputError or std::invalid_argument; running out of
+// memory is std::bad_alloc; a file that cannot be written is a std::runtime_error.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "image/image.hpp"
+
+namespace orbit::image {
+
+struct PngOptions {
+  /// true: 8-bit RGBA (colour type 6). false: 8-bit RGB (colour type 2), alpha dropped.
+  bool alpha = false;
+  /// zlib level, 0 (stored, no compression) to 9 (smallest, slowest). 1 is the fast default:
+  /// about 10 ms for 1024x1024 RGB; level 6 makes rendered pictures about a third smaller at
+  /// nearly four times the time.
+  int zlibLevel = 1;
+};
+
+/// Encodes `image` as a PNG file held in memory: non-interlaced, 8 bits per sample, every row
+/// with filter type 1 (Sub). Throws InputError for a 0-sized image or a zlibLevel outside 0..9,
+/// std::invalid_argument when image.rgba does not hold width * height * 4 bytes.
+std::vector<std::uint8_t> encodePng(const Image& image, const PngOptions& options = {});
+
+/// Decodes PNG data. `name` is what error messages call the data (normally its file name).
+/// Throws InputError ("<name>: not a PNG file", "<name>: truncated PNG data", "<name>: bad PNG
+/// data: <libpng's reason>", "<name>: image of WxH pixels is too large").
+Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name = "PNG data");
+
+/// Reads and decodes the PNG file at `path`. Throws InputError naming the path when it is
+/// missing, a directory, unreadable or not a valid PNG file.
+Image readPng(const std::string& path);
+
+/// Encodes `image` and writes it to `path` with writeFileAtomically (atomic_file.hpp): "-" is
+/// standard output; otherwise an existing file is replaced only once the new one is complete.
+void writePngFile(const std::string& path, const Image& image, const PngOptions& options = {});
+
+}  // namespace orbit::image

@@ -1,0 +1,398 @@
+#include "scene/scene_json.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string_view>
+#include <vector>
+
+#include "math/error.hpp"
+#include "math/euler.hpp"
+#include "scene/builtin_meshes.hpp"
+#include "scene/default_scene.hpp"
+#include "scene/rotation_json.hpp"
+
+namespace orbit::scene {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw InputError((path.empty() ? std::string("top level") : path) + ": " + what);
+}
+
+/// j[key] when present, else nullptr.
+const json* find(const json& j, std::string_view key) {
+  const auto it = j.find(key);
+  return it == j.end() ? nullptr : &*it;
+}
+
+const json& required(const json& j, const std::string& path, std::string_view key, std::string_view what) {
+  const json* v = find(j, key);
+  if (v == nullptr) fail(jsonChild(path, key), "missing (" + std::string(what) + ")");
+  return *v;
+}
+
+double readPositive(const json& j, const std::string& path) {
+  const double v = readNumber(j, path);
+  if (!(v > 0.0)) fail(path, "must be a positive number, got " + describeJson(j));
+  return v;
+}
+
+/// A whole number in [lo, hi]; 1024.0 counts as whole.
+std::uint32_t readWhole(const json& j, const std::string& path, std::uint32_t lo, std::uint32_t hi) {
+  const double v = readNumber(j, path);
+  if (v != std::floor(v) || v < lo || v > hi)
+    fail(path, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+                   describeJson(j));
+  return static_cast<std::uint32_t>(v);
+}
+
+double readUnitInterval(const json& j, const std::string& path) {
+  const double v = readNumber(j, path);
+  if (!(v >= 0.0 && v <= 1.0)) fail(path, "must be in 0..1, got " + describeJson(j));
+  return v;
+}
+
+/// An sRGB colour: n numbers, each in 0..1.
+std::vector<float> readColor(const json& j, const std::string& path, bool alphaAllowed) {
+  const bool sizeOk = j.is_array() && (j.size() == 3 || (alphaAllowed && j.size() == 4));
+  if (!sizeOk)
+    fail(path, std::string("must be an array [r, g, b]") + (alphaAllowed ? " or [r, g, b, a]" : "") +
+                   " of numbers in 0..1, got " + describeJson(j));
+  std::vector<float> c;
+  for (std::size_t i = 0; i < j.size(); ++i)
+    c.push_back(static_cast<float>(readUnitInterval(j[i], jsonIndex(path, i))));
+  return c;
+}
+
+glm::vec3 readRgb(const json& j, const std::string& path) {
+  const auto c = readColor(j, path, false);
+  return {c[0], c[1], c[2]};
+}
+
+/// The "ok" case is an existing regular file; anything else names the path and the file.
+void requireRegularFile(const fs::path& file, const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(file, ec);
+  if (ec || !fs::exists(st)) fail(path, "file '" + file.string() + "' does not exist");
+  if (fs::is_directory(st)) fail(path, "'" + file.string() + "' is a directory, not a mesh file");
+  if (!fs::is_regular_file(st)) fail(path, "'" + file.string() + "' is not a regular file");
+}
+
+std::string meshSource(const json& j, const std::string& path, const std::string& baseDir) {
+  const std::string s = readString(j, path);
+  constexpr std::string_view kBuiltin = "builtin:";
+  if (s.rfind(kBuiltin, 0) == 0) {
+    const std::string_view name = std::string_view(s).substr(kBuiltin.size());
+    const auto names = builtinMeshNames();
+    if (std::find(names.begin(), names.end(), name) != names.end()) return s;
+    std::string known;
+    for (std::string_view n : names) known += (known.empty() ? "" : ", ") + std::string(n);
+    fail(path, "unknown built-in mesh '" + std::string(name) + "' (known: " + known + ")");
+  }
+  if (s.empty()) fail(path, "must name a mesh: \"builtin:NAME\" or the path of an OBJ file, got \"\"");
+  const fs::path file = (baseDir.empty() ? fs::path(s) : fs::path(baseDir) / s).lexically_normal();
+  requireRegularFile(file, path);
+  return file.string();
+}
+
+MeshInstance parseMesh(const json& j, const std::string& path, const std::string& baseDir) {
+  requireObject(j, path, {"mesh", "position", "orientation", "scale", "color", "spin"});
+  MeshInstance m;
+  m.source = meshSource(required(j, path, "mesh", "\"builtin:NAME\" or an OBJ path"), jsonChild(path, "mesh"), baseDir);
+  if (const json* v = find(j, "position")) m.position = readVec3(*v, jsonChild(path, "position"));
+  if (const json* v = find(j, "orientation")) m.orientation = parseRotation(*v, jsonChild(path, "orientation"));
+  if (const json* v = find(j, "scale")) m.scale = readPositive(*v, jsonChild(path, "scale"));
+  if (const json* v = find(j, "color")) m.color = readRgb(*v, jsonChild(path, "color"));
+  if (const json* v = find(j, "spin")) {
+    const std::string sp = jsonChild(path, "spin");
+    requireObject(*v, sp, {"axis", "deg_per_s"});
+    Spin spin;
+    if (const json* a = find(*v, "axis")) spin.axis = readDirection(*a, jsonChild(sp, "axis"));
+    spin.degPerSecond = readNumber(required(*v, sp, "deg_per_s", "a number, degrees per second"), jsonChild(sp, "deg_per_s"));
+    m.spin = spin;
+  }
+  return m;
+}
+
+CameraSettings parseCamera(const json& j, const std::string& path) {
+  requireObject(j, path, {"target", "distance", "azimuth_deg", "elevation_deg", "fov_deg", "up", "orientation"});
+  CameraSettings c;
+  if (const json* v = find(j, "target")) {
+    const std::string p = jsonChild(path, "target");
+    if (v->is_string()) {
+      if (v->get<std::string>() != "auto") fail(p, "must be \"auto\" or [x, y, z], got " + describeJson(*v));
+    } else {
+      c.target = readVec3(*v, p);
+    }
+  }
+  if (const json* v = find(j, "distance")) {
+    const std::string p = jsonChild(path, "distance");
+    if (v->is_string()) {
+      if (v->get<std::string>() != "auto") fail(p, "must be \"auto\" or a positive number, got " + describeJson(*v));
+    } else {
+      c.distance = readPositive(*v, p);
+    }
+  }
+  if (const json* v = find(j, "azimuth_deg")) c.azimuthDeg = readNumber(*v, jsonChild(path, "azimuth_deg"));
+  if (const json* v = find(j, "elevation_deg")) {
+    const std::string p = jsonChild(path, "elevation_deg");
+    c.elevationDeg = readNumber(*v, p);
+    if (!(c.elevationDeg >= -90.0 && c.elevationDeg <= 90.0)) fail(p, "must be in [-90, 90], got " + describeJson(*v));
+  }
+  if (const json* v = find(j, "fov_deg")) {
+    const std::string p = jsonChild(path, "fov_deg");
+    c.fovDeg = readNumber(*v, p);
+    if (!(c.fovDeg > 0.0 && c.fovDeg < 180.0)) fail(p, "must be between 0 and 180 (exclusive), got " + describeJson(*v));
+  }
+  if (const json* v = find(j, "up")) c.up = readDirection(*v, jsonChild(path, "up"));
+  if (const json* v = find(j, "orientation")) {
+    const std::string p = jsonChild(path, "orientation");
+    const KeyOrientation o = parseKeyOrientation(*v, p);
+    if (const auto* look = std::get_if<LookAtPoint>(&o)) {
+      if (find(j, "target") != nullptr)
+        fail(jsonChild(p, "look_at"), "conflicts with camera.target (look_at sets the target); give one of them");
+      c.target = look->point;
+    } else {
+      if (find(j, "azimuth_deg") != nullptr || find(j, "elevation_deg") != nullptr)
+        fail(p, "a rotation here replaces azimuth_deg and elevation_deg; give one or the other");
+      c.orientation = std::get<math::Quat>(o);
+    }
+  }
+  return c;
+}
+
+Light parseLight(const json& j, const std::string& path) {
+  requireObject(j, path, {"direction", "color", "intensity"});
+  Light l;
+  if (const json* v = find(j, "direction")) l.direction = readDirection(*v, jsonChild(path, "direction"));
+  if (const json* v = find(j, "color")) l.color = readRgb(*v, jsonChild(path, "color"));
+  if (const json* v = find(j, "intensity")) {
+    const std::string p = jsonChild(path, "intensity");
+    const double i = readNumber(*v, p);
+    if (!(i >= 0.0)) fail(p, "must be a number >= 0, got " + describeJson(*v));
+    l.intensity = static_cast<float>(i);
+  }
+  return l;
+}
+
+RenderSettings parseRender(const json& j, const std::string& path) {
+  requireObject(j, path, {"width", "height", "samples"});
+  RenderSettings r;
+  if (const json* v = find(j, "width")) r.width = readWhole(*v, jsonChild(path, "width"), 1, kMaxImageSize);
+  if (const json* v = find(j, "height")) r.height = readWhole(*v, jsonChild(path, "height"), 1, kMaxImageSize);
+  if (const json* v = find(j, "samples")) {
+    const std::string p = jsonChild(path, "samples");
+    const double s = readNumber(*v, p);
+    if (s != 1.0 && s != 4.0) fail(p, "must be 1 or 4, got " + describeJson(*v));
+    r.samples = static_cast<std::uint32_t>(s);
+  }
+  return r;
+}
+
+Flythrough parseFlythrough(const json& j, const std::string& path) {
+  requireObject(j, path, {"interp", "position_interp", "keys"});
+  Flythrough f;
+  if (const json* v = find(j, "interp")) {
+    const std::string p = jsonChild(path, "interp");
+    f.interp = readString(*v, p);
+    constexpr std::string_view kEuler = "euler:";
+    if (f.interp.rfind(kEuler, 0) == 0) {
+      try {
+        math::EulerSequence::parse(std::string_view(f.interp).substr(kEuler.size()));
+      } catch (const InputError& e) {
+        fail(p, e.what());
+      }
+    } else if (f.interp != "slerp" && f.interp != "squad") {
+      fail(p, "must be \"slerp\", \"squad\" or \"euler:SEQ\", got " + describeJson(*v));
+    }
+  }
+  if (const json* v = find(j, "position_interp")) {
+    const std::string p = jsonChild(path, "position_interp");
+    f.positionInterp = readString(*v, p);
+    if (f.positionInterp != "linear" && f.positionInterp != "catmull-rom")
+      fail(p, "must be \"linear\" or \"catmull-rom\", got " + describeJson(*v));
+  }
+  const std::string kp = jsonChild(path, "keys");
+  const json& keys = required(j, path, "keys", "an array of at least 2 keys");
+  if (!keys.is_array()) fail(kp, "must be an array of keys, got " + describeJson(keys));
+  if (keys.size() < 2) fail(kp, "needs at least 2 keys, got " + std::to_string(keys.size()));
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::string p = jsonIndex(kp, i);
+    const json& k = keys[i];
+    requireObject(k, p, {"t", "position", "orientation"});
+    FlythroughKey key;
+    key.t = readNumber(required(k, p, "t", "a time in seconds"), jsonChild(p, "t"));
+    if (i > 0 && !(key.t > f.keys.back().t))
+      fail(jsonChild(p, "t"), "must be greater than the previous key's t (" + describeJson(keys[i - 1].at("t")) +
+                                  "), got " + describeJson(k.at("t")));
+    key.position = readVec3(required(k, p, "position", "[x, y, z]"), jsonChild(p, "position"));
+    key.orientation = parseKeyOrientation(required(k, p, "orientation", "a rotation or {\"look_at\": [x, y, z]}"),
+                                          jsonChild(p, "orientation"));
+    f.keys.push_back(key);
+  }
+  return f;
+}
+
+/// Builds the document like nlohmann's own DOM parser, and additionally refuses duplicate keys
+/// (which the library would resolve silently, keeping the last) and keeps the byte position of a
+/// syntax error, so every message can say where.
+class StrictDomBuilder : public nlohmann::json_sax<json> {
+ public:
+  bool null() override { return place(json(nullptr)); }
+  bool boolean(bool b) override { return place(json(b)); }
+  bool number_integer(number_integer_t i) override { return place(json(i)); }
+  bool number_unsigned(number_unsigned_t u) override { return place(json(u)); }
+  bool number_float(number_float_t d, const string_t&) override { return place(json(d)); }
+  bool string(string_t& s) override { return place(json(s)); }
+  bool binary(binary_t& b) override { return place(json::binary(b)); }
+  bool start_object(std::size_t) override { return open(json::object()); }
+  bool start_array(std::size_t) override { return open(json::array()); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    Frame& f = stack_.back();
+    if (f.node->contains(k)) {
+      error_ = jsonChild(f.path, k) + ": duplicate key";
+      return false;
+    }
+    f.key = k;
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::json::exception& ex) override {
+    errorPosition_ = position;
+    std::string what = ex.what();
+    const std::size_t bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    error_ = what;
+    locatedByLibrary_ = dynamic_cast<const nlohmann::json::parse_error*>(&ex) != nullptr;
+    return false;
+  }
+
+  json& root() { return root_; }
+  const std::string& error() const { return error_; }
+  /// Byte offset of a syntax error; npos for a duplicate key.
+  std::size_t errorPosition() const { return errorPosition_; }
+  /// True when the library's message already says line and column.
+  bool locatedByLibrary() const { return locatedByLibrary_; }
+
+ private:
+  struct Frame {
+    json* node;
+    std::string path;
+    std::string key;  ///< the key whose value comes next (objects only)
+  };
+
+  /// Where the next value goes, and the JSON path it will have.
+  std::pair<json*, std::string> slot() {
+    if (stack_.empty()) return {&root_, ""};
+    Frame& f = stack_.back();
+    if (f.node->is_array()) {
+      const std::string p = jsonIndex(f.path, f.node->size());
+      f.node->push_back(nullptr);
+      return {&f.node->back(), p};
+    }
+    return {&(*f.node)[f.key], jsonChild(f.path, f.key)};
+  }
+  bool place(json v) {
+    *slot().first = std::move(v);
+    return true;
+  }
+  bool open(json container) {
+    auto [node, path] = slot();
+    *node = std::move(container);
+    stack_.push_back({node, std::move(path), {}});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return true;
+  }
+
+  json root_;
+  std::vector<Frame> stack_;
+  std::string error_;
+  std::size_t errorPosition_ = std::string::npos;
+  bool locatedByLibrary_ = false;
+};
+
+std::string lineAndColumn(const std::string& text, std::size_t position) {
+  const std::size_t end = std::min(position, text.size());
+  std::size_t line = 1, lineStart = 0;
+  for (std::size_t i = 0; i < end; ++i)
+    if (text[i] == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+  return "line " + std::to_string(line) + ", column " + std::to_string(end - lineStart);
+}
+
+}  // namespace
+
+Scene parseScene(const json& doc, const std::string& baseDir) {
+  requireObject(doc, "", {"meshes", "camera", "lights", "background", "render", "flythrough"});
+  Scene s;
+  const json* meshes = find(doc, "meshes");
+  if (meshes == nullptr) fail("meshes", "missing (a scene needs at least one mesh)");
+  if (!meshes->is_array()) fail("meshes", "must be an array of meshes, got " + describeJson(*meshes));
+  if (meshes->empty()) fail("meshes", "is empty: a scene needs at least one mesh");
+  for (std::size_t i = 0; i < meshes->size(); ++i) s.meshes.push_back(parseMesh((*meshes)[i], jsonIndex("meshes", i), baseDir));
+  if (const json* v = find(doc, "camera")) s.camera = parseCamera(*v, "camera");
+  if (const json* v = find(doc, "lights")) {
+    if (!v->is_array()) fail("lights", "must be an array of lights, got " + describeJson(*v));
+    for (std::size_t i = 0; i < v->size(); ++i) s.lights.push_back(parseLight((*v)[i], jsonIndex("lights", i)));
+  }
+  if (const json* v = find(doc, "background")) {
+    const auto c = readColor(*v, "background", true);
+    s.background = glm::vec4(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0f);
+  }
+  if (const json* v = find(doc, "render")) s.render = parseRender(*v, "render");
+  if (const json* v = find(doc, "flythrough")) s.flythrough = parseFlythrough(*v, "flythrough");
+  return s;
+}
+
+Scene loadSceneFile(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw InputError(path + ": scene file does not exist");
+  if (fs::is_directory(st)) throw InputError(path + ": is a directory, not a scene file");
+  if (!fs::is_regular_file(st)) throw InputError(path + ": is not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the scene file for reading");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw InputError(path + ": error while reading the scene file");
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": scene file is empty");
+
+  StrictDomBuilder builder;
+  if (!json::sax_parse(text, &builder)) {
+    std::string where;
+    if (builder.errorPosition() != std::string::npos && !builder.locatedByLibrary())
+      where = " at " + lineAndColumn(text, builder.errorPosition());
+    const bool syntax = builder.errorPosition() != std::string::npos;
+    throw InputError(path + ": " + (syntax ? "invalid JSON" + where + ": " : std::string()) + builder.error());
+  }
+  const std::string baseDir = fs::path(path).parent_path().string();
+  try {
+    return parseScene(builder.root(), baseDir);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+Scene sceneForObj(const std::string& objPath) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(objPath, ec);
+  if (ec || !fs::exists(st)) throw InputError(objPath + ": OBJ file does not exist");
+  if (!fs::is_regular_file(st)) throw InputError(objPath + ": is not a regular file, so not an OBJ file");
+  Scene s = defaultScene();
+  s.meshes = {MeshInstance{}};
+  s.meshes.front().source = objPath;
+  s.flythrough.reset();
+  return s;
+}
+
+}  // namespace orbit::scene

@@ -1,0 +1,40 @@
+#version 450
+// Lambert plus Blinn-Phong from up to kMaxLights directional lights and an ambient term, in
+// linear colour. Back faces (open meshes show their inside) are lit with the normal turned
+// toward the viewer and darkened a little, so holes read as insides, not as black.
+#extension GL_GOOGLE_include_directive : require
+#include "mesh_interface.glsl"
+
+layout(set = 0, binding = 1) uniform sampler2D diffuseTexture;
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 uv;
+
+layout(location = 0) out vec4 outColor;
+
+const float kShininess = 48.0;
+const float kSpecular = 0.25;
+const float kBackFaceShade = 0.7;
+
+void main() {
+  vec3 n = normalize(worldNormal);
+  float shade = 1.0;
+  if (!gl_FrontFacing) {
+    n = -n;
+    shade = kBackFaceShade;
+  }
+  vec3 base = material.color.rgb;
+  if (material.textured != 0u) base *= texture(diffuseTexture, uv).rgb;
+  vec3 toEye = normalize(frame.eye.xyz - worldPosition);
+
+  vec3 color = frame.ambient.rgb * base;
+  for (uint i = 0u; i < frame.counts.x; ++i) {
+    vec3 toLight = -normalize(frame.lightDirection[i].xyz);
+    float diffuse = max(dot(n, toLight), 0.0);
+    vec3 halfway = normalize(toLight + toEye);
+    float specular = diffuse > 0.0 ? pow(max(dot(n, halfway), 0.0), kShininess) : 0.0;
+    color += frame.lightColor[i].rgb * (base * diffuse + kSpecular * specular);
+  }
+  outColor = vec4(color * shade, 1.0);
+}

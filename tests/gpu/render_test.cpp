@@ -1,0 +1,260 @@
+// The raster pass end to end, in-process on lavapipe with the validation layer on (silent):
+// orientation against DESIGN.md's camera geometry, golden images of the default and example
+// scenes, GPU-posed against CPU-posed vertices, determinism, and the real meshes of ../shared.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/render_command.hpp"
+#include "gpu_fixture.hpp"
+#include "image/compare.hpp"
+#include "image/golden.hpp"
+#include "image/png.hpp"
+#include "render_support.hpp"
+#include "scene/default_scene.hpp"
+#include "scene/scene_json.hpp"
+
+namespace orbit::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using math::Vec3;
+
+class Render : public GpuTest {};
+
+// ---------------------------------------------------------------------------------------------
+// Orientation. Three markers of distinct colours: red cube at +X, green sphere at +Y, blue torus
+// at +Z. Where each should land is worked out here from DESIGN.md's formulas alone: the camera
+// at d·(sin a cos e, sin e, cos a cos e) looking at the origin with the horizon level, right
+// vector (cos a, 0, -sin a), up = right × forward; a point lands right of centre when it lies
+// along +right and above centre when along +up.
+
+enum Marker { kRed, kGreen, kBlue };
+const Vec3 kMarkerAt[3] = {{2, 0, 0}, {0, 2, 0}, {0, 0, 2}};
+
+scene::Scene markerScene() {
+  scene::Scene s;
+  const char* meshes[3] = {"builtin:cube", "builtin:sphere", "builtin:torus"};
+  const glm::vec3 colors[3] = {{0.95f, 0.05f, 0.05f}, {0.05f, 0.9f, 0.05f}, {0.05f, 0.1f, 0.95f}};
+  for (int m = 0; m < 3; ++m) {
+    scene::MeshInstance i;
+    i.source = meshes[m];
+    i.position = kMarkerAt[m];
+    i.scale = 0.35;
+    i.color = colors[m];
+    s.meshes.push_back(i);
+  }
+  s.camera.target = Vec3(0.0);
+  s.camera.distance = 9.0;
+  s.background = {0, 0, 0, 1};  // lights empty: the headlight keeps every marker lit
+  s.render = {128, 128, 1};
+  return s;
+}
+
+struct Centroid {
+  double x = 0, y = 0;
+  std::uint64_t count = 0;
+};
+
+// Mean position of the pixels whose dominant channel is the marker's, clearly.
+Centroid find(const image::Image& im, Marker m) {
+  Centroid c;
+  for (std::uint32_t y = 0; y < im.height; ++y)
+    for (std::uint32_t x = 0; x < im.width; ++x) {
+      const std::uint8_t* p = im.pixel(x, y);
+      const int mine = p[m], other = std::max(p[(m + 1) % 3], p[(m + 2) % 3]);
+      if (mine < 40 || mine < 2 * other) continue;
+      c.x += x + 0.5;
+      c.y += y + 0.5;
+      ++c.count;
+    }
+  if (c.count) c.x /= double(c.count), c.y /= double(c.count);
+  return c;
+}
+
+struct Axes {
+  Vec3 eye, right, up;
+};
+
+void expectMarkersWhereTheGeometrySays(const image::Image& im, const Axes& axes, const std::string& what) {
+  for (int m = 0; m < 3; ++m) {
+    const Vec3 toMarker = kMarkerAt[m] - axes.eye;
+    const double side = glm::dot(toMarker, axes.right), rise = glm::dot(toMarker, axes.up);
+    const Centroid c = find(im, Marker(m));
+    ASSERT_GT(c.count, 4u) << what << ": marker " << m << " not found";
+    const double dx = c.x - im.width / 2.0, dy = im.height / 2.0 - c.y;  // dy > 0: upper half
+    if (std::abs(side) > 0.5) {
+      EXPECT_GT(dx * side, 0.0) << what << ": marker " << m << " on the wrong side";
+    }
+    if (std::abs(rise) > 0.5) {
+      EXPECT_GT(dy * rise, 0.0) << what << ": marker " << m << " on the wrong half";
+    }
+    if (std::abs(side) < 0.05) {
+      EXPECT_LT(std::abs(dx), 4.0) << what << ": marker " << m << " should be centred";
+    }
+  }
+}
+
+TEST_F(Render, MarkersLandWhereTheCameraGeometryPutsThem) {
+  for (double a : {0.0, 90.0, 180.0, 270.0})
+    for (double e : {0.0, 45.0, -45.0, 89.9, -89.9}) {
+      scene::Scene s = markerScene();
+      s.camera.azimuthDeg = a;
+      s.camera.elevationDeg = e;
+      const double ar = math::radians(a), er = math::radians(e);
+      Axes axes;
+      axes.eye = 9.0 * Vec3(std::sin(ar) * std::cos(er), std::sin(er), std::cos(ar) * std::cos(er));
+      axes.right = Vec3(std::cos(ar), 0.0, -std::sin(ar));
+      axes.up = glm::cross(axes.right, -glm::normalize(axes.eye));
+      const image::Image im = renderScene(context(), s);
+      expectMarkersWhereTheGeometrySays(im, axes, "azimuth " + std::to_string(a) + " elevation " + std::to_string(e));
+    }
+}
+
+TEST_F(Render, ExplicitOrientationIsTheCameraToWorldRotation) {
+  const double h = std::sqrt(0.5);
+  struct Case {
+    std::string q;
+    Axes axes;  // C's columns worked out by hand: right = C·x, up = C·y, eye = 9·C·z
+  };
+  const Case cases[] = {
+      {"1,0,0,0", {{0, 0, 9}, {1, 0, 0}, {0, 1, 0}}},
+      {std::to_string(h) + ",0," + std::to_string(h) + ",0", {{9, 0, 0}, {0, 0, -1}, {0, 1, 0}}},   // Ry(90)
+      {std::to_string(h) + "," + std::to_string(-h) + ",0,0", {{0, 9, 0}, {1, 0, 0}, {0, 0, -1}}},  // Rx(-90)
+      {"0,0,0,1", {{0, 0, 9}, {-1, 0, 0}, {0, -1, 0}}},                                             // Rz(180)
+  };
+  for (const Case& c : cases) {
+    scene::Scene s = markerScene();
+    app::RenderOverrides o;
+    o.orientation = c.q;
+    app::applyOverrides(s, o);
+    expectMarkersWhereTheGeometrySays(renderScene(context(), s), c.axes, "orientation " + c.q);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Golden images: 128x128 renders of the default scene and every example scene, compared with a
+// per-pixel tolerance and an allowed fraction of differing pixels. ORBIT_UPDATE_GOLDENS=1
+// rewrites them (then look at them before committing).
+
+constexpr int kGoldenTolerance = 8;
+constexpr double kGoldenFraction = 0.01;
+
+std::vector<std::pair<std::string, scene::Scene>> goldenScenes() {
+  std::vector<std::pair<std::string, scene::Scene>> scenes{{"default", scene::defaultScene()}};
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(ORBIT_SOURCE_DIR "/scenes"))
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) scenes.emplace_back(f.stem().string(), scene::loadSceneFile(f.string()));
+  for (auto& [name, s] : scenes) s.render.width = s.render.height = 128;
+  return scenes;
+}
+
+TEST_F(Render, GoldenImages) {
+  const auto scenes = goldenScenes();
+  EXPECT_GE(scenes.size(), 4u) << "the default scene and at least three example scenes";
+  for (const auto& [name, s] : scenes) {
+    const image::GoldenResult r =
+        image::checkAgainstGolden(renderScene(context(), s), ORBIT_SOURCE_DIR "/tests/golden/" + name + ".png",
+                                  kGoldenTolerance, kGoldenFraction, ORBIT_TEST_OUTPUT_DIR);
+    EXPECT_TRUE(r.passed) << name << ": " << r.message;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+TEST_F(Render, GpuPosingAndCpuPosingGiveTheSameImage) {
+  for (const auto& [name, s] : goldenScenes()) {
+    const image::Image gpu = renderScene(context(), s, gpu::Posing::Gpu);
+    const image::Image cpu = renderScene(context(), s, gpu::Posing::Cpu);
+    const image::ImageDifference d = image::compareImages(gpu, cpu, 2);
+    std::printf("%s: GPU vs CPU posing: %llu pixels differ by more than 2 (largest difference %d)\n", name.c_str(),
+                static_cast<unsigned long long>(d.differingPixels), d.maxChannelDifference);
+    EXPECT_LE(d.differingFraction, 0.002) << name;
+  }
+}
+
+TEST_F(Render, RenderingTwiceGivesIdenticalBytes) {
+  scene::Scene s = scene::defaultScene();
+  s.render.width = 200;
+  s.render.height = 150;
+  const std::vector<std::uint8_t> first = image::encodePng(renderScene(context(), s));
+  const std::vector<std::uint8_t> second = image::encodePng(renderScene(context(), s));
+  EXPECT_EQ(first, second);
+}
+
+TEST_F(Render, TransparentBackgroundLeavesAlphaZeroAroundTheObject) {
+  scene::Scene s = scene::defaultScene();
+  s.render = {64, 64, 4};
+  s.background.a = 0.0f;
+  const image::Image im = renderScene(context(), s);
+  EXPECT_EQ(im.pixel(0, 0)[3], 0);
+  EXPECT_EQ(im.pixel(63, 63)[3], 0);
+  EXPECT_EQ(im.pixel(32, 32)[3], 255) << "the default scene has an object at the centre";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The real meshes of ../shared/models: each loads, renders, and fills a sensible part of the
+// frame; the textured Spot shows its texture.
+
+std::vector<fs::path> sharedModels() {
+  std::vector<fs::path> models;
+  if (!fs::is_directory(ORBIT_SHARED_MODELS)) return models;
+  for (const auto& entry : fs::recursive_directory_iterator(ORBIT_SHARED_MODELS))
+    if (entry.path().extension() == ".obj") models.push_back(entry.path());
+  std::sort(models.begin(), models.end());
+  return models;
+}
+
+TEST_F(Render, SharedModelsFillTheFrame) {
+  const auto models = sharedModels();
+  if (models.empty()) GTEST_SKIP() << ORBIT_SHARED_MODELS << " is absent: no real meshes to render";
+  for (const fs::path& model : models) {
+    scene::Scene s = scene::sceneForObj(model.string());
+    s.render = {128, 128, 1};
+    const image::Image im = renderScene(context(), s);
+    const std::uint8_t background[3] = {im.pixel(0, 0)[0], im.pixel(0, 0)[1], im.pixel(0, 0)[2]};
+    const Coverage c = coverage(im, background);
+    const double extent = std::max(c.maxX - c.minX + 1, c.maxY - c.minY + 1) / 128.0;
+    std::printf("%s: covers %.1f%% of the frame, %.0f%% of its side\n", model.filename().c_str(),
+                100.0 * c.fraction(im), 100.0 * extent);
+    EXPECT_GT(c.fraction(im), 0.08) << model;
+    EXPECT_LT(c.fraction(im), 0.9) << model;
+    EXPECT_GT(extent, 0.5) << model;
+    EXPECT_LT(extent, 1.0) << model << " touches the border: framing cut it";
+  }
+}
+
+TEST_F(Render, TexturedSpotShowsItsTexture) {
+  const fs::path spot = fs::path(ORBIT_SHARED_MODELS) / "spot_textured" / "spot.obj";
+  if (!fs::exists(spot)) GTEST_SKIP() << spot << " is absent";
+  scene::Scene s = scene::sceneForObj(spot.string());
+  s.render = {128, 128, 1};
+  const image::Image textured = renderScene(context(), s, gpu::Posing::Gpu, true);
+  const image::Image plain = renderScene(context(), s, gpu::Posing::Gpu, false);
+  // Same geometry, same shading: only the texture differs. Spot's texture is white with black
+  // patches, so a good share of the object's pixels must be much darker with it than without.
+  const std::uint8_t background[3] = {plain.pixel(0, 0)[0], plain.pixel(0, 0)[1], plain.pixel(0, 0)[2]};
+  std::uint64_t object = 0, darker = 0;
+  for (std::uint32_t y = 0; y < plain.height; ++y)
+    for (std::uint32_t x = 0; x < plain.width; ++x) {
+      const std::uint8_t* p = plain.pixel(x, y);
+      const std::uint8_t* t = textured.pixel(x, y);
+      if (std::abs(int(p[0]) - background[0]) + std::abs(int(p[1]) - background[1]) < 16) continue;
+      ++object;
+      if (int(t[0]) + t[1] + t[2] < 0.6 * (int(p[0]) + p[1] + p[2])) ++darker;
+    }
+  ASSERT_GT(object, 1000u);
+  const double share = double(darker) / double(object);
+  std::printf("spot: %.1f%% of the object's pixels are much darker with the texture\n", 100.0 * share);
+  EXPECT_GT(share, 0.05);
+  // And the texture is not just darkening everything: most of the body stays white.
+  EXPECT_LT(share, 0.6);
+}
+
+}  // namespace
+}  // namespace orbit::testing
