@@ -1,6 +1,9 @@
 #include "app/frame_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
 
 #include "image/srgb.hpp"
 #include "math/axis_angle.hpp"
@@ -27,30 +30,37 @@ math::RigidTransform instanceTransform(const scene::MeshInstance& instance, doub
   return math::RigidTransform{glm::normalize(rotation), instance.position, instance.scale};
 }
 
-scene::Bounds worldBounds(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes, double time) {
-  scene::Bounds world;
-  for (const scene::MeshInstance& instance : scene.meshes) {
-    const scene::Bounds local = meshes.at(instance.source).bounds();
-    if (local.empty()) continue;
-    const math::RigidTransform t = instanceTransform(instance, time);
-    for (int corner = 0; corner < 8; ++corner) {
-      const math::Vec3 p{corner & 1 ? local.max.x : local.min.x, corner & 2 ? local.max.y : local.min.y,
-                         corner & 4 ? local.max.z : local.min.z};
-      world.add(glm::vec3(t.scale * (t.rotation * p) + t.translation));
+SceneExtent sceneExtent(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes, double time) {
+  // Pose every vertex in double (one rotation each; cheap next to loading the file), twice:
+  // once for the box, once for the farthest vertex from its centre.
+  std::vector<std::pair<const scene::Mesh*, math::RigidTransform>> posed;
+  for (const scene::MeshInstance& instance : scene.meshes)
+    posed.emplace_back(&meshes.at(instance.source), instanceTransform(instance, time));
+  const auto forEachVertex = [&](const auto& visit) {
+    for (const auto& [mesh, t] : posed) {
+      const math::Mat3 sr = t.scale * glm::mat3_cast(t.rotation);
+      for (const glm::vec3& p : mesh->positions) visit(sr * math::Vec3(p) + t.translation);
     }
-  }
-  return world;
+  };
+  SceneExtent extent;
+  forEachVertex([&](const math::Vec3& p) { extent.box.add(glm::vec3(p)); });
+  if (extent.box.empty()) return extent;
+  extent.center = math::Vec3(extent.box.center());
+  double farthest2 = 0.0;
+  forEachVertex([&](const math::Vec3& p) { farthest2 = std::max(farthest2, glm::dot(p - extent.center, p - extent.center)); });
+  extent.radius = std::sqrt(farthest2);
+  return extent;
 }
 
-CameraView resolveCamera(const scene::CameraSettings& settings, const scene::Bounds& bounds, double aspect) {
+CameraView resolveCamera(const scene::CameraSettings& settings, const SceneExtent& extent, double aspect) {
   CameraView view;
   view.fovY = math::radians(settings.fovDeg);
   const math::Quat orientation =
       settings.orientation ? glm::normalize(*settings.orientation)
                            : camera::orbitOrientation(math::radians(settings.azimuthDeg),
                                                       math::radians(settings.elevationDeg), settings.up);
-  const math::Vec3 center = bounds.empty() ? math::Vec3(0.0) : math::Vec3(bounds.center());
-  const double radius = bounds.empty() ? 1.0 : std::max(double(bounds.radius()), 1e-6);
+  const math::Vec3 center = extent.center;
+  const double radius = extent.radius > 0.0 ? extent.radius : 1.0;
   const math::Vec3 target = settings.target.value_or(center);
   // The sphere around the target that holds the scene's bounding sphere.
   const double reach = glm::length(center - target) + radius;

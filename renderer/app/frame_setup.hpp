@@ -20,9 +20,15 @@ namespace orbit::app {
 /// object about its axis (world space, through the object's origin) at deg_per_s.
 math::RigidTransform instanceTransform(const scene::MeshInstance& instance, double time);
 
-/// The box, in world space, that holds every instance's mesh bounds after its transform (the
-/// transformed corners of each mesh's box: exact without rotation, a little loose with it).
-scene::Bounds worldBounds(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes, double time);
+/// Where the scene's posed vertices lie at `time`: their exact axis-aligned box, and the sphere
+/// around the box's centre that holds every vertex (tighter than the box's own circumscribed
+/// sphere: a sphere or a teapot fills its box's corners poorly).
+struct SceneExtent {
+  scene::Bounds box;
+  math::Vec3 center{0.0};
+  double radius = 0.0;  ///< 0 for an empty scene
+};
+SceneExtent sceneExtent(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes, double time);
 
 struct CameraView {
   camera::Pose pose;
@@ -31,8 +37,10 @@ struct CameraView {
   math::Mat4 viewProjection{1.0};
 };
 
-/// The camera of `settings` for an image of `aspect` (width / height) looking at `bounds`.
-CameraView resolveCamera(const scene::CameraSettings& settings, const scene::Bounds& bounds, double aspect);
+/// The camera of `settings` for an image of `aspect` (width / height): "auto" target is the
+/// extent's centre, "auto" distance fits its sphere (grown to be centred on the target) in the
+/// narrower field of view.
+CameraView resolveCamera(const scene::CameraSettings& settings, const SceneExtent& extent, double aspect);
 
 /// Everything the renderer needs for the frame at `time`.
 gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, double time);

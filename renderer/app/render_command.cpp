@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -112,6 +114,17 @@ void runRender(const RenderArgs& args) {
   if (args.posing != "gpu" && args.posing != "cpu")
     throw InputError("--posing '" + args.posing + "': expected gpu or cpu");
   std::vector<std::pair<std::string, double>> timings;
+  // The Vulkan instance and device are created on a second thread while the scene and its
+  // meshes load: on lavapipe each takes tens of milliseconds and they do not depend on each
+  // other. Bad input found while loading still wins (the future is waited for and dropped).
+  const gpu::ContextOptions contextOptions = gpu::contextOptionsFromEnvironment(args.device);
+  double contextMs = 0.0;
+  std::future<std::unique_ptr<gpu::Context>> pendingContext = std::async(std::launch::async, [&] {
+    const auto begin = Clock::now();
+    auto context = std::make_unique<gpu::Context>(contextOptions);
+    contextMs = msSince(begin);
+    return context;
+  });
   auto start = Clock::now();
 
   scene::Scene scene = loadScene(args.scene);
@@ -131,8 +144,9 @@ void runRender(const RenderArgs& args) {
   }
 
   start = Clock::now();
-  const gpu::Context context(gpu::contextOptionsFromEnvironment(args.device));
-  timings.emplace_back("instance and device", msSince(start));
+  const std::unique_ptr<gpu::Context> contextOwner = pendingContext.get();
+  const gpu::Context& context = *contextOwner;
+  timings.emplace_back("instance and device (overlapped; " + std::to_string(int(contextMs)) + " ms)", msSince(start));
 
   start = Clock::now();
   const std::vector<gpu::GeometryObject> objects = geometryObjects(scene, loaded);
@@ -145,7 +159,7 @@ void runRender(const RenderArgs& args) {
   timings.emplace_back("target, pipelines, shader compile", msSince(start));
 
   const double aspect = double(scene.render.width) / double(scene.render.height);
-  const CameraView view = resolveCamera(scene.camera, worldBounds(scene, loaded.meshes, 0.0), aspect);
+  const CameraView view = resolveCamera(scene.camera, sceneExtent(scene, loaded.meshes, 0.0), aspect);
   gpu::FrameTimings frame;
   const image::Image picture = renderer.render(frameParams(scene, view, 0.0), &frame);
   timings.emplace_back(std::string("posing (") + args.posing + ")", frame.poseMs);

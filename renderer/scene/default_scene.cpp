@@ -13,17 +13,17 @@ namespace {
 // cube turned by intrinsic XYZ Euler angles, so that three of its faces show.
 constexpr std::string_view kDefaultScene = R"json({
   "meshes": [
-    {"mesh": "builtin:teapot", "position": [0, 0, 0],
+    {"mesh": "builtin:teapot", "position": [0, 0, 0], "scale": 1.4,
      "orientation": {"quat_wxyz": [0.96592582628906831, 0, -0.25881904510252074, 0]},
      "color": [0.92, 0.58, 0.22],
      "spin": {"axis": [0, 1, 0], "deg_per_s": 30}},
-    {"mesh": "builtin:torus", "position": [-2.8, 0.1, 0], "scale": 0.9,
+    {"mesh": "builtin:torus", "position": [-2.5, 0.3, -0.6], "scale": 0.8,
      "orientation": {"axis_angle": {"axis": [1, 0, 0], "angle_deg": 60}},
      "color": [0.25, 0.5, 0.9]},
-    {"mesh": "builtin:cube", "position": [2.8, -0.2, 0], "scale": 0.6,
+    {"mesh": "builtin:cube", "position": [2.5, -0.35, 0.2], "scale": 0.6,
      "orientation": {"euler": {"seq": "XYZ", "angles_deg": [20, 35, 0]}},
      "color": [0.85, 0.22, 0.2]},
-    {"mesh": "builtin:sphere", "position": [-1.1, -0.6, 2.3], "scale": 0.4,
+    {"mesh": "builtin:sphere", "position": [-1.2, -0.65, 1.8], "scale": 0.4,
      "color": [0.3, 0.75, 0.4]}
   ],
   "camera": {"target": "auto", "distance": "auto", "azimuth_deg": 30, "elevation_deg": 20,

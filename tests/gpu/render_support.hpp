@@ -25,7 +25,7 @@ inline image::Image renderScene(const gpu::Context& context, const scene::Scene&
   gpu::OffscreenRenderer renderer(context, geometry, scene.render.width, scene.render.height, scene.render.samples,
                                   posing);
   const double aspect = double(scene.render.width) / double(scene.render.height);
-  const app::CameraView view = app::resolveCamera(scene.camera, app::worldBounds(scene, loaded.meshes, 0.0), aspect);
+  const app::CameraView view = app::resolveCamera(scene.camera, app::sceneExtent(scene, loaded.meshes, 0.0), aspect);
   return renderer.render(app::frameParams(scene, view, 0.0));
 }
 
