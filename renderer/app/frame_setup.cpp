@@ -11,10 +11,6 @@
 namespace orbit::app {
 namespace {
 
-glm::vec3 linear(const glm::vec3& srgb) {
-  return {image::linearFromSrgb(srgb.r), image::linearFromSrgb(srgb.g), image::linearFromSrgb(srgb.b)};
-}
-
 // A headlight: from just above and to the left of the camera, so that faces toward the viewer
 // are lit and shapes still read (a light exactly along the view flattens them).
 constexpr math::Vec3 kHeadlightInView{0.3, -0.4, -1.0};
@@ -80,10 +76,11 @@ gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, 
     frame.lights.push_back({glm::vec3(glm::normalize(view.pose.orientation * kHeadlightInView)), glm::vec3(1.0f)});
   } else {
     for (const scene::Light& light : scene.lights)
-      frame.lights.push_back({glm::vec3(glm::normalize(light.direction)), linear(light.color) * light.intensity});
+      frame.lights.push_back({glm::vec3(glm::normalize(light.direction)), image::linearFromSrgb(light.color) * light.intensity});
   }
   frame.ambient = glm::vec3(kAmbient);
-  frame.clear = glm::vec4(linear(glm::vec3(scene.background)), scene.background.a);
+  // Premultiplied, as the renderer expects for a see-through background.
+  frame.clear = glm::vec4(image::linearFromSrgb(glm::vec3(scene.background)) * scene.background.a, scene.background.a);
   for (const scene::MeshInstance& instance : scene.meshes) frame.transforms.push_back(instanceTransform(instance, time));
   return frame;
 }

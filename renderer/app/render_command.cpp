@@ -72,6 +72,8 @@ void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
     if (x == std::string::npos) throw InputError("--size '" + *o.size + "': expected WxH, e.g. 1024x768");
     scene.render.width = parseSide(o.size->substr(0, x), *o.size);
     scene.render.height = parseSide(o.size->substr(x + 1), *o.size);
+    if (scene.render.width == 0 || scene.render.height == 0)
+      throw InputError("--size '" + *o.size + "': width and height must be at least 1");
   }
   if (o.samples) {
     const double s = parseFinite(*o.samples, "--samples");
@@ -114,27 +116,12 @@ void runRender(const RenderArgs& args) {
   if (args.posing != "gpu" && args.posing != "cpu")
     throw InputError("--posing '" + args.posing + "': expected gpu or cpu");
   std::vector<std::pair<std::string, double>> timings;
-  // The Vulkan instance and device are created on a second thread while the scene and its
-  // meshes load: on lavapipe each takes tens of milliseconds and they do not depend on each
-  // other. Bad input found while loading still wins (the future is waited for and dropped).
-  const gpu::ContextOptions contextOptions = gpu::contextOptionsFromEnvironment(args.device);
-  double contextMs = 0.0;
-  std::future<std::unique_ptr<gpu::Context>> pendingContext = std::async(std::launch::async, [&] {
-    const auto begin = Clock::now();
-    auto context = std::make_unique<gpu::Context>(contextOptions);
-    contextMs = msSince(begin);
-    return context;
-  });
   auto start = Clock::now();
-
   scene::Scene scene = loadScene(args.scene);
   applyOverrides(scene, args.overrides);
-  const LoadedMeshes loaded = loadMeshes(scene);
-  for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
-  timings.emplace_back("scene and mesh loading", msSince(start));
 
-  // The output path is checked before the GPU work: a directory that does not exist should not
-  // cost a render. The write itself stays atomic (image::writeFileAtomically).
+  // The output path is checked before any GPU work: a directory that does not exist should
+  // not cost a render. The write itself stays atomic (image::writeFileAtomically).
   const std::string output = args.output.empty() ? defaultOutputPath(args.scene) : args.output;
   if (output != "-") {
     const std::filesystem::path parent = std::filesystem::path(output).parent_path();
@@ -143,10 +130,25 @@ void runRender(const RenderArgs& args) {
     if (std::filesystem::is_directory(output)) throw std::runtime_error("cannot write " + output + ": it is a directory");
   }
 
+  // The Vulkan instance and device are created on a second thread while the meshes load: on
+  // lavapipe each takes tens of milliseconds and neither needs the other. A bad mesh still
+  // wins: its error propagates after the thread is joined, and the device is dropped.
+  const gpu::ContextOptions contextOptions = gpu::contextOptionsFromEnvironment(args.device);
+  double contextMs = 0.0;
+  std::future<std::unique_ptr<gpu::Context>> pendingContext = std::async(std::launch::async, [&] {
+    const auto begin = Clock::now();
+    auto context = std::make_unique<gpu::Context>(contextOptions);
+    contextMs = msSince(begin);
+    return context;
+  });
+  const LoadedMeshes loaded = loadMeshes(scene);
+  timings.emplace_back("scene and mesh loading", msSince(start));
+
   start = Clock::now();
   const std::unique_ptr<gpu::Context> contextOwner = pendingContext.get();
   const gpu::Context& context = *contextOwner;
-  timings.emplace_back("instance and device (overlapped; " + std::to_string(int(contextMs)) + " ms)", msSince(start));
+  timings.emplace_back("instance and device (" + std::to_string(int(contextMs)) + " ms, overlapped): wait",
+                       msSince(start));
 
   start = Clock::now();
   const std::vector<gpu::GeometryObject> objects = geometryObjects(scene, loaded);
@@ -175,6 +177,9 @@ void runRender(const RenderArgs& args) {
   start = Clock::now();
   image::writeFileAtomically(output, bytes);
   timings.emplace_back("writing", msSince(start));
+  // Warnings (a missing .mtl or texture) once the picture is written: a failed render says
+  // one line, its error.
+  for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
   if (args.timings) printTimings(timings);
 }
 

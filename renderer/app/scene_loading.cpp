@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
+#include <set>
 
 #include "math/error.hpp"
 #include "scene/builtin_meshes.hpp"
@@ -12,8 +14,6 @@
 
 namespace orbit::app {
 namespace {
-
-constexpr std::string_view kBuiltinPrefix = "builtin:";
 
 bool endsWithJson(std::string path) {
   std::transform(path.begin(), path.end(), path.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -30,26 +30,28 @@ scene::Scene loadScene(const std::string& sceneArgument) {
 
 LoadedMeshes loadMeshes(const scene::Scene& scene) {
   LoadedMeshes loaded;
+  std::set<std::string> warned;
+  std::set<std::string> triedTextures;
+  std::vector<std::string> warnings;
   for (const scene::MeshInstance& instance : scene.meshes) {
     if (loaded.meshes.count(instance.source)) continue;
-    if (instance.source.rfind(kBuiltinPrefix, 0) == 0) {
-      loaded.meshes.emplace(instance.source, scene::builtinMesh(std::string_view(instance.source).substr(kBuiltinPrefix.size())));
+    if (instance.source.rfind(scene::kBuiltinPrefix, 0) == 0) {
+      loaded.meshes.emplace(instance.source,
+                            scene::builtinMesh(std::string_view(instance.source).substr(scene::kBuiltinPrefix.size())));
       continue;
     }
     scene::LoadedMesh obj = scene::loadObj(instance.source);
-    for (std::string& w : obj.warnings) loaded.warnings.push_back(std::move(w));
+    warnings.insert(warnings.end(), obj.warnings.begin(), obj.warnings.end());
     for (const scene::Material& material : obj.mesh.materials) {
-      if (material.diffuseTexture.empty() || loaded.textures.count(material.diffuseTexture)) continue;
-      try {
-        scene::Texture t = scene::loadTexture(material.diffuseTexture);
-        loaded.textures.emplace(material.diffuseTexture, gpu::TextureSource{t.width, t.height, std::move(t.rgba)});
-      } catch (const InputError& e) {
-        loaded.warnings.push_back(std::string(e.what()) + " (using the material's colour)");
-        loaded.textures.emplace(material.diffuseTexture, gpu::TextureSource{});
-      }
+      if (material.diffuseTexture.empty() || !triedTextures.insert(material.diffuseTexture).second) continue;
+      if (std::optional<scene::Texture> t = scene::tryLoadTexture(material.diffuseTexture, warnings))
+        loaded.textures.emplace(material.diffuseTexture, std::move(*t));
     }
     loaded.meshes.emplace(instance.source, std::move(obj.mesh));
   }
+  // tinyobjloader repeats a warning for every face group that names a missing material.
+  for (std::string& w : warnings)
+    if (warned.insert(w).second) loaded.warnings.push_back(std::move(w));
   return loaded;
 }
 
@@ -61,8 +63,7 @@ std::vector<gpu::GeometryObject> geometryObjects(const scene::Scene& scene, cons
     object.color = instance.color;
     for (const scene::Material& material : object.mesh->materials) {
       const auto it = loaded.textures.find(material.diffuseTexture);
-      const bool usable = it != loaded.textures.end() && it->second.width > 0;
-      object.textures.push_back(usable ? &it->second : nullptr);
+      object.textures.push_back(it != loaded.textures.end() ? &it->second : nullptr);
     }
     objects.push_back(object);
   }

@@ -11,6 +11,7 @@
 #include "gpu/scene_geometry.hpp"
 #include "scene/mesh.hpp"
 #include "scene/scene.hpp"
+#include "scene/texture.hpp"
 
 namespace orbit::app {
 
@@ -20,7 +21,7 @@ scene::Scene loadScene(const std::string& sceneArgument);
 
 struct LoadedMeshes {
   std::map<std::string, scene::Mesh> meshes;            ///< by MeshInstance::source
-  std::map<std::string, gpu::TextureSource> textures;   ///< by resolved path
+  std::map<std::string, scene::Texture> textures;       ///< by resolved path; unreadable ones left out
   std::vector<std::string> warnings;                    ///< each once, for the caller to print
 };
 

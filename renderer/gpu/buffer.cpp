@@ -47,6 +47,15 @@ void upload(const Context& context, const Buffer& dst, const void* data, VkDevic
   CommandRunner(context).run([&](VkCommandBuffer cmd) {
     const VkBufferCopy region{0, offset, bytes};
     vkCmdCopyBuffer(cmd, staging.get(), dst.get(), 1, &region);
+    // The fence wait makes the copy finished, not visible: later submissions read the buffer
+    // as vertices, indices, uniforms or storage, so make the write available to all of them.
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_INDEX_READ_BIT | VK_ACCESS_UNIFORM_READ_BIT |
+                            VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT |
+                            VK_ACCESS_TRANSFER_WRITE_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &barrier, 0,
+                         nullptr, 0, nullptr);
   });
 }
 

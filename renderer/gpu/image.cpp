@@ -5,7 +5,7 @@
 
 namespace orbit::gpu {
 
-Image::Image(const Context& context, const ImageDesc& desc) : desc_(desc) {
+Image::Image(const Context& context, const ImageDesc& desc) {
   VkDevice device = context.device();
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;

@@ -27,11 +27,9 @@ class Image {
 
   VkImage get() const { return image_.get(); }
   VkImageView view() const { return view_.get(); }
-  const ImageDesc& desc() const { return desc_; }
 
  private:
   // Destroyed in reverse: the view, then the image, then the memory it is bound to.
-  ImageDesc desc_;
   UniqueMemory memory_;
   UniqueImage image_;
   UniqueImageView view_;

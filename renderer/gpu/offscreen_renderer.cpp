@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gpu/vulkan_error.hpp"
+#include "image/alpha.hpp"
 #include "math/error.hpp"
 
 namespace orbit::gpu {
@@ -156,6 +157,7 @@ image::Image OffscreenRenderer::render(const FrameParams& frame, FrameTimings* t
   start = std::chrono::steady_clock::now();
   runner_.run([&](VkCommandBuffer cmd) { target_.recordReadback(cmd); });
   image::Image picture = target_.readback();
+  if (frame.clear.a < 1.0f) image::unpremultiplyAlpha(picture);
   if (timings) timings->readbackMs = millisecondsSince(start);
   return picture;
 }

@@ -42,7 +42,9 @@ struct FrameParams {
   math::Vec3 eye{0.0};
   std::vector<FrameLight> lights;  ///< at most kMaxLights
   glm::vec3 ambient{0.03f};        ///< linear
-  glm::vec4 clear{0.0f, 0.0f, 0.0f, 1.0f};  ///< linear rgb, alpha
+  /// Linear rgb and alpha. With alpha < 1 give it premultiplied (rgb·alpha): the picture is
+  /// converted to straight alpha after readback (image/alpha.hpp).
+  glm::vec4 clear{0.0f, 0.0f, 0.0f, 1.0f};
   std::vector<math::RigidTransform> transforms;  ///< one per object of the geometry
 };
 

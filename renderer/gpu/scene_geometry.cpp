@@ -19,14 +19,10 @@ struct SceneGeometry::Gathered {
   std::vector<std::uint32_t> indices;
   std::vector<ObjectRange> objects;
   std::vector<Draw> draws;
-  std::vector<const TextureSource*> textures;  // distinct, in first-use order
+  std::vector<const scene::Texture*> textures;  // distinct, in first-use order
 };
 
 namespace {
-
-glm::vec4 linear(const glm::vec3& srgb) {
-  return {image::linearFromSrgb(srgb.r), image::linearFromSrgb(srgb.g), image::linearFromSrgb(srgb.b), 1.0f};
-}
 
 template <class T>
 Buffer makeFilled(const Context& context, const std::vector<T>& data, VkBufferUsageFlags usage) {
@@ -50,7 +46,7 @@ SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> ob
   g.vertices.reserve(vertexTotal);
   g.uvs.reserve(vertexTotal);
   g.indices.reserve(indexTotal);
-  std::map<const TextureSource*, int> textureSlot;
+  std::map<const scene::Texture*, int> textureSlot;
 
   for (std::uint32_t objectIndex = 0; objectIndex < objects.size(); ++objectIndex) {
     const GeometryObject& object = objects[objectIndex];
@@ -75,13 +71,12 @@ SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> ob
     for (std::size_t k = 0; k < order.size();) {
       const std::uint32_t material = mesh.triangleMaterial[order[k]];
       Draw draw;
-      draw.object = objectIndex;
       draw.firstIndex = static_cast<std::uint32_t>(g.indices.size());
       for (; k < order.size() && mesh.triangleMaterial[order[k]] == material; ++k)
         for (int c = 0; c < 3; ++c) g.indices.push_back(base + mesh.indices[order[k] * 3 + c]);
       draw.indexCount = static_cast<std::uint32_t>(g.indices.size()) - draw.firstIndex;
-      draw.linearColor = linear(object.color.value_or(mesh.materials[material].diffuse));
-      const TextureSource* texture = material < object.textures.size() ? object.textures[material] : nullptr;
+      draw.linearColor = glm::vec4(image::linearFromSrgb(object.color.value_or(mesh.materials[material].diffuse)), 1.0f);
+      const scene::Texture* texture = material < object.textures.size() ? object.textures[material] : nullptr;
       if (texture != nullptr) {
         auto [it, added] = textureSlot.emplace(texture, static_cast<int>(g.textures.size()));
         if (added) g.textures.push_back(texture);
@@ -104,7 +99,7 @@ SceneGeometry::SceneGeometry(const Context& context, Gathered&& g)
       posed_(context, vertices_.size() * sizeof(math::PackedVertex), kVertexStreamUsage, MemoryUse::Device),
       uvs_(makeFilled(context, g.uvs, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT)),
       indices_(makeFilled(context, g.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT)) {
-  for (const TextureSource* t : g.textures)
+  for (const scene::Texture* t : g.textures)
     textures_.push_back(std::make_unique<Texture>(context, t->width, t->height, t->rgba));
 }
 

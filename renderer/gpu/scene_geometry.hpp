@@ -19,26 +19,19 @@
 #include "gpu/texture.hpp"
 #include "math/vertex_transform.hpp"
 #include "scene/mesh.hpp"
+#include "scene/texture.hpp"
 
 namespace orbit::gpu {
-
-/// RGBA8 pixels, sRGB, row 0 first.
-struct TextureSource {
-  std::uint32_t width = 0;
-  std::uint32_t height = 0;
-  std::vector<std::uint8_t> rgba;
-};
 
 struct GeometryObject {
   const scene::Mesh* mesh = nullptr;
   /// Replaces every material's diffuse colour (sRGB) when set; textures still apply.
   std::optional<glm::vec3> color;
   /// One entry per mesh material: its diffuse texture, or nullptr. Empty: no textures.
-  std::vector<const TextureSource*> textures;
+  std::vector<const scene::Texture*> textures;
 };
 
 struct Draw {
-  std::uint32_t object = 0;
   std::uint32_t firstIndex = 0;
   std::uint32_t indexCount = 0;
   glm::vec4 linearColor{1.0f};

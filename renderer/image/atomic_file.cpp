@@ -5,6 +5,10 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <csignal>
+#include <iterator>
+#include <memory>
+#include <mutex>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -46,10 +50,67 @@ int writeAll(int fd, std::span<const std::uint8_t> bytes) {
   return 0;
 }
 
+// Temporary files being written, for the signal handler: an interrupted render (Ctrl-C, kill)
+// must not leave one behind. Fixed slots, so that the handler only reads plain memory and calls
+// unlink(), which is async-signal-safe.
+constexpr int kSlots = 32;
+constexpr std::size_t kSlotPath = 4096;
+char slotPath[kSlots][kSlotPath];
+std::atomic<bool> slotUsed[kSlots];
+constexpr int kInterrupts[] = {SIGINT, SIGTERM, SIGHUP};
+struct sigaction previous[std::size(kInterrupts)];
+std::atomic<int> writers{0};
+std::mutex handlerMutex;
+
+extern "C" void removeTempFilesAndReraise(int sig) {
+  for (int i = 0; i < kSlots; ++i)
+    if (slotUsed[i].load()) ::unlink(slotPath[i]);
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+/// Registers a temporary file with the handler for as long as it exists (no slot when all are
+/// taken: the file is then only removed on the normal paths).
+class InterruptGuard {
+ public:
+  explicit InterruptGuard(const std::string& path) {
+    {
+      const std::lock_guard lock(handlerMutex);
+      if (writers++ == 0) {
+        struct sigaction action {};
+        action.sa_handler = removeTempFilesAndReraise;
+        sigemptyset(&action.sa_mask);
+        for (std::size_t i = 0; i < std::size(kInterrupts); ++i) ::sigaction(kInterrupts[i], &action, &previous[i]);
+      }
+    }
+    if (path.size() >= kSlotPath) return;
+    // Claim a slot first, then fill it: a stale name the handler might catch in between
+    // belongs to a temporary file that is already gone (names are never reused).
+    for (int i = 0; i < kSlots && slot_ < 0; ++i) {
+      bool expected = false;
+      if (!slotUsed[i].compare_exchange_strong(expected, true)) continue;
+      std::memcpy(slotPath[i], path.c_str(), path.size() + 1);
+      slot_ = i;
+    }
+  }
+  ~InterruptGuard() {
+    if (slot_ >= 0) slotUsed[slot_].store(false);
+    const std::lock_guard lock(handlerMutex);
+    if (--writers == 0)
+      for (std::size_t i = 0; i < std::size(kInterrupts); ++i) ::sigaction(kInterrupts[i], &previous[i], nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+
 /// Removes the temporary file unless released: whatever path leads out of the write.
 struct TempFile {
   std::string path;
   int fd = -1;
+  std::unique_ptr<InterruptGuard> guard;  // released after the file is gone
   ~TempFile() {
     if (fd >= 0) ::close(fd);
     if (!path.empty()) ::unlink(path.c_str());
@@ -79,6 +140,7 @@ void writeFileAtomically(const std::string& path, std::span<const std::uint8_t> 
     const std::string candidate = dir.empty() ? name : (dir / name).string();
     const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {
+      temp.guard = std::make_unique<InterruptGuard>(candidate);
       temp.path = candidate;
       temp.fd = fd;
     } else if (errno != EEXIST || attempt >= 100) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <glm/vec3.hpp>
+
 namespace orbit::image {
 
 /// sRGB-encoded value in 0..1 to linear light.
@@ -14,6 +16,11 @@ inline float linearFromSrgb(float c) {
 /// Linear light in 0..1 to the sRGB-encoded value.
 inline float srgbFromLinear(float c) {
   return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+/// Each channel of an sRGB colour to linear light.
+inline glm::vec3 linearFromSrgb(const glm::vec3& c) {
+  return {linearFromSrgb(c.r), linearFromSrgb(c.g), linearFromSrgb(c.b)};
 }
 
 }  // namespace orbit::image

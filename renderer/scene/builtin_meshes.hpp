@@ -10,6 +10,9 @@
 
 namespace orbit::scene {
 
+/// What scenes put before a built-in mesh's name: "builtin:teapot".
+inline constexpr std::string_view kBuiltinPrefix = "builtin:";
+
 /// The names builtinMesh() knows: "cube", "sphere", "torus", "teapot" (teapot.hpp).
 std::span<const std::string_view> builtinMeshNames();
 

@@ -12,7 +12,7 @@
 
 namespace orbit::scene {
 
-/// The JSON text of the default scene, as `orbit` prints it (a valid scene file; paths in it
+/// The JSON text of the default scene, a valid scene file ( paths in it
 /// are built-in meshes only, so it reads the same from any folder).
 std::string_view defaultSceneJson();
 

@@ -7,7 +7,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
-#include <tuple>
+#include <utility>
 
 #include <tiny_obj_loader.h>
 
@@ -114,10 +114,31 @@ LoadedMesh loadObj(const std::string& path) {
   mesh.materials.push_back(Material{"default", glm::vec3(0.8f), ""});
 
   // One output vertex per distinct (position, normal, uv) triple; position indices are kept
-  // alongside so that computed normals are shared by every vertex at one position.
-  std::map<std::tuple<int, int, int>, std::uint32_t> vertexOf;
+  // alongside so that computed normals are shared by every vertex at one position. The output
+  // vertices at one position form a chain (firstAt, nextAt): a file rarely gives one position
+  // more than a few normal/uv pairs, so a lookup walks one or two links (a std::map of triples
+  // took most of the load time of a million-triangle file).
+  constexpr std::uint32_t kNone = 0xffffffffu;
+  std::vector<std::uint32_t> firstAt(positionCount, kNone), nextAt;
+  std::vector<std::pair<int, int>> attributesOf;  // (normal, uv) index of each output vertex
+  // The output vertex of `i`, and whether it is new.
+  const auto findOrAdd = [&](const tinyobj::index_t& i) -> std::pair<std::uint32_t, bool> {
+    std::uint32_t& first = firstAt[static_cast<std::size_t>(i.vertex_index)];
+    const std::pair<int, int> attributes{i.normal_index, i.texcoord_index};
+    for (std::uint32_t v = first; v != kNone; v = nextAt[v])
+      if (attributesOf[v] == attributes) return {v, false};
+    const auto v = static_cast<std::uint32_t>(attributesOf.size());
+    attributesOf.push_back(attributes);
+    nextAt.push_back(first);
+    first = v;
+    return {v, true};
+  };
   std::vector<std::uint32_t> positionIndex;  // of each output vertex
   std::vector<std::uint32_t> trianglePositions;
+  std::size_t cornerCount = 0;
+  for (const tinyobj::shape_t& shape : shapes) cornerCount += shape.mesh.indices.size();
+  mesh.indices.reserve(cornerCount);
+  trianglePositions.reserve(cornerCount);
   bool allHaveNormals = true;
   for (const tinyobj::shape_t& shape : shapes) {
     const std::vector<tinyobj::index_t>& idx = shape.mesh.indices;
@@ -129,8 +150,7 @@ LoadedMesh loadObj(const std::string& path) {
             i.normal_index >= static_cast<int>(normalCount) || i.texcoord_index >= static_cast<int>(uvCount))
           throw InputError(what + ": face " + std::to_string(f + 1) + " of '" + shape.name + "' has an index out of range");
         allHaveNormals = allHaveNormals && i.normal_index >= 0;
-        const auto key = std::make_tuple(i.vertex_index, i.normal_index, i.texcoord_index);
-        auto [it, inserted] = vertexOf.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+        const auto [vertex, inserted] = findOrAdd(i);
         if (inserted) {
           const float* p = &attrib.vertices[3 * static_cast<std::size_t>(i.vertex_index)];
           mesh.positions.emplace_back(p[0], p[1], p[2]);
@@ -148,7 +168,7 @@ LoadedMesh loadObj(const std::string& path) {
           }
           positionIndex.push_back(static_cast<std::uint32_t>(i.vertex_index));
         }
-        mesh.indices.push_back(it->second);
+        mesh.indices.push_back(vertex);
         trianglePositions.push_back(static_cast<std::uint32_t>(i.vertex_index));
       }
       const int m = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f];

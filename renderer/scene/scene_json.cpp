@@ -85,9 +85,8 @@ void requireRegularFile(const fs::path& file, const std::string& path) {
 
 std::string meshSource(const json& j, const std::string& path, const std::string& baseDir) {
   const std::string s = readString(j, path);
-  constexpr std::string_view kBuiltin = "builtin:";
-  if (s.rfind(kBuiltin, 0) == 0) {
-    const std::string_view name = std::string_view(s).substr(kBuiltin.size());
+  if (s.rfind(kBuiltinPrefix, 0) == 0) {
+    const std::string_view name = std::string_view(s).substr(kBuiltinPrefix.size());
     const auto names = builtinMeshNames();
     if (std::find(names.begin(), names.end(), name) != names.end()) return s;
     std::string known;

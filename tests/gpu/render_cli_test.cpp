@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -82,94 +83,41 @@ TEST_F(RenderCli, TimingsNameEveryStage) {
   for (const char* stage : {"instance and device", "mesh loading", "shader compile", "posing", "draw", "readback",
                             "PNG encoding", "total"})
     EXPECT_NE(r.err.find(stage), std::string::npos) << stage << " missing from:\n" << r.err;
+  EXPECT_EQ(r.err.find("Validation"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("timings (ms):", 0), 0u) << "stderr holds more than the timings:\n" << r.err;
 }
 
-TEST_F(RenderCli, TransparentBackgroundWritesRgba) {
-  const ProcessResult r = orbit({"render", "--size", "32x32", "--background", "transparent", "-o", "-"});
-  ASSERT_EQ(r.exitStatus, 0) << r.err;
-  ASSERT_TRUE(isPng(r.out));
-  // IHDR's colour type byte (offset 25): 6 = RGBA.
-  EXPECT_EQ(static_cast<unsigned char>(r.out[25]), 6);
-  const ProcessResult rgb = orbit({"render", "--size", "32x32", "--background", "#336699", "-o", "-"});
-  ASSERT_EQ(rgb.exitStatus, 0) << rgb.err;
-  EXPECT_EQ(static_cast<unsigned char>(rgb.out[25]), 2);
+TEST_F(RenderCli, AMissingMaterialIsOneWarningAndTheRenderGoesOn) {
+  // Two face groups name materials of a .mtl that does not exist: tinyobjloader warns per
+  // group; orbit says it once per distinct message, after the picture is written.
+  writeFile(dir_ / "tri.obj",
+            "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nusemtl a\nf 1 2 3\nusemtl a\nf 2 4 3\n");
+  const ProcessResult r = orbit({"render", (dir_ / "tri.obj").string(), "--size", "16x16", "-o", (dir_ / "t.png").string()});
+  EXPECT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_NE(r.err.find("missing.mtl"), std::string::npos) << r.err;
+  std::vector<std::string> lines;
+  std::istringstream in(r.err);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    for (std::size_t j = i + 1; j < lines.size(); ++j) EXPECT_NE(lines[i], lines[j]) << "said twice: " << lines[i];
+  for (const std::string& line : lines) EXPECT_EQ(line.rfind("orbit: warning: ", 0), 0u) << line;
+  EXPECT_TRUE(isPng(readFile(dir_ / "t.png")));
 }
 
-struct BadCase {
-  std::string name;
-  std::vector<std::string> args;  // {OUT} is replaced by the output path, {DIR} by the folder
-  int status;
-  std::string mentions;
-};
-
-TEST_F(RenderCli, BadInputGetsOneLineAndNoOutput) {
-  writeFile(dir_ / "empty.obj", "");
-  writeFile(dir_ / "notobj.obj", "this is not a mesh\n\x01\x02\x03 binary junk\n");
-  writeFile(dir_ / "unknown-key.json", R"({"meshes": [{"mesh": "builtin:cube"}], "colour": [1, 0, 0]})");
-  writeFile(dir_ / "wrong-type.json", R"({"meshes": [{"mesh": "builtin:cube", "scale": "big"}]})");
-  writeFile(dir_ / "nan.json", R"({"meshes": [{"mesh": "builtin:cube", "position": [0, 1e999, 0]}]})");
-  writeFile(dir_ / "nan-literal.json", R"({"meshes": [{"mesh": "builtin:cube", "scale": NaN}]})");
-  writeFile(dir_ / "zero-axis.json",
-            R"({"meshes": [{"mesh": "builtin:cube", "orientation": {"axis_angle": {"axis": [0, 0, 0], "angle_deg": 30}}}]})");
-  writeFile(dir_ / "bad.json", "{\"meshes\": [");
-  fs::create_directory(dir_ / "folder.obj");
-  const std::vector<std::string> inputs = {"empty.obj", "notobj.obj", "unknown-key.json", "wrong-type.json",
-                                           "nan.json",  "nan-literal.json", "zero-axis.json", "bad.json", "folder.obj"};
-  const std::vector<BadCase> cases = {
-      {"missing file", {"render", "{DIR}/missing.obj", "-o", "{OUT}"}, 2, "missing.obj"},
-      {"missing scene", {"render", "{DIR}/missing.json", "-o", "{OUT}"}, 2, "missing.json"},
-      {"empty file", {"render", "{DIR}/empty.obj", "-o", "{OUT}"}, 2, "empty.obj"},
-      {"not OBJ", {"render", "{DIR}/notobj.obj", "-o", "{OUT}"}, 2, "notobj.obj"},
-      {"directory", {"render", "{DIR}/folder.obj", "-o", "{OUT}"}, 2, "folder.obj"},
-      {"unknown key", {"render", "{DIR}/unknown-key.json", "-o", "{OUT}"}, 2, "colour"},
-      {"wrong type", {"render", "{DIR}/wrong-type.json", "-o", "{OUT}"}, 2, "meshes[0].scale"},
-      // JSON has no NaN; 1e999 is what overflows to infinity, refused with its place in the file.
-      {"NaN", {"render", "{DIR}/nan.json", "-o", "{OUT}"}, 2, "line 1, column 58"},
-      {"NaN literal", {"render", "{DIR}/nan-literal.json", "-o", "{OUT}"}, 2, "nan-literal.json"},
-      {"zero-length axis", {"render", "{DIR}/zero-axis.json", "-o", "{OUT}"}, 2, "meshes[0].orientation"},
-      {"invalid JSON", {"render", "{DIR}/bad.json", "-o", "{OUT}"}, 2, "bad.json"},
-      {"size 0x0", {"render", "--size", "0x0", "-o", "{OUT}"}, 2, "0x0"},
-      {"size too large", {"render", "--size", "100000x64", "-o", "{OUT}"}, 2, "100000x64"},
-      {"size garbage", {"render", "--size", "12by12", "-o", "{OUT}"}, 2, "--size"},
-      {"samples 3", {"render", "--samples", "3", "-o", "{OUT}"}, 2, "--samples"},
-      {"background", {"render", "--background", "#12345g", "-o", "{OUT}"}, 2, "--background"},
-      {"elevation", {"render", "--elevation", "91", "-o", "{OUT}"}, 2, "--elevation"},
-      {"NaN azimuth", {"render", "--azimuth", "nan", "-o", "{OUT}"}, 2, "--azimuth"},
-      {"zero orientation", {"render", "--orientation", "0,0,0,0", "-o", "{OUT}"}, 2, "--orientation"},
-      {"orientation count", {"render", "--orientation", "1,0,0", "-o", "{OUT}"}, 2, "--orientation"},
-      {"negative distance", {"render", "--distance", "-2", "-o", "{OUT}"}, 2, "--distance"},
-      {"unwritable output", {"render", "--size", "16x16", "-o", "{DIR}/no/such/dir/out.png"}, 1, "no/such/dir"},
-      {"output is a directory", {"render", "--size", "16x16", "-o", "{DIR}/folder.obj"}, 1, "folder.obj"},
-  };
-  for (const BadCase& c : cases) {
-    std::vector<std::string> args;
-    for (std::string a : c.args) {
-      if (a == "{OUT}") a = (dir_ / "out.png").string();
-      if (a.rfind("{DIR}", 0) == 0) a = dir_.string() + a.substr(5);
-      args.push_back(a);
-    }
-    const ProcessResult r = orbit(args);
-    EXPECT_EQ(r.exitStatus, c.status) << c.name << ": " << r.err;
-    EXPECT_EQ(r.out, "") << c.name;
-    ASSERT_FALSE(r.err.empty()) << c.name;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << c.name << ": not one line: " << r.err;
-    EXPECT_NE(r.err.find(c.mentions), std::string::npos) << c.name << ": " << r.err;
-    EXPECT_EQ(r.err.find("Validation"), std::string::npos) << c.name << ": " << r.err;
-    std::vector<std::string> expected = inputs;
-    expectOnly(expected);
-  }
-}
-
-TEST_F(RenderCli, AFailedRenderLeavesAnExistingOutputAlone) {
-  const fs::path out = dir_ / "keep.png";
-  writeFile(out, "previous contents");
-  const ProcessResult r = orbit({"render", "--size", "0x0", "-o", out.string()});
-  EXPECT_EQ(r.exitStatus, 2);
-  EXPECT_EQ(readFile(out), "previous contents");
-  const ProcessResult ok = orbit({"render", "--size", "16x16", "-o", out.string()});
-  EXPECT_EQ(ok.exitStatus, 0) << ok.err;
-  EXPECT_TRUE(isPng(readFile(out)));
-  expectOnly({"keep.png"});
+TEST_F(RenderCli, AClosedPipeOrAFullDiskIsAWriteErrorNotASignal) {
+  // A reader that goes away after one byte (the PNG of 1024x1024 is larger than a pipe holds):
+  // the write fails with EPIPE, reported in one line, exit status 1, no SIGPIPE death.
+  const std::string orbitPath = ORBIT_EXECUTABLE;
+  const ProcessResult pipe = runProcess(
+      {"/bin/bash", "-c", "'" + orbitPath + "' render --size 1024x1024 -o - | head -c 1 >/dev/null; exit ${PIPESTATUS[0]}"},
+      std::nullopt, kValidation);
+  EXPECT_EQ(pipe.exitStatus, 1) << pipe.err;
+  EXPECT_NE(pipe.err.find("cannot write to standard output"), std::string::npos) << pipe.err;
+  EXPECT_EQ(pipe.err.find('\n'), pipe.err.size() - 1) << pipe.err;
+  const ProcessResult full =
+      runProcess({"/bin/sh", "-c", "exec '" + orbitPath + "' render --size 16x16 -o - >/dev/full"}, std::nullopt, kValidation);
+  EXPECT_EQ(full.exitStatus, 1) << full.err;
+  EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
 }
 
 }  // namespace

@@ -16,7 +16,7 @@
 namespace orbit::testing {
 
 inline image::Image renderScene(const gpu::Context& context, const scene::Scene& scene,
-                                gpu::Posing posing = gpu::Posing::Gpu, bool textures = true) {
+                                gpu::Posing posing = gpu::Posing::Gpu, bool textures = true, double time = 0.0) {
   const app::LoadedMeshes loaded = app::loadMeshes(scene);
   std::vector<gpu::GeometryObject> objects = app::geometryObjects(scene, loaded);
   if (!textures)
@@ -25,8 +25,8 @@ inline image::Image renderScene(const gpu::Context& context, const scene::Scene&
   gpu::OffscreenRenderer renderer(context, geometry, scene.render.width, scene.render.height, scene.render.samples,
                                   posing);
   const double aspect = double(scene.render.width) / double(scene.render.height);
-  const app::CameraView view = app::resolveCamera(scene.camera, app::sceneExtent(scene, loaded.meshes, 0.0), aspect);
-  return renderer.render(app::frameParams(scene, view, 0.0));
+  const app::CameraView view = app::resolveCamera(scene.camera, app::sceneExtent(scene, loaded.meshes, time), aspect);
+  return renderer.render(app::frameParams(scene, view, time));
 }
 
 /// Pixels whose colour differs from `background` (any channel by more than 8).

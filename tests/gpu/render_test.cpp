@@ -114,6 +114,18 @@ TEST_F(Render, MarkersLandWhereTheCameraGeometryPutsThem) {
     }
 }
 
+TEST_F(Render, ZUpFramesTheMarkersAsBlendersFrontView) {
+  // DESIGN.md: with up +Z, azimuth 0 and elevation 0 put the camera on -Y looking toward +Y:
+  // +X to the right, +Z up. Azimuth 90 (counter-clockwise seen from above, +Z) moves it to +X.
+  scene::Scene s = markerScene();
+  s.camera.up = Vec3(0, 0, 1);
+  s.camera.azimuthDeg = 0.0;
+  s.camera.elevationDeg = 0.0;
+  expectMarkersWhereTheGeometrySays(renderScene(context(), s), {{0, -9, 0}, {1, 0, 0}, {0, 0, 1}}, "up +Z, azimuth 0");
+  s.camera.azimuthDeg = 90.0;
+  expectMarkersWhereTheGeometrySays(renderScene(context(), s), {{9, 0, 0}, {0, 1, 0}, {0, 0, 1}}, "up +Z, azimuth 90");
+}
+
 TEST_F(Render, ExplicitOrientationIsTheCameraToWorldRotation) {
   const double h = std::sqrt(0.5);
   struct Case {
@@ -178,6 +190,34 @@ TEST_F(Render, GpuPosingAndCpuPosingGiveTheSameImage) {
   }
 }
 
+TEST_F(Render, SpinningScenePosedOnGpuAndCpuAgreesAtLaterTimes) {
+  scene::Scene s = scene::defaultScene();  // its teapot spins at 30 degrees per second
+  s.render = {128, 96, 4};
+  const image::Image still = renderScene(context(), s, gpu::Posing::Gpu, true, 0.0);
+  for (double t : {1.0, 2.5}) {
+    const image::Image gpu = renderScene(context(), s, gpu::Posing::Gpu, true, t);
+    const image::Image cpu = renderScene(context(), s, gpu::Posing::Cpu, true, t);
+    EXPECT_LE(image::compareImages(gpu, cpu, 2).differingFraction, 0.002) << "t = " << t;
+    EXPECT_GT(image::compareImages(gpu, still, 8).differingPixels, 50u) << "the teapot did not turn by t = " << t;
+  }
+}
+
+TEST_F(Render, StagingUploadsGiveTheSameImage) {
+  // The path a discrete GPU takes (device memory the host cannot see: every upload through a
+  // staging buffer and a transfer), forced on lavapipe, must draw the same picture.
+  gpu::ContextOptions options = gpu::contextOptionsFromEnvironment();
+  options.validation = true;
+  options.forceStaging = true;
+  const gpu::Context staging(options);
+  scene::Scene s = scene::defaultScene();
+  s.render = {96, 72, 4};
+  for (gpu::Posing posing : {gpu::Posing::Gpu, gpu::Posing::Cpu}) {
+    const image::Image direct = renderScene(context(), s, posing);
+    EXPECT_EQ(renderScene(staging, s, posing), direct);
+  }
+  EXPECT_EQ(staging.instance().validationMessages(), 0u);
+}
+
 TEST_F(Render, RenderingTwiceGivesIdenticalBytes) {
   scene::Scene s = scene::defaultScene();
   s.render.width = 200;
@@ -195,6 +235,25 @@ TEST_F(Render, TransparentBackgroundLeavesAlphaZeroAroundTheObject) {
   EXPECT_EQ(im.pixel(0, 0)[3], 0);
   EXPECT_EQ(im.pixel(63, 63)[3], 0);
   EXPECT_EQ(im.pixel(32, 32)[3], 255) << "the default scene has an object at the centre";
+
+  // Edges carry straight alpha: an edge pixel's colour is the object's, not the object's
+  // blended with the clear colour. Over opaque black the same pixel is that blend (colour
+  // times coverage), so the straight colour can only be brighter; and some edges exist.
+  scene::Scene black = s;
+  black.background = {0, 0, 0, 1};
+  const image::Image over = renderScene(context(), black);
+  int edges = 0, brighter = 0;
+  for (std::uint32_t y = 0; y < im.height; ++y)
+    for (std::uint32_t x = 0; x < im.width; ++x) {
+      const std::uint8_t* p = im.pixel(x, y);
+      if (p[3] == 0 || p[3] == 255) continue;
+      ++edges;
+      const std::uint8_t* q = over.pixel(x, y);
+      for (int c = 0; c < 3; ++c) EXPECT_GE(int(p[c]) + 1, int(q[c])) << x << "," << y;
+      brighter += int(p[0]) + p[1] + p[2] > int(q[0]) + q[1] + q[2] + 3;
+    }
+  EXPECT_GT(edges, 20);
+  EXPECT_GT(brighter, edges / 2);
 }
 
 // ---------------------------------------------------------------------------------------------

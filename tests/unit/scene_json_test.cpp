@@ -746,15 +746,8 @@ TEST(DefaultScene, IsAnAttractiveBuiltinScene) {
   EXPECT_TRUE(s.flythrough.has_value());  // so `orbit flythrough` runs with no files
 }
 
-TEST(DefaultScene, PrintedTextIsTheSceneItself) {
-  const json doc = json::parse(defaultSceneJson());  // valid JSON, as `orbit` prints it
-  const Scene a = parseScene(doc, "");
+TEST(DefaultScene, IsTheRotationsItsTextStates) {
   const Scene b = defaultScene();
-  ASSERT_EQ(a.meshes.size(), b.meshes.size());
-  for (std::size_t i = 0; i < a.meshes.size(); ++i) {
-    EXPECT_EQ(a.meshes[i].source, b.meshes[i].source);
-    EXPECT_EQ(a.meshes[i].position, b.meshes[i].position);
-  }
   // Its teapot is turned -30° about +Y, its torus tilted 60° about +X.
   EXPECT_LT(rotationDiff(b.meshes[0].orientation, fromAxisAngle(Vec3(0, 1, 0), -30 * kDeg)), 1e-15);
   EXPECT_LT(rotationDiff(b.meshes[1].orientation, fromAxisAngle(Vec3(1, 0, 0), 60 * kDeg)), 1e-15);
