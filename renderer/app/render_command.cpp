@@ -1,6 +1,7 @@
 #include "app/render_command.hpp"
 
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -60,8 +61,8 @@ void printTimings(const std::vector<std::pair<std::string, double>>& rows) {
   double total = 0.0;
   for (const auto& [name, ms] : rows) total += ms;
   std::fprintf(stderr, "timings (ms):\n");
-  for (const auto& [name, ms] : rows) std::fprintf(stderr, "  %-34s %8.1f\n", name.c_str(), ms);
-  std::fprintf(stderr, "  %-34s %8.1f\n", "total", total);
+  for (const auto& [name, ms] : rows) std::fprintf(stderr, "  %-48s %8.1f\n", name.c_str(), ms);
+  std::fprintf(stderr, "  %-48s %8.1f\n", "total", total);
 }
 
 }  // namespace
@@ -115,7 +116,7 @@ std::string defaultOutputPath(const std::string& sceneArgument) {
 void runRender(const RenderArgs& args) {
   if (args.posing != "gpu" && args.posing != "cpu")
     throw InputError("--posing '" + args.posing + "': expected gpu or cpu");
-  std::vector<std::pair<std::string, double>> timings;
+  std::vector<std::pair<std::string, double>> timings;  // each stage's wall time, in order
   auto start = Clock::now();
   scene::Scene scene = loadScene(args.scene);
   applyOverrides(scene, args.overrides);
@@ -130,25 +131,34 @@ void runRender(const RenderArgs& args) {
     if (std::filesystem::is_directory(output)) throw std::runtime_error("cannot write " + output + ": it is a directory");
   }
 
-  // The Vulkan instance and device are created on a second thread while the meshes load: on
-  // lavapipe each takes tens of milliseconds and neither needs the other. A bad mesh still
-  // wins: its error propagates after the thread is joined, and the device is dropped.
-  const gpu::ContextOptions contextOptions = gpu::contextOptionsFromEnvironment(args.device);
-  double contextMs = 0.0;
-  std::future<std::unique_ptr<gpu::Context>> pendingContext = std::async(std::launch::async, [&] {
-    const auto begin = Clock::now();
-    auto context = std::make_unique<gpu::Context>(contextOptions);
-    contextMs = msSince(begin);
-    return context;
-  });
-  const LoadedMeshes loaded = loadMeshes(scene);
-  timings.emplace_back("scene and mesh loading", msSince(start));
-
+  // The meshes load on a second thread while this one creates the Vulkan instance and device:
+  // on lavapipe each takes tens of milliseconds and neither needs the other. (This way round,
+  // every driver object is made and destroyed on the main thread.) Bad input wins over a
+  // missing device: a mesh error is reported even when the device failed too.
+  timings.emplace_back("scene parsing", msSince(start));
   start = Clock::now();
-  const std::unique_ptr<gpu::Context> contextOwner = pendingContext.get();
+  double meshMs = 0.0;
+  std::future<LoadedMeshes> pendingMeshes = std::async(std::launch::async, [&scene, &meshMs] {
+    const auto begin = Clock::now();
+    LoadedMeshes meshes = loadMeshes(scene);
+    meshMs = msSince(begin);
+    return meshes;
+  });
+  std::unique_ptr<gpu::Context> contextOwner;
+  std::exception_ptr contextError;
+  const auto contextStart = Clock::now();
+  try {
+    contextOwner = std::make_unique<gpu::Context>(gpu::contextOptionsFromEnvironment(args.device));
+  } catch (...) {
+    contextError = std::current_exception();
+  }
+  const double contextMs = msSince(contextStart);
+  const LoadedMeshes loaded = pendingMeshes.get();
+  if (contextError) std::rethrow_exception(contextError);
   const gpu::Context& context = *contextOwner;
-  timings.emplace_back("instance and device (" + std::to_string(int(contextMs)) + " ms, overlapped): wait",
-                       msSince(start));
+  char overlapped[96];
+  std::snprintf(overlapped, sizeof overlapped, "mesh loading | instance and device (%.0f | %.0f)", meshMs, contextMs);
+  timings.emplace_back(overlapped, msSince(start));
 
   start = Clock::now();
   const std::vector<gpu::GeometryObject> objects = geometryObjects(scene, loaded);
@@ -160,8 +170,10 @@ void runRender(const RenderArgs& args) {
                                   args.posing == "cpu" ? gpu::Posing::Cpu : gpu::Posing::Gpu);
   timings.emplace_back("target, pipelines, shader compile", msSince(start));
 
+  start = Clock::now();
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const CameraView view = resolveCamera(scene.camera, sceneExtent(scene, loaded.meshes, 0.0), aspect);
+  timings.emplace_back("framing", msSince(start));
   gpu::FrameTimings frame;
   const image::Image picture = renderer.render(frameParams(scene, view, 0.0), &frame);
   timings.emplace_back(std::string("posing (") + args.posing + ")", frame.poseMs);

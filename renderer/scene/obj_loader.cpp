@@ -87,8 +87,9 @@ LoadedMesh loadObj(const std::string& path) {
     throw InputError(what + ": " + (errors.empty() ? std::string("cannot be read") : errors.front()));
   }
   LoadedMesh out;
-  out.warnings = lines(warning);
-  for (std::string& w : out.warnings) w = what + ": " + w;
+  for (const std::string& w : lines(warning))
+    // Our material reader has already named the missing .mtl; tinyobjloader adds a vaguer line.
+    if (w.rfind("Failed to load material file(s)", 0) != 0) out.warnings.push_back(what + ": " + w);
 
   const std::size_t positionCount = attrib.vertices.size() / 3;
   const std::size_t normalCount = attrib.normals.size() / 3;

@@ -20,7 +20,12 @@ namespace fs = std::filesystem;
 using orbit::testing::ProcessResult;
 using orbit::testing::runProcess;
 
-const std::vector<std::string> kValidation = {"ORBIT_VALIDATION=1"};
+// Under the sanitizer build, LeakSanitizer would report two 56-byte blocks of lavapipe's global
+// graphics state that become unreachable when the Vulkan loader unloads the driver at
+// vkDestroyInstance (with dlclose disabled they are reachable and nothing is reported). The
+// in-process render tests (orbit_gpu_tests) keep leak checking on for the same code paths.
+const std::vector<std::string> kValidation = {"ORBIT_VALIDATION=1",
+                                              "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"};
 
 ProcessResult orbit(std::vector<std::string> args) {
   args.insert(args.begin(), ORBIT_EXECUTABLE);
