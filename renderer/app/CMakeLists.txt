@@ -9,6 +9,7 @@ add_library(orbit_app STATIC
   scene_loading.cpp
   frame_setup.cpp
   render_command.cpp
+  heap_tuning.cpp
   cli.cpp)
 target_include_directories(orbit_app PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_app
