@@ -7,7 +7,8 @@
 
 namespace orbit::gpu {
 
-MeshPipeline::MeshPipeline(const Context& context, VkRenderPass renderPass, VkSampleCountFlagBits samples) {
+MeshPipeline::MeshPipeline(const Context& context, VkRenderPass renderPass, VkSampleCountFlagBits samples,
+                           bool cullBackFaces) {
   VkDevice device = context.device();
   const VkDescriptorSetLayoutBinding bindings[2] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -60,7 +61,7 @@ MeshPipeline::MeshPipeline(const Context& context, VkRenderPass renderPass, VkSa
   viewport.scissorCount = 1;
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_NONE;
+  raster.cullMode = cullBackFaces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
   // Counter-clockwise as seen in the upright image: the projection flips y into Vulkan's clip
   // space, and Vulkan's facing rule is stated in framebuffer coordinates (y down) with the sign
   // that makes this the counter-clockwise of the picture.

@@ -1,8 +1,9 @@
 #pragma once
 // The graphics pipeline of shaders/mesh.vert and mesh.frag and its layout. Vertex input:
 // binding 0 the posed vertices (math::PackedVertex, world space), binding 1 the texture
-// coordinates (vec2); triangles, no culling (open meshes show their insides), counter-clockwise
-// front faces, depth test and write (less), no blending. Viewport and scissor are dynamic.
+// coordinates (vec2); triangles, counter-clockwise front faces, depth test and write (less), no
+// blending; back faces culled for closed meshes only (open ones show their insides). Viewport
+// and scissor are dynamic.
 
 #include <cstdint>
 
@@ -38,7 +39,7 @@ static_assert(sizeof(MaterialPush) == 32);
 
 class MeshPipeline {
  public:
-  MeshPipeline(const Context& context, VkRenderPass renderPass, VkSampleCountFlagBits samples);
+  MeshPipeline(const Context& context, VkRenderPass renderPass, VkSampleCountFlagBits samples, bool cullBackFaces);
 
   VkPipeline get() const { return pipeline_.get(); }
   VkPipelineLayout layout() const { return layout_.get(); }

@@ -37,7 +37,8 @@ OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry
       geometry_(&geometry),
       posing_(posing),
       target_(context, width, height, samples),
-      pipeline_(context, target_.renderPass(), target_.samples()),
+      pipeline_(context, target_.renderPass(), target_.samples(), false),
+      cullPipeline_(context, target_.renderPass(), target_.samples(), true),
       rotate_(posing == Posing::Gpu ? std::make_unique<RotatePass>(context) : nullptr),
       objects_(context, geometry.objects().size() * sizeof(GpuTransform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                MemoryUse::Staging),
@@ -131,7 +132,6 @@ image::Image OffscreenRenderer::render(const FrameParams& frame, FrameTimings* t
     begin.clearValueCount = 2;
     begin.pClearValues = clears;
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     const VkExtent2D extent = target_.extent();
     const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, extent};
@@ -141,7 +141,12 @@ image::Image OffscreenRenderer::render(const FrameParams& frame, FrameTimings* t
     const VkDeviceSize offsets[2] = {0, 0};
     vkCmdBindVertexBuffers(cmd, 0, 2, vertexBuffers, offsets);
     vkCmdBindIndexBuffer(cmd, geometry_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
+    VkPipeline bound = VK_NULL_HANDLE;
     for (const Draw& draw : geometry_->draws()) {
+      // The two pipeline layouts are defined identically, hence compatible: bound descriptor
+      // sets and push constants stay valid across the switch.
+      const VkPipeline pipeline = draw.cullBackFaces ? cullPipeline_.get() : pipeline_.get();
+      if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
       const VkDescriptorSet set = sets_[static_cast<std::size_t>(draw.texture + 1)];
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set, 0, nullptr);
       MaterialPush push{};

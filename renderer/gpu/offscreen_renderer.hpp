@@ -74,7 +74,8 @@ class OffscreenRenderer {
   const SceneGeometry* geometry_;
   Posing posing_;
   OffscreenTarget target_;
-  MeshPipeline pipeline_;
+  MeshPipeline pipeline_;      // two-sided, for open meshes
+  MeshPipeline cullPipeline_;  // back faces culled, for closed ones
   std::unique_ptr<RotatePass> rotate_;  // Posing::Gpu only
   Buffer objects_;                      // GpuTransform per object, read by the rotate pass
   Buffer frameUniforms_;

@@ -72,6 +72,7 @@ SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> ob
       const std::uint32_t material = mesh.triangleMaterial[order[k]];
       Draw draw;
       draw.firstIndex = static_cast<std::uint32_t>(g.indices.size());
+      draw.cullBackFaces = mesh.closed;
       for (; k < order.size() && mesh.triangleMaterial[order[k]] == material; ++k)
         for (int c = 0; c < 3; ++c) g.indices.push_back(base + mesh.indices[order[k] * 3 + c]);
       draw.indexCount = static_cast<std::uint32_t>(g.indices.size()) - draw.firstIndex;

@@ -36,6 +36,7 @@ struct Draw {
   std::uint32_t indexCount = 0;
   glm::vec4 linearColor{1.0f};
   int texture = -1;  ///< index into SceneGeometry::textures(), -1 for none
+  bool cullBackFaces = false;  ///< the mesh is closed (scene::Mesh::closed)
 };
 
 struct ObjectRange {

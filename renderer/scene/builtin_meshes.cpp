@@ -37,10 +37,14 @@ void gridTriangles(Mesh& m, unsigned rows, unsigned columns) {
 std::span<const std::string_view> builtinMeshNames() { return kNames; }
 
 Mesh builtinMesh(std::string_view name) {
-  if (name == "cube") return makeCube();
-  if (name == "sphere") return makeSphere();
-  if (name == "torus") return makeTorus();
-  if (name == "teapot") return makeTeapot();
+  const auto withClosedness = [](Mesh m) {
+    m.closed = isClosed(m);
+    return m;
+  };
+  if (name == "cube") return withClosedness(makeCube());
+  if (name == "sphere") return withClosedness(makeSphere());
+  if (name == "torus") return withClosedness(makeTorus());
+  if (name == "teapot") return withClosedness(makeTeapot());
   std::string known;
   for (std::string_view n : kNames) known += (known.empty() ? "" : ", ") + std::string(n);
   throw InputError("unknown built-in mesh '" + std::string(name) + "' (known: " + known + ")");

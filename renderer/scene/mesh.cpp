@@ -1,6 +1,9 @@
 #include "scene/mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <tuple>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -44,6 +47,56 @@ std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions, co
     normals[i] = len > 0.0 ? glm::vec3(sum[i] / len) : glm::vec3(0.0f, 0.0f, 1.0f);
   }
   return normals;
+}
+
+bool isClosed(std::span<const std::uint32_t> triangles, std::size_t vertexCount) {
+  // Outgoing edges of each vertex, compressed: targets[offset[v] .. offset[v + 1]).
+  std::vector<std::uint32_t> offset(vertexCount + 1, 0);
+  const auto degenerate = [&](std::size_t t) {
+    const std::uint32_t a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
+    return a == b || b == c || a == c;
+  };
+  std::size_t used = 0;
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    if (degenerate(t)) continue;
+    ++used;
+    for (int k = 0; k < 3; ++k) ++offset[triangles[t + k] + 1];
+  }
+  if (used == 0) return false;
+  for (std::size_t v = 0; v < vertexCount; ++v) offset[v + 1] += offset[v];
+  std::vector<std::uint32_t> targets(offset[vertexCount]);
+  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    if (degenerate(t)) continue;
+    for (int k = 0; k < 3; ++k) targets[fill[triangles[t + k]]++] = triangles[t + (k + 1) % 3];
+  }
+  const auto count = [&](std::uint32_t from, std::uint32_t to) {
+    return std::count(targets.begin() + offset[from], targets.begin() + offset[from + 1], to);
+  };
+  for (std::uint32_t a = 0; a < vertexCount; ++a)
+    for (std::uint32_t i = offset[a]; i < offset[a + 1]; ++i)
+      if (count(a, targets[i]) != 1 || count(targets[i], a) != 1) return false;
+  return true;
+}
+
+bool isClosed(const Mesh& mesh) {
+  // Weld on a grid a millionth of the mesh's size: generated seams meet up to rounding
+  // (sin 2π is not 0), and -0 equals 0. A pair that straddles a grid line stays apart, which
+  // only makes the answer "open", the safe one.
+  const Bounds b = mesh.bounds();
+  const float extent = b.empty() ? 1.0f : std::max({b.max.x - b.min.x, b.max.y - b.min.y, b.max.z - b.min.z, 1e-30f});
+  const double cell = 1e-6 * extent;
+  std::map<std::tuple<long long, long long, long long>, std::uint32_t> idOf;
+  std::vector<std::uint32_t> weld(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3& p = mesh.positions[i];
+    const std::tuple<long long, long long, long long> key{std::llround(p.x / cell), std::llround(p.y / cell),
+                                                          std::llround(p.z / cell)};
+    weld[i] = idOf.try_emplace(key, static_cast<std::uint32_t>(idOf.size())).first->second;
+  }
+  std::vector<std::uint32_t> triangles(mesh.indices.size());
+  for (std::size_t i = 0; i < triangles.size(); ++i) triangles[i] = weld[mesh.indices[i]];
+  return isClosed(triangles, idOf.size());
 }
 
 void validate(const Mesh& mesh, const std::string& what) {

@@ -4,6 +4,7 @@
 // the file or generator (right-handed, counter-clockwise front faces, as DESIGN.md's world).
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct Mesh {
   std::vector<std::uint32_t> indices;  ///< three per triangle
   std::vector<std::uint32_t> triangleMaterial;  ///< index into materials, one per triangle
   std::vector<Material> materials;  ///< at least one
+  /// Closed and consistently wound (see isClosed()): from outside, no back face can be seen,
+  /// so the renderer may cull them. Open meshes (the bunny has holes) are drawn two-sided.
+  bool closed = false;
 
   std::size_t triangleCount() const { return indices.size() / 3; }
   Bounds bounds() const;
@@ -47,6 +51,16 @@ struct Mesh {
 /// hence area-weighted) face normals of the triangles that use it. Vertices no non-degenerate
 /// triangle uses get (0, 0, 1).
 std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices);
+
+/// True when the triangles, given as three welded vertex ids each (ids below vertexCount; ids
+/// equal for vertices at one point), use every edge exactly once in each direction: a closed
+/// surface, all triangles wound alike. Degenerate triangles (a repeated id) are ignored.
+/// Linear time: each directed edge a->b looks for b->a among b's few outgoing edges.
+bool isClosed(std::span<const std::uint32_t> triangles, std::size_t vertexCount);
+
+/// isClosed() of the mesh with its vertices welded where positions are exactly equal (meshes
+/// split vertices at seams of normals and texture coordinates).
+bool isClosed(const Mesh& mesh);
 
 /// Throws InputError naming `what` when the mesh is not well formed: index out of range, a
 /// count that is no multiple of three, attribute arrays of different lengths, a non-finite

@@ -192,6 +192,7 @@ LoadedMesh loadObj(const std::string& path) {
       n = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
     }
   }
+  mesh.closed = isClosed(trianglePositions, positionCount);  // welded by the file's own v indices
   validate(mesh, what);
   return out;
 }

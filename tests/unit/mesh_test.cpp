@@ -373,3 +373,41 @@ TEST(SharedModels, LoadWithTheCountsOfTheirReadme) {
 }
 
 }  // namespace
+
+namespace orbit::scene {
+namespace {
+
+TEST(MeshClosed, BuiltinsAreClosedAndABrokenCubeIsNot) {
+  for (std::string_view name : builtinMeshNames()) EXPECT_TRUE(builtinMesh(name).closed) << name;
+  Mesh holed = makeCube();
+  holed.indices.resize(holed.indices.size() - 3);  // one triangle missing: a hole
+  holed.triangleMaterial.pop_back();
+  EXPECT_FALSE(isClosed(holed));
+  Mesh flipped = makeCube();
+  std::swap(flipped.indices[1], flipped.indices[2]);  // one triangle wound the other way
+  EXPECT_FALSE(isClosed(flipped));
+  EXPECT_TRUE(isClosed(makeCube()));
+}
+
+TEST(MeshClosed, TetrahedronByHand) {
+  // Four outward-wound faces of a tetrahedron: closed; drop one face, or repeat one: not.
+  const std::vector<std::uint32_t> tetra = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+  EXPECT_TRUE(isClosed(tetra, 4));
+  EXPECT_FALSE(isClosed(std::span(tetra).first(9), 4));
+  std::vector<std::uint32_t> doubled = tetra;
+  doubled.insert(doubled.end(), {0, 2, 1});
+  EXPECT_FALSE(isClosed(doubled, 4));
+  // A degenerate triangle changes nothing.
+  std::vector<std::uint32_t> withDegenerate = tetra;
+  withDegenerate.insert(withDegenerate.end(), {1, 1, 2});
+  EXPECT_TRUE(isClosed(withDegenerate, 4));
+}
+
+TEST(MeshClosed, TheBunnyHasHoles) {
+  const std::string bunny = std::string(ORBIT_SHARED_MODELS) + "/stanford-bunny.obj";
+  if (!std::filesystem::exists(bunny)) GTEST_SKIP() << bunny << " is absent";
+  EXPECT_FALSE(loadObj(bunny).mesh.closed);
+}
+
+}  // namespace
+}  // namespace orbit::scene
