@@ -1,4 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
+# RelWithDebInfo with line tables only (-g1): backtraces, perf and sanitizer reports keep file and
+# line, and template-heavy files (nlohmann-json, CLI11, GoogleTest) compile about a third faster
+# than with full -g. Set CMAKE_CXX_FLAGS_RELWITHDEBINFO to get full debug information.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO_INIT "-O2 -g1 -DNDEBUG")
 project(orbit VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Vulkan renderer built around rotations done right")
 

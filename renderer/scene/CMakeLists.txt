@@ -9,6 +9,7 @@ add_library(orbit_scene STATIC
   teapot.cpp
   obj_loader.cpp
   texture.cpp
+  json_read.cpp
   rotation_json.cpp
   scene_json.cpp
   default_scene.cpp)

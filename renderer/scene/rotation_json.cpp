@@ -13,15 +13,12 @@
 #include "math/euler.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"
+#include "scene/json_read.hpp"
 
 namespace orbit::scene {
 namespace {
 
 using nlohmann::json;
-
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw InputError((path.empty() ? std::string("top level") : path) + ": " + what);
-}
 
 /// Runs a math-library conversion and puts the JSON path in front of its message.
 template <class F>
@@ -29,39 +26,20 @@ math::Quat atPath(const std::string& path, F&& convert) {
   try {
     return convert();
   } catch (const InputError& e) {
-    fail(path, e.what());
+    failAt(path, e.what());
   }
-}
-
-std::string typeName(const json& j) {
-  if (j.is_object()) return "an object";
-  if (j.is_array()) return "an array";
-  if (j.is_string()) return "a string";
-  if (j.is_boolean()) return "a boolean";
-  if (j.is_null()) return "null";
-  return "a number";
-}
-
-/// An array of exactly n finite numbers.
-std::vector<double> readNumbers(const json& j, const std::string& path, std::size_t n) {
-  if (!j.is_array() || j.size() != n)
-    fail(path, "must be an array of " + std::to_string(n) + " numbers, got " + describeJson(j));
-  std::vector<double> out;
-  out.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) out.push_back(readNumber(j[i], jsonIndex(path, i)));
-  return out;
 }
 
 math::Quat quatForm(const json& j, const std::string& path) {
   const auto v = readNumbers(j, path, 4);
   const math::Quat q(v[0], v[1], v[2], v[3]);
-  if (math::norm(q) == 0.0) fail(path, "quaternion is zero: it names no rotation");
+  if (math::norm(q) == 0.0) failAt(path, "quaternion is zero: it names no rotation");
   return math::normalize(q);
 }
 
 math::Quat matrixForm(const json& j, const std::string& path) {
   if (!j.is_array() || j.size() != 3)
-    fail(path, "must be an array of 3 rows of 3 numbers, row by row, got " + describeJson(j));
+    failAt(path, "must be an array of 3 rows of 3 numbers, row by row, got " + describeJson(j));
   std::array<std::array<double, 3>, 3> rows{};
   for (std::size_t r = 0; r < 3; ++r) {
     const auto row = readNumbers(j[r], jsonIndex(path, r), 3);
@@ -72,12 +50,12 @@ math::Quat matrixForm(const json& j, const std::string& path) {
 
 math::Quat axisAngleForm(const json& j, const std::string& path) {
   requireObject(j, path, {"axis", "angle_deg"});
-  if (!j.contains("axis")) fail(jsonChild(path, "axis"), "missing (an array of 3 numbers)");
-  if (!j.contains("angle_deg")) fail(jsonChild(path, "angle_deg"), "missing (a number, degrees)");
+  if (!j.contains("axis")) failAt(jsonChild(path, "axis"), "missing (an array of 3 numbers)");
+  if (!j.contains("angle_deg")) failAt(jsonChild(path, "angle_deg"), "missing (a number, degrees)");
   const math::Vec3 axis = readVec3(j.at("axis"), jsonChild(path, "axis"));
   const double angle = readNumber(j.at("angle_deg"), jsonChild(path, "angle_deg"));
   if (axis == math::Vec3(0.0) && angle != 0.0)
-    fail(jsonChild(path, "axis"), "is zero but angle_deg is " + describeJson(j.at("angle_deg")) +
+    failAt(jsonChild(path, "axis"), "is zero but angle_deg is " + describeJson(j.at("angle_deg")) +
                                       ": a rotation needs an axis");
   return atPath(path, [&] { return math::toQuat(math::AxisAngle{axis, math::radians(angle)}); });
 }
@@ -91,18 +69,18 @@ math::Quat eulerForm(const json& j, const std::string& path) {
   requireObject(j, path, {"seq", "angles_deg", "gimbal_lock"});
   const std::string seqPath = jsonChild(path, "seq");
   const std::string anglesPath = jsonChild(path, "angles_deg");
-  if (!j.contains("seq")) fail(seqPath, "missing (one of the 24 sequences, e.g. \"XYZ\" or \"zyx\")");
-  if (!j.contains("angles_deg")) fail(anglesPath, "missing (an array of 3 numbers, degrees)");
+  if (!j.contains("seq")) failAt(seqPath, "missing (one of the 24 sequences, e.g. \"XYZ\" or \"zyx\")");
+  if (!j.contains("angles_deg")) failAt(anglesPath, "missing (an array of 3 numbers, degrees)");
   const std::string name = readString(j.at("seq"), seqPath);
   math::EulerSequence seq;
   try {
     seq = math::EulerSequence::parse(name);
   } catch (const InputError& e) {
-    fail(seqPath, e.what());
+    failAt(seqPath, e.what());
   }
   const auto a = readNumbers(j.at("angles_deg"), anglesPath, 3);
   if (j.contains("gimbal_lock") && !j.at("gimbal_lock").is_boolean())
-    fail(jsonChild(path, "gimbal_lock"), "must be true or false, got " + describeJson(j.at("gimbal_lock")));
+    failAt(jsonChild(path, "gimbal_lock"), "must be true or false, got " + describeJson(j.at("gimbal_lock")));
   const math::EulerAngles e{seq, {math::radians(a[0]), math::radians(a[1]), math::radians(a[2])}, false};
   return atPath(path, [&] { return math::normalize(math::toQuat(e)); });
 }
@@ -140,7 +118,7 @@ math::Quat parseForms(const json& j, const std::string& path) {
     }
     const double apart = math::angleBetween(*first, q);
     if (!(apart <= kFormAgreementTolerance))
-      fail(jsonChild(path, form.key),
+      failAt(jsonChild(path, form.key),
            "names a different rotation than " + std::string(firstKey) + " (" + degreesText(apart) +
                " degrees apart); forms given together must agree");
   }
@@ -161,70 +139,12 @@ bool hasAnyForm(const json& j) {
 
 }  // namespace
 
-std::string jsonChild(const std::string& path, std::string_view key) {
-  return path.empty() ? std::string(key) : path + "." + std::string(key);
-}
-
-std::string jsonIndex(const std::string& path, std::size_t index) {
-  return path + "[" + std::to_string(index) + "]";
-}
-
-std::string describeJson(const json& j) {
-  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
-    const double v = j.get<double>();
-    return std::isnan(v) ? "NaN" : (v > 0 ? "inf" : "-inf");
-  }
-  std::string text = j.dump();
-  constexpr std::size_t kMax = 40;
-  if (text.size() > kMax) text = text.substr(0, kMax - 3) + "...";
-  return text;
-}
-
-void requireObject(const json& j, const std::string& path, std::initializer_list<std::string_view> allowed) {
-  if (!j.is_object()) fail(path, "must be an object, got " + typeName(j) + " " + describeJson(j));
-  for (const auto& [key, value] : j.items()) {
-    bool known = false;
-    for (std::string_view a : allowed) known = known || key == a;
-    if (known) continue;
-    std::string list;
-    for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    fail(jsonChild(path, key), "unknown key (allowed in " + (path.empty() ? std::string("the top level") : path) +
-                                   ": " + list + ")");
-  }
-}
-
-double readNumber(const json& j, const std::string& path) {
-  if (!j.is_number()) fail(path, "must be a number, got " + typeName(j) + " " + describeJson(j));
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) fail(path, "must be a finite number, got " + describeJson(j));
-  return v;
-}
-
-math::Vec3 readVec3(const json& j, const std::string& path) {
-  const auto v = readNumbers(j, path, 3);
-  return {v[0], v[1], v[2]};
-}
-
-math::Vec3 readDirection(const json& j, const std::string& path) {
-  const math::Vec3 v = readVec3(j, path);
-  // Scaled first so that tiny or huge (finite) components do not under- or overflow.
-  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  if (m == 0.0) fail(path, "must be a non-zero vector (a direction), got " + describeJson(j));
-  const math::Vec3 s = v / m;
-  return s / std::sqrt(s.x * s.x + s.y * s.y + s.z * s.z);
-}
-
-std::string readString(const json& j, const std::string& path) {
-  if (!j.is_string()) fail(path, "must be a string, got " + typeName(j) + " " + describeJson(j));
-  return j.get<std::string>();
-}
-
 math::Quat parseRotation(const json& j, const std::string& jsonPath) {
   std::initializer_list<std::string_view> keys{"quat_wxyz", "matrix", "axis_angle", "rotvec", "euler"};
   if (j.is_object() && j.contains("look_at"))
-    fail(jsonChild(jsonPath, "look_at"), "not allowed here: this rotation must be one of " + formList());
+    failAt(jsonChild(jsonPath, "look_at"), "not allowed here: this rotation must be one of " + formList());
   requireObject(j, jsonPath, keys);
-  if (!hasAnyForm(j)) fail(jsonPath, "empty rotation: give one of " + formList());
+  if (!hasAnyForm(j)) failAt(jsonPath, "empty rotation: give one of " + formList());
   return parseForms(j, jsonPath);
 }
 
@@ -232,10 +152,10 @@ KeyOrientation parseKeyOrientation(const json& j, const std::string& jsonPath) {
   requireObject(j, jsonPath, {"quat_wxyz", "matrix", "axis_angle", "rotvec", "euler", "look_at"});
   if (j.contains("look_at")) {
     if (hasAnyForm(j))
-      fail(jsonPath, "look_at cannot be combined with a rotation form; give one or the other");
+      failAt(jsonPath, "look_at cannot be combined with a rotation form; give one or the other");
     return LookAtPoint{readVec3(j.at("look_at"), jsonChild(jsonPath, "look_at"))};
   }
-  if (!hasAnyForm(j)) fail(jsonPath, "empty orientation: give look_at or one of " + formList());
+  if (!hasAnyForm(j)) failAt(jsonPath, "empty orientation: give look_at or one of " + formList());
   return parseForms(j, jsonPath);
 }
 

@@ -21,12 +21,9 @@
 // the rotation).
 //
 // Every error is an InputError whose message starts with the JSON path of the offending value
-// (`meshes[2].orientation.euler.seq: ...`). The readers at the end are the small checked
-// accessors the scene parser shares with this file; they follow the same message rule.
+// (`meshes[2].orientation.euler.seq: ...`), read with the checked readers of json_read.hpp.
 
-#include <initializer_list>
 #include <string>
-#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -51,27 +48,5 @@ math::Quat parseRotation(const nlohmann::json& j, const std::string& jsonPath);
 /// {"look_at": [x, y, z]}, a point to look at (a LookAtPoint). look_at stands alone: combined
 /// with a rotation form it is an error.
 KeyOrientation parseKeyOrientation(const nlohmann::json& j, const std::string& jsonPath);
-
-// --- Checked readers, shared by the scene parser -------------------------------------------
-
-/// `path.key`, or `key` at the top level (empty path).
-std::string jsonChild(const std::string& path, std::string_view key);
-/// `path[index]`.
-std::string jsonIndex(const std::string& path, std::size_t index);
-/// A short, one-line description of a value for messages: its JSON text (cut at 40 characters),
-/// or NaN / inf / -inf for non-finite numbers.
-std::string describeJson(const nlohmann::json& j);
-
-/// Throws unless j is an object whose keys are all in `allowed`; an unknown key is reported at
-/// its own path (`camera.zoom: unknown key; ...`) with the keys allowed there.
-void requireObject(const nlohmann::json& j, const std::string& path, std::initializer_list<std::string_view> allowed);
-/// A finite number (integer or not). Booleans are not numbers.
-double readNumber(const nlohmann::json& j, const std::string& path);
-/// An array of exactly three finite numbers.
-math::Vec3 readVec3(const nlohmann::json& j, const std::string& path);
-/// readVec3, refused when zero, returned scaled to unit length (a direction or an axis).
-math::Vec3 readDirection(const nlohmann::json& j, const std::string& path);
-/// A string.
-std::string readString(const nlohmann::json& j, const std::string& path);
 
 }  // namespace orbit::scene

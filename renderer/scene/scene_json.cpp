@@ -12,6 +12,7 @@
 #include "math/euler.hpp"
 #include "scene/builtin_meshes.hpp"
 #include "scene/default_scene.hpp"
+#include "scene/json_read.hpp"
 #include "scene/rotation_json.hpp"
 
 namespace orbit::scene {
@@ -19,10 +20,6 @@ namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw InputError((path.empty() ? std::string("top level") : path) + ": " + what);
-}
 
 /// j[key] when present, else nullptr.
 const json* find(const json& j, std::string_view key) {
@@ -32,13 +29,13 @@ const json* find(const json& j, std::string_view key) {
 
 const json& required(const json& j, const std::string& path, std::string_view key, std::string_view what) {
   const json* v = find(j, key);
-  if (v == nullptr) fail(jsonChild(path, key), "missing (" + std::string(what) + ")");
+  if (v == nullptr) failAt(jsonChild(path, key), "missing (" + std::string(what) + ")");
   return *v;
 }
 
 double readPositive(const json& j, const std::string& path) {
   const double v = readNumber(j, path);
-  if (!(v > 0.0)) fail(path, "must be a positive number, got " + describeJson(j));
+  if (!(v > 0.0)) failAt(path, "must be a positive number, got " + describeJson(j));
   return v;
 }
 
@@ -46,14 +43,14 @@ double readPositive(const json& j, const std::string& path) {
 std::uint32_t readWhole(const json& j, const std::string& path, std::uint32_t lo, std::uint32_t hi) {
   const double v = readNumber(j, path);
   if (v != std::floor(v) || v < lo || v > hi)
-    fail(path, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+    failAt(path, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
                    describeJson(j));
   return static_cast<std::uint32_t>(v);
 }
 
 double readUnitInterval(const json& j, const std::string& path) {
   const double v = readNumber(j, path);
-  if (!(v >= 0.0 && v <= 1.0)) fail(path, "must be in 0..1, got " + describeJson(j));
+  if (!(v >= 0.0 && v <= 1.0)) failAt(path, "must be in 0..1, got " + describeJson(j));
   return v;
 }
 
@@ -61,7 +58,7 @@ double readUnitInterval(const json& j, const std::string& path) {
 std::vector<float> readColor(const json& j, const std::string& path, bool alphaAllowed) {
   const bool sizeOk = j.is_array() && (j.size() == 3 || (alphaAllowed && j.size() == 4));
   if (!sizeOk)
-    fail(path, std::string("must be an array [r, g, b]") + (alphaAllowed ? " or [r, g, b, a]" : "") +
+    failAt(path, std::string("must be an array [r, g, b]") + (alphaAllowed ? " or [r, g, b, a]" : "") +
                    " of numbers in 0..1, got " + describeJson(j));
   std::vector<float> c;
   for (std::size_t i = 0; i < j.size(); ++i)
@@ -78,9 +75,9 @@ glm::vec3 readRgb(const json& j, const std::string& path) {
 void requireRegularFile(const fs::path& file, const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(file, ec);
-  if (ec || !fs::exists(st)) fail(path, "file '" + file.string() + "' does not exist");
-  if (fs::is_directory(st)) fail(path, "'" + file.string() + "' is a directory, not a mesh file");
-  if (!fs::is_regular_file(st)) fail(path, "'" + file.string() + "' is not a regular file");
+  if (ec || !fs::exists(st)) failAt(path, "file '" + file.string() + "' does not exist");
+  if (fs::is_directory(st)) failAt(path, "'" + file.string() + "' is a directory, not a mesh file");
+  if (!fs::is_regular_file(st)) failAt(path, "'" + file.string() + "' is not a regular file");
 }
 
 std::string meshSource(const json& j, const std::string& path, const std::string& baseDir) {
@@ -91,9 +88,9 @@ std::string meshSource(const json& j, const std::string& path, const std::string
     if (std::find(names.begin(), names.end(), name) != names.end()) return s;
     std::string known;
     for (std::string_view n : names) known += (known.empty() ? "" : ", ") + std::string(n);
-    fail(path, "unknown built-in mesh '" + std::string(name) + "' (known: " + known + ")");
+    failAt(path, "unknown built-in mesh '" + std::string(name) + "' (known: " + known + ")");
   }
-  if (s.empty()) fail(path, "must name a mesh: \"builtin:NAME\" or the path of an OBJ file, got \"\"");
+  if (s.empty()) failAt(path, "must name a mesh: \"builtin:NAME\" or the path of an OBJ file, got \"\"");
   const fs::path file = (baseDir.empty() ? fs::path(s) : fs::path(baseDir) / s).lexically_normal();
   requireRegularFile(file, path);
   return file.string();
@@ -124,7 +121,7 @@ CameraSettings parseCamera(const json& j, const std::string& path) {
   if (const json* v = find(j, "target")) {
     const std::string p = jsonChild(path, "target");
     if (v->is_string()) {
-      if (v->get<std::string>() != "auto") fail(p, "must be \"auto\" or [x, y, z], got " + describeJson(*v));
+      if (v->get<std::string>() != "auto") failAt(p, "must be \"auto\" or [x, y, z], got " + describeJson(*v));
     } else {
       c.target = readVec3(*v, p);
     }
@@ -132,7 +129,7 @@ CameraSettings parseCamera(const json& j, const std::string& path) {
   if (const json* v = find(j, "distance")) {
     const std::string p = jsonChild(path, "distance");
     if (v->is_string()) {
-      if (v->get<std::string>() != "auto") fail(p, "must be \"auto\" or a positive number, got " + describeJson(*v));
+      if (v->get<std::string>() != "auto") failAt(p, "must be \"auto\" or a positive number, got " + describeJson(*v));
     } else {
       c.distance = readPositive(*v, p);
     }
@@ -141,12 +138,12 @@ CameraSettings parseCamera(const json& j, const std::string& path) {
   if (const json* v = find(j, "elevation_deg")) {
     const std::string p = jsonChild(path, "elevation_deg");
     c.elevationDeg = readNumber(*v, p);
-    if (!(c.elevationDeg >= -90.0 && c.elevationDeg <= 90.0)) fail(p, "must be in [-90, 90], got " + describeJson(*v));
+    if (!(c.elevationDeg >= -90.0 && c.elevationDeg <= 90.0)) failAt(p, "must be in [-90, 90], got " + describeJson(*v));
   }
   if (const json* v = find(j, "fov_deg")) {
     const std::string p = jsonChild(path, "fov_deg");
     c.fovDeg = readNumber(*v, p);
-    if (!(c.fovDeg > 0.0 && c.fovDeg < 180.0)) fail(p, "must be between 0 and 180 (exclusive), got " + describeJson(*v));
+    if (!(c.fovDeg > 0.0 && c.fovDeg < 180.0)) failAt(p, "must be between 0 and 180 (exclusive), got " + describeJson(*v));
   }
   if (const json* v = find(j, "up")) c.up = readDirection(*v, jsonChild(path, "up"));
   if (const json* v = find(j, "orientation")) {
@@ -154,11 +151,11 @@ CameraSettings parseCamera(const json& j, const std::string& path) {
     const KeyOrientation o = parseKeyOrientation(*v, p);
     if (const auto* look = std::get_if<LookAtPoint>(&o)) {
       if (find(j, "target") != nullptr)
-        fail(jsonChild(p, "look_at"), "conflicts with camera.target (look_at sets the target); give one of them");
+        failAt(jsonChild(p, "look_at"), "conflicts with camera.target (look_at sets the target); give one of them");
       c.target = look->point;
     } else {
       if (find(j, "azimuth_deg") != nullptr || find(j, "elevation_deg") != nullptr)
-        fail(p, "a rotation here replaces azimuth_deg and elevation_deg; give one or the other");
+        failAt(p, "a rotation here replaces azimuth_deg and elevation_deg; give one or the other");
       c.orientation = std::get<math::Quat>(o);
     }
   }
@@ -173,7 +170,7 @@ Light parseLight(const json& j, const std::string& path) {
   if (const json* v = find(j, "intensity")) {
     const std::string p = jsonChild(path, "intensity");
     const double i = readNumber(*v, p);
-    if (!(i >= 0.0)) fail(p, "must be a number >= 0, got " + describeJson(*v));
+    if (!(i >= 0.0)) failAt(p, "must be a number >= 0, got " + describeJson(*v));
     l.intensity = static_cast<float>(i);
   }
   return l;
@@ -187,7 +184,7 @@ RenderSettings parseRender(const json& j, const std::string& path) {
   if (const json* v = find(j, "samples")) {
     const std::string p = jsonChild(path, "samples");
     const double s = readNumber(*v, p);
-    if (s != 1.0 && s != 4.0) fail(p, "must be 1 or 4, got " + describeJson(*v));
+    if (s != 1.0 && s != 4.0) failAt(p, "must be 1 or 4, got " + describeJson(*v));
     r.samples = static_cast<std::uint32_t>(s);
   }
   return r;
@@ -204,22 +201,22 @@ Flythrough parseFlythrough(const json& j, const std::string& path) {
       try {
         math::EulerSequence::parse(std::string_view(f.interp).substr(kEuler.size()));
       } catch (const InputError& e) {
-        fail(p, e.what());
+        failAt(p, e.what());
       }
     } else if (f.interp != "slerp" && f.interp != "squad") {
-      fail(p, "must be \"slerp\", \"squad\" or \"euler:SEQ\", got " + describeJson(*v));
+      failAt(p, "must be \"slerp\", \"squad\" or \"euler:SEQ\", got " + describeJson(*v));
     }
   }
   if (const json* v = find(j, "position_interp")) {
     const std::string p = jsonChild(path, "position_interp");
     f.positionInterp = readString(*v, p);
     if (f.positionInterp != "linear" && f.positionInterp != "catmull-rom")
-      fail(p, "must be \"linear\" or \"catmull-rom\", got " + describeJson(*v));
+      failAt(p, "must be \"linear\" or \"catmull-rom\", got " + describeJson(*v));
   }
   const std::string kp = jsonChild(path, "keys");
   const json& keys = required(j, path, "keys", "an array of at least 2 keys");
-  if (!keys.is_array()) fail(kp, "must be an array of keys, got " + describeJson(keys));
-  if (keys.size() < 2) fail(kp, "needs at least 2 keys, got " + std::to_string(keys.size()));
+  if (!keys.is_array()) failAt(kp, "must be an array of keys, got " + describeJson(keys));
+  if (keys.size() < 2) failAt(kp, "needs at least 2 keys, got " + std::to_string(keys.size()));
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const std::string p = jsonIndex(kp, i);
     const json& k = keys[i];
@@ -227,7 +224,7 @@ Flythrough parseFlythrough(const json& j, const std::string& path) {
     FlythroughKey key;
     key.t = readNumber(required(k, p, "t", "a time in seconds"), jsonChild(p, "t"));
     if (i > 0 && !(key.t > f.keys.back().t))
-      fail(jsonChild(p, "t"), "must be greater than the previous key's t (" + describeJson(keys[i - 1].at("t")) +
+      failAt(jsonChild(p, "t"), "must be greater than the previous key's t (" + describeJson(keys[i - 1].at("t")) +
                                   "), got " + describeJson(k.at("t")));
     key.position = readVec3(required(k, p, "position", "[x, y, z]"), jsonChild(p, "position"));
     key.orientation = parseKeyOrientation(required(k, p, "orientation", "a rotation or {\"look_at\": [x, y, z]}"),
@@ -336,13 +333,13 @@ Scene parseScene(const json& doc, const std::string& baseDir) {
   requireObject(doc, "", {"meshes", "camera", "lights", "background", "render", "flythrough"});
   Scene s;
   const json* meshes = find(doc, "meshes");
-  if (meshes == nullptr) fail("meshes", "missing (a scene needs at least one mesh)");
-  if (!meshes->is_array()) fail("meshes", "must be an array of meshes, got " + describeJson(*meshes));
-  if (meshes->empty()) fail("meshes", "is empty: a scene needs at least one mesh");
+  if (meshes == nullptr) failAt("meshes", "missing (a scene needs at least one mesh)");
+  if (!meshes->is_array()) failAt("meshes", "must be an array of meshes, got " + describeJson(*meshes));
+  if (meshes->empty()) failAt("meshes", "is empty: a scene needs at least one mesh");
   for (std::size_t i = 0; i < meshes->size(); ++i) s.meshes.push_back(parseMesh((*meshes)[i], jsonIndex("meshes", i), baseDir));
   if (const json* v = find(doc, "camera")) s.camera = parseCamera(*v, "camera");
   if (const json* v = find(doc, "lights")) {
-    if (!v->is_array()) fail("lights", "must be an array of lights, got " + describeJson(*v));
+    if (!v->is_array()) failAt("lights", "must be an array of lights, got " + describeJson(*v));
     for (std::size_t i = 0; i < v->size(); ++i) s.lights.push_back(parseLight((*v)[i], jsonIndex("lights", i)));
   }
   if (const json* v = find(doc, "background")) {

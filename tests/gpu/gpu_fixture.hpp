@@ -5,13 +5,26 @@
 
 #include <gtest/gtest.h>
 
+#include <dlfcn.h>
+
 #include <memory>
 
 #include "gpu/context.hpp"
 
 namespace orbit::testing {
 
+/// Keeps Mesa's lavapipe loaded for the whole process, when it is installed. The Vulkan loader
+/// unloads the driver at vkDestroyInstance; lavapipe's global graphics state (two 56-byte
+/// blocks) then becomes unreachable, and LeakSanitizer, checking at exit, calls it a leak of an
+/// unknown module. With the library pinned that memory stays reachable, and the sanitizer build
+/// keeps its leak check for everything else in these tests.
+inline void pinLavapipe() {
+  static void* const handle = ::dlopen("libvulkan_lvp.so", RTLD_LAZY | RTLD_NODELETE);
+  (void)handle;
+}
+
 inline gpu::Context& sharedContext() {
+  pinLavapipe();
   static std::unique_ptr<gpu::Context> context = [] {
     gpu::ContextOptions options = gpu::contextOptionsFromEnvironment();
     options.validation = true;

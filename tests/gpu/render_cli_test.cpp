@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "subprocess.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -41,13 +42,6 @@ void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p, st
 
 class RenderCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("orbit-render-cli-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // The directory holds exactly the given names (no output, no temporary file left behind).
   void expectOnly(std::vector<std::string> names) const {
@@ -58,7 +52,8 @@ class RenderCli : public ::testing::Test {
     EXPECT_EQ(found, names);
   }
 
-  fs::path dir_;
+  orbit::testing::TempDir temp_{"orbit-render-cli"};
+  const fs::path& dir_ = temp_.path();
 };
 
 bool isPng(const std::string& bytes) { return bytes.size() > 8 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0; }

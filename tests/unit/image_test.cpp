@@ -31,6 +31,8 @@
 
 #include <gtest/gtest.h>
 
+#include "temp_dir.hpp"
+
 #include "image/atomic_file.hpp"
 #include "image/compare.hpp"
 #include "image/golden.hpp"
@@ -46,30 +48,7 @@ namespace {
 
 // ---- test scaffolding ------------------------------------------------------------------------
 
-/// A fresh directory under the system's temporary directory, removed with everything in it.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::string test = info != nullptr ? std::string(info->test_suite_name()) + "." + info->name() : "test";
-    path_ = fs::temp_directory_path() /
-            ("orbit-image-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + test);
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using orbit::testing::TempDir;
 
 /// The names in `dir`, sorted.
 std::vector<std::string> listDir(const fs::path& dir) {

@@ -2,6 +2,8 @@
 // the OBJ loader on files written here, and the real meshes of ../shared/models when present.
 #include <gtest/gtest.h>
 
+#include "temp_dir.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -252,17 +254,9 @@ TEST(SmoothNormals, AreAreaWeighted) {
 
 class ObjFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("orbit_obj_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-  fs::path dir_;
+  std::string write(const std::string& name, const std::string& text) { return temp_.write(name, text).string(); }
+  orbit::testing::TempDir temp_{"orbit-obj-test"};
+  const fs::path& dir_ = temp_.path();
 };
 
 TEST_F(ObjFiles, PolygonsAreTriangulatedAndNormalsComputed) {

@@ -4,6 +4,8 @@
 // (and file) its message must name.
 #include <gtest/gtest.h>
 
+#include "temp_dir.hpp"
+
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -100,34 +102,7 @@ std::string sceneMessage(const json& doc, const std::string& baseDir = "") {
 
 bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
-/// A fresh folder under the system's temporary folder, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("orbit_scene_json_" + std::string(info->name()) + "_" +
-                                         std::to_string(std::hash<std::string>{}(info->test_suite_name())));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using orbit::testing::TempDir;
 
 const json kCube = json::parse(R"({"mesh": "builtin:cube"})");
 

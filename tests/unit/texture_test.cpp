@@ -4,6 +4,8 @@
 // of ../shared/models loads with its texture when that folder is present.
 #include <gtest/gtest.h>
 
+#include "temp_dir.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -89,17 +91,11 @@ Bytes makePng(std::uint32_t width, std::uint32_t height, int channels, const Byt
 
 class TextureFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("orbit_texture_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& name, const Bytes& bytes) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    return p.string();
+    return temp_.write(name, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size())).string();
   }
-  fs::path dir_;
+  orbit::testing::TempDir temp_{"orbit-texture-test"};
+  const fs::path& dir_ = temp_.path();
 };
 
 // 3 x 2 RGBA, top row red, green, blue; bottom row white, black, half-transparent grey.
