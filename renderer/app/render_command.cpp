@@ -153,7 +153,7 @@ void runRender(const RenderArgs& args) {
     contextError = std::current_exception();
   }
   const double contextMs = msSince(contextStart);
-  const LoadedMeshes loaded = pendingMeshes.get();
+  LoadedMeshes loaded = pendingMeshes.get();
   if (contextError) std::rethrow_exception(contextError);
   const gpu::Context& context = *contextOwner;
   char overlapped[96];
@@ -161,19 +161,23 @@ void runRender(const RenderArgs& args) {
   timings.emplace_back(overlapped, msSince(start));
 
   start = Clock::now();
-  const std::vector<gpu::GeometryObject> objects = geometryObjects(scene, loaded);
-  const gpu::SceneGeometry geometry(context, objects);
+  const double aspect = double(scene.render.width) / double(scene.render.height);
+  const CameraView view = resolveCamera(scene.camera, sceneExtent(scene, loaded.meshes, 0.0), aspect);
+  timings.emplace_back("framing", msSince(start));
+
+  start = Clock::now();
+  const gpu::SceneGeometry geometry(context, geometryObjects(scene, loaded));
   timings.emplace_back("geometry and texture upload", msSince(start));
+  // The meshes and textures now live in GPU buffers: free the host copies before the driver
+  // allocates its targets, so that it reuses memory already touched (see heap_tuning.hpp).
+  const std::vector<std::string> warnings = std::move(loaded.warnings);
+  loaded = LoadedMeshes{};
 
   start = Clock::now();
   gpu::OffscreenRenderer renderer(context, geometry, scene.render.width, scene.render.height, scene.render.samples,
                                   args.posing == "cpu" ? gpu::Posing::Cpu : gpu::Posing::Gpu);
   timings.emplace_back("target, pipelines, shader compile", msSince(start));
 
-  start = Clock::now();
-  const double aspect = double(scene.render.width) / double(scene.render.height);
-  const CameraView view = resolveCamera(scene.camera, sceneExtent(scene, loaded.meshes, 0.0), aspect);
-  timings.emplace_back("framing", msSince(start));
   gpu::FrameTimings frame;
   const image::Image picture = renderer.render(frameParams(scene, view, 0.0), &frame);
   timings.emplace_back(std::string("posing (") + args.posing + ")", frame.poseMs);
@@ -191,7 +195,7 @@ void runRender(const RenderArgs& args) {
   timings.emplace_back("writing", msSince(start));
   // Warnings (a missing .mtl or texture) once the picture is written: a failed render says
   // one line, its error.
-  for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+  for (const std::string& warning : warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
   if (args.timings) printTimings(timings);
 }
 
