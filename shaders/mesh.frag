@@ -13,8 +13,17 @@ layout(location = 2) in vec2 uv;
 
 layout(location = 0) out vec4 outColor;
 
-const float kShininess = 48.0;
 const float kSpecular = 0.25;
+
+// x^48, the Blinn-Phong exponent, by squaring: on lavapipe pow() is an exp2/log2 pair of
+// polynomial approximations per lane, several times the cost of these six multiplies.
+float shininess48(float x) {
+  float x2 = x * x;
+  float x4 = x2 * x2;
+  float x8 = x4 * x4;
+  float x16 = x8 * x8;
+  return x16 * x16 * x16;
+}
 const float kBackFaceShade = 0.7;
 
 void main() {
@@ -33,7 +42,7 @@ void main() {
     vec3 toLight = -normalize(frame.lightDirection[i].xyz);
     float diffuse = max(dot(n, toLight), 0.0);
     vec3 halfway = normalize(toLight + toEye);
-    float specular = diffuse > 0.0 ? pow(max(dot(n, halfway), 0.0), kShininess) : 0.0;
+    float specular = diffuse > 0.0 ? shininess48(max(dot(n, halfway), 0.0)) : 0.0;
     color += frame.lightColor[i].rgb * (base * diffuse + kSpecular * specular);
   }
   outColor = vec4(color * shade, 1.0);
