@@ -39,7 +39,7 @@ void main() {
 
   vec3 color = frame.ambient.rgb * base;
   for (uint i = 0u; i < frame.counts.x; ++i) {
-    vec3 toLight = -normalize(frame.lightDirection[i].xyz);
+    vec3 toLight = frame.toLight[i].xyz;
     float diffuse = max(dot(n, toLight), 0.0);
     vec3 halfway = normalize(toLight + toEye);
     float specular = diffuse > 0.0 ? shininess48(max(dot(n, halfway), 0.0)) : 0.0;

@@ -9,7 +9,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   mat4 viewProjection;  // world -> Vulkan clip space (y down, depth 0..1)
   vec4 eye;             // world-space camera position, w unused
   vec4 ambient;         // linear rgb
-  vec4 lightDirection[kMaxLights];  // world space, the way the light travels; w unused
+  vec4 toLight[kMaxLights];         // world space, unit, toward each light; w unused
   vec4 lightColor[kMaxLights];      // linear rgb times intensity
   uvec4 counts;                     // x: lights in use
 } frame;

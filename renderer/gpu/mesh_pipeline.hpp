@@ -23,7 +23,7 @@ struct FrameUniforms {
   glm::mat4 viewProjection;
   glm::vec4 eye;
   glm::vec4 ambient;
-  glm::vec4 lightDirection[kMaxLights];
+  glm::vec4 toLight[kMaxLights];  ///< unit, toward the light (the shader does not normalize)
   glm::vec4 lightColor[kMaxLights];
   glm::uvec4 counts;
 };

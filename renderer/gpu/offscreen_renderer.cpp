@@ -107,7 +107,7 @@ void OffscreenRenderer::writeFrameUniforms(const FrameParams& frame) {
   u.eye = glm::vec4(glm::vec3(frame.eye), 1.0f);
   u.ambient = glm::vec4(frame.ambient, 0.0f);
   for (std::size_t i = 0; i < frame.lights.size(); ++i) {
-    u.lightDirection[i] = glm::vec4(frame.lights[i].direction, 0.0f);
+    u.toLight[i] = glm::vec4(-glm::normalize(frame.lights[i].direction), 0.0f);
     u.lightColor[i] = glm::vec4(frame.lights[i].color, 0.0f);
   }
   u.counts = glm::uvec4(static_cast<std::uint32_t>(frame.lights.size()), 0u, 0u, 0u);
