@@ -7,8 +7,7 @@
 
 namespace orbit::gpu {
 
-MeshPipeline::MeshPipeline(const Context& context, VkRenderPass renderPass, VkSampleCountFlagBits samples,
-                           bool cullBackFaces) {
+MeshLayout::MeshLayout(const Context& context) {
   VkDevice device = context.device();
   const VkDescriptorSetLayoutBinding bindings[2] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -18,7 +17,7 @@ MeshPipeline::MeshPipeline(const Context& context, VkRenderPass renderPass, VkSa
   setInfo.pBindings = bindings;
   VkDescriptorSetLayout set = VK_NULL_HANDLE;
   check(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &set), "vkCreateDescriptorSetLayout");
-  setLayout_ = UniqueDescriptorSetLayout(device, set);
+  set_ = UniqueDescriptorSetLayout(device, set);
 
   const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(MaterialPush)};
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -29,7 +28,11 @@ MeshPipeline::MeshPipeline(const Context& context, VkRenderPass renderPass, VkSa
   VkPipelineLayout layout = VK_NULL_HANDLE;
   check(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout), "vkCreatePipelineLayout");
   layout_ = UniquePipelineLayout(device, layout);
+}
 
+MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
+                           VkSampleCountFlagBits samples, bool cullBackFaces) {
+  VkDevice device = context.device();
   const UniqueShaderModule vert = makeShaderModule(context, shaders::meshVertex());
   const UniqueShaderModule frag = makeShaderModule(context, shaders::meshFragment());
   VkPipelineShaderStageCreateInfo stages[2]{};
@@ -95,7 +98,7 @@ MeshPipeline::MeshPipeline(const Context& context, VkRenderPass renderPass, VkSa
   info.pDepthStencilState = &depth;
   info.pColorBlendState = &blend;
   info.pDynamicState = &dynamic;
-  info.layout = layout;
+  info.layout = layout.get();
   info.renderPass = renderPass;
   info.subpass = 0;
   VkPipeline pipeline = VK_NULL_HANDLE;

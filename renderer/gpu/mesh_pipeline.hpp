@@ -37,18 +37,29 @@ struct MaterialPush {
 };
 static_assert(sizeof(MaterialPush) == 32);
 
-class MeshPipeline {
+/// What the mesh shaders bind: set 0 (binding 0 the Frame uniform buffer, binding 1 the
+/// material's texture) and the Material push constants. One layout serves every mesh pipeline,
+/// so descriptor sets and push constants stay valid when a draw switches pipelines.
+class MeshLayout {
  public:
-  MeshPipeline(const Context& context, VkRenderPass renderPass, VkSampleCountFlagBits samples, bool cullBackFaces);
+  explicit MeshLayout(const Context& context);
 
-  VkPipeline get() const { return pipeline_.get(); }
-  VkPipelineLayout layout() const { return layout_.get(); }
-  /// Set 0: binding 0 the Frame uniform buffer, binding 1 the material's texture.
-  VkDescriptorSetLayout setLayout() const { return setLayout_.get(); }
+  VkPipelineLayout get() const { return layout_.get(); }
+  VkDescriptorSetLayout set() const { return set_.get(); }
 
  private:
-  UniqueDescriptorSetLayout setLayout_;
+  UniqueDescriptorSetLayout set_;
   UniquePipelineLayout layout_;  // destroyed before the set layout it names
+};
+
+class MeshPipeline {
+ public:
+  MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
+               VkSampleCountFlagBits samples, bool cullBackFaces);
+
+  VkPipeline get() const { return pipeline_.get(); }
+
+ private:
   UniquePipeline pipeline_;
 };
 

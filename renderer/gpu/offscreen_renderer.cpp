@@ -37,8 +37,9 @@ OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry
       geometry_(&geometry),
       posing_(posing),
       target_(context, width, height, samples),
-      pipeline_(context, target_.renderPass(), target_.samples(), false),
-      cullPipeline_(context, target_.renderPass(), target_.samples(), true),
+      layout_(context),
+      pipeline_(context, layout_, target_.renderPass(), target_.samples(), false),
+      cullPipeline_(context, layout_, target_.renderPass(), target_.samples(), true),
       rotate_(posing == Posing::Gpu ? std::make_unique<RotatePass>(context) : nullptr),
       objects_(context, geometry.objects().size() * sizeof(GpuTransform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                MemoryUse::Staging),
@@ -50,7 +51,7 @@ OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry
   if (posing == Posing::Cpu) cpuPosed_.resize(geometry.vertices().size());
   std::vector<VkImageView> views{white_.view()};
   for (const auto& t : geometry.textures()) views.push_back(t->view());
-  std::vector<VkDescriptorSetLayout> layouts(views.size(), pipeline_.setLayout());
+  std::vector<VkDescriptorSetLayout> layouts(views.size(), layout_.set());
   VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   alloc.descriptorPool = pool_.get();
   alloc.descriptorSetCount = static_cast<std::uint32_t>(layouts.size());
@@ -143,16 +144,15 @@ image::Image OffscreenRenderer::render(const FrameParams& frame, FrameTimings* t
     vkCmdBindIndexBuffer(cmd, geometry_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
     VkPipeline bound = VK_NULL_HANDLE;
     for (const Draw& draw : geometry_->draws()) {
-      // The two pipeline layouts are defined identically, hence compatible: bound descriptor
-      // sets and push constants stay valid across the switch.
+      // Both pipelines share layout_: bound descriptor sets and push constants stay valid.
       const VkPipeline pipeline = draw.cullBackFaces ? cullPipeline_.get() : pipeline_.get();
       if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
       const VkDescriptorSet set = sets_[static_cast<std::size_t>(draw.texture + 1)];
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set, 0, nullptr);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 0, nullptr);
       MaterialPush push{};
       push.color = draw.linearColor;
       push.textured = draw.texture >= 0 ? 1u : 0u;
-      vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+      vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
       vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
     }
     vkCmdEndRenderPass(cmd);

@@ -74,6 +74,7 @@ class OffscreenRenderer {
   const SceneGeometry* geometry_;
   Posing posing_;
   OffscreenTarget target_;
+  MeshLayout layout_;
   MeshPipeline pipeline_;      // two-sided, for open meshes
   MeshPipeline cullPipeline_;  // back faces culled, for closed ones
   std::unique_ptr<RotatePass> rotate_;  // Posing::Gpu only
