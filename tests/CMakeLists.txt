@@ -1,5 +1,5 @@
-# CTest labels (DESIGN.md, "Tests"): unit, gpu, cli, viewer. gpu and viewer arrive with the
-# issues that build them.
+# CTest labels (DESIGN.md, "Tests"): unit, gpu, cli, viewer. viewer arrives with the issue that
+# builds the window.
 include(GoogleTest)
 
 # A GoogleTest binary whose cases become CTest tests carrying `label`.
