@@ -13,14 +13,14 @@ namespace {
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
 
-std::uint32_t checkedSize(const Context& context, std::uint32_t width, std::uint32_t height) {
+VkExtent2D checkedExtent(const Context& context, std::uint32_t width, std::uint32_t height) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (width == 0 || height == 0) throw InputError("render size " + size + ": width and height must be at least 1");
   const VkPhysicalDeviceLimits& limits = context.properties().limits;
   const std::uint32_t max = std::min({limits.maxImageDimension2D, limits.maxFramebufferWidth, limits.maxFramebufferHeight});
   if (width > max || height > max)
     throw InputError("render size " + size + " is larger than this device allows (" + std::to_string(max) + " per side)");
-  return width;
+  return {width, height};
 }
 
 VkSampleCountFlagBits checkedSamples(const Context& context, std::uint32_t samples) {
@@ -115,8 +115,7 @@ UniqueRenderPass makeRenderPass(VkDevice device, VkSampleCountFlagBits samples, 
 OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, std::uint32_t height,
                                  std::uint32_t samples)
     : context_(&context),
-      width_(checkedSize(context, width, height)),
-      height_(height),
+      extent_(checkedExtent(context, width, height)),
       samples_(checkedSamples(context, samples)),
       depthFormat_(depthFormat(context)),
       color_(context, ImageDesc{width, height, kColorFormat,
@@ -153,7 +152,7 @@ void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
   VkBufferImageCopy region{};
   region.bufferRowLength = 0;  // tightly packed
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {width_, height_, 1};
+  region.imageExtent = {extent_.width, extent_.height, 1};
   vkCmdCopyImageToBuffer(cmd, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.get(), 1, &region);
   VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
   barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
@@ -163,7 +162,7 @@ void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
 }
 
 image::Image OffscreenTarget::readback() const {
-  image::Image out(width_, height_);
+  image::Image out(extent_.width, extent_.height);
   std::memcpy(out.rgba.data(), readback_.mapped(), out.rgba.size());
   return out;
 }

@@ -27,7 +27,7 @@ class OffscreenTarget {
 
   VkRenderPass renderPass() const { return renderPass_.get(); }
   VkFramebuffer framebuffer() const { return framebuffer_.get(); }
-  VkExtent2D extent() const { return {width_, height_}; }
+  VkExtent2D extent() const { return extent_; }
   VkSampleCountFlagBits samples() const { return samples_; }
 
   /// Records, after the render pass has ended, the copy of the resolved colour image into the
@@ -38,8 +38,7 @@ class OffscreenTarget {
 
  private:
   const Context* context_;
-  std::uint32_t width_;
-  std::uint32_t height_;
+  VkExtent2D extent_;
   VkSampleCountFlagBits samples_;
   VkFormat depthFormat_;
   // Destruction runs bottom-up: the framebuffer before the render pass and the images it names.
