@@ -104,6 +104,17 @@ bool startsWith(const std::string& s, const std::string& prefix) { return s.rfin
 
 using orbit::testing::TempDir;
 
+/// An orbit camera with "auto" target and distance, +Y up and no direct orientation.
+void expectOrbitCamera(const CameraSettings& c, double azimuthDeg, double elevationDeg, double fovDeg) {
+  EXPECT_FALSE(c.target.has_value());
+  EXPECT_FALSE(c.distance.has_value());
+  EXPECT_EQ(c.azimuthDeg, azimuthDeg);
+  EXPECT_EQ(c.elevationDeg, elevationDeg);
+  EXPECT_EQ(c.fovDeg, fovDeg);
+  EXPECT_EQ(c.up, Vec3(0, 1, 0));
+  EXPECT_FALSE(c.orientation.has_value());
+}
+
 const json kCube = json::parse(R"({"mesh": "builtin:cube"})");
 
 json withCube(json extra) {
@@ -321,13 +332,7 @@ TEST(SceneJson, DesignExampleParsesWithItsValues) {
   EXPECT_FALSE(s.meshes[1].color.has_value());
   EXPECT_FALSE(s.meshes[1].spin.has_value());
 
-  EXPECT_FALSE(s.camera.target.has_value());
-  EXPECT_FALSE(s.camera.distance.has_value());
-  EXPECT_EQ(s.camera.azimuthDeg, 30.0);
-  EXPECT_EQ(s.camera.elevationDeg, 20.0);
-  EXPECT_EQ(s.camera.fovDeg, 45.0);
-  EXPECT_EQ(s.camera.up, Vec3(0, 1, 0));
-  EXPECT_FALSE(s.camera.orientation.has_value());
+  expectOrbitCamera(s.camera, 30.0, 20.0, 45.0);
 
   ASSERT_EQ(s.lights.size(), 1u);
   const double third = 1 / std::sqrt(3.0);
@@ -365,13 +370,7 @@ TEST(SceneJson, DefaultsAreThoseOfDesignAndSceneHpp) {
   EXPECT_EQ(s.meshes[0].scale, 1.0);
   EXPECT_FALSE(s.meshes[0].color.has_value());
   EXPECT_FALSE(s.meshes[0].spin.has_value());
-  EXPECT_FALSE(s.camera.target.has_value());
-  EXPECT_FALSE(s.camera.distance.has_value());
-  EXPECT_EQ(s.camera.azimuthDeg, 30.0);
-  EXPECT_EQ(s.camera.elevationDeg, 20.0);
-  EXPECT_EQ(s.camera.fovDeg, 45.0);
-  EXPECT_EQ(s.camera.up, Vec3(0, 1, 0));
-  EXPECT_FALSE(s.camera.orientation.has_value());
+  expectOrbitCamera(s.camera, 30.0, 20.0, 45.0);
   EXPECT_TRUE(s.lights.empty());  // the renderer adds a headlight
   EXPECT_EQ(s.background, glm::vec4(0.1f, 0.1f, 0.12f, 1.0f));
   EXPECT_EQ(s.render.width, 1024u);
