@@ -13,7 +13,9 @@ orbit_gtest(orbit_unit_tests unit
   texture_test.cpp
   scene_json_test.cpp
   camera_test.cpp
-  image_test.cpp
+  png_test.cpp
+  atomic_file_test.cpp
+  compare_test.cpp
   frame_setup_test.cpp)
 target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_camera orbit_scene orbit_image orbit_app)
 # Real meshes, when ../shared is beside the checkout; the tests that need them skip otherwise.
