@@ -8,7 +8,13 @@ add_library(orbit_app STATIC
   rotate_benchmark.cpp
   scene_loading.cpp
   frame_setup.cpp
+  scene_setup.cpp
   render_command.cpp
+  sequence_plan.cpp
+  pose_files.cpp
+  progress.cpp
+  frame_writer.cpp
+  sequence_command.cpp
   heap_tuning.cpp
   cli.cpp)
 target_include_directories(orbit_app PUBLIC "${PROJECT_SOURCE_DIR}/renderer")

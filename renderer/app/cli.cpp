@@ -15,6 +15,7 @@
 #include "app/rotate_benchmark.hpp"
 #include "app/rotation_commands.hpp"
 #include "app/rotation_spec.hpp"
+#include "app/sequence_command.hpp"
 #include "gpu/context.hpp"
 #include "math/error.hpp"
 
@@ -112,6 +113,22 @@ void addRenderOptions(CLI::App& cmd, RenderOverrides& o) {
   cmd.add_option("--orientation", o.orientation, "Camera-to-world rotation w,x,y,z (replaces azimuth/elevation)");
 }
 
+/// What turntable and flythrough share: SCENE, -o DIR, the render options and the sequence ones.
+void addSequenceOptions(CLI::App& cmd, SequenceArgs& a) {
+  cmd.add_option("SCENE", a.scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
+  cmd.add_option("-o,--output", a.output, "Directory for frame_0000.png onward and the poses (created when missing)")
+      ->required();
+  addRenderOptions(cmd, a.overrides);
+  cmd.add_option("--device", a.device, "Vulkan device: index or part of its name (orbit devices)");
+  cmd.add_option("--poses", a.poses,
+                 "Camera poses to write: colmap (DIR/colmap/*.txt), nerf (DIR/transforms.json), colmap,nerf "
+                 "(default) or none");
+  cmd.add_option("--frames-range", a.framesRange,
+                 "Render frames A to B-1 only (A:B, A: or :B), named and posed as in the whole run");
+  cmd.add_flag("--resume", a.resume, "Skip frames already written whole");
+  cmd.add_flag("-q,--quiet", a.quiet, "No progress bar and no summary line");
+}
+
 }  // namespace
 
 int runCli(int argc, char** argv) {
@@ -121,6 +138,8 @@ int runCli(int argc, char** argv) {
       "Examples:\n"
       "  orbit render -o default.png\n"
       "  orbit render model.obj --size 1024x1024 --azimuth 45 --elevation 30 -o model.png\n"
+      "  orbit turntable model.obj -o turn --frames 36\n"
+      "  orbit flythrough -o fly --interp squad\n"
       "  orbit rotation axis-angle:0,0,1,90 --to euler:xyz\n"
       "  orbit slerp quat:1,0,0,0 euler:ZYX:90,0,0 --t 0.5\n"
       "  orbit devices\n"
@@ -145,6 +164,31 @@ int runCli(int argc, char** argv) {
       "  orbit render scenes/primitives.json --size 512x512 --samples 4 -o primitives.png\n"
       "  orbit render bunny.obj --azimuth 90 --elevation 30 --background transparent -o - > bunny.png\n"
       "Options on the command line override the scene.");
+
+  SequenceArgs turntable;
+  CLI::App* turntableCmd = app.add_subcommand(
+      "turntable", "Render frames around the scene's up axis, with their camera poses (COLMAP, NeRF)");
+  addSequenceOptions(*turntableCmd, turntable);
+  turntableCmd->add_option("--frames", turntable.frames, "Number of frames in the full turn (default 36)");
+  turntableCmd->footer(
+      "Examples:\n"
+      "  orbit turntable bunny.obj -o bunny-turn --frames 36 --elevation 20 --size 512x512\n"
+      "  orbit turntable scene.json -o turn --frames 360 --frames-range 0:90   # one of four slices\n"
+      "The camera starts where the scene puts it and turns 360/N degrees per frame about the\n"
+      "world up axis through its target; the scene stays at time 0.");
+
+  SequenceArgs flythrough;
+  CLI::App* flythroughCmd = app.add_subcommand(
+      "flythrough", "Render the scene's keyframed camera path, with the camera poses (COLMAP, NeRF)");
+  addSequenceOptions(*flythroughCmd, flythrough);
+  flythroughCmd->add_option("--fps", flythrough.fps, "Frames per second of scene time (default 30)");
+  flythroughCmd->add_option("--interp", flythrough.interp,
+                            "Orientation interpolation: slerp, squad or euler:SEQ (default: the scene's)");
+  flythroughCmd->footer(
+      "Examples:\n"
+      "  orbit flythrough -o fly                      # the default scene's path\n"
+      "  orbit flythrough scenes/flythrough.json -o fly --fps 24 --interp squad\n"
+      "Frames are sampled at t = t0 + k/fps from the first key to the last.");
 
   RotationArgs rotation;
   CLI::App* rotationCmd = app.add_subcommand(
@@ -201,6 +245,8 @@ int runCli(int argc, char** argv) {
     }
     app.parse(argc, argv);
     if (renderCmd->parsed()) runRender(render);
+    if (turntableCmd->parsed()) runTurntable(turntable);
+    if (flythroughCmd->parsed()) runFlythrough(flythrough);
     if (rotationCmd->parsed()) runRotation(rotation);
     if (slerpCmd->parsed()) runSlerp(slerp);
     if (app.got_subcommand("devices")) emit(devicesReport());

@@ -49,8 +49,7 @@ SceneExtent sceneExtent(const scene::Scene& scene, const std::map<std::string, s
 }
 
 CameraView resolveCamera(const scene::CameraSettings& settings, const SceneExtent& extent, double aspect) {
-  CameraView view;
-  view.fovY = math::radians(settings.fovDeg);
+  const double fovY = math::radians(settings.fovDeg);
   const math::Quat orientation =
       settings.orientation ? glm::normalize(*settings.orientation)
                            : camera::orbitOrientation(math::radians(settings.azimuthDeg),
@@ -60,12 +59,37 @@ CameraView resolveCamera(const scene::CameraSettings& settings, const SceneExten
   const math::Vec3 target = settings.target.value_or(center);
   // The sphere around the target that holds the scene's bounding sphere.
   const double reach = glm::length(center - target) + radius;
-  const double distance = settings.distance.value_or(camera::fitDistance(reach, view.fovY, aspect));
-  view.pose = camera::orbitPose(target, distance, orientation);
-  view.depth = camera::depthRange(view.pose, center, radius);
-  view.viewProjection =
-      camera::perspective(view.fovY, aspect, view.depth.near, view.depth.far) * camera::viewMatrix(view.pose);
+  const double distance = settings.distance.value_or(camera::fitDistance(reach, fovY, aspect));
+  return cameraView(camera::orbitPose(target, distance, orientation), fovY, aspect, extent);
+}
+
+CameraView cameraView(const camera::Pose& pose, double fovY, double aspect, const SceneExtent& extent) {
+  CameraView view;
+  view.pose = pose;
+  view.fovY = fovY;
+  view.depth = camera::depthRange(pose, extent.center, extent.radius > 0.0 ? extent.radius : 1.0);
+  view.viewProjection = camera::perspective(fovY, aspect, view.depth.near, view.depth.far) * camera::viewMatrix(pose);
   return view;
+}
+
+SceneExtent sweptExtent(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes) {
+  // Each instance as a sphere (position, scale · farthest vertex from the mesh origin); the
+  // result is the box of those spheres and the sphere around its centre that holds them all.
+  std::vector<std::pair<math::Vec3, double>> spheres;
+  SceneExtent extent;
+  for (const scene::MeshInstance& instance : scene.meshes) {
+    double farthest2 = 0.0;
+    for (const glm::vec3& p : meshes.at(instance.source).positions)
+      farthest2 = std::max(farthest2, glm::dot(math::Vec3(p), math::Vec3(p)));
+    const double r = instance.scale * std::sqrt(farthest2);
+    spheres.emplace_back(instance.position, r);
+    extent.box.add(glm::vec3(instance.position - r));
+    extent.box.add(glm::vec3(instance.position + r));
+  }
+  if (extent.box.empty()) return extent;
+  extent.center = math::Vec3(extent.box.center());
+  for (const auto& [c, r] : spheres) extent.radius = std::max(extent.radius, glm::length(c - extent.center) + r);
+  return extent;
 }
 
 gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, double time) {

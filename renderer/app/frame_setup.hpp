@@ -30,6 +30,11 @@ struct SceneExtent {
 };
 SceneExtent sceneExtent(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes, double time);
 
+/// A sphere that holds the scene at every time: each instance's vertices stay within scale·|v|
+/// of its position however its spin turns it. Looser than sceneExtent(), and time-independent,
+/// so one depth range serves every frame of an animated sequence.
+SceneExtent sweptExtent(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes);
+
 struct CameraView {
   camera::Pose pose;
   double fovY = 0.0;  ///< radians
@@ -41,6 +46,10 @@ struct CameraView {
 /// extent's centre, "auto" distance fits its sphere (grown to be centred on the target) in the
 /// narrower field of view.
 CameraView resolveCamera(const scene::CameraSettings& settings, const SceneExtent& extent, double aspect);
+
+/// The view from `pose` for an image of `aspect`, with near and far planes holding `extent`'s
+/// sphere.
+CameraView cameraView(const camera::Pose& pose, double fovY, double aspect, const SceneExtent& extent);
 
 /// Everything the renderer needs for the frame at `time`.
 gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, double time);

@@ -1,11 +1,9 @@
 #include "app/render_command.hpp"
 
 #include <chrono>
-#include <exception>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <future>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -13,6 +11,7 @@
 #include "app/frame_setup.hpp"
 #include "app/rotation_spec.hpp"
 #include "app/scene_loading.hpp"
+#include "app/scene_setup.hpp"
 #include "gpu/context.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "gpu/scene_geometry.hpp"
@@ -116,7 +115,7 @@ std::string defaultOutputPath(const std::string& sceneArgument) {
 void runRender(const RenderArgs& args) {
   if (args.posing != "gpu" && args.posing != "cpu")
     throw InputError("--posing '" + args.posing + "': expected gpu or cpu");
-  std::vector<std::pair<std::string, double>> timings;  // each stage's wall time, in order
+  StageTimings timings;
   auto start = Clock::now();
   scene::Scene scene = loadScene(args.scene);
   applyOverrides(scene, args.overrides);
@@ -131,50 +130,13 @@ void runRender(const RenderArgs& args) {
     if (std::filesystem::is_directory(output)) throw std::runtime_error("cannot write " + output + ": it is a directory");
   }
 
-  // The meshes load on a second thread while this one creates the Vulkan instance and device:
-  // on lavapipe each takes tens of milliseconds and neither needs the other. (This way round,
-  // every driver object is made and destroyed on the main thread.) Bad input wins over a
-  // missing device: a mesh error is reported even when the device failed too.
   timings.emplace_back("scene parsing", msSince(start));
-  start = Clock::now();
-  double meshMs = 0.0;
-  std::future<LoadedMeshes> pendingMeshes = std::async(std::launch::async, [&scene, &meshMs] {
-    const auto begin = Clock::now();
-    LoadedMeshes meshes = loadMeshes(scene);
-    meshMs = msSince(begin);
-    return meshes;
-  });
-  std::unique_ptr<gpu::Context> contextOwner;
-  std::exception_ptr contextError;
-  const auto contextStart = Clock::now();
-  try {
-    contextOwner = std::make_unique<gpu::Context>(gpu::contextOptionsFromEnvironment(args.device));
-  } catch (...) {
-    contextError = std::current_exception();
-  }
-  const double contextMs = msSince(contextStart);
-  LoadedMeshes loaded = pendingMeshes.get();
-  if (contextError) std::rethrow_exception(contextError);
-  const gpu::Context& context = *contextOwner;
-  char overlapped[96];
-  std::snprintf(overlapped, sizeof overlapped, "mesh loading | instance and device (%.0f | %.0f)", meshMs, contextMs);
-  timings.emplace_back(overlapped, msSince(start));
-
-  start = Clock::now();
+  const SceneSetup setup = setUpScene(scene, args.device, &timings);
   const double aspect = double(scene.render.width) / double(scene.render.height);
-  const CameraView view = resolveCamera(scene.camera, sceneExtent(scene, loaded.meshes, 0.0), aspect);
-  timings.emplace_back("framing", msSince(start));
+  const CameraView view = resolveCamera(scene.camera, setup.extent, aspect);
 
   start = Clock::now();
-  const gpu::SceneGeometry geometry(context, geometryObjects(scene, loaded));
-  timings.emplace_back("geometry and texture upload", msSince(start));
-  // The meshes and textures now live in GPU buffers: free the host copies before the driver
-  // allocates its targets, so that it reuses memory already touched (see heap_tuning.hpp).
-  const std::vector<std::string> warnings = std::move(loaded.warnings);
-  loaded = LoadedMeshes{};
-
-  start = Clock::now();
-  gpu::OffscreenRenderer renderer(context, geometry, scene.render.width, scene.render.height, scene.render.samples,
+  gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, scene.render.width, scene.render.height, scene.render.samples,
                                   args.posing == "cpu" ? gpu::Posing::Cpu : gpu::Posing::Gpu);
   timings.emplace_back("target, pipelines, shader compile", msSince(start));
 
@@ -195,7 +157,7 @@ void runRender(const RenderArgs& args) {
   timings.emplace_back("writing", msSince(start));
   // Warnings (a missing .mtl or texture) once the picture is written: a failed render says
   // one line, its error.
-  for (const std::string& warning : warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+  for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
   if (args.timings) printTimings(timings);
 }
 

@@ -1,8 +1,13 @@
-# orbit_camera: camera geometry (orbit poses, view and projection), later the arcball,
-# turntable controller, fly-through paths and pose export. math only: no Vulkan, no GLFW.
+# orbit_camera: camera geometry (orbit poses, view and projection), Shoemake's arcball, the
+# orbit/turntable controller with bookmarks, fly-through paths and pose export (COLMAP, NeRF).
+# math only: no Vulkan, no GLFW (checked at build).
 add_library(orbit_camera STATIC
-  camera_geometry.cpp)
+  camera_geometry.cpp
+  arcball.cpp
+  orbit_controller.cpp
+  flythrough_path.cpp
+  pose_export.cpp)
 add_library(orbit::camera ALIAS orbit_camera)
 target_include_directories(orbit_camera PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
-target_link_libraries(orbit_camera PUBLIC orbit::math PRIVATE orbit_warnings)
+target_link_libraries(orbit_camera PUBLIC orbit::math PRIVATE nlohmann_json::nlohmann_json orbit_warnings)
 orbit_forbid_gpu_includes(orbit_camera)

@@ -1,0 +1,33 @@
+#pragma once
+// PNG encoding and writing of one frame on a second thread while the next frame renders: a
+// sequence costs about its draws, not draws plus encoding. At most one frame is in flight, so
+// memory stays at two pictures whatever the length of the sequence.
+
+#include <future>
+#include <string>
+
+#include "image/image.hpp"
+#include "image/png.hpp"
+
+namespace orbit::app {
+
+class FrameWriter {
+ public:
+  explicit FrameWriter(image::PngOptions options) : options_(options) {}
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+  /// Waits for a write still in flight (its error is dropped: finish() is where errors are seen).
+  ~FrameWriter();
+
+  /// Waits for the previous frame (rethrowing its error), then starts encoding `picture` and
+  /// writing it atomically to `path`, and returns.
+  void write(image::Image picture, std::string path);
+  /// Waits for the last frame; rethrows its error.
+  void finish();
+
+ private:
+  image::PngOptions options_;
+  std::future<void> pending_;
+};
+
+}  // namespace orbit::app

@@ -1,0 +1,37 @@
+#pragma once
+// The part every rendering command shares, before its first frame: the scene's meshes loaded on
+// a second thread while this one creates the Vulkan instance and device (on lavapipe each takes
+// tens of milliseconds and neither needs the other; this way round every driver object is made
+// and destroyed on the main thread), the scene's extents measured, and its geometry uploaded.
+// Bad input wins over a missing device: a mesh error is reported even when the device failed.
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/frame_setup.hpp"
+#include "gpu/context.hpp"
+#include "gpu/scene_geometry.hpp"
+#include "scene/scene.hpp"
+
+namespace orbit::app {
+
+/// Wall time per stage, in order, for --timings.
+using StageTimings = std::vector<std::pair<std::string, double>>;
+
+struct SceneSetup {
+  // Destruction order matters: the geometry's buffers before the device that owns them.
+  std::unique_ptr<gpu::Context> context;
+  std::unique_ptr<gpu::SceneGeometry> geometry;
+  SceneExtent extent;  ///< the posed scene at time 0 (framing)
+  SceneExtent swept;   ///< holds the scene at every time (depth range of animated sequences)
+  std::vector<std::string> warnings;  ///< from loading (a missing .mtl or texture), to print once done
+};
+
+/// Loads, measures and uploads `scene` on the device named `device` (empty: the default), and
+/// frees the host copies of the meshes before returning, so that the driver's targets reuse
+/// memory already touched (heap_tuning.hpp). Appends its stages to `timings` when given.
+SceneSetup setUpScene(const scene::Scene& scene, const std::string& device, StageTimings* timings = nullptr);
+
+}  // namespace orbit::app

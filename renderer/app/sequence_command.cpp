@@ -1,0 +1,133 @@
+#include "app/sequence_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <system_error>
+#include <vector>
+
+#include "app/frame_writer.hpp"
+#include "app/pose_files.hpp"
+#include "app/progress.hpp"
+#include "app/rotation_spec.hpp"
+#include "app/scene_loading.hpp"
+#include "app/scene_setup.hpp"
+#include "app/sequence_plan.hpp"
+#include "gpu/offscreen_renderer.hpp"
+#include "image/png.hpp"
+#include "math/error.hpp"
+
+namespace orbit::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Makes the output directory (and its parents) when missing; a file in its place is an error.
+void makeOutputDirectory(const std::string& dir) {
+  if (dir.empty()) throw InputError("-o DIR: an output directory is required");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw std::runtime_error("cannot write frames to " + dir + ": it is not a directory");
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
+}
+
+/// True when `path` holds a complete PNG of the given size.
+bool isWholeFrame(const fs::path& path, std::uint32_t width, std::uint32_t height) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  try {
+    const image::Image picture = image::readPng(path.string());
+    return picture.width == width && picture.height == height;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+/// Removes temporary files that a killed run left for frames in [range.begin, range.end):
+/// ".frame_0007.png.tmp-<pid>-<n>" (image/atomic_file.hpp). Nobody else writes those frames.
+void removeStaleTemporaries(const fs::path& dir, const FrameRange& range) {
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t tmp = name.find(".tmp-");
+    if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos) continue;
+    const std::string target = name.substr(1, tmp - 1);
+    for (std::size_t k = range.begin; k < range.end; ++k)
+      if (target == frameFileName(k)) {
+        fs::remove(entry.path(), ec);
+        break;
+      }
+  }
+}
+
+std::size_t parseFrameCount(const std::string& text) {
+  const double v = parseNumber(text, "--frames");
+  if (v != std::floor(v) || v < 1 || v > 1'000'000)
+    throw InputError("--frames '" + text + "' must be a whole number from 1 to 1000000");
+  return static_cast<std::size_t>(v);
+}
+
+using Planner = std::function<SequencePlan(const scene::Scene&, const SceneExtent&)>;
+
+/// `count` frames, planned by `planner` once the scene's extent is known. Everything that can
+/// be checked without the device (options, the output directory) is checked first.
+void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_t count, const Planner& planner) {
+  const PoseFormats formats = parsePoseFormats(args.poses);
+  const FrameRange range = args.framesRange ? parseFrameRange(*args.framesRange, count) : FrameRange{0, count};
+  makeOutputDirectory(args.output);
+  const SceneSetup setup = setUpScene(scene, args.device);
+  const SequencePlan plan = planner(scene, setup.extent);
+  const fs::path dir(args.output);
+  const std::uint32_t width = scene.render.width, height = scene.render.height;
+
+  std::vector<camera::PosedImage> images;
+  for (std::size_t k = 0; k < plan.frames.size(); ++k) images.push_back({frameFileName(k), plan.frames[k].pose});
+  writePoseFiles(args.output, formats, camera::pinholeIntrinsics(width, height, plan.fovY), images);
+
+  std::vector<std::size_t> todo;
+  if (args.resume) removeStaleTemporaries(dir, range);
+  for (std::size_t k = range.begin; k < range.end; ++k)
+    if (!args.resume || !isWholeFrame(dir / frameFileName(k), width, height)) todo.push_back(k);
+
+  gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,
+                                  gpu::Posing::Gpu);
+  image::PngOptions png;
+  png.alpha = scene.background.a < 1.0f;
+  FrameWriter writer(png);
+  Progress progress(Progress::styleFor(args.quiet), todo.size(), (range.end - range.begin) - todo.size(), args.output);
+  const double aspect = double(width) / double(height);
+  for (const std::size_t k : todo) {
+    const SequenceFrame& frame = plan.frames[k];
+    const CameraView view = cameraView(frame.pose, plan.fovY, aspect, setup.swept);
+    writer.write(renderer.render(frameParams(scene, view, frame.time)), (dir / frameFileName(k)).string());
+    progress.frameDone();
+  }
+  writer.finish();
+  progress.finish();
+  for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+}
+
+}  // namespace
+
+void runTurntable(const SequenceArgs& args) {
+  scene::Scene scene = loadScene(args.scene);
+  applyOverrides(scene, args.overrides);
+  const std::size_t frames = parseFrameCount(args.frames);
+  runSequence(args, scene, frames, [frames](const scene::Scene& s, const SceneExtent& extent) {
+    return turntablePlan(s, extent, frames);
+  });
+}
+
+void runFlythrough(const SequenceArgs& args) {
+  scene::Scene scene = loadScene(args.scene);
+  applyOverrides(scene, args.overrides);
+  const double fps = parseNumber(args.fps, "--fps");
+  // The fly-through does not depend on the meshes: planned before any GPU work.
+  const SequencePlan plan = flythroughPlan(scene, fps, args.interp);
+  runSequence(args, scene, plan.frames.size(), [&plan](const scene::Scene&, const SceneExtent&) { return plan; });
+}
+
+}  // namespace orbit::app

@@ -1,0 +1,93 @@
+#include "app/sequence_plan.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "camera/flythrough_path.hpp"
+#include "math/axis_angle.hpp"
+#include "math/error.hpp"
+#include "math/frame.hpp"
+#include "math/quaternion.hpp"
+
+namespace orbit::app {
+
+SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent, std::size_t frames) {
+  if (frames == 0) throw InputError("a turntable needs at least 1 frame");
+  const double aspect = double(scene.render.width) / double(scene.render.height);
+  const CameraView start = resolveCamera(scene.camera, extent, aspect);
+  // The orbit's target and distance, as resolveCamera chose them.
+  const math::Vec3 center = scene.camera.target.value_or(extent.center);
+  const double distance = glm::length(start.pose.position - center);
+  SequencePlan plan;
+  plan.fovY = start.fovY;
+  const math::Vec3 up = glm::normalize(scene.camera.up);
+  for (std::size_t k = 0; k < frames; ++k) {
+    const double angle = 2.0 * std::numbers::pi * double(k) / double(frames);
+    const math::Quat turn = math::toQuat(math::AxisAngle{up, angle});
+    plan.frames.push_back({0.0, camera::orbitPose(center, distance, math::normalize(math::multiply(turn, start.pose.orientation)))});
+  }
+  return plan;
+}
+
+SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::optional<std::string>& interp) {
+  if (!scene.flythrough) throw InputError("the scene has no \"flythrough\" section to follow");
+  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("--fps must be a positive number");
+  const scene::Flythrough& f = *scene.flythrough;
+  std::vector<camera::Keyframe> keys;
+  for (std::size_t i = 0; i < f.keys.size(); ++i) {
+    const scene::FlythroughKey& k = f.keys[i];
+    camera::Keyframe key;
+    key.time = k.t;
+    key.position = k.position;
+    if (const auto* q = std::get_if<math::Quat>(&k.orientation)) {
+      key.orientation = *q;
+    } else {
+      const math::Vec3 point = std::get<scene::LookAtPoint>(k.orientation).point;
+      if (glm::length(point - k.position) == 0.0)
+        throw InputError("flythrough.keys[" + std::to_string(i) + "].orientation.look_at: the point is the key's own position");
+      key.orientation = math::lookAt(k.position, point, scene.camera.up);
+    }
+    keys.push_back(key);
+  }
+  const camera::FlythroughPath path(std::move(keys), camera::OrientationMethod::parse(interp.value_or(f.interp)),
+                                    camera::parsePositionInterp(f.positionInterp));
+  SequencePlan plan;
+  plan.fovY = scene.camera.fovDeg * std::numbers::pi / 180.0;
+  const double duration = path.endTime() - path.startTime();
+  const auto count = static_cast<std::size_t>(std::floor(duration * fps + 1e-9)) + 1;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double t = path.startTime() + double(k) / fps;
+    plan.frames.push_back({t, path.at(t)});
+  }
+  return plan;
+}
+
+FrameRange parseFrameRange(const std::string& text, std::size_t count) {
+  const std::size_t colon = text.find(':');
+  const auto bad = [&](const std::string& why) {
+    return InputError("--frames-range '" + text + "': " + why);
+  };
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
+    throw bad("expected A:B (frames A to B-1), A: or :B");
+  const auto whole = [&](const std::string& part, std::size_t fallback) -> std::size_t {
+    if (part.empty()) return fallback;
+    if (part.size() > 12 || part.find_first_not_of("0123456789") != std::string::npos)
+      throw bad("'" + part + "' is not a whole number");
+    return static_cast<std::size_t>(std::stoull(part));
+  };
+  FrameRange r;
+  r.begin = whole(text.substr(0, colon), 0);
+  r.end = std::min(whole(text.substr(colon + 1), count), count);
+  if (r.begin >= count) throw bad("starts at or past the end of the sequence's " + std::to_string(count) + " frames");
+  if (r.begin >= r.end) throw bad("is empty");
+  return r;
+}
+
+std::string frameFileName(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04zu.png", index);
+  return name;
+}
+
+}  // namespace orbit::app
