@@ -9,6 +9,7 @@ ORBIT_PACKAGES=(
   libglm-dev libglfw3-dev libtinyobjloader-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev libpng-dev libstb-dev
   python3 python3-scipy
+  parallel colmap
 )
 
 missing=()

@@ -25,12 +25,9 @@ struct ProcessResult {
   std::string out, err;
 };
 
-/// Runs argv[0] with the given arguments. When `stdoutPath` is set, stdout goes to that file
-/// instead of being captured (e.g. /dev/full to make writes fail). `env` entries ("NAME=value")
-/// are added to this process's environment, replacing variables of the same name.
-inline ProcessResult runProcess(const std::vector<std::string>& argv,
-                                const std::optional<std::string>& stdoutPath = std::nullopt,
-                                const std::vector<std::string>& env = {}) {
+/// This process's environment with `env` entries ("NAME=value") added, replacing variables of
+/// the same name.
+inline std::vector<std::string> environmentWith(const std::vector<std::string>& env) {
   std::vector<std::string> environment(env.begin(), env.end());
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string entry(*e);
@@ -39,9 +36,40 @@ inline ProcessResult runProcess(const std::vector<std::string>& argv,
     for (const std::string& added : env) replaced = replaced || added.substr(0, added.find('=')) == name;
     if (!replaced) environment.push_back(entry);
   }
-  std::vector<char*> envp;
-  for (std::string& e : environment) envp.push_back(e.data());
-  envp.push_back(nullptr);
+  return environment;
+}
+
+inline std::vector<char*> pointers(std::vector<std::string>& strings) {
+  std::vector<char*> p;
+  for (std::string& s : strings) p.push_back(s.data());
+  p.push_back(nullptr);
+  return p;
+}
+
+/// Starts argv[0] in the background with stdout and stderr discarded and returns its pid, for
+/// tests that interrupt a process (kill, then waitpid).
+inline pid_t spawnInBackground(std::vector<std::string> argv, const std::vector<std::string>& env = {}) {
+  std::vector<std::string> environment = environmentWith(env);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, pointers(argv).data(),
+                             pointers(environment).data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " + argv[0]);
+  return pid;
+}
+
+/// Runs argv[0] with the given arguments. When `stdoutPath` is set, stdout goes to that file
+/// instead of being captured (e.g. /dev/full to make writes fail). `env` entries ("NAME=value")
+/// are added to this process's environment, replacing variables of the same name.
+inline ProcessResult runProcess(const std::vector<std::string>& argv,
+                                const std::optional<std::string>& stdoutPath = std::nullopt,
+                                const std::vector<std::string>& env = {}) {
+  std::vector<std::string> environment = environmentWith(env);
+  std::vector<char*> envp = pointers(environment);
   std::array<int, 2> outPipe{}, errPipe{};
   if (pipe(outPipe.data()) != 0 || pipe(errPipe.data()) != 0) throw std::runtime_error("pipe failed");
   posix_spawn_file_actions_t actions;
