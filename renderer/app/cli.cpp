@@ -127,6 +127,7 @@ void addSequenceOptions(CLI::App& cmd, SequenceArgs& a) {
                  "Render frames A to B-1 only (A:B, A: or :B), named and posed as in the whole run");
   cmd.add_flag("--resume", a.resume, "Skip frames already written whole");
   cmd.add_flag("-q,--quiet", a.quiet, "No progress bar and no summary line");
+  cmd.add_flag("--timings", a.timings, "Print where the time went, with per-frame medians, on stderr");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <future>
 #include <string>
+#include <vector>
 
 #include "image/image.hpp"
 #include "image/png.hpp"
@@ -24,10 +25,13 @@ class FrameWriter {
   void write(image::Image picture, std::string path);
   /// Waits for the last frame; rethrows its error.
   void finish();
+  /// Encoding plus writing time of each frame written so far, in ms (complete after finish()).
+  const std::vector<double>& frameMs() const { return frameMs_; }
 
  private:
   image::PngOptions options_;
   std::future<void> pending_;
+  std::vector<double> frameMs_;  ///< appended by the one task in flight; read after finish()
 };
 
 }  // namespace orbit::app

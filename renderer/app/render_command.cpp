@@ -56,13 +56,6 @@ std::vector<double> parseList(const std::string& text, const std::string& option
   return values;
 }
 
-void printTimings(const std::vector<std::pair<std::string, double>>& rows) {
-  double total = 0.0;
-  for (const auto& [name, ms] : rows) total += ms;
-  std::fprintf(stderr, "timings (ms):\n");
-  for (const auto& [name, ms] : rows) std::fprintf(stderr, "  %-48s %8.1f\n", name.c_str(), ms);
-  std::fprintf(stderr, "  %-48s %8.1f\n", "total", total);
-}
 
 }  // namespace
 

@@ -18,6 +18,14 @@ double msSince(Clock::time_point start) {
 
 }  // namespace
 
+void printTimings(const StageTimings& rows) {
+  double total = 0.0;
+  for (const auto& [name, ms] : rows) total += ms;
+  std::fprintf(stderr, "timings (ms):\n");
+  for (const auto& [name, ms] : rows) std::fprintf(stderr, "  %-48s %8.1f\n", name.c_str(), ms);
+  std::fprintf(stderr, "  %-48s %8.1f\n", "total", total);
+}
+
 SceneSetup setUpScene(const scene::Scene& scene, const std::string& device, StageTimings* timings) {
   const auto record = [timings](std::string name, double ms) {
     if (timings) timings->emplace_back(std::move(name), ms);

@@ -20,6 +20,9 @@ namespace orbit::app {
 /// Wall time per stage, in order, for --timings.
 using StageTimings = std::vector<std::pair<std::string, double>>;
 
+/// The table --timings prints on stderr: each stage, then their total.
+void printTimings(const StageTimings& timings);
+
 struct SceneSetup {
   // Destruction order matters: the geometry's buffers before the device that owns them.
   std::unique_ptr<gpu::Context> context;

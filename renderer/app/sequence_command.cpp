@@ -1,5 +1,7 @@
 #include "app/sequence_command.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -70,6 +72,46 @@ std::size_t parseFrameCount(const std::string& text) {
   return static_cast<std::size_t>(v);
 }
 
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0;
+}
+
+/// The set-up stages, the first frame (it pays the shaders' first use) and the others, then
+/// the per-frame medians that the sequence benchmark compares: a frame's wall time against its
+/// draw plus readback, with PNG encoding on the second thread.
+void printSequenceTimings(StageTimings stages, const std::vector<gpu::FrameTimings>& frames,
+                          const std::vector<double>& wallMs, const std::vector<double>& encodeMs, double lastWriteMs) {
+  if (!frames.empty()) {
+    stages.emplace_back("first frame (pose, draw, readback)", wallMs.front());
+    double rest = 0.0;
+    for (std::size_t i = 1; i < wallMs.size(); ++i) rest += wallMs[i];
+    stages.emplace_back("other " + std::to_string(frames.size() - 1) + " frames", rest);
+    stages.emplace_back("last frame's PNG encoding and writing", lastWriteMs);
+  }
+  printTimings(stages);
+  if (frames.size() < 2) return;
+  std::vector<double> pose, draw, readback;
+  for (std::size_t i = 1; i < frames.size(); ++i) {
+    pose.push_back(frames[i].poseMs);
+    draw.push_back(frames[i].drawMs);
+    readback.push_back(frames[i].readbackMs);
+  }
+  const double wall = median(std::vector<double>(wallMs.begin() + 1, wallMs.end()));
+  const double drawAndReadback = median(draw) + median(readback);
+  std::fprintf(stderr,
+               "per frame after the first, medians (ms): pose %.1f, draw %.1f, readback %.1f, PNG encoding and "
+               "writing %.1f (second thread); wall %.1f = %.2f x (draw + readback)\n",
+               median(pose), median(draw), median(readback), median(encodeMs), wall,
+               drawAndReadback > 0.0 ? wall / drawAndReadback : 0.0);
+}
+
 using Planner = std::function<SequencePlan(const scene::Scene&, const SceneExtent&)>;
 
 /// `count` frames, planned by `planner` once the scene's extent is known. Everything that can
@@ -78,7 +120,9 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   const PoseFormats formats = parsePoseFormats(args.poses);
   const FrameRange range = args.framesRange ? parseFrameRange(*args.framesRange, count) : FrameRange{0, count};
   makeOutputDirectory(args.output);
-  const SceneSetup setup = setUpScene(scene, args.device);
+  StageTimings stages;
+  auto start = std::chrono::steady_clock::now();
+  const SceneSetup setup = setUpScene(scene, args.device, &stages);
   const SequencePlan plan = planner(scene, setup.extent);
   const fs::path dir(args.output);
   const std::uint32_t width = scene.render.width, height = scene.render.height;
@@ -92,21 +136,32 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   for (std::size_t k = range.begin; k < range.end; ++k)
     if (!args.resume || !isWholeFrame(dir / frameFileName(k), width, height)) todo.push_back(k);
 
+  start = std::chrono::steady_clock::now();
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,
                                   gpu::Posing::Gpu);
+  stages.emplace_back("target, pipelines, shader compile", msSince(start));
   image::PngOptions png;
   png.alpha = scene.background.a < 1.0f;
   FrameWriter writer(png);
   Progress progress(Progress::styleFor(args.quiet), todo.size(), (range.end - range.begin) - todo.size(), args.output);
   const double aspect = double(width) / double(height);
+  std::vector<gpu::FrameTimings> frameTimings;
+  std::vector<double> frameWallMs;  // each frame's whole turn of the loop
   for (const std::size_t k : todo) {
+    start = std::chrono::steady_clock::now();
     const SequenceFrame& frame = plan.frames[k];
     const CameraView view = cameraView(frame.pose, plan.fovY, aspect, setup.swept);
-    writer.write(renderer.render(frameParams(scene, view, frame.time)), (dir / frameFileName(k)).string());
+    gpu::FrameTimings timing;
+    writer.write(renderer.render(frameParams(scene, view, frame.time), &timing), (dir / frameFileName(k)).string());
+    frameTimings.push_back(timing);
+    frameWallMs.push_back(msSince(start));
     progress.frameDone();
   }
+  start = std::chrono::steady_clock::now();
   writer.finish();
+  const double lastWriteMs = msSince(start);
   progress.finish();
+  if (args.timings) printSequenceTimings(stages, frameTimings, frameWallMs, writer.frameMs(), lastWriteMs);
   for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
 }
 

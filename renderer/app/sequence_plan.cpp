@@ -40,6 +40,7 @@ SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::op
     camera::Keyframe key;
     key.time = k.t;
     key.position = k.position;
+    key.longWay = k.longWay;
     if (const auto* q = std::get_if<math::Quat>(&k.orientation)) {
       key.orientation = *q;
     } else {

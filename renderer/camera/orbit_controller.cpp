@@ -23,8 +23,10 @@ TurntableAngles turntableAngles(const math::Quat& orientation, const math::Vec3&
   const math::Quat local = math::multiply(math::conjugate(upFrame(up)), math::normalize(orientation));
   const math::Vec3 back = math::rotate(local, {0.0, 0.0, 1.0});
   TurntableAngles a;
-  a.pitch = std::asin(std::clamp(back.y, -1.0, 1.0));
   const double horizontal = std::hypot(back.x, back.z);
+  // Not asin(back.y): next to a pole, back.y = 1 - (rounding) and asin turns that 1e-16 into
+  // 1e-8 rad of pitch; atan2 keeps full precision there.
+  a.pitch = std::atan2(back.y, horizontal);
   if (horizontal > 1e-9) {
     a.yaw = std::atan2(back.x, back.z);
   } else {

@@ -69,6 +69,8 @@ struct FlythroughKey {
   double t = 0.0;  ///< seconds, strictly increasing over the keys
   math::Vec3 position{0.0, 0.0, 0.0};
   KeyOrientation orientation = math::Quat(1.0, 0.0, 0.0, 0.0);
+  /// "long_way": the segment that ends at this key turns the long way round (camera/flythrough_path.hpp).
+  bool longWay = false;
 };
 
 struct Flythrough {

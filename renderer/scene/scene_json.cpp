@@ -220,7 +220,7 @@ Flythrough parseFlythrough(const json& j, const std::string& path) {
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const std::string p = jsonIndex(kp, i);
     const json& k = keys[i];
-    requireObject(k, p, {"t", "position", "orientation"});
+    requireObject(k, p, {"t", "position", "orientation", "long_way"});
     FlythroughKey key;
     key.t = readNumber(required(k, p, "t", "a time in seconds"), jsonChild(p, "t"));
     if (i > 0 && !(key.t > f.keys.back().t))
@@ -229,6 +229,11 @@ Flythrough parseFlythrough(const json& j, const std::string& path) {
     key.position = readVec3(required(k, p, "position", "[x, y, z]"), jsonChild(p, "position"));
     key.orientation = parseKeyOrientation(required(k, p, "orientation", "a rotation or {\"look_at\": [x, y, z]}"),
                                           jsonChild(p, "orientation"));
+    if (const json* v = find(k, "long_way")) {
+      if (!v->is_boolean()) failAt(jsonChild(p, "long_way"), "must be true or false, got " + describeJson(*v));
+      if (i == 0 && v->get<bool>()) failAt(jsonChild(p, "long_way"), "the first key ends no segment");
+      key.longWay = v->get<bool>();
+    }
     f.keys.push_back(key);
   }
   return f;

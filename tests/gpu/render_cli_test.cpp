@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "subprocess.hpp"
+#include "orbit_process.hpp"
 #include "temp_dir.hpp"
 
 namespace {
@@ -21,22 +21,10 @@ namespace fs = std::filesystem;
 using orbit::testing::ProcessResult;
 using orbit::testing::runProcess;
 
-// Under the sanitizer build, LeakSanitizer would report two 56-byte blocks of lavapipe's global
-// graphics state that become unreachable when the Vulkan loader unloads the driver at
-// vkDestroyInstance (with dlclose disabled they are reachable and nothing is reported). The
-// in-process render tests (orbit_gpu_tests) keep leak checking on for the same code paths.
-const std::vector<std::string> kValidation = {"ORBIT_VALIDATION=1",
-                                              "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"};
+using orbit::testing::readFile;
 
-ProcessResult orbit(std::vector<std::string> args) {
-  args.insert(args.begin(), ORBIT_EXECUTABLE);
-  return runProcess(args, std::nullopt, kValidation);
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+/// `orbit ARGS...` with the validation layer on (orbit_process.hpp).
+ProcessResult orbit(std::vector<std::string> args) { return orbit::testing::runOrbit(std::move(args)); }
 
 void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
@@ -110,12 +98,12 @@ TEST_F(RenderCli, AClosedPipeOrAFullDiskIsAWriteErrorNotASignal) {
   const std::string orbitPath = ORBIT_EXECUTABLE;
   const ProcessResult pipe = runProcess(
       {"/bin/bash", "-c", "'" + orbitPath + "' render --size 1024x1024 -o - | head -c 1 >/dev/null; exit ${PIPESTATUS[0]}"},
-      std::nullopt, kValidation);
+      std::nullopt, orbit::testing::kOrbitEnvironment);
   EXPECT_EQ(pipe.exitStatus, 1) << pipe.err;
   EXPECT_NE(pipe.err.find("cannot write to standard output"), std::string::npos) << pipe.err;
   EXPECT_EQ(pipe.err.find('\n'), pipe.err.size() - 1) << pipe.err;
   const ProcessResult full =
-      runProcess({"/bin/sh", "-c", "exec '" + orbitPath + "' render --size 16x16 -o - >/dev/full"}, std::nullopt, kValidation);
+      runProcess({"/bin/sh", "-c", "exec '" + orbitPath + "' render --size 16x16 -o - >/dev/full"}, std::nullopt, orbit::testing::kOrbitEnvironment);
   EXPECT_EQ(full.exitStatus, 1) << full.err;
   EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
 }

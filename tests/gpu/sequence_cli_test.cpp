@@ -26,7 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "image/png.hpp"
-#include "subprocess.hpp"
+#include "orbit_process.hpp"
 #include "temp_dir.hpp"
 
 namespace {
@@ -35,18 +35,10 @@ namespace fs = std::filesystem;
 using orbit::testing::ProcessResult;
 using orbit::testing::runProcess;
 
-// See render_cli_test.cpp for why leak checking is off in spawned processes.
-const std::vector<std::string> kEnv = {"ORBIT_VALIDATION=1", "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"};
+using orbit::testing::readFile;
 
-ProcessResult orbit(std::vector<std::string> args) {
-  args.insert(args.begin(), ORBIT_EXECUTABLE);
-  return runProcess(args, std::nullopt, kEnv);
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+/// `orbit ARGS...` with the validation layer on (orbit_process.hpp).
+ProcessResult orbit(std::vector<std::string> args) { return orbit::testing::runOrbit(std::move(args)); }
 
 /// Every regular file under `dir` (hidden ones too), by relative path, with its bytes.
 std::map<std::string, std::string> tree(const fs::path& dir) {
@@ -294,7 +286,7 @@ TEST_F(SequenceCli, GnuParallelSplitsTheSequenceOverTwoJobs) {
   const ProcessResult r = runProcess({"/usr/bin/parallel", "--will-cite", "--halt", "now,fail=1", "-j2",
                                       ORBIT_EXECUTABLE, "flythrough", scene().string(), "-o", parallel.string(), "--fps",
                                       "3", "-q", "--frames-range", "{}", ":::", "0:4", "4:"},
-                                     std::nullopt, kEnv);
+                                     std::nullopt, orbit::testing::kOrbitEnvironment);
   ASSERT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(tree(parallel), tree(whole));
@@ -313,7 +305,7 @@ TEST_F(SequenceCli, ResumeAfterAKilledRunFinishesTheSameOutput) {
 
   std::vector<std::string> killed = withOutput(resumed);
   killed.insert(killed.begin(), ORBIT_EXECUTABLE);
-  const pid_t pid = orbit::testing::spawnInBackground(killed, kEnv);
+  const pid_t pid = orbit::testing::spawnInBackground(killed, orbit::testing::kOrbitEnvironment);
   // Kill it without warning once a few frames are out, well before the end.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   std::size_t frames = 0;

@@ -395,7 +395,8 @@ TEST(SceneJson, ValuesAreReadAndDirectionsMadeUnit) {
       "render": {"width": 1, "height": 16384, "samples": 1},
       "flythrough": {"interp": "euler:ZYX", "position_interp": "linear", "keys": [
           {"t": -1, "position": [0, 0, 5], "orientation": {"look_at": [0, 0, 0]}},
-          {"t": 0.5, "position": [0, 0, 6], "orientation": {"euler": {"seq": "zyx", "angles_deg": [0, 0, 90]}}}]}})")),
+          {"t": 0.5, "position": [0, 0, 6], "orientation": {"euler": {"seq": "zyx", "angles_deg": [0, 0, 90]}},
+           "long_way": true}]}})")),
                              "");
   ASSERT_TRUE(s.camera.target.has_value());
   EXPECT_EQ(*s.camera.target, Vec3(1, 2, 3));
@@ -414,6 +415,8 @@ TEST(SceneJson, ValuesAreReadAndDirectionsMadeUnit) {
   EXPECT_EQ(s.render.samples, 1u);
   EXPECT_EQ(s.flythrough->interp, "euler:ZYX");
   EXPECT_EQ(s.flythrough->positionInterp, "linear");
+  EXPECT_FALSE(s.flythrough->keys[0].longWay);
+  EXPECT_TRUE(s.flythrough->keys[1].longWay);
   EXPECT_LT(rotationDiff(std::get<Quat>(s.flythrough->keys[1].orientation), fromAxisAngle(Vec3(1, 0, 0), kPi / 2)),
             1e-15);
 
@@ -483,6 +486,11 @@ TEST(SceneJson, BadScenesNameTheJsonPath) {
     k1["t"] = t1;
     return json{{"keys", {k0, k1}}};
   };
+  const auto longWayAt = [&](int index, const json& value) {
+    json doc = keysAt(0, 1);
+    doc["keys"][index]["long_way"] = value;
+    return doc;
+  };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const struct {
     json doc;
@@ -535,6 +543,8 @@ TEST(SceneJson, BadScenesNameTheJsonPath) {
       {edit("/flythrough", keysAt(1, 1)), "flythrough.keys[1].t: must be greater than the previous key's t (1), got 1"},
       {edit("/flythrough", keysAt(2, 1)), "flythrough.keys[1].t: must be greater than the previous key's t (2), got 1"},
       {edit("/flythrough", {{"keys", {key0}}}), "flythrough.keys: needs at least 2 keys, got 1"},
+      {edit("/flythrough", longWayAt(1, 1)), "flythrough.keys[1].long_way: must be true or false, got 1"},
+      {edit("/flythrough", longWayAt(0, true)), "flythrough.keys[0].long_way: the first key ends no segment"},
       {edit("/flythrough", json::object()), "flythrough.keys: missing"},
       {edit("/flythrough/interp", "lerp"), "flythrough.interp: must be \"slerp\", \"squad\" or \"euler:SEQ\", got \"lerp\""},
       {edit("/flythrough/interp", "euler:xyq"), "flythrough.interp: unknown Euler sequence 'xyq'"},
