@@ -53,6 +53,10 @@ FlythroughPath::FlythroughPath(std::vector<Keyframe> keys, OrientationMethod ori
     if (!std::isfinite(k.time)) throw InputError("fly-through key " + std::to_string(i) + ": time is not finite");
     if (i > 0 && !(k.time > keys_[i - 1].time))
       throw InputError("fly-through key " + std::to_string(i) + ": time must be greater than the previous key's");
+    if (!std::isfinite(k.position.x) || !std::isfinite(k.position.y) || !std::isfinite(k.position.z))
+      throw InputError("fly-through key " + std::to_string(i) + ": position is not finite");
+    if (!math::isFinite(k.orientation) || math::norm(k.orientation) == 0.0)
+      throw InputError("fly-through key " + std::to_string(i) + ": orientation is not a rotation (zero or not finite)");
     k.orientation = math::normalize(k.orientation);
     if (i > 0) {
       k.orientation = math::alignHemisphere(keys_[i - 1].orientation, k.orientation);
@@ -71,10 +75,12 @@ FlythroughPath::FlythroughPath(std::vector<Keyframe> keys, OrientationMethod ori
     const math::Vec3 toPrev = logBetween(q, keys_[i - 1].orientation);
     const double hOut = keys_[i + 1].time - keys_[i].time;
     const double hIn = keys_[i].time - keys_[i - 1].time;
-    // Body angular velocity at the key (half-angle units per second): the mean of the two
-    // one-sided ones. Squad leaves q along toNext + 2 log(q⁻¹ s) per unit u; choosing s so that
-    // this is w·h on each side makes the velocity per second the same on both.
-    const math::Vec3 w = (toNext / hOut - toPrev / hIn) * 0.5;
+    // Body angular velocity at the key (half-angle units per second): the whole turn from the
+    // previous key to the next over the whole time, as Catmull-Rom's tangent is; with uneven
+    // spacing this overshoots far less than the mean of the two one-sided velocities would.
+    // Squad leaves q along toNext + 2 log(q⁻¹ s) per unit u; choosing s so that this is w·h on
+    // each side makes the velocity per second the same on both.
+    const math::Vec3 w = (toNext - toPrev) / (hIn + hOut);
     squadOut_[i] = math::multiply(q, math::exp(pure((w * hOut - toNext) * 0.5)));
     squadIn_[i] = math::multiply(q, math::exp(pure((-w * hIn - toPrev) * 0.5)));
   }
@@ -120,6 +126,9 @@ math::Quat FlythroughPath::orientationIn(std::size_t i, double u) const {
       // b was stored on the hemisphere that makes this arc the wanted one.
       return math::slerp(a, b, u, math::dot(a, b) >= 0.0 ? math::Path::Short : math::Path::Long);
     case OrientationInterp::Squad:
+      // Squad's inner arc between the control points cannot follow a turn of more than 180°:
+      // a segment that ends at a long_way key is slerped the long way instead.
+      if (keys_[i + 1].longWay) return math::slerp(a, b, u, math::Path::Long);
       return math::normalize(math::squad(a, squadOut_[i], squadIn_[i + 1], b, u));
     case OrientationInterp::EulerLerp:
       return math::eulerLerp(math::toEuler(a, orientation_.sequence), math::toEuler(b, orientation_.sequence), u);

@@ -9,13 +9,17 @@
 // Time within a segment is uniform: u = (t - t_i) / (t_{i+1} - t_i). Squad's control points
 // are Shoemake's when the keys are evenly spaced in time; for uneven spacing each key gets an
 // incoming and an outgoing control point so that the angular velocity (per second, not per
-// segment) is still continuous at the key; the first and last key are their own control points.
+// segment) is still continuous at the key, with the velocity at key i taken as the whole turn
+// from key i-1 to key i+1 over their time apart (Catmull-Rom's choice); the first and last key
+// are their own control points. Very uneven spacing still makes squad swing wide in the long
+// segment: it keeps the velocity the short segment needs.
 //
 // Hemispheres: q and -q are one rotation, but slerp and squad follow the arc between the
 // quaternions as stored, so every key is stored on the hemisphere of the one before it (the
 // short way). A key with longWay set is put on the opposite hemisphere instead, so the segment
-// that ends at it turns the long way round (through more than 180°). Euler lerp works on angles
-// and ignores longWay.
+// that ends at it turns the long way round (through more than 180°); under squad that segment is
+// slerped (squad's inner arc cannot follow such a turn), so the velocity is continuous only at
+// the other keys. Euler lerp works on angles and ignores longWay.
 
 #include <span>
 #include <string>
@@ -51,8 +55,8 @@ struct Keyframe {
 
 class FlythroughPath {
  public:
-  /// Throws InputError for fewer than two keys, times that do not increase, or non-finite or
-  /// zero orientations.
+  /// Throws InputError, naming the key, for fewer than two keys, times that do not increase,
+  /// non-finite positions, or non-finite or zero orientations.
   FlythroughPath(std::vector<Keyframe> keys, OrientationMethod orientation = {},
                  PositionInterp position = PositionInterp::CatmullRom);
 

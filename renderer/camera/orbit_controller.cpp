@@ -12,6 +12,8 @@ namespace orbit::camera {
 Pose pose(const Bookmark& bookmark) { return orbitPose(bookmark.target, bookmark.distance, bookmark.orientation); }
 
 Bookmark interpolate(const Bookmark& a, const Bookmark& b, double t) {
+  if (t == 0.0) return a;  // the ends exactly, not to rounding
+  if (t == 1.0) return b;
   Bookmark out;
   out.target = a.target + (b.target - a.target) * t;
   out.distance = std::exp(std::log(a.distance) + (std::log(b.distance) - std::log(a.distance)) * t);
@@ -116,7 +118,7 @@ void OrbitController::pan(double dx, double dy) {
 
 void OrbitController::scroll(double amount) {
   const double d = view_.distance * std::exp(-settings_.zoomRate * amount);
-  if (std::isfinite(d) && d > 0.0) view_.distance = d;
+  view_.distance = std::clamp(std::isfinite(d) ? d : settings_.maxDistance, settings_.minDistance, settings_.maxDistance);
 }
 
 void OrbitController::frameAll(const math::Vec3& center, double radius) {

@@ -38,7 +38,8 @@ Pose pose(const Bookmark& bookmark);
 
 /// The view a fraction t of the way from a to b (t = 0: a, t = 1: b): orientation by slerp the
 /// short way, target linearly, distance geometrically (log-distance linearly, so a fly-to at
-/// constant t-speed zooms at a constant rate). Pure: the basis of smooth "fly to" transitions.
+/// constant t-speed zooms at a constant rate); exactly a at t = 0 and b at t = 1. Pure: the
+/// basis of smooth "fly to" transitions.
 Bookmark interpolate(const Bookmark& a, const Bookmark& b, double t);
 
 enum class OrbitMode { Free, Turntable };
@@ -56,6 +57,10 @@ struct OrbitSettings {
   math::Vec3 up{0.0, 1.0, 0.0};       ///< world up, unit (turntable yaw axis)
   double maxPitch = 1.5533430342749532;  ///< turntable pitch limit, radians (89°), < π/2
   double zoomRate = 0.1;                 ///< distance factor exp(-zoomRate) per scroll unit
+  /// Zoom stops here (> 0): a viewer sets these from the scene's size, so that zooming back out
+  /// from a runaway zoom takes a few notches, not thousands.
+  double minDistance = 1e-6;
+  double maxDistance = 1e9;
 };
 
 class OrbitController {
@@ -77,9 +82,11 @@ class OrbitController {
 
   /// Moves the view by (dx, dy) pixels in the view plane: the scene follows the cursor.
   void pan(double dx, double dy);
-  /// Zooms in for amount > 0, out for amount < 0 (a scroll wheel's notches).
+  /// Zooms in for amount > 0, out for amount < 0 (a scroll wheel's notches), within
+  /// [minDistance, maxDistance].
   void scroll(double amount);
-  /// Looks at the centre of a sphere from the distance that fits it in the view (fitDistance).
+  /// Looks at the centre of a sphere from the distance that fits it in the view (fitDistance);
+  /// a radius <= 0 (an empty scene) is taken as 1.
   void frameAll(const math::Vec3& center, double radius);
 
   Bookmark bookmark() const { return view_; }

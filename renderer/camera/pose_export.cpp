@@ -12,8 +12,9 @@
 namespace orbit::camera {
 namespace {
 
-/// The shortest decimal text that reads back as the same double.
+/// The shortest decimal text that reads back as the same double (-0 written as 0).
 std::string number(double v) {
+  v += 0.0;  // -0 becomes 0: a file a person reads should not say "-0"
   std::array<char, 32> buffer{};
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
   return std::string(buffer.data(), result.ptr);

@@ -1,0 +1,158 @@
+// What the sequence commands plan before any GPU work: a turntable is the scene's camera turned
+// 360°/N per frame about the up axis through the target; a fly-through samples the scene's keys
+// at t0 + k/fps; --frames-range slices, frame names, pose-format names and the progress line.
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "app/pose_files.hpp"
+#include "app/progress.hpp"
+#include "app/sequence_plan.hpp"
+#include "math/error.hpp"
+#include "math/quaternion.hpp"
+#include "scene/default_scene.hpp"
+
+namespace orbit::app {
+namespace {
+
+using math::Vec3;
+
+SceneExtent unitExtent(const Vec3& center) {
+  SceneExtent e;
+  e.center = center;
+  e.radius = 1.0;
+  e.box.add(glm::vec3(center - 1.0));
+  e.box.add(glm::vec3(center + 1.0));
+  return e;
+}
+
+TEST(TurntablePlan, TurnsAboutTheUpAxisThroughTheTargetByEqualSteps) {
+  for (const Vec3 up : {Vec3(0, 1, 0), Vec3(0, 0, 1)}) {
+    scene::Scene s = scene::defaultScene();
+    s.camera.up = up;
+    s.camera.elevationDeg = 25.0;
+    const Vec3 target(0.5, -1.0, 2.0);
+    const SequencePlan plan = turntablePlan(s, unitExtent(target), 8);
+    ASSERT_EQ(plan.frames.size(), 8u);
+    const double aspect = double(s.render.width) / s.render.height;
+    const CameraView first = resolveCamera(s.camera, unitExtent(target), aspect);
+    EXPECT_NEAR(glm::length(plan.frames[0].pose.position - first.pose.position), 0.0, 1e-12);
+    for (std::size_t k = 0; k < 8; ++k) {
+      const camera::Pose& p = plan.frames[k].pose;
+      EXPECT_EQ(plan.frames[k].time, 0.0);
+      // Same distance, same height along up, always facing the target, never rolled.
+      const Vec3 offset = p.position - target;
+      EXPECT_NEAR(glm::length(offset), glm::length(first.pose.position - target), 1e-9);
+      EXPECT_NEAR(glm::dot(offset, up), glm::dot(first.pose.position - target, up), 1e-9);
+      EXPECT_NEAR(glm::length(glm::normalize(-offset) - p.forward()), 0.0, 1e-12);
+      EXPECT_NEAR(glm::dot(p.right(), up), 0.0, 1e-12);
+      // 45° between neighbours, the last one 45° short of the first.
+      const camera::Pose& next = plan.frames[(k + 1) % 8].pose;
+      EXPECT_NEAR(math::angleBetween(p.orientation, next.orientation), std::numbers::pi / 4, 1e-12);
+    }
+  }
+}
+
+TEST(TurntablePlan, PositiveStepsMoveTheCameraCounterClockwiseSeenFromAbove) {
+  scene::Scene s = scene::defaultScene();
+  s.camera.azimuthDeg = 0.0;
+  s.camera.elevationDeg = 0.0;
+  const SequencePlan plan = turntablePlan(s, unitExtent(Vec3(0.0)), 4);
+  // Azimuth 0 is on +Z; a quarter turn about +Y takes +Z to +X (DESIGN.md: positive azimuth
+  // moves toward +X).
+  EXPECT_GT(plan.frames[0].pose.position.z, 0.0);
+  EXPECT_GT(plan.frames[1].pose.position.x, 0.0);
+  EXPECT_NEAR(plan.frames[1].pose.position.z, 0.0, 1e-9);
+  EXPECT_THROW(turntablePlan(s, unitExtent(Vec3(0.0)), 0), InputError);
+}
+
+TEST(FlythroughPlan, SamplesTheKeysAtTheFrameRateFromFirstToLast) {
+  const scene::Scene s = scene::defaultScene();  // keys at t = 0, 2, 4, 6, each looking at the origin
+  ASSERT_TRUE(s.flythrough.has_value());
+  const SequencePlan plan = flythroughPlan(s, 2.0, std::nullopt);
+  ASSERT_EQ(plan.frames.size(), 13u);  // t = 0, 0.5, ..., 6
+  for (std::size_t k = 0; k < plan.frames.size(); ++k) EXPECT_DOUBLE_EQ(plan.frames[k].time, 0.5 * double(k));
+  EXPECT_NEAR(plan.fovY, s.camera.fovDeg * std::numbers::pi / 180.0, 1e-15);
+  // Frames at key times are the keys: at the key's position, looking at the origin.
+  for (const std::size_t k : {0u, 4u, 8u, 12u}) {
+    const scene::FlythroughKey& key = s.flythrough->keys[k / 4];
+    const camera::Pose& p = plan.frames[k].pose;
+    EXPECT_EQ(p.position, key.position);
+    EXPECT_NEAR(glm::length(p.forward() - glm::normalize(-key.position)), 0.0, 1e-12);
+  }
+}
+
+TEST(FlythroughPlan, InterpOptionReplacesTheScenesBetweenKeysOnly) {
+  const scene::Scene s = scene::defaultScene();
+  const SequencePlan slerp = flythroughPlan(s, 4.0, std::string("slerp"));
+  const SequencePlan squad = flythroughPlan(s, 4.0, std::string("squad"));
+  const SequencePlan euler = flythroughPlan(s, 4.0, std::string("euler:zyx"));
+  ASSERT_EQ(slerp.frames.size(), squad.frames.size());
+  double apart = 0.0;
+  for (std::size_t k = 0; k < slerp.frames.size(); ++k) {
+    const double a = math::angleBetween(slerp.frames[k].pose.orientation, squad.frames[k].pose.orientation);
+    const double b = math::angleBetween(slerp.frames[k].pose.orientation, euler.frames[k].pose.orientation);
+    if (k % 8 == 0) {  // key frames
+      EXPECT_LT(a, 1e-12);
+      EXPECT_LT(b, 1e-12);
+    }
+    apart = std::max(apart, a);
+  }
+  EXPECT_GT(apart, 1e-3) << "squad and slerp should differ between the keys";
+  EXPECT_THROW(flythroughPlan(s, 4.0, std::string("lerp")), InputError);
+}
+
+TEST(FlythroughPlan, BadInput) {
+  scene::Scene s = scene::defaultScene();
+  EXPECT_THROW(flythroughPlan(s, 0.0, std::nullopt), InputError);
+  EXPECT_THROW(flythroughPlan(s, -1.0, std::nullopt), InputError);
+  s.flythrough->keys[1].orientation = scene::LookAtPoint{s.flythrough->keys[1].position};
+  EXPECT_THROW(flythroughPlan(s, 1.0, std::nullopt), InputError);
+  s.flythrough.reset();
+  EXPECT_THROW(flythroughPlan(s, 1.0, std::nullopt), InputError);
+}
+
+TEST(FrameRange, HalfOpenSlicesCutToTheSequence) {
+  using Range = std::pair<std::size_t, std::size_t>;
+  const auto range = [](const std::string& text) {
+    const FrameRange r = parseFrameRange(text, 10);
+    return Range(r.begin, r.end);
+  };
+  EXPECT_EQ(range("2:5"), Range(2, 5));
+  EXPECT_EQ(range(":3"), Range(0, 3));
+  EXPECT_EQ(range("7:"), Range(7, 10));
+  EXPECT_EQ(range(":"), Range(0, 10));
+  EXPECT_EQ(range("8:12"), Range(8, 10));  // a job array's last slice
+  for (const char* bad : {"3:2", "4:4", "10:", "12:20", "a:b", "1:2:3", "", "5", "-1:2", "1.5:3", " 1:2"})
+    EXPECT_THROW(parseFrameRange(bad, 10), InputError) << bad;
+}
+
+TEST(FrameNames, FourDigitsAndMoreWhenNeeded) {
+  EXPECT_EQ(frameFileName(0), "frame_0000.png");
+  EXPECT_EQ(frameFileName(42), "frame_0042.png");
+  EXPECT_EQ(frameFileName(12345), "frame_12345.png");
+}
+
+TEST(PoseFormats, NamesAndErrors) {
+  const auto f = [](const std::string& t) {
+    const PoseFormats p = parsePoseFormats(t);
+    return std::pair(p.colmap, p.nerf);
+  };
+  EXPECT_EQ(f("colmap,nerf"), std::pair(true, true));
+  EXPECT_EQ(f("nerf,colmap"), std::pair(true, true));
+  EXPECT_EQ(f("colmap"), std::pair(true, false));
+  EXPECT_EQ(f("nerf"), std::pair(false, true));
+  EXPECT_EQ(f("none"), std::pair(false, false));
+  for (const char* bad : {"", "ply", "colmap,", ",nerf", "COLMAP"}) EXPECT_THROW(parsePoseFormats(bad), InputError) << bad;
+}
+
+TEST(ProgressLine, BarCountsRateAndTimeLeft) {
+  EXPECT_EQ(Progress::line(0, 10, 0.0, 10), "[..........] 0/10 frames");
+  // 4 of 10 in 2 s: 2 frames/s, 6 left take 3 s.
+  EXPECT_EQ(Progress::line(4, 10, 2.0, 10), "[####......] 4/10 frames  2.0 frames/s  3 s left");
+  EXPECT_EQ(Progress::line(10, 10, 4.0, 10), "[##########] 10/10 frames  2.5 frames/s  0 s left");
+}
+
+}  // namespace
+}  // namespace orbit::app
