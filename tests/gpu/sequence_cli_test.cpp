@@ -158,6 +158,23 @@ TEST_F(SequenceCli, TurntableWritesNumberedFramesPosesAndOneSummaryLine) {
   EXPECT_EQ(first.height, 150u);
 }
 
+TEST_F(SequenceCli, OnATerminalAProgressLineIsRedrawnInPlace) {
+  if (!fs::exists("/usr/bin/script")) GTEST_SKIP() << "util-linux's script (for a pseudo-terminal) is not installed";
+  // script(1) runs the command on a pseudo-terminal and copies what it writes to our stdout.
+  const std::string command = std::string("'") + ORBIT_EXECUTABLE + "' turntable '" + scene().string() + "' -o '" +
+                              (dir_ / "tty").string() + "' --frames 4 --size 64x48 --poses none";
+  const ProcessResult r = runProcess({"/usr/bin/script", "-qec", command, "/dev/null"}, std::nullopt,
+                                     orbit::testing::kOrbitEnvironment);
+  ASSERT_EQ(r.exitStatus, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.rfind("\r[", 0), 0u) << r.out;  // drawn from the start, before the first frame
+  EXPECT_NE(r.out.find("0/4 frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("] 4/4 frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("frames/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("s left"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("rendered to"), std::string::npos) << "no summary line on a terminal: " << r.out;
+  EXPECT_EQ(r.out.back(), '\n');  // the line is ended once done
+}
+
 TEST_F(SequenceCli, QuietSaysNothing) {
   const ProcessResult r = orbit({"turntable", scene().string(), "-o", (dir_ / "q").string(), "--frames", "2", "-q",
                                  "--poses", "none"});
