@@ -13,3 +13,6 @@ if(ORBIT_BUILD_BENCH)
 endif()
 find_package(Vulkan 1.2 REQUIRED COMPONENTS glslangValidator)  # libvulkan-dev, glslang-tools
 find_package(Threads REQUIRED)
+find_package(glfw3 3.3 REQUIRED CONFIG)            # libglfw3-dev (the viewer only)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # libimgui-dev, with its GLFW and Vulkan backends

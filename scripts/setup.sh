@@ -7,9 +7,9 @@ ORBIT_PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev libglfw3-dev libtinyobjloader-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libbenchmark-dev libpng-dev libstb-dev
+  libgtest-dev libbenchmark-dev libpng-dev libstb-dev libimgui-dev
   python3 python3-scipy
-  parallel colmap
+  parallel colmap xvfb xauth xdotool
 )
 
 missing=()

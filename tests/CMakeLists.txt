@@ -1,5 +1,4 @@
-# CTest labels (DESIGN.md, "Tests"): unit, gpu, cli, viewer. viewer arrives with the issue that
-# builds the window.
+# CTest labels (DESIGN.md, "Tests"): unit, gpu, cli, viewer.
 include(GoogleTest)
 
 # A GoogleTest binary whose cases become CTest tests carrying `label`.
@@ -13,3 +12,4 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(cli)
 add_subdirectory(gpu)
+add_subdirectory(viewer)

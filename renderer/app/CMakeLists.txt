@@ -1,4 +1,5 @@
 # orbit_app: the `orbit` command (subcommands and CLI parsing); the executable is main.cpp.
+# GLFW and Dear ImGui (the viewer's window and readout) are linked here and nowhere else.
 
 add_library(orbit_app STATIC
   rotation_spec.cpp
@@ -15,12 +16,20 @@ add_library(orbit_app STATIC
   progress.cpp
   frame_writer.cpp
   sequence_command.cpp
+  viewer_input.cpp
+  view_script.cpp
+  readout.cpp
+  window.cpp
+  overlay.cpp
+  view_command.cpp
   heap_tuning.cpp
   cli.cpp)
 target_include_directories(orbit_app PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_app
   PUBLIC orbit::math orbit::camera orbit::scene orbit::image orbit::gpu nlohmann_json::nlohmann_json
-  PRIVATE CLI11::CLI11 orbit_warnings)
+  PRIVATE CLI11::CLI11 glfw PkgConfig::IMGUI orbit_warnings)
 
 add_executable(orbit main.cpp)
 target_link_libraries(orbit PRIVATE orbit_app orbit_warnings)
+# Vulkan structs are written {sType} with the rest zero-initialized, the API's idiom.
+set_source_files_properties(overlay.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)

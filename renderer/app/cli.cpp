@@ -16,6 +16,7 @@
 #include "app/rotation_commands.hpp"
 #include "app/rotation_spec.hpp"
 #include "app/sequence_command.hpp"
+#include "app/view_command.hpp"
 #include "gpu/context.hpp"
 #include "math/error.hpp"
 
@@ -191,6 +192,25 @@ int runCli(int argc, char** argv) {
       "  orbit flythrough scenes/flythrough.json -o fly --fps 24 --interp squad\n"
       "Frames are sampled at t = t0 + k/fps from the first key to the last.");
 
+  ViewArgs view;
+  CLI::App* viewCmd = app.add_subcommand("view", "Open the orbit-camera viewer: a window on Vulkan with arcball input");
+  viewCmd->add_option("SCENE", view.scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
+  addRenderOptions(*viewCmd, view.overrides);
+  viewCmd->add_option("--device", view.device, "Vulkan device: index or part of its name (orbit devices)");
+  viewCmd->add_option("--script", view.script,
+                      "Replay input from FILE: drag X0 Y0 X1 Y1 [left|right|middle] [steps N] [shift], "
+                      "scroll DY, key NAME, wait FRAMES, screenshot PATH, quit");
+  viewCmd->add_flag("--timings", view.timings, "Print the frames drawn and frames/s at the end, on stderr");
+  viewCmd->footer(
+      "Keys and mouse:\n"
+      "  left drag  arcball (Shift: about the nearest camera axis)   right/middle drag  pan\n"
+      "  scroll     zoom        T  turntable/arcball    F  frame all      R  reset\n"
+      "  Space      play/pause the fly-through          1-9  fly to a bookmark, Ctrl+1-9  save one\n"
+      "  E          next Euler sequence in the readout  H  readout on/off  P  screenshot\n"
+      "  Esc, Q     quit\n"
+      "Example:\n"
+      "  orbit view ../shared/models/stanford-bunny.obj --size 1280x720");
+
   RotationArgs rotation;
   CLI::App* rotationCmd = app.add_subcommand(
       "rotation", "Convert a rotation into every form: quaternion, matrix, axis/angle, rotation "
@@ -248,6 +268,7 @@ int runCli(int argc, char** argv) {
     if (renderCmd->parsed()) runRender(render);
     if (turntableCmd->parsed()) runTurntable(turntable);
     if (flythroughCmd->parsed()) runFlythrough(flythrough);
+    if (viewCmd->parsed()) runView(view);
     if (rotationCmd->parsed()) runRotation(rotation);
     if (slerpCmd->parsed()) runSlerp(slerp);
     if (app.got_subcommand("devices")) emit(devicesReport());

@@ -22,6 +22,10 @@ Progress::Progress(Style style, std::size_t total, std::size_t skipped, std::str
   if (style_ == Style::Terminal) std::fprintf(stderr, "\r%s", line(0, total_, 0.0).c_str());
 }
 
+Progress::~Progress() {
+  if (style_ == Style::Terminal && !finished_) std::fprintf(stderr, "\n");
+}
+
 std::string Progress::line(std::size_t done, std::size_t total, double seconds, std::size_t width) {
   const double rate = seconds > 0.0 ? double(done) / seconds : 0.0;
   const std::size_t filled = total ? done * width / total : width;
@@ -49,6 +53,7 @@ void Progress::frameDone() {
 }
 
 void Progress::finish() {
+  finished_ = true;
   const double seconds = secondsSince(start_);
   if (style_ == Style::Terminal) std::fprintf(stderr, "\n");
   if (style_ != Style::Summary) return;

@@ -19,6 +19,10 @@ class Progress {
 
   /// `total` frames to render in this run; `skipped` more were already there (--resume).
   Progress(Style style, std::size_t total, std::size_t skipped, std::string directory);
+  /// A run that fails before finish() ends the terminal line, so its error starts a line.
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
 
   /// One more frame is done.
   void frameDone();
@@ -33,6 +37,7 @@ class Progress {
   std::size_t total_;
   std::size_t skipped_;
   std::size_t done_ = 0;
+  bool finished_ = false;
   std::string directory_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point lastDraw_{};

@@ -124,7 +124,7 @@ void runRender(const RenderArgs& args) {
   }
 
   timings.emplace_back("scene parsing", msSince(start));
-  const SceneSetup setup = setUpScene(scene, args.device, &timings);
+  const SceneSetup setup = setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &timings);
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const CameraView view = resolveCamera(scene.camera, setup.extent, aspect);
 

@@ -26,7 +26,7 @@ void printTimings(const StageTimings& rows) {
   std::fprintf(stderr, "  %-48s %8.1f\n", "total", total);
 }
 
-SceneSetup setUpScene(const scene::Scene& scene, const std::string& device, StageTimings* timings) {
+SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings) {
   const auto record = [timings](std::string name, double ms) {
     if (timings) timings->emplace_back(std::move(name), ms);
   };
@@ -42,7 +42,7 @@ SceneSetup setUpScene(const scene::Scene& scene, const std::string& device, Stag
   std::exception_ptr contextError;
   const auto contextStart = Clock::now();
   try {
-    setup.context = std::make_unique<gpu::Context>(gpu::contextOptionsFromEnvironment(device));
+    setup.context = std::make_unique<gpu::Context>(options);
   } catch (...) {
     contextError = std::current_exception();
   }

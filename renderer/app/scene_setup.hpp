@@ -32,9 +32,10 @@ struct SceneSetup {
   std::vector<std::string> warnings;  ///< from loading (a missing .mtl or texture), to print once done
 };
 
-/// Loads, measures and uploads `scene` on the device named `device` (empty: the default), and
+/// Loads, measures and uploads `scene` on a context made with `options` (the device, and for
+/// the viewer the window's surface), and
 /// frees the host copies of the meshes before returning, so that the driver's targets reuse
 /// memory already touched (heap_tuning.hpp). Appends its stages to `timings` when given.
-SceneSetup setUpScene(const scene::Scene& scene, const std::string& device, StageTimings* timings = nullptr);
+SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings = nullptr);
 
 }  // namespace orbit::app

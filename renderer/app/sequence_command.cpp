@@ -121,8 +121,7 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   const FrameRange range = args.framesRange ? parseFrameRange(*args.framesRange, count) : FrameRange{0, count};
   makeOutputDirectory(args.output);
   StageTimings stages;
-  auto start = std::chrono::steady_clock::now();
-  const SceneSetup setup = setUpScene(scene, args.device, &stages);
+  const SceneSetup setup = setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages);
   const SequencePlan plan = planner(scene, setup.extent);
   const fs::path dir(args.output);
   const std::uint32_t width = scene.render.width, height = scene.render.height;
@@ -136,7 +135,7 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   for (std::size_t k = range.begin; k < range.end; ++k)
     if (!args.resume || !isWholeFrame(dir / frameFileName(k), width, height)) todo.push_back(k);
 
-  start = std::chrono::steady_clock::now();
+  auto start = std::chrono::steady_clock::now();
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,
                                   gpu::Posing::Gpu);
   stages.emplace_back("target, pipelines, shader compile", msSince(start));

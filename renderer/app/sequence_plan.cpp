@@ -30,9 +30,8 @@ SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent,
   return plan;
 }
 
-SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::optional<std::string>& interp) {
+camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<std::string>& interp) {
   if (!scene.flythrough) throw InputError("the scene has no \"flythrough\" section to follow");
-  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("--fps must be a positive number");
   const scene::Flythrough& f = *scene.flythrough;
   std::vector<camera::Keyframe> keys;
   for (std::size_t i = 0; i < f.keys.size(); ++i) {
@@ -51,8 +50,13 @@ SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::op
     }
     keys.push_back(key);
   }
-  const camera::FlythroughPath path(std::move(keys), camera::OrientationMethod::parse(interp.value_or(f.interp)),
-                                    camera::parsePositionInterp(f.positionInterp));
+  return camera::FlythroughPath(std::move(keys), camera::OrientationMethod::parse(interp.value_or(f.interp)),
+                                camera::parsePositionInterp(f.positionInterp));
+}
+
+SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::optional<std::string>& interp) {
+  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("--fps must be a positive number");
+  const camera::FlythroughPath path = scenePath(scene, interp);
   SequencePlan plan;
   plan.fovY = scene.camera.fovDeg * std::numbers::pi / 180.0;
   const double duration = path.endTime() - path.startTime();

@@ -17,6 +17,7 @@
 
 #include "app/frame_setup.hpp"
 #include "camera/camera_geometry.hpp"
+#include "camera/flythrough_path.hpp"
 #include "scene/scene.hpp"
 
 namespace orbit::app {
@@ -38,6 +39,11 @@ SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent,
 /// ("slerp", "squad", "euler:SEQ") when given instead of the scene's. Throws InputError when the
 /// scene has no flythrough section or a look_at key looks at its own position.
 SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::optional<std::string>& interp);
+
+/// The scene's fly-through as a camera path (look_at keys resolved with the camera's up axis),
+/// with `interp` instead of the scene's orientation interpolation when given. Throws
+/// InputError when the scene has none or a look_at key looks at its own position.
+camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<std::string>& interp);
 
 /// A half-open slice [begin, end) of a sequence's frames.
 struct FrameRange {

@@ -1,5 +1,6 @@
 # orbit_gpu: Vulkan (C API behind small RAII owners): context, buffers, commands, compute
-# pipelines, the rotation pass, offscreen images and the raster pass. No window system.
+# pipelines, the rotation pass, offscreen images and the raster pass, and for the viewer the
+# swapchain and presenter (on a surface that app/ creates: no window system here).
 add_library(orbit_gpu STATIC
   vulkan_error.cpp
   instance.cpp
@@ -16,7 +17,9 @@ add_library(orbit_gpu STATIC
   offscreen_target.cpp
   mesh_pipeline.cpp
   scene_geometry.cpp
-  offscreen_renderer.cpp)
+  offscreen_renderer.cpp
+  swapchain.cpp
+  presenter.cpp)
 add_library(orbit::gpu ALIAS orbit_gpu)
 add_dependencies(orbit_gpu orbit_shaders)
 target_include_directories(orbit_gpu PUBLIC "${PROJECT_SOURCE_DIR}/renderer" PRIVATE "${ORBIT_SHADER_DIR}")

@@ -19,9 +19,19 @@ ContextOptions contextOptionsFromEnvironment(const std::string& deviceFlag) {
 }
 
 Context::Context(const ContextOptions& options)
-    : instance_(std::make_unique<Instance>(options.validation)),
+    : instance_(std::make_unique<Instance>(options.validation, options.instanceExtensions)),
       info_(selectDevice(enumerateDevices(instance_->get()), options.device)),
       forceStaging_(options.forceStaging) {
+  if (options.createSurface) {
+    surface_ = options.createSurface(instance_->get());
+    VkBool32 presentable = VK_FALSE;
+    check(vkGetPhysicalDeviceSurfaceSupportKHR(info_.handle, info_.computeQueueFamily, surface_, &presentable),
+          "vkGetPhysicalDeviceSurfaceSupportKHR");
+    if (!presentable) {
+      vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
+      throw GpuError(std::string(info_.name) + " cannot present to this window from its compute and graphics queue");
+    }
+  }
   vkGetPhysicalDeviceProperties(info_.handle, &properties_);
   vkGetPhysicalDeviceMemoryProperties(info_.handle, &memory_);
   std::uint32_t count = 0;
@@ -38,6 +48,11 @@ Context::Context(const ContextOptions& options)
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue;
+  const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+  if (surface_ != VK_NULL_HANDLE) {
+    info.enabledExtensionCount = 1;
+    info.ppEnabledExtensionNames = &swapchain;
+  }
   check(vkCreateDevice(info_.handle, &info, nullptr, &device_), "vkCreateDevice");
   vkGetDeviceQueue(device_, info_.computeQueueFamily, 0, &queue_);
 }
@@ -47,6 +62,7 @@ Context::~Context() {
     vkDeviceWaitIdle(device_);
     vkDestroyDevice(device_, nullptr);
   }
+  if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
 }
 
 }  // namespace orbit::gpu

@@ -1,10 +1,12 @@
 #pragma once
-// The GPU context: instance, the chosen physical device, a logical device and its queue. No
-// window system is involved. Members are declared in destruction order's reverse: the device
+// The GPU context: instance, the chosen physical device, a logical device and its queue, and
+// for the viewer the window's surface (the window system itself stays in app/). Members are declared in destruction order's reverse: the device
 // goes before the instance.
 
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -19,6 +21,11 @@ struct ContextOptions {
   /// Treat device-local memory as if the host could not see it, so that uploads and downloads
   /// go through staging buffers as on a discrete GPU: lets tests run that path on lavapipe.
   bool forceStaging = false;
+  /// For a window (the viewer): instance extensions the window system needs, and a function
+  /// that creates the window's surface once the instance exists. With a surface, the device
+  /// gets VK_KHR_swapchain and its queue must be able to present to the surface.
+  std::vector<std::string> instanceExtensions;
+  std::function<VkSurfaceKHR(VkInstance)> createSurface;
 };
 
 /// Options from the environment: ORBIT_VALIDATION=1 and ORBIT_DEVICE; `deviceFlag`, when not
@@ -43,6 +50,8 @@ class Context {
   bool timestamps() const { return timestampBits_ > 0 && properties_.limits.timestampComputeAndGraphics; }
   const Instance& instance() const { return *instance_; }
   bool forceStaging() const { return forceStaging_; }
+  /// The window's surface, or VK_NULL_HANDLE offscreen.
+  VkSurfaceKHR surface() const { return surface_; }
 
  private:
   std::unique_ptr<Instance> instance_;
@@ -51,6 +60,7 @@ class Context {
   VkPhysicalDeviceMemoryProperties memory_{};
   std::uint32_t timestampBits_ = 0;
   bool forceStaging_ = false;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;  // destroyed in ~Context, after the device
   VkDevice device_ = VK_NULL_HANDLE;  // destroyed in ~Context, before instance_
   VkQueue queue_ = VK_NULL_HANDLE;
 };

@@ -50,7 +50,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Instance::onMessage(VkDebugUtilsMessageSeverityFl
   return VK_FALSE;
 }
 
-Instance::Instance(bool validation) {
+Instance::Instance(bool validation, const std::vector<std::string>& windowExtensions) {
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "orbit";
   app.pEngineName = "orbit";
@@ -67,6 +67,7 @@ Instance::Instance(bool validation) {
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
+  for (const std::string& e : windowExtensions) extensions.push_back(e.c_str());
 
   VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
   info.pApplicationInfo = &app;

@@ -1,9 +1,11 @@
 #pragma once
-// The Vulkan instance, with the Khronos validation layer on request. No window-system
-// extension is asked for: this works with no display at all.
+// The Vulkan instance, with the Khronos validation layer on request. Window-system extensions
+// only when a window asks for them (the viewer): offscreen work needs no display at all.
 
 #include <atomic>
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -15,9 +17,10 @@ bool validationRequestedByEnvironment();
 class Instance {
  public:
   /// Creates a Vulkan 1.2 instance. With `validation`, enables VK_LAYER_KHRONOS_validation and
-  /// routes its warnings and errors to stderr, counting them. Throws GpuError when there is no
+  /// routes its warnings and errors to stderr, counting them. `windowExtensions` are enabled too
+  /// (those glfwGetRequiredInstanceExtensions names). Throws GpuError when there is no
   /// Vulkan driver or the layer is not installed.
-  explicit Instance(bool validation);
+  explicit Instance(bool validation, const std::vector<std::string>& windowExtensions = {});
   ~Instance();
   Instance(const Instance&) = delete;
   Instance& operator=(const Instance&) = delete;

@@ -116,6 +116,16 @@ void OffscreenRenderer::writeFrameUniforms(const FrameParams& frame) {
 }
 
 image::Image OffscreenRenderer::render(const FrameParams& frame, FrameTimings* timings) {
+  draw(frame, timings);
+  const auto start = std::chrono::steady_clock::now();
+  runner_.run([&](VkCommandBuffer cmd) { target_.recordReadback(cmd); });
+  image::Image picture = target_.readback();
+  if (frame.clear.a < 1.0f) image::unpremultiplyAlpha(picture);
+  if (timings) timings->readbackMs = millisecondsSince(start);
+  return picture;
+}
+
+void OffscreenRenderer::draw(const FrameParams& frame, FrameTimings* timings) {
   auto start = std::chrono::steady_clock::now();
   pose(frame.transforms);
   if (timings) timings->poseMs = millisecondsSince(start);
@@ -158,13 +168,6 @@ image::Image OffscreenRenderer::render(const FrameParams& frame, FrameTimings* t
     vkCmdEndRenderPass(cmd);
   });
   if (timings) timings->drawMs = millisecondsSince(start);
-
-  start = std::chrono::steady_clock::now();
-  runner_.run([&](VkCommandBuffer cmd) { target_.recordReadback(cmd); });
-  image::Image picture = target_.readback();
-  if (frame.clear.a < 1.0f) image::unpremultiplyAlpha(picture);
-  if (timings) timings->readbackMs = millisecondsSince(start);
-  return picture;
 }
 
 }  // namespace orbit::gpu

@@ -66,6 +66,13 @@ class OffscreenRenderer {
   /// math::checked) or there are too many lights.
   image::Image render(const FrameParams& frame, FrameTimings* timings = nullptr);
 
+  /// Poses and draws the frame without reading it back: the picture stays in colorImage() (in
+  /// TRANSFER_SRC_OPTIMAL layout), for the viewer to present.
+  void draw(const FrameParams& frame, FrameTimings* timings = nullptr);
+  /// The resolved colour image the last draw() or render() left, and its size.
+  VkImage colorImage() const { return target_.colorImage(); }
+  VkExtent2D extent() const { return target_.extent(); }
+
  private:
   void pose(const std::vector<math::RigidTransform>& transforms);
   void writeFrameUniforms(const FrameParams& frame);

@@ -29,6 +29,8 @@ class OffscreenTarget {
   VkFramebuffer framebuffer() const { return framebuffer_.get(); }
   VkExtent2D extent() const { return extent_; }
   VkSampleCountFlagBits samples() const { return samples_; }
+  /// The single-sample colour image a finished render pass leaves in TRANSFER_SRC_OPTIMAL.
+  VkImage colorImage() const { return color_.get(); }
 
   /// Records, after the render pass has ended, the copy of the resolved colour image into the
   /// readback buffer and the barrier that makes it visible to the host.

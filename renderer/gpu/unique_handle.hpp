@@ -55,5 +55,7 @@ using UniqueImageView = DeviceObject<VkImageView, vkDestroyImageView>;
 using UniqueSampler = DeviceObject<VkSampler, vkDestroySampler>;
 using UniqueRenderPass = DeviceObject<VkRenderPass, vkDestroyRenderPass>;
 using UniqueFramebuffer = DeviceObject<VkFramebuffer, vkDestroyFramebuffer>;
+using UniqueSemaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
+using UniqueSwapchain = DeviceObject<VkSwapchainKHR, vkDestroySwapchainKHR>;
 
 }  // namespace orbit::gpu

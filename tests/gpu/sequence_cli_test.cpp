@@ -348,6 +348,19 @@ TEST_F(SequenceCli, ResumeAfterAKilledRunFinishesTheSameOutput) {
   EXPECT_EQ(tree(resumed), tree(whole));  // hidden temporary files of the killed run included
 }
 
+TEST_F(SequenceCli, AFrameThatCannotBeWrittenIsOneLineAndExitStatus1) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out / "frame_0001.png");  // a directory where frame 1 should go
+  const ProcessResult r = orbit({"turntable", scene().string(), "-o", out.string(), "--frames", "3", "--size", "32x24"});
+  EXPECT_EQ(r.exitStatus, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("frame_0001.png"), std::string::npos) << r.err;
+  // Frame 0 went out whole before the failure; nothing half-written is left.
+  EXPECT_EQ(orbit::image::readPng((out / "frame_0000.png").string()).width, 32u);
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
 TEST_F(SequenceCli, BadInputIsOneLineAndExitStatus2) {
   const std::string s = scene().string();
   const std::string out = (dir_ / "out").string();

@@ -21,7 +21,8 @@ orbit_gtest(orbit_unit_tests unit
   atomic_file_test.cpp
   compare_test.cpp
   frame_setup_test.cpp
-  sequence_plan_test.cpp)
+  sequence_plan_test.cpp
+  viewer_input_test.cpp)
 target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_camera orbit_scene orbit_image orbit_app)
 # Real meshes, when ../shared is beside the checkout; the tests that need them skip otherwise.
 target_compile_definitions(orbit_unit_tests PRIVATE ORBIT_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")

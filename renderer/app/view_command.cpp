@@ -1,0 +1,153 @@
+#include "app/view_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "app/frame_setup.hpp"
+#include "app/overlay.hpp"
+#include "app/readout.hpp"
+#include "app/scene_loading.hpp"
+#include "app/scene_setup.hpp"
+#include "app/sequence_plan.hpp"
+#include "app/view_script.hpp"
+#include "app/viewer_input.hpp"
+#include "app/window.hpp"
+#include "gpu/offscreen_renderer.hpp"
+#include "gpu/presenter.hpp"
+#include "image/atomic_file.hpp"
+#include "image/png.hpp"
+
+namespace orbit::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The scene's camera as the viewer starts from it, framed as `orbit render` frames it.
+camera::Bookmark homeView(const scene::Scene& scene, const SceneExtent& extent, double aspect) {
+  const CameraView view = resolveCamera(scene.camera, extent, aspect);
+  camera::Bookmark home;
+  home.target = scene.camera.target.value_or(extent.center);
+  home.distance = glm::length(view.pose.position - home.target);
+  home.orientation = view.pose.orientation;
+  return home;
+}
+
+/// orbit-view-0001.png, or the first number not taken.
+std::string nextScreenshotName() {
+  for (int i = 1;; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "orbit-view-%04d.png", i);
+    if (!std::filesystem::exists(name)) return name;
+  }
+}
+
+}  // namespace
+
+void runView(const ViewArgs& args) {
+  scene::Scene scene = loadScene(args.scene);
+  applyOverrides(scene, args.overrides);
+  std::optional<ScriptPlayer> player;
+  if (args.script) player.emplace(loadScript(*args.script));
+  std::optional<camera::FlythroughPath> flythrough;
+  if (scene.flythrough) flythrough = scenePath(scene, std::nullopt);
+
+  const GlfwLibrary glfw;
+  const std::string title = "orbit view - " + (args.scene.empty() ? std::string("default scene") : args.scene);
+  Window window(glfw, static_cast<int>(scene.render.width), static_cast<int>(scene.render.height), title);
+  gpu::ContextOptions options = gpu::contextOptionsFromEnvironment(args.device);
+  options.instanceExtensions = glfw.requiredInstanceExtensions();
+  options.createSurface = [&window](VkInstance instance) { return window.createSurface(instance); };
+  const SceneSetup setup = setUpScene(scene, options);
+  const gpu::Context& context = *setup.context;
+
+  VkExtent2D size = window.framebufferSize();
+  while ((size.width == 0 || size.height == 0) && !window.closeRequested()) {
+    window.waitEvents();
+    size = window.framebufferSize();
+  }
+  gpu::Presenter presenter(context, size);
+  const auto makeRenderer = [&](VkExtent2D extent) {
+    return std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, extent.width, extent.height,
+                                                    scene.render.samples);
+  };
+  std::unique_ptr<gpu::OffscreenRenderer> renderer = makeRenderer(presenter.extent());
+  Overlay overlay(window, context, presenter);
+
+  const double fovY = math::radians(scene.camera.fovDeg);
+  ViewerSettings settings;
+  const auto aspectOf = [](VkExtent2D e) { return double(e.width) / double(e.height); };
+  settings.home = homeView(scene, setup.extent, aspectOf(presenter.extent()));
+  settings.orbit.fovY = fovY;
+  settings.orbit.up = glm::normalize(scene.camera.up);
+  settings.orbit.minDistance = setup.extent.radius > 0.0 ? setup.extent.radius * 1e-4 : 1e-6;
+  settings.orbit.maxDistance = setup.extent.radius > 0.0 ? setup.extent.radius * 1e4 : 1e6;
+  settings.center = setup.extent.center;
+  settings.radius = setup.extent.radius > 0.0 ? setup.extent.radius : 1.0;
+  settings.flythrough = flythrough;
+  const auto viewportOf = [](VkExtent2D e) { return camera::Viewport{double(e.width), double(e.height)}; };
+  ViewerInput input(viewportOf(presenter.extent()), settings);
+  if (!player) window.connect(&input);  // a script's input alone, so that its runs repeat exactly
+
+  const auto frame = [&] {
+    const CameraView view = cameraView(input.pose(), fovY, aspectOf(renderer->extent()), setup.swept);
+    return frameParams(scene, view, input.sceneTime());
+  };
+  const auto screenshot = [&](const std::string& path) {
+    image::PngOptions png;
+    png.alpha = scene.background.a < 1.0f;
+    image::writeFileAtomically(path, image::encodePng(renderer->render(frame()), png));
+  };
+
+  bool stale = false;  // the swapchain no longer matches the window
+  std::size_t frames = 0;
+  const auto start = Clock::now();
+  auto last = start;
+  double frameMs = 0.0;
+  while (!input.quitRequested() && !window.closeRequested()) {
+    window.pollEvents();
+    const VkExtent2D now = window.framebufferSize();
+    if (now.width == 0 || now.height == 0) {  // minimized: nothing to draw until restored
+      window.waitEvents();
+      continue;
+    }
+    if (stale || now.width != presenter.extent().width || now.height != presenter.extent().height) {
+      presenter.resize(now);
+      renderer = makeRenderer(presenter.extent());
+      input.setViewport(viewportOf(presenter.extent()));
+      stale = false;
+    }
+    const auto t = Clock::now();
+    const double seconds = std::chrono::duration<double>(t - last).count();
+    last = t;
+    if (player) {
+      player->step(input, screenshot);
+      if (input.quitRequested()) break;
+      input.advance(kScriptFrameSeconds);
+    } else {
+      input.advance(seconds);
+    }
+    if (input.takeScreenshotRequest()) screenshot(nextScreenshotName());
+    const auto drawStart = Clock::now();
+    renderer->draw(frame());
+    ReadoutState readout;
+    readout.orientation = input.pose().orientation;
+    readout.sequence = input.eulerSequence();
+    readout.turntable = input.controller().mode() == camera::OrbitMode::Turntable;
+    readout.playing = input.playing();
+    readout.frameMs = frameMs;
+    overlay.build(input.readoutVisible() ? readoutLines(readout) : std::vector<std::string>{});
+    stale = !presenter.present(renderer->colorImage(), renderer->extent(),
+                               [&overlay](VkCommandBuffer cmd) { overlay.record(cmd); });
+    frameMs = std::chrono::duration<double, std::milli>(Clock::now() - drawStart).count();
+    ++frames;
+  }
+  const double total = std::chrono::duration<double>(Clock::now() - start).count();
+  if (args.timings)
+    std::fprintf(stderr, "orbit: %zu frames in %.2f s (%.1f frames/s)\n", frames, total,
+                 total > 0.0 ? double(frames) / total : 0.0);
+  for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+}
+
+}  // namespace orbit::app

@@ -1,0 +1,193 @@
+#include "gpu/presenter.hpp"
+
+#include <cstdint>
+#include <limits>
+
+#include "gpu/vulkan_error.hpp"
+
+namespace orbit::gpu {
+namespace {
+
+UniqueRenderPass makeOverlayPass(VkDevice device, VkFormat format) {
+  VkAttachmentDescription color{};
+  color.format = format;
+  color.samples = VK_SAMPLE_COUNT_1_BIT;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  color.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  color.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  const VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  subpass.colorAttachmentCount = 1;
+  subpass.pColorAttachments = &ref;
+  // The blit into the image happens before the overlay draws over it.
+  VkSubpassDependency dep{};
+  dep.srcSubpass = VK_SUBPASS_EXTERNAL;
+  dep.dstSubpass = 0;
+  dep.srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  dep.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  info.attachmentCount = 1;
+  info.pAttachments = &color;
+  info.subpassCount = 1;
+  info.pSubpasses = &subpass;
+  info.dependencyCount = 1;
+  info.pDependencies = &dep;
+  VkRenderPass pass = VK_NULL_HANDLE;
+  check(vkCreateRenderPass(device, &info, nullptr, &pass), "vkCreateRenderPass");
+  return UniqueRenderPass(device, pass);
+}
+
+UniqueSemaphore makeSemaphore(VkDevice device) {
+  VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  VkSemaphore s = VK_NULL_HANDLE;
+  check(vkCreateSemaphore(device, &info, nullptr, &s), "vkCreateSemaphore");
+  return UniqueSemaphore(device, s);
+}
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
+                  VkAccessFlags dstAccess, VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
+  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  b.srcAccessMask = srcAccess;
+  b.dstAccessMask = dstAccess;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+}  // namespace
+
+Presenter::Presenter(const Context& context, VkExtent2D size) : context_(&context) {
+  const VkDevice device = context.device();
+  acquired_ = makeSemaphore(device);
+  VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence f = VK_NULL_HANDLE;
+  check(vkCreateFence(device, &fence, nullptr, &f), "vkCreateFence");
+  done_ = UniqueFence(device, f);
+  VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pool.queueFamilyIndex = context.queueFamily();
+  VkCommandPool p = VK_NULL_HANDLE;
+  check(vkCreateCommandPool(device, &pool, nullptr, &p), "vkCreateCommandPool");
+  pool_ = UniqueCommandPool(device, p);
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = p;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  check(vkAllocateCommandBuffers(device, &alloc, &command_), "vkAllocateCommandBuffers");
+  swapchain_ = std::make_unique<Swapchain>(context, size);
+  createTargets();
+}
+
+Presenter::~Presenter() { vkDeviceWaitIdle(context_->device()); }
+
+void Presenter::createTargets() {
+  const VkDevice device = context_->device();
+  framebuffers_.clear();
+  rendered_.clear();
+  overlayPass_ = makeOverlayPass(device, swapchain_->format());
+  for (std::uint32_t i = 0; i < swapchain_->imageCount(); ++i) {
+    const VkImageView view = swapchain_->view(i);
+    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    info.renderPass = overlayPass_.get();
+    info.attachmentCount = 1;
+    info.pAttachments = &view;
+    info.width = swapchain_->extent().width;
+    info.height = swapchain_->extent().height;
+    info.layers = 1;
+    VkFramebuffer fb = VK_NULL_HANDLE;
+    check(vkCreateFramebuffer(device, &info, nullptr, &fb), "vkCreateFramebuffer");
+    framebuffers_.emplace_back(device, fb);
+    rendered_.push_back(makeSemaphore(device));
+  }
+}
+
+void Presenter::resize(VkExtent2D size) {
+  check(vkDeviceWaitIdle(context_->device()), "vkDeviceWaitIdle");
+  framebuffers_.clear();
+  auto next = std::make_unique<Swapchain>(*context_, size, swapchain_->get());
+  swapchain_ = std::move(next);  // the old one, retired by the new, goes now
+  createTargets();
+}
+
+bool Presenter::present(VkImage source, VkExtent2D sourceExtent, const std::function<void(VkCommandBuffer)>& overlay) {
+  const VkDevice device = context_->device();
+  std::uint32_t index = 0;
+  const VkResult acquired = vkAcquireNextImageKHR(device, swapchain_->get(), std::numeric_limits<std::uint64_t>::max(),
+                                                  acquired_.get(), VK_NULL_HANDLE, &index);
+  if (acquired == VK_ERROR_OUT_OF_DATE_KHR) return false;
+  if (acquired != VK_SUBOPTIMAL_KHR) check(acquired, "vkAcquireNextImageKHR");
+
+  check(vkResetCommandBuffer(command_, 0), "vkResetCommandBuffer");
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  check(vkBeginCommandBuffer(command_, &begin), "vkBeginCommandBuffer");
+  const VkImage target = swapchain_->image(index);
+  const VkExtent2D extent = swapchain_->extent();
+  // The source was written by the renderer's earlier submission; make its writes visible here.
+  imageBarrier(command_, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+               VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+               VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+               VK_PIPELINE_STAGE_TRANSFER_BIT);
+  imageBarrier(command_, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+               VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+  VkImageBlit blit{};
+  blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  blit.srcOffsets[1] = {static_cast<std::int32_t>(sourceExtent.width), static_cast<std::int32_t>(sourceExtent.height), 1};
+  blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  blit.dstOffsets[1] = {static_cast<std::int32_t>(extent.width), static_cast<std::int32_t>(extent.height), 1};
+  const bool sameSize = sourceExtent.width == extent.width && sourceExtent.height == extent.height;
+  vkCmdBlitImage(command_, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                 &blit, sameSize ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
+  imageBarrier(command_, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+               VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+               VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT);
+  VkRenderPassBeginInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  pass.renderPass = overlayPass_.get();
+  pass.framebuffer = framebuffers_[index].get();
+  pass.renderArea = {{0, 0}, extent};
+  vkCmdBeginRenderPass(command_, &pass, VK_SUBPASS_CONTENTS_INLINE);
+  if (overlay) overlay(command_);
+  vkCmdEndRenderPass(command_);
+  check(vkEndCommandBuffer(command_), "vkEndCommandBuffer");
+
+  const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  const VkSemaphore rendered = rendered_[index].get();
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.waitSemaphoreCount = 1;
+  const VkSemaphore acquiredSemaphore = acquired_.get();
+  submit.pWaitSemaphores = &acquiredSemaphore;
+  submit.pWaitDstStageMask = &waitStage;
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &command_;
+  submit.signalSemaphoreCount = 1;
+  submit.pSignalSemaphores = &rendered;
+  const VkFence fence = done_.get();
+  check(vkResetFences(device, 1, &fence), "vkResetFences");
+  check(vkQueueSubmit(context_->queue(), 1, &submit, fence), "vkQueueSubmit");
+
+  VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  present.waitSemaphoreCount = 1;
+  present.pWaitSemaphores = &rendered;
+  present.swapchainCount = 1;
+  const VkSwapchainKHR swapchain = swapchain_->get();
+  present.pSwapchains = &swapchain;
+  present.pImageIndices = &index;
+  const VkResult presented = vkQueuePresentKHR(context_->queue(), &present);
+  check(vkWaitForFences(device, 1, &fence, VK_TRUE, std::numeric_limits<std::uint64_t>::max()), "vkWaitForFences");
+  if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR || acquired == VK_SUBOPTIMAL_KHR)
+    return false;
+  check(presented, "vkQueuePresentKHR");
+  return true;
+}
+
+}  // namespace orbit::gpu

@@ -1,0 +1,237 @@
+// `orbit view` under a private Xvfb: a scripted arcball drag gives the picture `orbit render`
+// gives for the orientation DESIGN.md's arcball rule predicts (worked out here, independently of
+// the camera library); the same drag as real X events (xdotool) does the same; a resize storm,
+// unmapping and mapping the window and quitting in the middle of a fly-through neither crash
+// nor wake the validation layer; fly-through screenshots at known times equal `orbit flythrough`
+// frames; bad scripts and a missing display are one-line errors.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "image/compare.hpp"
+#include "image/golden.hpp"
+#include "image/png.hpp"
+#include "orbit_process.hpp"
+#include "temp_dir.hpp"
+#include "xvfb.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using orbit::testing::ProcessResult;
+using orbit::testing::runProcess;
+
+constexpr int kWidth = 320, kHeight = 240;
+const std::string kSize = std::to_string(kWidth) + "x" + std::to_string(kHeight);
+
+class Viewer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!orbit::testing::Xvfb::installed()) GTEST_SKIP() << "Xvfb is not installed (scripts/setup.sh installs it)";
+    xvfb_ = std::make_unique<orbit::testing::Xvfb>();
+    env_ = orbit::testing::kOrbitEnvironment;
+    env_.push_back("DISPLAY=" + xvfb_->display());
+    env_.push_back("XDG_RUNTIME_DIR=" + dir_.string());
+  }
+
+  ProcessResult orbit(std::vector<std::string> args) const {
+    args.insert(args.begin(), ORBIT_EXECUTABLE);
+    return runProcess(args, std::nullopt, env_);
+  }
+
+  fs::path script(const std::string& text) const { return temp_.write("script.txt", text); }
+
+  /// `orbit render` of the default scene at the viewer's size from camera orientation `c`.
+  orbit::image::Image expectedRender(const glm::dquat& c) const {
+    const fs::path out = dir_ / "expected.png";
+    char orientation[160];
+    std::snprintf(orientation, sizeof orientation, "%.17g,%.17g,%.17g,%.17g", c.w, c.x, c.y, c.z);
+    const ProcessResult r = orbit({"render", "--size", kSize, "--orientation", orientation, "-o", out.string()});
+    EXPECT_EQ(r.exitStatus, 0) << r.err;
+    return orbit::image::readPng(out.string());
+  }
+
+  void expectSame(const orbit::image::Image& actual, const fs::path& expectedPath, const std::string& what) const {
+    const auto result = orbit::image::checkAgainstGolden(actual, expectedPath.string(), 8, 0.005,
+                                                         (fs::path(ORBIT_TEST_OUTPUT_DIR) / "viewer").string());
+    EXPECT_TRUE(result.passed) << what << ": " << result.message;
+  }
+
+  orbit::testing::TempDir temp_{"orbit-viewer"};
+  const fs::path& dir_ = temp_.path();
+  std::unique_ptr<orbit::testing::Xvfb> xvfb_;
+  std::vector<std::string> env_;
+};
+
+/// DESIGN.md's arcball rule for a drag from the viewport's centre a quarter of its width to the
+/// right, on the default scene's camera (azimuth 30°, elevation 20°, +Y up: C0 = Ry(30°)·Rx(-20°)):
+/// ball radius min(w, h)/2, p0 = (0, 0, 1), p1 = (dx / r, 0, sqrt(1 - (dx / r)²)),
+/// q = (p0·p1, p0×p1), and the camera turns to C0 · q*.
+glm::dquat predictedAfterQuarterDrag() {
+  const double pi = 3.14159265358979323846;
+  const glm::dquat c0 = glm::angleAxis(30.0 * pi / 180.0, glm::dvec3(0, 1, 0)) *
+                        glm::angleAxis(-20.0 * pi / 180.0, glm::dvec3(1, 0, 0));
+  const double r = std::min(kWidth, kHeight) / 2.0;
+  const glm::dvec3 p0(0, 0, 1);
+  const double x = (kWidth / 4.0) / r;
+  const glm::dvec3 p1(x, 0, std::sqrt(1 - x * x));
+  const glm::dvec3 axis = glm::cross(p0, p1);
+  const glm::dquat q(glm::dot(p0, p1), axis.x, axis.y, axis.z);
+  return glm::normalize(c0 * glm::conjugate(q));
+}
+
+TEST_F(Viewer, ScriptedDragGivesTheArcballRulesPicture) {
+  const fs::path shot = dir_ / "drag.png";
+  const std::string cx = std::to_string(kWidth / 2), cy = std::to_string(kHeight / 2);
+  const std::string to = std::to_string(kWidth / 2 + kWidth / 4);
+  const fs::path s = script("# a quarter-width drag to the right\nwait 2\ndrag " + cx + " " + cy + " " + to + " " + cy +
+                            " steps 8\nwait 1\nscreenshot " + shot.string() + "\nquit\n");
+  const ProcessResult r = orbit({"view", "--size", kSize, "--script", s.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // the validation layer is on and says nothing
+  const orbit::image::Image actual = orbit::image::readPng(shot.string());
+  EXPECT_EQ(actual.width, unsigned(kWidth));
+  expectedRender(predictedAfterQuarterDrag());
+  expectSame(actual, dir_ / "expected.png", "scripted drag");
+  // And the drag did turn the view: the unturned camera gives another picture.
+  const ProcessResult still = orbit({"render", "--size", kSize, "-o", (dir_ / "still.png").string()});
+  ASSERT_EQ(still.exitStatus, 0);
+  const auto d = orbit::image::compareImages(actual, orbit::image::readPng((dir_ / "still.png").string()), 8);
+  EXPECT_GT(d.differingFraction, 0.05);
+}
+
+/// Runs xdotool with `args`; returns its stdout.
+std::string xdotool(const std::vector<std::string>& env, std::vector<std::string> args) {
+  args.insert(args.begin(), "/usr/bin/xdotool");
+  const ProcessResult r = runProcess(args, std::nullopt, env);
+  EXPECT_EQ(r.exitStatus, 0) << r.err;
+  return r.out;
+}
+
+/// Waits up to `seconds` for the process to exit; returns its exit status (-1: killed by us).
+int waitForExit(pid_t pid, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  int status = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -2;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return -1;
+}
+
+TEST_F(Viewer, RealXEventsDragTheSameWay) {
+  if (!fs::exists("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (scripts/setup.sh installs it)";
+  // P writes orbit-view-0001.png into the working directory: run the viewer in ours.
+  const std::string command = "cd '" + dir_.string() + "' && exec '" + ORBIT_EXECUTABLE + "' view --size " + kSize +
+                              " 2> '" + (dir_ / "stderr.txt").string() + "'";
+  const pid_t pid = orbit::testing::spawnInBackground({"/bin/sh", "-c", command}, env_);
+  const std::string id = xdotool(env_, {"search", "--sync", "--name", "orbit view"});
+  const std::string window = id.substr(0, id.find('\n'));
+  ASSERT_FALSE(window.empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // first frames drawn
+  xdotool(env_, {"windowfocus", window});
+  xdotool(env_, {"mousemove", "--window", window, std::to_string(kWidth / 2), std::to_string(kHeight / 2)});
+  xdotool(env_, {"mousedown", "1"});
+  for (int step = 1; step <= 8; ++step)
+    xdotool(env_, {"mousemove", "--window", window, std::to_string(kWidth / 2 + kWidth / 4 * step / 8),
+                   std::to_string(kHeight / 2)});
+  xdotool(env_, {"mouseup", "1"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  xdotool(env_, {"key", "--window", window, "p"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  xdotool(env_, {"key", "--window", window, "q"});
+  ASSERT_EQ(waitForExit(pid, 30.0), 0) << orbit::testing::readFile(dir_ / "stderr.txt");
+  EXPECT_EQ(orbit::testing::readFile(dir_ / "stderr.txt"), "");
+  ASSERT_TRUE(fs::exists(dir_ / "orbit-view-0001.png"));
+  expectedRender(predictedAfterQuarterDrag());
+  expectSame(orbit::image::readPng((dir_ / "orbit-view-0001.png").string()), dir_ / "expected.png", "xdotool drag");
+}
+
+TEST_F(Viewer, SurvivesAResizeStormUnmappingAndQuittingMidFlythrough) {
+  if (!fs::exists("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (scripts/setup.sh installs it)";
+  const std::string command =
+      "exec '" + std::string(ORBIT_EXECUTABLE) + "' view --size " + kSize + " 2> '" + (dir_ / "stderr.txt").string() + "'";
+  const pid_t pid = orbit::testing::spawnInBackground({"/bin/sh", "-c", command}, env_);
+  const std::string id = xdotool(env_, {"search", "--sync", "--name", "orbit view"});
+  const std::string window = id.substr(0, id.find('\n'));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  xdotool(env_, {"windowfocus", window});
+  xdotool(env_, {"key", "--window", window, "space"});  // the default scene's 6 s fly-through
+  for (int i = 0; i < 50; ++i)
+    xdotool(env_, {"windowsize", window, std::to_string(120 + (i * 37) % 500), std::to_string(90 + (i * 53) % 400)});
+  xdotool(env_, {"windowunmap", window});
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  xdotool(env_, {"windowmap", window});
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  xdotool(env_, {"key", "--window", window, "q"});
+  EXPECT_EQ(waitForExit(pid, 30.0), 0) << orbit::testing::readFile(dir_ / "stderr.txt");
+  EXPECT_EQ(orbit::testing::readFile(dir_ / "stderr.txt"), "");
+}
+
+TEST_F(Viewer, FlythroughScreenshotsEqualOrbitFlythroughFrames) {
+  const fs::path a = dir_ / "t0.5.png", b = dir_ / "t1.png";
+  // Each frame of a script is 1/30 s: after 15 and 30 frames the fly-through is at 0.5 and 1 s.
+  const fs::path s = script("key space\nwait 15\nscreenshot " + a.string() + "\nwait 15\nscreenshot " + b.string() +
+                            "\nwait 5\nquit\n");
+  const ProcessResult r = orbit({"view", "--size", kSize, "--script", s.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const fs::path frames = dir_ / "frames";
+  const ProcessResult f = orbit({"flythrough", "--size", kSize, "--fps", "30", "-o", frames.string(), "--frames-range",
+                                 "15:31", "--poses", "none", "-q"});
+  ASSERT_EQ(f.exitStatus, 0) << f.err;
+  expectSame(orbit::image::readPng(a.string()), frames / "frame_0015.png", "t = 0.5 s");
+  expectSame(orbit::image::readPng(b.string()), frames / "frame_0030.png", "t = 1 s");
+  // The two moments differ: the camera did move along the path.
+  const auto d = orbit::image::compareImages(orbit::image::readPng(a.string()), orbit::image::readPng(b.string()), 8);
+  EXPECT_GT(d.differingFraction, 0.05);
+}
+
+TEST_F(Viewer, BadScriptLinesAreNamedBeforeAnyWindowOpens) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"wait 1\n\njump 3\n", ":3: unknown command 'jump'"},
+      {"drag 1 2 3\n", ":1: expected 'drag X0 Y0 X1 Y1"},
+      {"drag 1 2 3 4 steps 0\n", ":1: steps must be a whole number"},
+      {"# fine\nkey f13\n", ":2: unknown key 'f13'"},
+      {"scroll many\n", ":1: DY"},
+      {"wait -1\n", ":1: FRAMES"},
+  };
+  std::vector<std::string> noDisplay = orbit::testing::kOrbitEnvironment;
+  noDisplay.push_back("DISPLAY=");
+  for (const auto& [text, expected] : cases) {
+    const fs::path s = script(text);
+    const ProcessResult r = runProcess({ORBIT_EXECUTABLE, "view", "--script", s.string()}, std::nullopt, noDisplay);
+    EXPECT_EQ(r.exitStatus, 2) << text << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(s.string() + expected), std::string::npos) << r.err;
+  }
+  const ProcessResult missing = runProcess({ORBIT_EXECUTABLE, "view", "--script", (dir_ / "none.txt").string()},
+                                           std::nullopt, noDisplay);
+  EXPECT_EQ(missing.exitStatus, 2);
+}
+
+TEST_F(Viewer, NoDisplayIsAOneLineRuntimeError) {
+  std::vector<std::string> noDisplay = orbit::testing::kOrbitEnvironment;
+  noDisplay.push_back("DISPLAY=");
+  noDisplay.push_back("WAYLAND_DISPLAY=");
+  const ProcessResult r = runProcess({ORBIT_EXECUTABLE, "view"}, std::nullopt, noDisplay);
+  EXPECT_EQ(r.exitStatus, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("cannot open a window"), std::string::npos) << r.err;
+}
+
+}  // namespace
