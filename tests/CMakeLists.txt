@@ -6,6 +6,18 @@ function(orbit_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main orbit_warnings)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
+  # Test files are compiled a few at a time as one (a unity build): GoogleTest, nlohmann-json
+  # and GLM are parsed and instantiated once per batch instead of once per file, which takes
+  # minutes off the two builds of scripts/test.sh. Each file's helpers live in its own named
+  # namespace, so batching cannot make two of them collide.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  # The code under test is built as configured; the tests themselves need no -O2 (nor, under
+  # the sanitizers, which instrument them all the same, -O1).
+  if(ORBIT_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)
+  elseif(CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_MODE PRE_TEST)
 endfunction()
 

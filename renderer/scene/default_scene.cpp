@@ -1,7 +1,5 @@
 #include "scene/default_scene.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include "scene/scene_json.hpp"
 
 namespace orbit::scene {
@@ -46,6 +44,6 @@ constexpr std::string_view kDefaultScene = R"json({
 
 std::string_view defaultSceneJson() { return kDefaultScene; }
 
-Scene defaultScene() { return parseScene(nlohmann::json::parse(kDefaultScene), ""); }
+Scene defaultScene() { return parseSceneText(kDefaultScene, "the built-in default scene", ""); }
 
 }  // namespace orbit::scene

@@ -368,19 +368,22 @@ Scene loadSceneFile(const std::string& path) {
   if (in.bad()) throw InputError(path + ": error while reading the scene file");
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": scene file is empty");
 
+  return parseSceneText(text, path, fs::path(path).parent_path().string());
+}
+
+Scene parseSceneText(std::string_view text, const std::string& name, const std::string& baseDir) {
   StrictDomBuilder builder;
   if (!json::sax_parse(text, &builder)) {
     std::string where;
     if (builder.errorPosition() != std::string::npos && !builder.locatedByLibrary())
-      where = " at " + lineAndColumn(text, builder.errorPosition());
+      where = " at " + lineAndColumn(std::string(text), builder.errorPosition());
     const bool syntax = builder.errorPosition() != std::string::npos;
-    throw InputError(path + ": " + (syntax ? "invalid JSON" + where + ": " : std::string()) + builder.error());
+    throw InputError(name + ": " + (syntax ? "invalid JSON" + where + ": " : std::string()) + builder.error());
   }
-  const std::string baseDir = fs::path(path).parent_path().string();
   try {
     return parseScene(builder.root(), baseDir);
   } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
+    throw InputError(name + ": " + e.what());
   }
 }
 

@@ -32,7 +32,9 @@
 #include <cstdint>
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include <nlohmann/json_fwd.hpp>  // the whole library only where documents are built or read
 
 #include "scene/scene.hpp"
 
@@ -49,6 +51,10 @@ Scene parseScene(const nlohmann::json& doc, const std::string& baseDir);
 /// InputError naming the file when it is missing, a directory, unreadable, empty, not valid JSON
 /// (with line and column), has a duplicate key, or fails parseScene().
 Scene loadSceneFile(const std::string& path);
+
+/// Parses scene JSON text as loadSceneFile() does (duplicate keys refused, syntax errors with
+/// line and column); `name` goes in front of every message, `baseDir` resolves OBJ paths.
+Scene parseSceneText(std::string_view text, const std::string& name, const std::string& baseDir);
 
 /// The OBJ file `objPath` as a scene: one mesh at the origin, unscaled, unrotated and in its own
 /// materials, with the default scene's camera, lights, background and render settings (no

@@ -6,10 +6,11 @@ add_dependencies(orbit_cli_tests orbit)
 
 # The independent oracle: scipy.spatial.transform (Debian's python3-scipy, in /usr/bin/python3).
 find_program(ORBIT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
-# Under the sanitizers each process starts ~20x slower: check a deterministic eighth of the cases.
+# Under the sanitizers each process starts ~20x slower: check a deterministic 32nd of the cases
+# (the numbers are the normal build's to check; this run is for what the sanitizers catch).
 set(oracle_subset "")
 if(ORBIT_SANITIZE)
-  set(oracle_subset --every 8)
+  set(oracle_subset --every 32)
 endif()
 add_test(NAME cli.scipy_oracle
          COMMAND "${ORBIT_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/scipy_oracle.py"

@@ -13,7 +13,7 @@
 #include "rotation_testing.hpp"
 #include "subprocess.hpp"
 
-namespace {
+namespace cli_test {
 
 using nlohmann::json;
 using orbit::testing::ProcessResult;

@@ -11,7 +11,7 @@
 
 #include "subprocess.hpp"
 
-namespace {
+namespace gpu_cli_test {
 
 using orbit::testing::ProcessResult;
 using orbit::testing::runProcess;

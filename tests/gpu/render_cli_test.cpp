@@ -15,7 +15,7 @@
 #include "orbit_process.hpp"
 #include "temp_dir.hpp"
 
-namespace {
+namespace render_cli_test {
 
 namespace fs = std::filesystem;
 using orbit::testing::ProcessResult;

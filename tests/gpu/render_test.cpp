@@ -18,7 +18,7 @@
 #include "scene/scene_json.hpp"
 
 namespace orbit::testing {
-namespace {
+namespace render_test {
 
 namespace fs = std::filesystem;
 using math::Vec3;

@@ -16,7 +16,7 @@
 #include "math/quaternion.hpp"
 #include "math/vertex_transform.hpp"
 
-namespace {
+namespace rotate_test {
 
 using namespace orbit;
 using math::PackedVertex;

@@ -29,7 +29,7 @@
 #include "orbit_process.hpp"
 #include "temp_dir.hpp"
 
-namespace {
+namespace sequence_cli_test {
 
 namespace fs = std::filesystem;
 using orbit::testing::ProcessResult;

@@ -11,7 +11,7 @@
 #include "gpu/rotate_pass.hpp"
 #include "math/vertex_transform.hpp"
 
-namespace {
+namespace staging_test {
 
 using namespace orbit;
 

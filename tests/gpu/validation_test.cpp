@@ -4,7 +4,7 @@
 
 #include "gpu/context.hpp"
 
-namespace {
+namespace validation_test {
 
 TEST(Validation, CountsWhatTheLayerReports) {
   orbit::gpu::ContextOptions options;

@@ -114,7 +114,7 @@ TEST(AtomicFile, ConcurrentWritersNeverMixTheirBytes) {
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"shared.bin"});
 }
 
-namespace {
+namespace atomic_file_test {
 
 /// Runs `f` with file descriptor 1 sent to `target`, then puts stdout back.
 template <typename F>
@@ -133,7 +133,6 @@ void withStdoutTo(const std::string& target, int flags, F&& f) {
   ::close(saved);
 }
 
-}  // namespace
 
 TEST(AtomicFile, DashWritesToStandardOutput) {
   TempDir dir;
@@ -152,3 +151,4 @@ TEST(AtomicFile, DashReportsAFailingStandardOutput) {
   EXPECT_EQ(message, std::string("cannot write to standard output: ") + std::strerror(ENOSPC));
 }
 
+}  // namespace atomic_file_test

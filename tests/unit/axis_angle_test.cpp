@@ -28,7 +28,7 @@
 using namespace orbit::math;
 using namespace orbit::testing;
 
-namespace {
+namespace axis_angle_test {
 
 /// Checks that r rotates the unit axis a onto itself and turns the unit vector p ⊥ a by
 /// `angle` counter-clockwise about a: p·Rp = cos angle and p × Rp = sin angle · a.
@@ -45,7 +45,6 @@ namespace {
          << ", sin·axis off by " << sinErr << ", |Rp| - 1 = " << lengthErr;
 }
 
-}  // namespace
 
 // ---- toQuat(AxisAngle) -----------------------------------------------------------------------
 
@@ -258,7 +257,6 @@ TEST(RotationVector, QAndMinusQGiveTheSameVector) {
 
 // ---- convert.hpp: every pair of representations ----------------------------------------------
 
-namespace {
 
 using Rotation = std::variant<Quat, Mat3, Mat4, AxisAngle, RotationVector, EulerAngles>;
 constexpr std::array<const char*, 6> kRepresentations{"Quat",      "Mat3",           "Mat4",
@@ -316,7 +314,6 @@ const std::array<EulerSequence, 4> kSequences{
     EulerSequence::parse("xyz"), EulerSequence::parse("ZYX"), EulerSequence::parse("zxz"),
     EulerSequence::parse("YXY")};
 
-}  // namespace
 
 // Converting A -> B -> Quat gives the rotation of A -> Quat, for all 30 ordered pairs.
 TEST(Convert, EveryPairOfRepresentationsAgrees) {
@@ -350,3 +347,5 @@ TEST(Convert, EveryRepresentationRotatesLikeItsQuaternion) {
     }
   }
 }
+
+}  // namespace axis_angle_test

@@ -9,7 +9,7 @@
 #include "math/types.hpp"
 
 namespace orbit::camera {
-namespace {
+namespace camera_test {
 
 using math::Vec3;
 using math::Vec4;

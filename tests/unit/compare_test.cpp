@@ -79,7 +79,7 @@ TEST(CompareImages, SizeMismatchAndBadToleranceThrow) {
 
 // ---- checkAgainstGolden ----------------------------------------------------------------------------
 
-namespace {
+namespace compare_test {
 
 /// Golden tests run with ORBIT_UPDATE_GOLDENS unset, whatever the caller's environment says.
 class Golden : public ::testing::Test {
@@ -99,7 +99,6 @@ class Golden : public ::testing::Test {
   std::optional<std::string> saved_;
 };
 
-}  // namespace
 
 TEST_F(Golden, MatchingImagePassesAndWritesNothing) {
   const Image image = opaque(randomImage(20, 10, 13));
@@ -199,3 +198,4 @@ TEST_F(Golden, RejectsBadLimits) {
   EXPECT_THROW(checkAgainstGolden(Image(1, 1), dir_.file("x.png"), 0, -0.1, failures_), orbit::InputError);
 }
 
+}  // namespace compare_test

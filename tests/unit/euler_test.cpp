@@ -13,7 +13,7 @@
 #include "math/interpolation.hpp"
 #include "rotation_testing.hpp"
 
-namespace {
+namespace euler_test {
 
 using namespace orbit::math;
 using orbit::testing::maxAbsDiff;

@@ -22,7 +22,7 @@
 #include "rotation_testing.hpp"
 
 namespace orbit::camera {
-namespace {
+namespace flythrough_path_test {
 
 using math::Quat;
 using math::Vec3;

@@ -9,7 +9,7 @@
 #include "scene/builtin_meshes.hpp"
 
 namespace orbit::app {
-namespace {
+namespace frame_setup_test {
 
 using math::Vec3;
 

@@ -12,7 +12,7 @@
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"
 
-namespace {
+namespace interpolation_test {
 
 using namespace orbit::math;
 using orbit::testing::componentDiff;

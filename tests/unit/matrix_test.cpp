@@ -13,7 +13,7 @@
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"
 
-namespace {
+namespace matrix_test {
 
 using namespace orbit::math;
 using orbit::testing::maxAbsDiff;

@@ -20,7 +20,7 @@
 #include "scene/obj_loader.hpp"
 #include "scene/teapot.hpp"
 
-namespace {
+namespace mesh_test {
 
 using namespace orbit::scene;
 namespace fs = std::filesystem;
@@ -369,7 +369,7 @@ TEST(SharedModels, LoadWithTheCountsOfTheirReadme) {
 }  // namespace
 
 namespace orbit::scene {
-namespace {
+namespace mesh_test {
 
 TEST(MeshClosed, BuiltinsAreClosedAndABrokenCubeIsNot) {
   for (std::string_view name : builtinMeshNames()) EXPECT_TRUE(builtinMesh(name).closed) << name;

@@ -17,7 +17,7 @@
 #include "rotation_testing.hpp"
 
 namespace orbit::camera {
-namespace {
+namespace orbit_controller_test {
 
 using math::Quat;
 using math::Vec3;

@@ -7,7 +7,7 @@
 
 using namespace orbit::testing::images;
 
-namespace {
+namespace png_test {
 
 // ---- the PNG format, from the specification (W3C PNG, 2nd edition; RFC 1950, RFC 1951) --------
 
@@ -190,7 +190,6 @@ void expectEncodesImage(const Bytes& png, const Image& image, bool alpha) {
   EXPECT_EQ(unfilterSub(*raw, image.width * bpp, bpp, image.height), samples(image, alpha));
 }
 
-}  // namespace
 
 // ---- encodePng -----------------------------------------------------------------------------------
 
@@ -399,3 +398,4 @@ TEST(PngDecode, MissingFileAndDirectory) {
             dir.path().string() + " is a directory, not a PNG file");
 }
 
+}  // namespace png_test

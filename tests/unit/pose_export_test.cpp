@@ -19,7 +19,7 @@
 #include "rotation_testing.hpp"
 
 namespace orbit::camera {
-namespace {
+namespace pose_export_test {
 
 using math::Mat3;
 using math::Mat4;

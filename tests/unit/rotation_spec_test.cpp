@@ -10,7 +10,7 @@
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"
 
-namespace {
+namespace rotation_spec_test {
 
 using orbit::InputError;
 using orbit::app::parseNumber;

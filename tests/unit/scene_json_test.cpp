@@ -28,7 +28,7 @@
 #include "scene/rotation_json.hpp"
 #include "scene/scene_json.hpp"
 
-namespace {
+namespace scene_json_test {
 
 using nlohmann::json;
 using orbit::InputError;

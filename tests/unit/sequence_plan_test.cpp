@@ -14,7 +14,7 @@
 #include "scene/default_scene.hpp"
 
 namespace orbit::app {
-namespace {
+namespace sequence_plan_test {
 
 using math::Vec3;
 

@@ -21,7 +21,7 @@
 #include "scene/obj_loader.hpp"
 #include "scene/texture.hpp"
 
-namespace {
+namespace texture_test {
 
 using namespace orbit::scene;
 namespace fs = std::filesystem;

@@ -10,7 +10,7 @@
 #include "math/error.hpp"
 #include "math/vertex_transform.hpp"
 
-namespace {
+namespace vertex_transform_test {
 
 using namespace orbit::math;
 

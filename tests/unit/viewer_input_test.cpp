@@ -14,7 +14,7 @@
 #include "math/quaternion.hpp"
 
 namespace orbit::app {
-namespace {
+namespace viewer_input_test {
 
 using math::Quat;
 using math::Vec3;

@@ -27,7 +27,7 @@
 #include "temp_dir.hpp"
 #include "xvfb.hpp"
 
-namespace {
+namespace viewer_test {
 
 namespace fs = std::filesystem;
 using orbit::testing::ProcessResult;
