@@ -1,9 +1,11 @@
 #include "app/view_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "app/frame_setup.hpp"
 #include "app/overlay.hpp"
@@ -32,6 +34,12 @@ camera::Bookmark homeView(const scene::Scene& scene, const SceneExtent& extent, 
   home.distance = glm::length(view.pose.position - home.target);
   home.orientation = view.pose.orientation;
   return home;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
 }
 
 /// orbit-view-0001.png, or the first number not taken.
@@ -105,6 +113,7 @@ void runView(const ViewArgs& args) {
   const auto start = Clock::now();
   auto last = start;
   double frameMs = 0.0;
+  std::vector<double> drawMs, presentMs;  // per frame, for --timings
   while (!input.quitRequested() && !window.closeRequested()) {
     window.pollEvents();
     const VkExtent2D now = window.framebufferSize();
@@ -131,6 +140,7 @@ void runView(const ViewArgs& args) {
     if (input.takeScreenshotRequest()) screenshot(nextScreenshotName());
     const auto drawStart = Clock::now();
     renderer->draw(frame());
+    const auto drawEnd = Clock::now();
     ReadoutState readout;
     readout.orientation = input.pose().orientation;
     readout.sequence = input.eulerSequence();
@@ -138,15 +148,22 @@ void runView(const ViewArgs& args) {
     readout.playing = input.playing();
     readout.frameMs = frameMs;
     overlay.build(input.readoutVisible() ? readoutLines(readout) : std::vector<std::string>{});
+    const auto presentStart = Clock::now();
     stale = !presenter.present(renderer->colorImage(), renderer->extent(),
                                [&overlay](VkCommandBuffer cmd) { overlay.record(cmd); });
-    frameMs = std::chrono::duration<double, std::milli>(Clock::now() - drawStart).count();
+    const auto end = Clock::now();
+    frameMs = std::chrono::duration<double, std::milli>(end - drawStart).count();
+    drawMs.push_back(std::chrono::duration<double, std::milli>(drawEnd - drawStart).count());
+    presentMs.push_back(std::chrono::duration<double, std::milli>(end - presentStart).count());
     ++frames;
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
-  if (args.timings)
+  if (args.timings) {
     std::fprintf(stderr, "orbit: %zu frames in %.2f s (%.1f frames/s)\n", frames, total,
                  total > 0.0 ? double(frames) / total : 0.0);
+    std::fprintf(stderr, "orbit: per frame, medians (ms): pose and draw %.1f, blit, readout and present %.1f\n",
+                 median(drawMs), median(presentMs));
+  }
   for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
 }
 

@@ -1,5 +1,6 @@
 #include "gpu/offscreen_renderer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <string>
@@ -82,6 +83,11 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
   if (transforms.size() != objects.size())
     throw InputError("a frame needs " + std::to_string(objects.size()) + " object transforms, got " +
                      std::to_string(transforms.size()));
+  const auto same = [](const math::RigidTransform& a, const math::RigidTransform& b) {
+    return a.rotation == b.rotation && a.translation == b.translation && a.scale == b.scale;
+  };
+  if (posedWith_ && std::equal(transforms.begin(), transforms.end(), posedWith_->begin(), posedWith_->end(), same))
+    return;
   if (posing_ == Posing::Gpu) {
     std::vector<GpuTransform> rows;
     rows.reserve(transforms.size());
@@ -91,6 +97,7 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
       rotate_->recordBatched(cmd, geometry_->source(), geometry_->posed(), geometry_->vertices().size(), objects_,
                              static_cast<std::uint32_t>(objects.size()));
     });
+    posedWith_ = transforms;
     return;
   }
   const auto in = geometry_->vertices();
@@ -98,6 +105,7 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
     math::poseVertices(in.subspan(objects[i].firstVertex, objects[i].vertexCount),
                        std::span(cpuPosed_).subspan(objects[i].firstVertex, objects[i].vertexCount), transforms[i]);
   upload(*context_, geometry_->posed(), cpuPosed_.data(), cpuPosed_.size() * sizeof(math::PackedVertex));
+  posedWith_ = transforms;
 }
 
 void OffscreenRenderer::writeFrameUniforms(const FrameParams& frame) {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -88,6 +89,9 @@ class OffscreenRenderer {
   Buffer objects_;                      // GpuTransform per object, read by the rotate pass
   Buffer frameUniforms_;
   std::vector<math::PackedVertex> cpuPosed_;  // Posing::Cpu only
+  /// The transforms the posed buffer holds: a frame with the same ones (a still scene in the
+  /// viewer or a turntable) skips posing.
+  std::optional<std::vector<math::RigidTransform>> posedWith_;
   Texture white_;                        // bound where a draw has no texture
   UniqueSampler sampler_;
   UniqueDescriptorPool pool_;            // frees sets_ with it
