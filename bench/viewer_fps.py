@@ -22,20 +22,6 @@ RESULT = re.compile(r"(\d+) frames in ([\d.]+) s \(([\d.]+) frames/s\)")
 STAGES = re.compile(r"pose and draw ([\d.]+), blit, readout and present ([\d.]+)")
 
 
-def start_xvfb():
-    read_end, write_end = os.pipe()
-    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1920x1080x24",
-                             "-nolisten", "tcp"], pass_fds=(write_end,),
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    os.close(write_end)
-    with os.fdopen(read_end) as f:
-        number = f.readline().strip()
-    if not number:
-        proc.kill()
-        sys.exit("viewer_fps: Xvfb did not start")
-    return proc, ":" + number
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--orbit", default="build/bin/orbit")
@@ -48,7 +34,9 @@ def main():
     scenes = [("default scene", [], 60)]
     if BUNNY.is_file():
         scenes.append(("stanford-bunny.obj", [str(BUNNY)], 40))
-    xvfb, display = start_xvfb()
+    sys.path.insert(0, str(HERE))
+    import render_vs_f3d  # noqa: E402  (its Xvfb start-up)
+    xvfb, display = render_vs_f3d.start_xvfb(1920, 1080)
     try:
         with tempfile.TemporaryDirectory(prefix="viewer_fps.") as tmp:
             script = Path(tmp) / "wait.txt"

@@ -37,10 +37,19 @@ void CommandRunner::record(const std::function<void(VkCommandBuffer)>& record) {
   check(vkEndCommandBuffer(command_), "vkEndCommandBuffer");
 }
 
-void CommandRunner::submitAndWait() {
+void CommandRunner::submitAndWait(const SubmitSemaphores& semaphores) {
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &command_;
+  if (semaphores.wait != VK_NULL_HANDLE) {
+    submit.waitSemaphoreCount = 1;
+    submit.pWaitSemaphores = &semaphores.wait;
+    submit.pWaitDstStageMask = &semaphores.waitStage;
+  }
+  if (semaphores.signal != VK_NULL_HANDLE) {
+    submit.signalSemaphoreCount = 1;
+    submit.pSignalSemaphores = &semaphores.signal;
+  }
   VkFence fence = fence_.get();
   check(vkQueueSubmit(context_->queue(), 1, &submit, fence), "vkQueueSubmit");
   check(vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, std::numeric_limits<std::uint64_t>::max()),

@@ -12,6 +12,14 @@
 
 namespace orbit::gpu {
 
+/// Semaphores a submission waits on (at `waitStage`) and signals, for work that meets the
+/// swapchain; VK_NULL_HANDLE for none.
+struct SubmitSemaphores {
+  VkSemaphore wait = VK_NULL_HANDLE;
+  VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_ALL_COMMANDS_BIT;
+  VkSemaphore signal = VK_NULL_HANDLE;
+};
+
 class CommandRunner {
  public:
   explicit CommandRunner(const Context& context);
@@ -26,7 +34,7 @@ class CommandRunner {
   /// Records the command buffer (replacing what it held) without submitting it.
   void record(const std::function<void(VkCommandBuffer)>& record);
   /// Submits what was recorded last and waits for it; may be called again to rerun it.
-  void submitAndWait();
+  void submitAndWait(const SubmitSemaphores& semaphores = {});
 
  private:
   const Context* context_;

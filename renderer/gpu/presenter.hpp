@@ -12,6 +12,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "gpu/commands.hpp"
 #include "gpu/context.hpp"
 #include "gpu/swapchain.hpp"
 #include "gpu/unique_handle.hpp"
@@ -51,9 +52,7 @@ class Presenter {
   std::vector<UniqueFramebuffer> framebuffers_;
   std::vector<UniqueSemaphore> rendered_;  // one per swapchain image: present waits on it
   UniqueSemaphore acquired_;
-  UniqueFence done_;
-  UniqueCommandPool pool_;  // frees command_ with it
-  VkCommandBuffer command_ = VK_NULL_HANDLE;
+  CommandRunner runner_;
 };
 
 }  // namespace orbit::gpu
