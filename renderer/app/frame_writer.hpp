@@ -25,7 +25,8 @@ class FrameWriter {
   void write(image::Image picture, std::string path);
   /// Waits for the last frame; rethrows its error.
   void finish();
-  /// Encoding plus writing time of each frame written so far, in ms (complete after finish()).
+  /// Encoding plus writing time of each frame, in ms; call after finish() (the frame in flight
+  /// appends to it).
   const std::vector<double>& frameMs() const { return frameMs_; }
 
  private:

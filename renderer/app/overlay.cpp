@@ -14,7 +14,8 @@ void checkResult(VkResult result) { gpu::check(result, "Dear ImGui's Vulkan back
 
 }  // namespace
 
-Overlay::Overlay(const Window& window, const gpu::Context& context, const gpu::Presenter& presenter) {
+Overlay::Overlay(const Window& window, const gpu::Context& context, const gpu::Presenter& presenter)
+    : device_(context.device()) {
   const VkDescriptorPoolSize sizes[1] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}};
   VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
@@ -52,6 +53,7 @@ Overlay::Overlay(const Window& window, const gpu::Context& context, const gpu::P
 }
 
 Overlay::~Overlay() {
+  vkDeviceWaitIdle(device_);  // the backend's pipeline and buffers may still be in use
   ImGui_ImplVulkan_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

@@ -27,6 +27,7 @@ class Overlay {
   void record(VkCommandBuffer cmd) const;
 
  private:
+  VkDevice device_ = VK_NULL_HANDLE;
   gpu::UniqueDescriptorPool pool_;  // outlives the backend's descriptor sets (freed in ~Overlay first)
 };
 

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "app/json_output.hpp"
+#include "app/median.hpp"
 #include "gpu/buffer.hpp"
 #include "gpu/commands.hpp"
 #include "gpu/rotate_pass.hpp"
@@ -18,11 +19,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kBytesPerVertex = 2.0 * sizeof(math::PackedVertex);  // read and written
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
-}
 
 template <class F>
 double seconds(F&& f) {

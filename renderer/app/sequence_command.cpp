@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/frame_writer.hpp"
+#include "app/median.hpp"
 #include "app/pose_files.hpp"
 #include "app/progress.hpp"
 #include "app/rotation_spec.hpp"
@@ -74,13 +75,6 @@ std::size_t parseFrameCount(const std::string& text) {
 
 double msSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0;
 }
 
 /// The set-up stages, the first frame (it pays the shaders' first use) and the others, then

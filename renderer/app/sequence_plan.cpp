@@ -60,7 +60,11 @@ SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::op
   SequencePlan plan;
   plan.fovY = scene.camera.fovDeg * std::numbers::pi / 180.0;
   const double duration = path.endTime() - path.startTime();
-  const auto count = static_cast<std::size_t>(std::floor(duration * fps + 1e-9)) + 1;
+  const double intervals = std::floor(duration * fps + 1e-9);
+  if (!(intervals < 1e6))
+    throw InputError("--fps " + std::to_string(fps) + " over the fly-through's " + std::to_string(duration) +
+                     " s makes more than 1000000 frames");
+  const auto count = static_cast<std::size_t>(intervals) + 1;
   for (std::size_t k = 0; k < count; ++k) {
     const double t = path.startTime() + double(k) / fps;
     plan.frames.push_back({t, path.at(t)});

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/frame_setup.hpp"
+#include "app/median.hpp"
 #include "app/overlay.hpp"
 #include "app/readout.hpp"
 #include "app/scene_loading.hpp"
@@ -36,13 +37,7 @@ camera::Bookmark homeView(const scene::Scene& scene, const SceneExtent& extent, 
   return home;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-/// orbit-view-0001.png, or the first number not taken.
+/// orbit-view-0001.png, or the first number not taken when P is pressed.
 std::string nextScreenshotName() {
   for (int i = 1;; ++i) {
     char name[32];
@@ -75,13 +70,16 @@ void runView(const ViewArgs& args) {
     window.waitEvents();
     size = window.framebufferSize();
   }
+  if (window.closeRequested()) return;  // closed before it was ever shown
   gpu::Presenter presenter(context, size);
   const auto makeRenderer = [&](VkExtent2D extent) {
     return std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, extent.width, extent.height,
                                                     scene.render.samples);
   };
   std::unique_ptr<gpu::OffscreenRenderer> renderer = makeRenderer(presenter.extent());
-  Overlay overlay(window, context, presenter);
+  auto overlay = std::make_unique<Overlay>(window, context, presenter);
+  VkRenderPass overlayPass = presenter.overlayPass();
+  VkExtent2D requested = size;  // what the swapchain was last made for
 
   const double fovY = math::radians(scene.camera.fovDeg);
   ViewerSettings settings;
@@ -121,10 +119,19 @@ void runView(const ViewArgs& args) {
       window.waitEvents();
       continue;
     }
-    if (stale || now.width != presenter.extent().width || now.height != presenter.extent().height) {
-      presenter.resize(now);
+    if (stale || now.width != requested.width || now.height != requested.height) {
+      if (!presenter.resize(now)) {  // minimized meanwhile: wait for the restore
+        window.waitEvents();
+        continue;
+      }
+      requested = now;
       renderer = makeRenderer(presenter.extent());
       input.setViewport(viewportOf(presenter.extent()));
+      if (presenter.overlayPass() != overlayPass) {  // a new format: the readout's pipeline too
+        overlay.reset();
+        overlay = std::make_unique<Overlay>(window, context, presenter);
+        overlayPass = presenter.overlayPass();
+      }
       stale = false;
     }
     const auto t = Clock::now();
@@ -147,14 +154,16 @@ void runView(const ViewArgs& args) {
     readout.turntable = input.controller().mode() == camera::OrbitMode::Turntable;
     readout.playing = input.playing();
     readout.frameMs = frameMs;
-    overlay.build(input.readoutVisible() ? readoutLines(readout) : std::vector<std::string>{});
+    overlay->build(input.readoutVisible() ? readoutLines(readout) : std::vector<std::string>{});
     const auto presentStart = Clock::now();
     stale = !presenter.present(renderer->colorImage(), renderer->extent(),
-                               [&overlay](VkCommandBuffer cmd) { overlay.record(cmd); });
+                               [&overlay](VkCommandBuffer cmd) { overlay->record(cmd); });
     const auto end = Clock::now();
     frameMs = std::chrono::duration<double, std::milli>(end - drawStart).count();
-    drawMs.push_back(std::chrono::duration<double, std::milli>(drawEnd - drawStart).count());
-    presentMs.push_back(std::chrono::duration<double, std::milli>(end - presentStart).count());
+    if (args.timings) {
+      drawMs.push_back(std::chrono::duration<double, std::milli>(drawEnd - drawStart).count());
+      presentMs.push_back(std::chrono::duration<double, std::milli>(end - presentStart).count());
+    }
     ++frames;
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();

@@ -4,8 +4,8 @@
 // (exactly as `orbit render` does), the presenter blits the picture into the swapchain and the
 // readout is drawn on top. Input goes through ViewerInput (viewer_input.hpp), from the window or
 // from a script (view_script.hpp). Screenshots (P, or `screenshot PATH`) are the offscreen
-// picture at the framebuffer's size, without the readout: P writes orbit-view-0001.png onward
-// in the working directory, never replacing a file.
+// picture at the framebuffer's size, without the readout: P writes orbit-view-0001.png, or the
+// first such name not taken, in the working directory.
 
 #include <optional>
 #include <string>

@@ -1,5 +1,6 @@
 #include "app/view_script.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -33,10 +34,15 @@ ScriptCommand parseLine(const std::vector<std::string>& w) {
     const char* usage = "drag X0 Y0 X1 Y1 [left|right|middle] [steps N] [shift]";
     expectCount(5, 9, usage);
     c.kind = ScriptCommand::Kind::Drag;
-    c.x0 = parseNumber(w[1], "X0");
-    c.y0 = parseNumber(w[2], "Y0");
-    c.x1 = parseNumber(w[3], "X1");
-    c.y1 = parseNumber(w[4], "Y1");
+    const auto pixel = [](const std::string& text, const char* what) {
+      const double v = parseNumber(text, what);
+      if (std::abs(v) > 1e6) throw InputError(std::string(what) + " '" + text + "' is not a pixel position (|v| <= 1000000)");
+      return v;
+    };
+    c.x0 = pixel(w[1], "X0");
+    c.y0 = pixel(w[2], "Y0");
+    c.x1 = pixel(w[3], "X1");
+    c.y1 = pixel(w[4], "Y1");
     for (std::size_t i = 5; i < w.size(); ++i) {
       if (w[i] == "left") {
         c.button = MouseButton::Left;
@@ -99,8 +105,8 @@ std::vector<ScriptCommand> parseScript(const std::string& text, const std::strin
   std::size_t number = 0;
   for (std::string line; std::getline(in, line);) {
     ++number;
-    const std::vector<std::string> w = words(line);
-    if (w.empty() || w[0][0] == '#') continue;
+    const std::vector<std::string> w = words(line.substr(0, line.find('#')));  // # starts a comment
+    if (w.empty()) continue;
     try {
       ScriptCommand c = parseLine(w);
       c.line = number;

@@ -10,8 +10,9 @@
 //   wait FRAMES                                               draw FRAMES frames
 //   screenshot PATH                                           the rendered view, as `P` writes it
 //   quit
-// Blank lines and lines starting with # are skipped. Pixel coordinates are window coordinates
-// (x right, y down). While a script runs, each frame advances time by exactly 1/30 s, so that
+// Blank lines are skipped and # starts a comment (so a screenshot PATH can hold neither a space
+// nor a #). Positions are framebuffer pixels, x right, y down (on X11 the same as window
+// coordinates), at most 1000000 in size. While a script runs, each frame advances time by exactly 1/30 s, so that
 // fly-through playback and fly-to transitions land on known times.
 
 #include <cstddef>

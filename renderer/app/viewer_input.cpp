@@ -86,6 +86,7 @@ void ViewerInput::scroll(double notches) {
 void ViewerInput::key(Key key, Modifiers modifiers) {
   if (const auto slot = digit(key)) {
     if (modifiers.control) {
+      leavePlayback();  // the view on screen, which may be the fly-through's
       bookmarks_[*slot] = controller_.bookmark();
     } else if (bookmarks_[*slot]) {
       leavePlayback();

@@ -1,5 +1,7 @@
 #include "app/window.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #define GLFW_INCLUDE_VULKAN
@@ -98,13 +100,18 @@ void Window::onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   } else if (button != GLFW_MOUSE_BUTTON_LEFT) {
     return;
   }
+  if (action == GLFW_PRESS) {  // a press may come before any motion event: start where the cursor is
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(w, &x, &y);
+    onCursor(w, x, y);
+  }
   me->input_->mouseButton(b, action == GLFW_PRESS, modifiers(mods));
 }
 
 void Window::onCursor(GLFWwindow* w, double x, double y) {
-  // Window coordinates to framebuffer pixels (they differ on high-density screens).
   Window* me = self(w);
   if (me->input_ == nullptr) return;
+  // Window coordinates to framebuffer pixels (they differ on high-density screens).
   int ww = 0, wh = 0, fw = 0, fh = 0;
   glfwGetWindowSize(w, &ww, &wh);
   glfwGetFramebufferSize(w, &fw, &fh);

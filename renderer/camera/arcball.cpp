@@ -9,12 +9,10 @@ math::Vec3 ballPoint(const Viewport& viewport, double x, double y) {
   const double radius = std::min(viewport.width, viewport.height) / 2.0;
   const double bx = (x - viewport.width / 2.0) / radius;
   const double by = (viewport.height / 2.0 - y) / radius;  // screen y grows down, ball y up
-  const double r2 = bx * bx + by * by;
-  if (r2 >= 1.0) {
-    const double r = std::sqrt(r2);
-    return {bx / r, by / r, 0.0};
-  }
-  return {bx, by, std::sqrt(1.0 - r2)};
+  if (!std::isfinite(bx) || !std::isfinite(by)) return {0.0, 0.0, 1.0};  // no position: the centre
+  const double r = std::hypot(bx, by);  // no overflow for far-away points
+  if (r >= 1.0) return {bx / r, by / r, 0.0};
+  return {bx, by, std::sqrt((1.0 - r) * (1.0 + r))};
 }
 
 math::Quat arcRotation(const math::Vec3& from, const math::Vec3& to) {

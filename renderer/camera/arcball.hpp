@@ -28,7 +28,8 @@ struct Viewport {
 
 /// The point on the unit ball under pixel (x, y) of `viewport`: (x, y) relative to the centre,
 /// divided by the radius min(width, height) / 2, y flipped to point up, z = sqrt(1 - x² - y²);
-/// outside the ball the point is pulled to the rim (z = 0). Always unit length.
+/// outside the ball the point is pulled to the rim (z = 0). Always unit length; a non-finite
+/// position maps to the centre (0, 0, 1).
 math::Vec3 ballPoint(const Viewport& viewport, double x, double y);
 
 /// The drag rotation (p0·p1, p0×p1) between two unit ball points: about p0×p1 by twice the

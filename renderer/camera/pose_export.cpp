@@ -97,7 +97,8 @@ std::string nerfTransformsJson(const Intrinsics& k, std::span<const PosedImage> 
   for (const PosedImage& image : images) {
     const math::Mat4 m = nerfTransform(image.pose);
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-    for (int r = 0; r < 4; ++r) rows.push_back({m[0][r], m[1][r], m[2][r], m[3][r]});  // GLM: m[column][row]
+    // GLM is m[column][row]; + 0.0 turns -0 into 0, as number() does for COLMAP's files.
+    for (int r = 0; r < 4; ++r) rows.push_back({m[0][r] + 0.0, m[1][r] + 0.0, m[2][r] + 0.0, m[3][r] + 0.0});
     frames.push_back({{"file_path", image.fileName}, {"transform_matrix", rows}});
   }
   j["frames"] = frames;

@@ -1,6 +1,7 @@
 #include "gpu/context.hpp"
 
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "gpu/vulkan_error.hpp"
@@ -23,14 +24,20 @@ Context::Context(const ContextOptions& options)
       info_(selectDevice(enumerateDevices(instance_->get()), options.device)),
       forceStaging_(options.forceStaging) {
   if (options.createSurface) {
-    surface_ = options.createSurface(instance_->get());
+    surface_ = UniqueSurface(instance_->get(), options.createSurface(instance_->get()));
     VkBool32 presentable = VK_FALSE;
-    check(vkGetPhysicalDeviceSurfaceSupportKHR(info_.handle, info_.computeQueueFamily, surface_, &presentable),
+    check(vkGetPhysicalDeviceSurfaceSupportKHR(info_.handle, info_.computeQueueFamily, surface_.get(), &presentable),
           "vkGetPhysicalDeviceSurfaceSupportKHR");
-    if (!presentable) {
-      vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
+    if (!presentable)
       throw GpuError(std::string(info_.name) + " cannot present to this window from its compute and graphics queue");
-    }
+    std::uint32_t n = 0;
+    vkEnumerateDeviceExtensionProperties(info_.handle, nullptr, &n, nullptr);
+    std::vector<VkExtensionProperties> extensions(n);
+    vkEnumerateDeviceExtensionProperties(info_.handle, nullptr, &n, extensions.data());
+    bool swapchain = false;
+    for (const VkExtensionProperties& e : extensions)
+      swapchain = swapchain || std::strcmp(e.extensionName, VK_KHR_SWAPCHAIN_EXTENSION_NAME) == 0;
+    if (!swapchain) throw GpuError(std::string(info_.name) + " has no swapchain support (VK_KHR_swapchain)");
   }
   vkGetPhysicalDeviceProperties(info_.handle, &properties_);
   vkGetPhysicalDeviceMemoryProperties(info_.handle, &memory_);
@@ -49,7 +56,7 @@ Context::Context(const ContextOptions& options)
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue;
   const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
-  if (surface_ != VK_NULL_HANDLE) {
+  if (surface_.get() != VK_NULL_HANDLE) {
     info.enabledExtensionCount = 1;
     info.ppEnabledExtensionNames = &swapchain;
   }
@@ -62,7 +69,6 @@ Context::~Context() {
     vkDeviceWaitIdle(device_);
     vkDestroyDevice(device_, nullptr);
   }
-  if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
 }
 
 }  // namespace orbit::gpu

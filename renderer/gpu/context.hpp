@@ -12,6 +12,7 @@
 
 #include "gpu/instance.hpp"
 #include "gpu/physical_device.hpp"
+#include "gpu/unique_handle.hpp"
 
 namespace orbit::gpu {
 
@@ -51,7 +52,7 @@ class Context {
   const Instance& instance() const { return *instance_; }
   bool forceStaging() const { return forceStaging_; }
   /// The window's surface, or VK_NULL_HANDLE offscreen.
-  VkSurfaceKHR surface() const { return surface_; }
+  VkSurfaceKHR surface() const { return surface_.get(); }
 
  private:
   std::unique_ptr<Instance> instance_;
@@ -60,7 +61,7 @@ class Context {
   VkPhysicalDeviceMemoryProperties memory_{};
   std::uint32_t timestampBits_ = 0;
   bool forceStaging_ = false;
-  VkSurfaceKHR surface_ = VK_NULL_HANDLE;  // destroyed in ~Context, after the device
+  UniqueSurface surface_;             // after instance_: destroyed before it, and after the device
   VkDevice device_ = VK_NULL_HANDLE;  // destroyed in ~Context, before instance_
   VkQueue queue_ = VK_NULL_HANDLE;
 };

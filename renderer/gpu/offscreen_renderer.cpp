@@ -88,6 +88,7 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
   };
   if (posedWith_ && std::equal(transforms.begin(), transforms.end(), posedWith_->begin(), posedWith_->end(), same))
     return;
+  posedWith_.reset();  // until the new posing has completed
   if (posing_ == Posing::Gpu) {
     std::vector<GpuTransform> rows;
     rows.reserve(transforms.size());

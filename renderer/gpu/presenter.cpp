@@ -65,7 +65,10 @@ void Presenter::createTargets() {
   const VkDevice device = context_->device();
   framebuffers_.clear();
   rendered_.clear();
-  overlayPass_ = makeOverlayPass(device, swapchain_->format());
+  if (!overlayPass_ || overlayFormat_ != swapchain_->format()) {
+    overlayPass_ = makeOverlayPass(device, swapchain_->format());
+    overlayFormat_ = swapchain_->format();
+  }
   for (std::uint32_t i = 0; i < swapchain_->imageCount(); ++i) {
     const VkImageView view = swapchain_->view(i);
     VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
@@ -82,12 +85,14 @@ void Presenter::createTargets() {
   }
 }
 
-void Presenter::resize(VkExtent2D size) {
+bool Presenter::resize(VkExtent2D size) {
   check(vkDeviceWaitIdle(context_->device()), "vkDeviceWaitIdle");
-  framebuffers_.clear();
+  if (!Swapchain::hasArea(*context_)) return false;
   auto next = std::make_unique<Swapchain>(*context_, size, swapchain_->get());
+  framebuffers_.clear();         // they name the old swapchain's views
   swapchain_ = std::move(next);  // the old one, retired by the new, goes now
   createTargets();
+  return true;
 }
 
 bool Presenter::present(VkImage source, VkExtent2D sourceExtent, const std::function<void(VkCommandBuffer)>& overlay) {

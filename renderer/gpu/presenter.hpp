@@ -27,12 +27,14 @@ class Presenter {
   Presenter& operator=(const Presenter&) = delete;
   ~Presenter();
 
-  /// Recreates the swapchain (and the overlay's framebuffers) for a framebuffer of `size`,
-  /// which must not be empty (a minimized window waits instead).
-  void resize(VkExtent2D size);
+  /// Recreates the swapchain (and the overlay's framebuffers) for a framebuffer of `size`.
+  /// Returns false, changing nothing, when the surface has no area now (the window was
+  /// minimized meanwhile): the caller waits and tries again.
+  bool resize(VkExtent2D size);
 
   /// The overlay's render pass: one colour attachment in the swapchain's format, loaded (the
-  /// blitted picture is kept) and left ready to present.
+  /// blitted picture is kept) and left ready to present. Kept across resizes; a new one (and
+  /// so a new handle) only when the swapchain's format changes.
   VkRenderPass overlayPass() const { return overlayPass_.get(); }
   std::uint32_t imageCount() const { return swapchain_->imageCount(); }
   VkExtent2D extent() const { return swapchain_->extent(); }
@@ -49,6 +51,7 @@ class Presenter {
   // Destruction runs bottom-up: framebuffers before the pass and the swapchain's views.
   std::unique_ptr<Swapchain> swapchain_;
   UniqueRenderPass overlayPass_;
+  VkFormat overlayFormat_ = VK_FORMAT_UNDEFINED;
   std::vector<UniqueFramebuffer> framebuffers_;
   std::vector<UniqueSemaphore> rendered_;  // one per swapchain image: present waits on it
   UniqueSemaphore acquired_;

@@ -14,14 +14,27 @@ VkSurfaceFormatKHR chooseFormat(VkPhysicalDevice device, VkSurfaceKHR surface) {
   check(vkGetPhysicalDeviceSurfaceFormatsKHR(device, surface, &count, formats.data()),
         "vkGetPhysicalDeviceSurfaceFormatsKHR");
   if (formats.empty()) throw GpuError("the window's surface offers no format");
-  // sRGB, so that the blit from the sRGB offscreen image keeps the colours as they are.
+  // sRGB, so that the blit from the sRGB offscreen image keeps the colours as they are (into a
+  // UNORM image it would store linear values, and the picture would look too dark).
   for (VkFormat wanted : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_SRGB})
     for (const VkSurfaceFormatKHR& f : formats)
-      if (f.format == wanted && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) return f;
-  return formats.front();
+      if (f.format == wanted && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) {
+        VkFormatProperties props{};
+        vkGetPhysicalDeviceFormatProperties(device, f.format, &props);
+        if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT) return f;
+      }
+  throw GpuError("the window's surface offers no sRGB format that can be blitted to");
 }
 
 }  // namespace
+
+bool Swapchain::hasArea(const Context& context) {
+  VkSurfaceCapabilitiesKHR caps{};
+  check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context.physicalDevice(), context.surface(), &caps),
+        "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+  return caps.currentExtent.width != 0 && caps.currentExtent.height != 0 && caps.maxImageExtent.width != 0 &&
+         caps.maxImageExtent.height != 0;
+}
 
 Swapchain::Swapchain(const Context& context, VkExtent2D wanted, VkSwapchainKHR old) {
   const VkSurfaceKHR surface = context.surface();

@@ -20,6 +20,9 @@ class Swapchain {
   /// allows; the surface's own size where it dictates one). `old`, when given, is retired.
   /// The images can be blitted to and rendered into. Throws GpuError.
   Swapchain(const Context& context, VkExtent2D wanted, VkSwapchainKHR old = VK_NULL_HANDLE);
+  /// False while the surface has no area (a minimized window on some systems).
+  static bool hasArea(const Context& context);
+
   Swapchain(const Swapchain&) = delete;
   Swapchain& operator=(const Swapchain&) = delete;
 

@@ -56,6 +56,30 @@ using UniqueSampler = DeviceObject<VkSampler, vkDestroySampler>;
 using UniqueRenderPass = DeviceObject<VkRenderPass, vkDestroyRenderPass>;
 using UniqueFramebuffer = DeviceObject<VkFramebuffer, vkDestroyFramebuffer>;
 using UniqueSemaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
+
+/// A window surface, destroyed with the instance that made it; move-only.
+class UniqueSurface {
+ public:
+  UniqueSurface() = default;
+  UniqueSurface(VkInstance instance, VkSurfaceKHR surface) : instance_(instance), surface_(surface) {}
+  ~UniqueSurface() {
+    if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_, surface_, nullptr);
+  }
+  UniqueSurface(UniqueSurface&& other) noexcept
+      : instance_(other.instance_), surface_(std::exchange(other.surface_, VK_NULL_HANDLE)) {}
+  UniqueSurface& operator=(UniqueSurface&& other) noexcept {
+    std::swap(instance_, other.instance_);
+    std::swap(surface_, other.surface_);
+    return *this;
+  }
+  UniqueSurface(const UniqueSurface&) = delete;
+  UniqueSurface& operator=(const UniqueSurface&) = delete;
+  VkSurfaceKHR get() const { return surface_; }
+
+ private:
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+};
 using UniqueSwapchain = DeviceObject<VkSwapchainKHR, vkDestroySwapchainKHR>;
 
 }  // namespace orbit::gpu

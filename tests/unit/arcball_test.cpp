@@ -4,6 +4,7 @@
 // (worked by hand or recomputed here), never from the code under test.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -47,6 +48,14 @@ Vec3 designBallPoint(double w, double h, double x, double y) {
 
 const Viewport kWide{800.0, 600.0};  // radius 300, centre (400, 300)
 const Viewport kTall{600.0, 800.0};  // radius 300, centre (300, 400)
+
+TEST(ArcballBallPoint, FarAndNonFinitePointsStayOnTheBall) {
+  // Far beyond the window the point is on the rim, in its direction, without overflow.
+  expectNear(ballPoint(kWide, 1e300, 300.0), {1.0, 0.0, 0.0});
+  expectNear(ballPoint(kWide, 400.0, -1e300), {0.0, 1.0, 0.0});
+  expectNear(ballPoint(kWide, std::nan(""), 10.0), {0.0, 0.0, 1.0});
+  expectNear(ballPoint(kWide, std::numeric_limits<double>::infinity(), 10.0), {0.0, 0.0, 1.0});
+}
 
 TEST(ArcballBallPoint, CentreIsTheFrontOfTheBall) {
   expectNear(ballPoint(kWide, 400.0, 300.0), {0.0, 0.0, 1.0});

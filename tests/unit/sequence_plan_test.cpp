@@ -107,6 +107,9 @@ TEST(FlythroughPlan, BadInput) {
   scene::Scene s = scene::defaultScene();
   EXPECT_THROW(flythroughPlan(s, 0.0, std::nullopt), InputError);
   EXPECT_THROW(flythroughPlan(s, -1.0, std::nullopt), InputError);
+  EXPECT_THROW(flythroughPlan(s, 1e300, std::nullopt), InputError);  // no frame count overflows
+  EXPECT_THROW(flythroughPlan(s, 1e6, std::nullopt), InputError);    // 6 s at 1e6 frames/s
+  EXPECT_EQ(flythroughPlan(s, 1e5, std::nullopt).frames.size(), 600001u);
   s.flythrough->keys[1].orientation = scene::LookAtPoint{s.flythrough->keys[1].position};
   EXPECT_THROW(flythroughPlan(s, 1.0, std::nullopt), InputError);
   s.flythrough.reset();

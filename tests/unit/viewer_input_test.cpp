@@ -138,6 +138,16 @@ TEST(ViewerInput, SpacePlaysAndPausesTheFlythroughAndInputTakesOver) {
   EXPECT_EQ(in.sceneTime(), 0.0);
   EXPECT_LT(angle(in.pose().orientation, end), 1e-12);
   in.mouseButton(MouseButton::Left, false, {});
+  // Ctrl+digit while on the path saves the view on screen: the path's.
+  ViewerInput saving(kViewport, settings());
+  saving.key(Key::Space, {});
+  saving.advance(1.0);
+  const Quat onPath = saving.pose().orientation;
+  saving.key(Key::Digit2, Modifiers{false, true});
+  saving.key(Key::R, {});
+  saving.key(Key::Digit2, {});
+  saving.advance(10.0);
+  EXPECT_LT(angle(saving.pose().orientation, onPath), 1e-12);
   // Without a fly-through, Space does nothing.
   ViewerInput none(kViewport, settings(false));
   none.key(Key::Space, {});
@@ -177,7 +187,8 @@ TEST(KeyNames, MapToKeys) {
 
 TEST(ViewScript, ParsesEveryCommand) {
   const auto c = parseScript(
-      "# comment\n\ndrag 1 2 3.5 4 right steps 3 shift\nscroll -2\nkey ctrl+4\nwait 7\nscreenshot out/b.png\nquit\n",
+      "# comment\n\ndrag 1 2 3.5 4 right steps 3 shift  # a trailing comment\nscroll -2\nkey ctrl+4\nwait 7\n"
+      "screenshot out/b.png\nquit\n",
       "s");
   ASSERT_EQ(c.size(), 6u);
   EXPECT_EQ(c[0].kind, ScriptCommand::Kind::Drag);
@@ -203,6 +214,7 @@ TEST(ViewScript, ErrorsNameTheFileAndLine) {
            {"key\n", "s.txt:1: expected 'key NAME'"},
            {"quit now\n", "s.txt:1: expected 'quit'"},
            {"scroll nan\n", "s.txt:1:"},
+           {"drag 1e308 10 20 30\n", "s.txt:1: X0 '1e308' is not a pixel position"},
        }) {
     try {
       parseScript(text, "s.txt");
