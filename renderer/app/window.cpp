@@ -100,11 +100,9 @@ void Window::onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   } else if (button != GLFW_MOUSE_BUTTON_LEFT) {
     return;
   }
-  if (action == GLFW_PRESS) {  // a press may come before any motion event: start where the cursor is
-    double x = 0.0, y = 0.0;
-    glfwGetCursorPos(w, &x, &y);
-    onCursor(w, x, y);
-  }
+  // The press starts where the last motion event left the cursor, not where it is now
+  // (glfwGetCursorPos): events are handled in order, and by the time a slow frame gets to
+  // this one the pointer may have moved on.
   me->input_->mouseButton(b, action == GLFW_PRESS, modifiers(mods));
 }
 

@@ -139,7 +139,7 @@ TEST_F(Viewer, RealXEventsDragTheSameWay) {
   const std::string command = "cd '" + dir_.string() + "' && exec '" + ORBIT_EXECUTABLE + "' view --size " + kSize +
                               " 2> '" + (dir_ / "stderr.txt").string() + "'";
   const pid_t pid = orbit::testing::spawnInBackground({"/bin/sh", "-c", command}, env_);
-  const std::string id = xdotool(env_, {"search", "--sync", "--name", "orbit view"});
+  const std::string id = xdotool(env_, {"search", "--sync", "--onlyvisible", "--name", "orbit view"});
   const std::string window = id.substr(0, id.find('\n'));
   ASSERT_FALSE(window.empty());
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // first frames drawn
@@ -166,7 +166,7 @@ TEST_F(Viewer, SurvivesAResizeStormUnmappingAndQuittingMidFlythrough) {
   const std::string command =
       "exec '" + std::string(ORBIT_EXECUTABLE) + "' view --size " + kSize + " 2> '" + (dir_ / "stderr.txt").string() + "'";
   const pid_t pid = orbit::testing::spawnInBackground({"/bin/sh", "-c", command}, env_);
-  const std::string id = xdotool(env_, {"search", "--sync", "--name", "orbit view"});
+  const std::string id = xdotool(env_, {"search", "--sync", "--onlyvisible", "--name", "orbit view"});
   const std::string window = id.substr(0, id.find('\n'));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   xdotool(env_, {"windowfocus", window});
