@@ -48,7 +48,7 @@ SceneExtent sceneExtent(const scene::Scene& scene, const std::map<std::string, s
   return extent;
 }
 
-CameraView resolveCamera(const scene::CameraSettings& settings, const SceneExtent& extent, double aspect) {
+camera::Bookmark orbitView(const scene::CameraSettings& settings, const SceneExtent& extent, double aspect) {
   const double fovY = math::radians(settings.fovDeg);
   const math::Quat orientation =
       settings.orientation ? glm::normalize(*settings.orientation)
@@ -60,7 +60,11 @@ CameraView resolveCamera(const scene::CameraSettings& settings, const SceneExten
   // The sphere around the target that holds the scene's bounding sphere.
   const double reach = glm::length(center - target) + radius;
   const double distance = settings.distance.value_or(camera::fitDistance(reach, fovY, aspect));
-  return cameraView(camera::orbitPose(target, distance, orientation), fovY, aspect, extent);
+  return camera::Bookmark{target, distance, orientation};
+}
+
+CameraView resolveCamera(const scene::CameraSettings& settings, const SceneExtent& extent, double aspect) {
+  return cameraView(camera::pose(orbitView(settings, extent, aspect)), math::radians(settings.fovDeg), aspect, extent);
 }
 
 CameraView cameraView(const camera::Pose& pose, double fovY, double aspect, const SceneExtent& extent) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "camera/camera_geometry.hpp"
+#include "camera/orbit_controller.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "math/vertex_transform.hpp"
 #include "scene/mesh.hpp"
@@ -41,6 +42,11 @@ struct CameraView {
   camera::DepthRange depth{0.1, 100.0};
   math::Mat4 viewProjection{1.0};
 };
+
+/// The orbit the camera of `settings` sits on for an image of `aspect` (width / height): its
+/// target ("auto": the extent's centre), its distance ("auto": the extent's sphere, grown to be
+/// centred on the target, fitted in the narrower field of view) and its orientation C.
+camera::Bookmark orbitView(const scene::CameraSettings& settings, const SceneExtent& extent, double aspect);
 
 /// The camera of `settings` for an image of `aspect` (width / height): "auto" target is the
 /// extent's centre, "auto" distance fits its sphere (grown to be centred on the target) in the

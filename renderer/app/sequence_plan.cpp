@@ -15,17 +15,15 @@ namespace orbit::app {
 SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent, std::size_t frames) {
   if (frames == 0) throw InputError("a turntable needs at least 1 frame");
   const double aspect = double(scene.render.width) / double(scene.render.height);
-  const CameraView start = resolveCamera(scene.camera, extent, aspect);
-  // The orbit's target and distance, as resolveCamera chose them.
-  const math::Vec3 center = scene.camera.target.value_or(extent.center);
-  const double distance = glm::length(start.pose.position - center);
+  const camera::Bookmark start = orbitView(scene.camera, extent, aspect);
   SequencePlan plan;
-  plan.fovY = start.fovY;
+  plan.fovY = math::radians(scene.camera.fovDeg);
   const math::Vec3 up = glm::normalize(scene.camera.up);
   for (std::size_t k = 0; k < frames; ++k) {
     const double angle = 2.0 * std::numbers::pi * double(k) / double(frames);
     const math::Quat turn = math::toQuat(math::AxisAngle{up, angle});
-    plan.frames.push_back({0.0, camera::orbitPose(center, distance, math::normalize(math::multiply(turn, start.pose.orientation)))});
+    plan.frames.push_back(
+        {0.0, camera::orbitPose(start.target, start.distance, math::normalize(math::multiply(turn, start.orientation)))});
   }
   return plan;
 }
@@ -58,7 +56,7 @@ SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::op
   if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("--fps must be a positive number");
   const camera::FlythroughPath path = scenePath(scene, interp);
   SequencePlan plan;
-  plan.fovY = scene.camera.fovDeg * std::numbers::pi / 180.0;
+  plan.fovY = math::radians(scene.camera.fovDeg);
   const double duration = path.endTime() - path.startTime();
   const double intervals = std::floor(duration * fps + 1e-9);
   if (!(intervals < 1e6))

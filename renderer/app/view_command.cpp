@@ -27,16 +27,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// The scene's camera as the viewer starts from it, framed as `orbit render` frames it.
-camera::Bookmark homeView(const scene::Scene& scene, const SceneExtent& extent, double aspect) {
-  const CameraView view = resolveCamera(scene.camera, extent, aspect);
-  camera::Bookmark home;
-  home.target = scene.camera.target.value_or(extent.center);
-  home.distance = glm::length(view.pose.position - home.target);
-  home.orientation = view.pose.orientation;
-  return home;
-}
-
 /// orbit-view-0001.png, or the first number not taken when P is pressed.
 std::string nextScreenshotName() {
   for (int i = 1;; ++i) {
@@ -84,7 +74,7 @@ void runView(const ViewArgs& args) {
   const double fovY = math::radians(scene.camera.fovDeg);
   ViewerSettings settings;
   const auto aspectOf = [](VkExtent2D e) { return double(e.width) / double(e.height); };
-  settings.home = homeView(scene, setup.extent, aspectOf(presenter.extent()));
+  settings.home = orbitView(scene.camera, setup.extent, aspectOf(presenter.extent()));  // framed as orbit render frames it
   settings.orbit.fovY = fovY;
   settings.orbit.up = glm::normalize(scene.camera.up);
   settings.orbit.minDistance = setup.extent.radius > 0.0 ? setup.extent.radius * 1e-4 : 1e-6;
