@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: set up, build, run every CTest label; then the same suite again in the
-# sanitizer build (AddressSanitizer + UndefinedBehaviorSanitizer). Exits non-zero on any failure.
+# sanitizer build (AddressSanitizer + UndefinedBehaviorSanitizer, built with clang), which also
+# runs each libFuzzer target for ORBIT_FUZZ_SECONDS (label fuzz). Exits non-zero on any failure.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$root/scripts/setup.sh"
@@ -8,8 +9,9 @@ jobs=$(nproc)
 
 echo "== build (RelWithDebInfo)"
 bash "$root/scripts/build.sh" "$root/build"
-echo "== build (ORBIT_SANITIZE=ON)"
-bash "$root/scripts/build.sh" "$root/build-sanitize" -DORBIT_SANITIZE=ON -DORBIT_BUILD_BENCH=OFF
+echo "== build (ORBIT_SANITIZE=ON, clang, with the fuzz targets)"
+bash "$root/scripts/build.sh" "$root/build-sanitize" -DORBIT_SANITIZE=ON -DORBIT_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_COMPILER=clang++
 
 status=0
 echo "== tests"

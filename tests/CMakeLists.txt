@@ -1,11 +1,19 @@
 # CTest labels (DESIGN.md, "Tests"): unit, gpu, cli, viewer.
 include(GoogleTest)
 
-# A GoogleTest binary whose cases become CTest tests carrying `label`.
+# A GoogleTest binary whose cases become CTest tests carrying `label`; with SERIAL first among
+# the sources, CTest runs each of them with no other test beside it.
 function(orbit_gtest name label)
-  add_executable(${name} ${ARGN})
+  set(sources ${ARGN})
+  set(serial "")
+  if(sources AND "${ARGV2}" STREQUAL "SERIAL")
+    list(REMOVE_AT sources 0)
+    set(serial RUN_SERIAL TRUE)
+  endif()
+  add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE GTest::gtest_main orbit_warnings)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
+  orbit_link_sanitizer_support(${name})
   # Test files are compiled a few at a time as one (a unity build): GoogleTest, nlohmann-json
   # and GLM are parsed and instantiated once per batch instead of once per file, which takes
   # minutes off the two builds of scripts/test.sh. Each file's helpers live in its own named
@@ -18,7 +26,9 @@ function(orbit_gtest name label)
   elseif(CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
     target_compile_options(${name} PRIVATE -O1)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_MODE PRE_TEST)
+  # Parameterized tests name their rows (bad_input_test.cpp): CTest names them by those names,
+  # without the printed parameter value after them.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${serial} ${ORBIT_TEST_ENVIRONMENT} DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES)
 endfunction()
 
 add_subdirectory(unit)

@@ -14,6 +14,7 @@ add_library(orbit_app STATIC
   sequence_plan.cpp
   pose_files.cpp
   progress.cpp
+  resident_memory.cpp
   frame_writer.cpp
   sequence_command.cpp
   viewer_input.cpp
@@ -31,5 +32,6 @@ target_link_libraries(orbit_app
 
 add_executable(orbit main.cpp)
 target_link_libraries(orbit PRIVATE orbit_app orbit_warnings)
+orbit_link_sanitizer_support(orbit)
 # Vulkan structs are written {sType} with the rest zero-initialized, the API's idiom.
 set_source_files_properties(overlay.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)

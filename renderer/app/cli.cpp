@@ -1,7 +1,9 @@
 #include "app/cli.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <new>
 #include <optional>
@@ -32,10 +34,22 @@ const char* const kSpecHelp =
     "axis-angle:x,y,z,DEG | rotvec:x,y,z (radians) | euler:SEQ:A,B,C (degrees; SEQ as in "
     "scipy: xyz..zyz extrinsic, XYZ..ZYZ intrinsic)";
 
-/// One line, whatever the message holds: a newline in user input must not split the error.
+/// One readable line, whatever the message holds: a newline in user input must not split the
+/// error, other control bytes (quoted from a binary file) must not reach a terminal, and a
+/// message that quotes a huge input (a 10 MB line) is cut in the middle.
 std::string oneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
+  for (char& c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n' || c == '\r' || c == '\t') {
+      c = ' ';
+    } else if (u < 0x20 || u == 0x7f) {
+      c = '?';
+    }
+  }
+  constexpr std::size_t kHead = 600, kTail = 300;
+  if (s.size() > kHead + kTail + 100)
+    s = s.substr(0, kHead) + " [... " + std::to_string(s.size() - kHead - kTail) + " characters ...] " +
+        s.substr(s.size() - kTail);
   return s;
 }
 
@@ -43,8 +57,10 @@ void fail(const std::string& message) { std::fprintf(stderr, "orbit: %s\n", oneL
 
 /// Writes the whole text to stdout or throws: a full disk or closed pipe is a runtime failure.
 void emit(const std::string& text) {
+  errno = 0;
   if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
-    throw std::runtime_error("cannot write to standard output");
+    throw std::runtime_error(std::string("cannot write to standard output: ") +
+                             std::strerror(errno != 0 ? errno : EIO));
 }
 
 struct RotationArgs {

@@ -15,11 +15,17 @@ namespace orbit::app {
 void tuneHeapForRendering() {
 #if defined(__GLIBC__) && defined(__linux__)
   constexpr std::size_t kMiB = std::size_t(1) << 20;
-  constexpr std::size_t kHugePage = 2 * kMiB;
-  constexpr std::size_t kRegion = 256 * kMiB;
   mallopt(M_ARENA_MAX, 1);
   mallopt(M_MMAP_THRESHOLD, int(32 * kMiB));  // glibc's largest: up to here from the heap
   mallopt(M_TRIM_THRESHOLD, int(1024 * kMiB));
+#endif
+}
+
+void backHeapWithHugePages() {
+#if defined(__GLIBC__) && defined(__linux__)
+  constexpr std::size_t kMiB = std::size_t(1) << 20;
+  constexpr std::size_t kHugePage = 2 * kMiB;
+  constexpr std::size_t kRegion = 256 * kMiB;
   // Grow the heap by the region in one step (an allocation larger than the heap's free top,
   // with a large top pad), mark it, then go back to ordinary growth.
   mallopt(M_TOP_PAD, int(kRegion));

@@ -10,10 +10,15 @@
 namespace orbit::app {
 
 /// Sets glibc's malloc to one arena (memory freed by the loading thread serves the driver),
-/// serves allocations up to 32 MiB from the heap and keeps freed heap, and marks a 256 MiB
-/// stretch at the heap's top MADV_HUGEPAGE (address space only: nothing is touched, so the
-/// resident size does not grow). Does nothing where that is not available. Call once, first
-/// thing in main.
+/// serves allocations up to 32 MiB from the heap and keeps freed heap. Does nothing where that
+/// is not available. Call once, first thing in main.
 void tuneHeapForRendering();
+
+/// Marks a 256 MiB stretch at the heap's top MADV_HUGEPAGE (address space only: nothing is
+/// touched, so the resident size does not grow yet), for a process that renders one picture:
+/// `orbit render`. Not for sequences: the heap's top creeps up over hundreds of frames, and in
+/// 2 MiB pages each step shows as 2 MiB more resident (a 1,000-frame turntable grew 4 to 6 MiB
+/// with it, under 1 MiB without; tests/gpu/soak_test.cpp). Call before the scene's meshes load.
+void backHeapWithHugePages();
 
 }  // namespace orbit::app

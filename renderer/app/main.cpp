@@ -10,5 +10,8 @@ int main(int argc, char** argv) {
   // A closed pipe (`orbit render -o - | head -c 1`) must be a write error with a message and
   // exit status 1, not a silent death by SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
+  // Likewise a file-size limit (`ulimit -f`) must make the write fail with EFBIG, reported like a
+  // full disk, instead of killing the process halfway through a file.
+  std::signal(SIGXFSZ, SIG_IGN);
   return orbit::app::runCli(argc, argv);
 }

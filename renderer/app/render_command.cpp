@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/frame_setup.hpp"
+#include "app/heap_tuning.hpp"
 #include "app/rotation_spec.hpp"
 #include "app/scene_loading.hpp"
 #include "app/scene_setup.hpp"
@@ -18,6 +19,7 @@
 #include "image/atomic_file.hpp"
 #include "image/png.hpp"
 #include "math/error.hpp"
+#include "scene/scene_json.hpp"
 
 namespace orbit::app {
 namespace {
@@ -65,8 +67,11 @@ void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
     if (x == std::string::npos) throw InputError("--size '" + *o.size + "': expected WxH, e.g. 1024x768");
     scene.render.width = parseSide(o.size->substr(0, x), *o.size);
     scene.render.height = parseSide(o.size->substr(x + 1), *o.size);
-    if (scene.render.width == 0 || scene.render.height == 0)
-      throw InputError("--size '" + *o.size + "': width and height must be at least 1");
+    // The scene file's bounds (a device may allow less: checked once it is known).
+    const auto inRange = [](std::uint32_t side) { return side >= 1 && side <= scene::kMaxImageSize; };
+    if (!inRange(scene.render.width) || !inRange(scene.render.height))
+      throw InputError("--size '" + *o.size + "': width and height must be from 1 to " +
+                       std::to_string(scene::kMaxImageSize));
   }
   if (o.samples) {
     const double s = parseFinite(*o.samples, "--samples");
@@ -108,6 +113,7 @@ std::string defaultOutputPath(const std::string& sceneArgument) {
 void runRender(const RenderArgs& args) {
   if (args.posing != "gpu" && args.posing != "cpu")
     throw InputError("--posing '" + args.posing + "': expected gpu or cpu");
+  backHeapWithHugePages();  // one picture: fewer first-touch faults (heap_tuning.hpp)
   StageTimings timings;
   auto start = Clock::now();
   scene::Scene scene = loadScene(args.scene);

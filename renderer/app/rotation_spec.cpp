@@ -20,6 +20,14 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+/// `text` in quotes for a message, cut short when long: a 10 MB argument or script line must not
+/// become a 10 MB error line (a typed SPEC, even a matrix to 17 digits, fits whole).
+std::string quoted(std::string_view text) {
+  constexpr std::size_t kMax = 256;
+  if (text.size() <= kMax) return "'" + std::string(text) + "'";
+  return "'" + std::string(text.substr(0, kMax - 3)) + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
 std::vector<double> parseList(std::string_view text, std::size_t expected, std::string_view form,
                               std::string_view layout) {
   std::vector<double> values;
@@ -73,16 +81,15 @@ math::Quat parseBody(std::string_view kind, std::string_view body) {
 
 double parseNumber(std::string_view text, std::string_view what) {
   std::string_view s = trim(text);
-  const std::string quoted = "'" + std::string(text) + "'";
   if (s.empty()) throw InputError(std::string(what) + " is missing");
   if (s.front() == '+') s.remove_prefix(1);  // from_chars takes '-' but not '+'
   double value = 0.0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec == std::errc::result_out_of_range)
-    throw InputError(std::string(what) + " " + quoted + " is out of range");
+    throw InputError(std::string(what) + " " + quoted(text) + " is out of range");
   if (ec != std::errc() || end != s.data() + s.size())
-    throw InputError(std::string(what) + " " + quoted + " is not a number");
-  if (!std::isfinite(value)) throw InputError(std::string(what) + " " + quoted + " is not finite");
+    throw InputError(std::string(what) + " " + quoted(text) + " is not a number");
+  if (!std::isfinite(value)) throw InputError(std::string(what) + " " + quoted(text) + " is not finite");
   return value;
 }
 
@@ -93,7 +100,7 @@ math::Quat parseRotationSpec(std::string_view spec) {
       throw InputError("expected FORM:NUMBERS with FORM one of quat, matrix, axis-angle, rotvec, euler");
     return parseBody(spec.substr(0, colon), spec.substr(colon + 1));
   } catch (const InputError& e) {
-    throw InputError("bad rotation SPEC '" + std::string(spec) + "': " + e.what());
+    throw InputError("bad rotation SPEC " + quoted(spec) + ": " + e.what());
   }
 }
 

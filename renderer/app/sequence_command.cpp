@@ -14,6 +14,7 @@
 #include "app/median.hpp"
 #include "app/pose_files.hpp"
 #include "app/progress.hpp"
+#include "app/resident_memory.hpp"
 #include "app/rotation_spec.hpp"
 #include "app/scene_loading.hpp"
 #include "app/scene_setup.hpp"
@@ -138,23 +139,31 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   FrameWriter writer(png);
   Progress progress(Progress::styleFor(args.quiet), todo.size(), (range.end - range.begin) - todo.size(), args.output);
   const double aspect = double(width) / double(height);
+  // Kept only for --timings, so that a long sequence's memory stays flat without it.
   std::vector<gpu::FrameTimings> frameTimings;
   std::vector<double> frameWallMs;  // each frame's whole turn of the loop
-  for (const std::size_t k : todo) {
+  ResidentSamples resident;
+  for (std::size_t i = 0; i < todo.size(); ++i) {
     start = std::chrono::steady_clock::now();
-    const SequenceFrame& frame = plan.frames[k];
+    const SequenceFrame& frame = plan.frames[todo[i]];
     const CameraView view = cameraView(frame.pose, plan.fovY, aspect, setup.swept);
     gpu::FrameTimings timing;
-    writer.write(renderer.render(frameParams(scene, view, frame.time), &timing), (dir / frameFileName(k)).string());
-    frameTimings.push_back(timing);
-    frameWallMs.push_back(msSince(start));
+    writer.write(renderer.render(frameParams(scene, view, frame.time), &timing), (dir / frameFileName(todo[i])).string());
+    if (args.timings) {
+      frameTimings.push_back(timing);
+      frameWallMs.push_back(msSince(start));
+      resident.frameDone(i + 1, todo.size());
+    }
     progress.frameDone();
   }
   start = std::chrono::steady_clock::now();
   writer.finish();
   const double lastWriteMs = msSince(start);
   progress.finish();
-  if (args.timings) printSequenceTimings(stages, frameTimings, frameWallMs, writer.frameMs(), lastWriteMs);
+  if (args.timings) {
+    printSequenceTimings(stages, frameTimings, frameWallMs, writer.frameMs(), lastWriteMs);
+    resident.print();
+  }
   for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
 }
 

@@ -1,8 +1,16 @@
 #include "app/view_script.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <system_error>
 
 #include "app/rotation_spec.hpp"
 #include "math/error.hpp"
@@ -105,6 +113,18 @@ std::vector<ScriptCommand> parseScript(const std::string& text, const std::strin
   std::size_t number = 0;
   for (std::string line; std::getline(in, line);) {
     ++number;
+    // A control byte (binary data, UTF-16 without a byte order mark) is refused before the
+    // words are read: a NUL in a quoted word would cut the message short.
+    const auto control = std::find_if(line.begin(), line.end(), [](char ch) {
+      const auto u = static_cast<unsigned char>(ch);
+      return (u < 0x20 && !std::isspace(u)) || u == 0x7f;
+    });
+    if (control != line.end()) {
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(*control));
+      throw InputError(name + ":" + std::to_string(number) + ": control character " + byte +
+                       ": not a text file (UTF-16 or binary?)");
+    }
     const std::vector<std::string> w = words(line.substr(0, line.find('#')));  // # starts a comment
     if (w.empty()) continue;
     try {
@@ -119,12 +139,22 @@ std::vector<ScriptCommand> parseScript(const std::string& text, const std::strin
 }
 
 std::vector<ScriptCommand> loadScript(const std::string& path) {
+  // Checked first: a directory opens as a stream that reads nothing, which would pass for an
+  // empty script and open the window. A pipe is fine (`--script <(...)`).
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) throw InputError(path + ": script file does not exist");
+  if (std::filesystem::is_directory(st)) throw InputError(path + ": is a directory, not a script file");
+  errno = 0;
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path + ": cannot read the script");
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw InputError(path + ": cannot read the script");
-  return parseScript(text.str(), path);
+  if (!file)
+    throw InputError(path + ": cannot open the script file for reading" +
+                     (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
+  const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  if (file.bad()) throw InputError(path + ": error while reading the script file");
+  if (text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0)
+    throw InputError(path + ": script file is UTF-16 (it starts with a byte order mark); save it as UTF-8");
+  return parseScript(text, path);
 }
 
 void ScriptPlayer::step(ViewerInput& input, const std::function<void(const std::string&)>& screenshot) {

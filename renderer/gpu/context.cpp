@@ -1,12 +1,40 @@
 #include "gpu/context.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "gpu/vulkan_error.hpp"
+#include "math/error.hpp"
 
 namespace orbit::gpu {
+namespace {
+
+/// "1048576", "64K", "64M", "2G": bytes, binary multiples.
+std::uint64_t parseMemoryLimit(const std::string& text) {
+  const auto bad = [&] {
+    return InputError("ORBIT_DEVICE_MEMORY_LIMIT '" + text + "' is not a size: bytes, or a whole number with K, M or G");
+  };
+  std::size_t digits = 0;
+  while (digits < text.size() && std::isdigit(static_cast<unsigned char>(text[digits]))) ++digits;
+  if (digits == 0 || digits > 12 || text.size() > digits + 1) throw bad();
+  int shift = 0;
+  if (text.size() == digits + 1) {
+    const char unit = static_cast<char>(std::toupper(static_cast<unsigned char>(text.back())));
+    if (unit == 'K') shift = 10;
+    else if (unit == 'M') shift = 20;
+    else if (unit == 'G') shift = 30;
+    else throw bad();
+  }
+  const std::uint64_t value = std::stoull(text.substr(0, digits)) << shift;
+  if (value == 0) throw bad();
+  return value;
+}
+
+}  // namespace
 
 ContextOptions contextOptionsFromEnvironment(const std::string& deviceFlag) {
   ContextOptions options;
@@ -16,6 +44,7 @@ ContextOptions contextOptionsFromEnvironment(const std::string& deviceFlag) {
   } else if (const char* env = std::getenv("ORBIT_DEVICE")) {
     options.device = env;
   }
+  if (const char* limit = std::getenv("ORBIT_DEVICE_MEMORY_LIMIT")) options.memoryLimit = parseMemoryLimit(limit);
   return options;
 }
 
@@ -41,6 +70,14 @@ Context::Context(const ContextOptions& options)
   }
   vkGetPhysicalDeviceProperties(info_.handle, &properties_);
   vkGetPhysicalDeviceMemoryProperties(info_.handle, &memory_);
+  if (options.memoryLimit > 0)
+    for (std::uint32_t i = 0; i < memory_.memoryHeapCount; ++i)
+      memory_.memoryHeaps[i].size = std::min<VkDeviceSize>(memory_.memoryHeaps[i].size, options.memoryLimit);
+  VkPhysicalDeviceMaintenance3Properties maintenance3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  properties2.pNext = &maintenance3;
+  vkGetPhysicalDeviceProperties2(info_.handle, &properties2);
+  maxAllocationSize_ = maintenance3.maxMemoryAllocationSize;
   std::uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(info_.handle, &count, nullptr);
   std::vector<VkQueueFamilyProperties> families(count);

@@ -22,6 +22,10 @@ struct ContextOptions {
   /// Treat device-local memory as if the host could not see it, so that uploads and downloads
   /// go through staging buffers as on a discrete GPU: lets tests run that path on lavapipe.
   bool forceStaging = false;
+  /// Treat every memory heap of the device as at most this many bytes (0: as the device says;
+  /// ORBIT_DEVICE_MEMORY_LIMIT): shows whether a scene fits a smaller GPU, and lets tests force
+  /// an allocation that cannot succeed.
+  std::uint64_t memoryLimit = 0;
   /// For a window (the viewer): instance extensions the window system needs, and a function
   /// that creates the window's surface once the instance exists. With a surface, the device
   /// gets VK_KHR_swapchain and its queue must be able to present to the surface.
@@ -29,8 +33,9 @@ struct ContextOptions {
   std::function<VkSurfaceKHR(VkInstance)> createSurface;
 };
 
-/// Options from the environment: ORBIT_VALIDATION=1 and ORBIT_DEVICE; `deviceFlag`, when not
-/// empty, overrides ORBIT_DEVICE.
+/// Options from the environment: ORBIT_VALIDATION=1, ORBIT_DEVICE and ORBIT_DEVICE_MEMORY_LIMIT
+/// (bytes, or a whole number with K, M or G: 64M); `deviceFlag`, when not empty, overrides
+/// ORBIT_DEVICE. Throws InputError for a memory limit that is not such a size.
 ContextOptions contextOptionsFromEnvironment(const std::string& deviceFlag = "");
 
 class Context {
@@ -46,7 +51,10 @@ class Context {
   std::uint32_t queueFamily() const { return info_.computeQueueFamily; }
   const DeviceInfo& info() const { return info_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  /// The device's memory types and heaps, heaps cut to ContextOptions::memoryLimit.
   const VkPhysicalDeviceMemoryProperties& memory() const { return memory_; }
+  /// The largest single allocation the device allows (maxMemoryAllocationSize).
+  VkDeviceSize maxAllocationSize() const { return maxAllocationSize_; }
   /// True when the queue can write timestamps (for `orbit bench`).
   bool timestamps() const { return timestampBits_ > 0 && properties_.limits.timestampComputeAndGraphics; }
   const Instance& instance() const { return *instance_; }
@@ -59,6 +67,7 @@ class Context {
   DeviceInfo info_;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_{};
+  VkDeviceSize maxAllocationSize_ = 0;
   std::uint32_t timestampBits_ = 0;
   bool forceStaging_ = false;
   UniqueSurface surface_;             // after instance_: destroyed before it, and after the device

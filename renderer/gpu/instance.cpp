@@ -66,6 +66,7 @@ Instance::Instance(bool validation, const std::vector<std::string>& windowExtens
                      "(Debian package vulkan-validationlayers)");
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);  // the layer's own
   }
   for (const std::string& e : windowExtensions) extensions.push_back(e.c_str());
 
@@ -75,7 +76,14 @@ Instance::Instance(bool validation, const std::vector<std::string>& windowExtens
   info.ppEnabledLayerNames = layers.data();
   info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
-  if (validation) info.pNext = &debug;  // also report problems of instance creation itself
+  // Validation means the core checks and synchronization validation (missing or wrong
+  // barriers, hazards between submissions): the tests run every command with both.
+  const VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+  features.enabledValidationFeatureCount = 1;
+  features.pEnabledValidationFeatures = enables;
+  features.pNext = &debug;  // also report problems of instance creation itself
+  if (validation) info.pNext = &features;
 
   const VkResult result = vkCreateInstance(&info, nullptr, &instance_);
   if (result == VK_ERROR_INCOMPATIBLE_DRIVER)

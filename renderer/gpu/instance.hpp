@@ -16,7 +16,8 @@ bool validationRequestedByEnvironment();
 
 class Instance {
  public:
-  /// Creates a Vulkan 1.2 instance. With `validation`, enables VK_LAYER_KHRONOS_validation and
+  /// Creates a Vulkan 1.2 instance. With `validation`, enables VK_LAYER_KHRONOS_validation with
+  /// synchronization validation on, and
   /// routes its warnings and errors to stderr, counting them. `windowExtensions` are enabled too
   /// (those glfwGetRequiredInstanceExtensions names). Throws GpuError when there is no
   /// Vulkan driver or the layer is not installed.

@@ -24,8 +24,13 @@ Allocation allocateMemory(const Context& context, const VkMemoryRequirements& re
   if (!type) type = findType(mem, req.memoryTypeBits, required);
   const std::string size = std::to_string(req.size) + " bytes";
   if (!type) throw GpuError(std::string("no suitable memory type for ") + what + " of " + size);
-  if (req.size > mem.memoryHeaps[mem.memoryTypes[*type].heapIndex].size)
-    throw GpuError(std::string(what) + " of " + size + " is larger than the device's memory heap");
+  const VkDeviceSize heap = mem.memoryHeaps[mem.memoryTypes[*type].heapIndex].size;
+  if (req.size > heap)
+    throw GpuError(std::string(what) + " of " + size + " is larger than the device's memory heap (" +
+                   std::to_string(heap) + " bytes)");
+  if (context.maxAllocationSize() > 0 && req.size > context.maxAllocationSize())
+    throw GpuError(std::string(what) + " of " + size + " is larger than the device's largest allocation (" +
+                   std::to_string(context.maxAllocationSize()) + " bytes)");
 
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = req.size;

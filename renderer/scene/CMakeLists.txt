@@ -17,5 +17,13 @@ add_library(orbit::scene ALIAS orbit_scene)
 target_include_directories(orbit_scene PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_scene
   PUBLIC orbit::math orbit::camera nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB orbit_warnings)
+  PRIVATE PkgConfig::STB orbit_warnings)
+if(ORBIT_SANITIZE)
+  # The parser itself instrumented, from the same Debian package's header (see the file).
+  target_sources(orbit_scene PRIVATE tinyobj_implementation.cpp)
+  target_include_directories(orbit_scene PRIVATE
+    $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>)
+else()
+  target_link_libraries(orbit_scene PRIVATE tinyobjloader::tinyobjloader)
+endif()
 orbit_forbid_gpu_includes(orbit_scene)

@@ -90,8 +90,10 @@ bool isClosed(const Mesh& mesh) {
   std::vector<std::uint32_t> weld(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const glm::vec3& p = mesh.positions[i];
-    const std::tuple<long long, long long, long long> key{std::llround(p.x / cell), std::llround(p.y / cell),
-                                                          std::llround(p.z / cell)};
+    // Measured from the box's corner, so that a mesh far from the origin stays within range.
+    const glm::vec3 d = p - b.min;
+    const std::tuple<long long, long long, long long> key{std::llround(d.x / cell), std::llround(d.y / cell),
+                                                          std::llround(d.z / cell)};
     weld[i] = idOf.try_emplace(key, static_cast<std::uint32_t>(idOf.size())).first->second;
   }
   std::vector<std::uint32_t> triangles(mesh.indices.size());

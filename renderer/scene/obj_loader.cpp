@@ -1,12 +1,15 @@
 #include "scene/obj_loader.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <streambuf>
 #include <utility>
 
 #include <tiny_obj_loader.h>
@@ -66,6 +69,55 @@ std::optional<fs::path> findTexture(const fs::path& folder, std::string name) {
   return std::nullopt;
 }
 
+/// Prepares OBJ text for tinyobjloader, in one pass over its lines (split at \n or \r, as
+/// tinyobjloader splits them; the keyword may follow blanks):
+///   - skin-weight lines ("vw ...") become comments: nothing here uses them, and tinyobjloader
+///     converts their joint numbers to int unchecked, undefined behaviour for "vw 0 1e30 1"
+///     (found by the OBJ fuzz target; fuzz/regressions/obj);
+///   - a coordinate of a v, vn or vt line that is not a number ("nan", "inf", "1,5") is an
+///     InputError naming the line: tinyobjloader would read it as 0 without a word.
+void screenObjText(std::string& text, const std::string& what) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  const auto numeric = [](char c) { return (c >= '0' && c <= '9') || c == '.' || c == '+' || c == '-' || c == 'e' || c == 'E'; };
+  const std::size_t n = text.size();
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < n;) {
+    while (i < n && blank(text[i])) ++i;
+    const bool vertexLine = i + 1 < n && text[i] == 'v' &&
+                            (blank(text[i + 1]) || ((text[i + 1] == 'n' || text[i + 1] == 't') && i + 2 < n && blank(text[i + 2])));
+    if (i + 2 < n && text[i] == 'v' && text[i + 1] == 'w' && blank(text[i + 2])) text[i] = '#';
+    if (vertexLine) {
+      // Past the keyword, every field up to the line's end or a comment is a number.
+      i += blank(text[i + 1]) ? 1 : 2;
+      for (; i < n && text[i] != '\n' && text[i] != '\r' && text[i] != '#'; ++i) {
+        if (blank(text[i]) || numeric(text[i])) continue;
+        std::size_t begin = i, end = i;
+        while (begin > 0 && !blank(text[begin - 1])) --begin;
+        while (end < n && !blank(text[end]) && text[end] != '\n' && text[end] != '\r') ++end;
+        throw InputError(what + ": line " + std::to_string(line) + ": '" + text.substr(begin, std::min<std::size_t>(end - begin, 40)) +
+                         "' is not a number");
+      }
+    }
+    // On to the next line: memchr finds a \n fast; a lone \r (old Mac files) also ends one.
+    const char* start = text.data() + i;
+    const void* newline = std::memchr(start, '\n', n - i);
+    const std::size_t lineEnd = newline != nullptr ? static_cast<std::size_t>(static_cast<const char*>(newline) - text.data()) : n;
+    const void* cr = std::memchr(start, '\r', lineEnd - i);
+    if (cr != nullptr && static_cast<const char*>(cr) + 1 < text.data() + lineEnd) {
+      i = static_cast<std::size_t>(static_cast<const char*>(cr) - text.data()) + 1;  // a line ended by \r alone
+    } else {
+      i = lineEnd + 1;
+      ++line;
+    }
+  }
+}
+
+/// An istream's view of a string, without the copy std::istringstream makes.
+class TextBuffer : public std::streambuf {
+ public:
+  explicit TextBuffer(std::string& text) { setg(text.data(), text.data(), text.data() + text.size()); }
+};
+
 }  // namespace
 
 LoadedMesh loadObj(const std::string& path) {
@@ -76,7 +128,19 @@ LoadedMesh loadObj(const std::string& path) {
 
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(what + ": cannot be opened");
-  MtlReader mtlReader(fs::path(path).parent_path());
+  std::string text;
+  if (const std::uintmax_t size = fs::file_size(path, ec); !ec) text.reserve(static_cast<std::size_t>(size));
+  std::array<char, 1 << 16> chunk;
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw InputError(what + ": error while reading the file");
+  return parseObj(std::move(text), fs::path(path).parent_path(), what);
+}
+
+LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const std::string& what) {
+  screenObjText(text, what);
+  TextBuffer buffer(text);
+  std::istream in(&buffer);
+  MtlReader mtlReader(folder);
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
@@ -86,6 +150,10 @@ LoadedMesh loadObj(const std::string& path) {
     const std::vector<std::string> errors = lines(error);
     throw InputError(what + ": " + (errors.empty() ? std::string("cannot be read") : errors.front()));
   }
+  // A face of one or two vertices (a file cut off in the middle of a face line) is dropped with
+  // a warning by tinyobjloader; here the file is refused.
+  if (warning.find("Degenerated face found") != std::string::npos)
+    throw InputError(what + ": a face has fewer than three vertices (a truncated or damaged file?)");
   LoadedMesh out;
   for (const std::string& w : lines(warning))
     // Our material reader has already named the missing .mtl; tinyobjloader adds a vaguer line.
@@ -102,11 +170,11 @@ LoadedMesh loadObj(const std::string& path) {
     const tinyobj::material_t& m = materials[i];
     Material mat{m.name, glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]), ""};
     if (!m.diffuse_texname.empty()) {
-      const fs::path folder = i < mtlReader.folderOf.size() ? mtlReader.folderOf[i] : fs::path(path).parent_path();
-      if (const std::optional<fs::path> texture = findTexture(folder, m.diffuse_texname))
+      const fs::path mtlFolder = i < mtlReader.folderOf.size() ? mtlReader.folderOf[i] : folder;
+      if (const std::optional<fs::path> texture = findTexture(mtlFolder, m.diffuse_texname))
         mat.diffuseTexture = texture->string();
       else
-        out.warnings.push_back(what + ": material '" + m.name + "': texture '" + (folder / m.diffuse_texname).string() +
+        out.warnings.push_back(what + ": material '" + m.name + "': texture '" + (mtlFolder / m.diffuse_texname).string() +
                                "' not found; drawn with its Kd colour");
     }
     mesh.materials.push_back(mat);

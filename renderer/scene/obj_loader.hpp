@@ -3,6 +3,7 @@
 // positions, normals and texture coordinates; smooth area-weighted normals when the file has
 // none; per-face materials (Kd, map_Kd) from the .mtl files it names.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -19,5 +20,10 @@ struct LoadedMesh {
 /// Loads `path`. Throws InputError naming the file when it is missing, a directory, not
 /// readable as OBJ, has no triangles, or has indices out of range.
 LoadedMesh loadObj(const std::string& path);
+
+/// Parses OBJ `text` as loadObj() parses a file: `folder` is where its mtllib (and, through
+/// them, map_Kd) names are looked up, and `what` goes in front of every message and warning
+/// ("OBJ 'bunny.obj'"). Throws InputError as loadObj() does for what is wrong with the text.
+LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const std::string& what);
 
 }  // namespace orbit::scene

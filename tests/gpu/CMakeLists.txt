@@ -9,7 +9,17 @@ target_compile_definitions(orbit_gpu_tests PRIVATE
   ORBIT_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
 target_compile_options(orbit_gpu_tests PRIVATE -Wno-missing-field-initializers)
 
-orbit_gtest(orbit_gpu_cli_tests gpu gpu_cli_test.cpp render_cli_test.cpp sequence_cli_test.cpp)
+orbit_gtest(orbit_gpu_cli_tests gpu gpu_cli_test.cpp render_cli_test.cpp sequence_cli_test.cpp bad_input_test.cpp)
 target_link_libraries(orbit_gpu_cli_tests PRIVATE nlohmann_json::nlohmann_json orbit_image)
 target_compile_definitions(orbit_gpu_cli_tests PRIVATE ORBIT_EXECUTABLE="$<TARGET_FILE:orbit>")
 add_dependencies(orbit_gpu_cli_tests orbit)
+if(ORBIT_SANITIZE)
+  # A share of the bad-input table under the sanitizers (bad_input_test.cpp says which).
+  target_compile_definitions(orbit_gpu_cli_tests PRIVATE ORBIT_BAD_INPUT_SUBSET)
+endif()
+
+# Alone: lavapipe takes a few MiB more once, when it first has two frames in flight, and on a
+# loaded machine that moment can come after frame 100 (soak_test.cpp).
+orbit_gtest(orbit_soak_tests gpu SERIAL soak_test.cpp)
+target_compile_definitions(orbit_soak_tests PRIVATE ORBIT_EXECUTABLE="$<TARGET_FILE:orbit>")
+add_dependencies(orbit_soak_tests orbit)

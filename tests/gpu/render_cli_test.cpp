@@ -108,4 +108,30 @@ TEST_F(RenderCli, AClosedPipeOrAFullDiskIsAWriteErrorNotASignal) {
   EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
 }
 
+TEST_F(RenderCli, AnAllocationTheDeviceCannotMakeIsOneLineAndExitStatus1) {
+  // ORBIT_DEVICE_MEMORY_LIMIT makes the device's heaps that small, as on a small GPU: a 2048x2048
+  // 4x MSAA colour target (64 MiB) cannot fit 16 MiB, nor the default scene's vertices 64 KiB.
+  struct Case {
+    std::string limit, size, expected;
+  };
+  for (const Case& c : {Case{"16M", "2048x2048", "an image of 67108864 bytes is larger than the device's memory heap"},
+                        Case{"64K", "16x16", "a buffer of"}}) {
+    std::vector<std::string> env = orbit::testing::kOrbitEnvironment;
+    env.push_back("ORBIT_DEVICE_MEMORY_LIMIT=" + c.limit);
+    const ProcessResult r = runProcess(
+        {ORBIT_EXECUTABLE, "render", "--size", c.size, "-o", (dir_ / "big.png").string()}, std::nullopt, env);
+    EXPECT_EQ(r.exitStatus, 1) << c.limit << ": " << r.err;
+    EXPECT_EQ(r.signal, 0);
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
+    expectOnly({});
+  }
+  std::vector<std::string> env = orbit::testing::kOrbitEnvironment;
+  env.push_back("ORBIT_DEVICE_MEMORY_LIMIT=lots");
+  const ProcessResult bad = runProcess({ORBIT_EXECUTABLE, "render", "-o", (dir_ / "x.png").string()}, std::nullopt, env);
+  EXPECT_EQ(bad.exitStatus, 2) << bad.err;
+  EXPECT_NE(bad.err.find("ORBIT_DEVICE_MEMORY_LIMIT 'lots' is not a size"), std::string::npos) << bad.err;
+  expectOnly({});
+}
+
 }  // namespace

@@ -2,11 +2,9 @@
 // The `orbit` executable as the CLI tests run it: validation layer on, stdout and stderr
 // captured, and file helpers for what it writes.
 //
-// Under the sanitizer build, LeakSanitizer would report two 56-byte blocks of lavapipe's global
-// graphics state that become unreachable when the Vulkan loader unloads the driver at
-// vkDestroyInstance (with dlclose disabled they are reachable and nothing is reported), so leak
-// checking is off in the spawned process. The in-process render tests (orbit_gpu_tests) keep it
-// on for the same code paths.
+// Leak checking stays on in the spawned process (and its findings end it with an error):
+// CTest passes tests/lsan.supp in LSAN_OPTIONS (cmake/sanitizers.cmake), which the child
+// inherits.
 
 #include <filesystem>
 #include <fstream>
@@ -19,7 +17,7 @@
 namespace orbit::testing {
 
 inline const std::vector<std::string> kOrbitEnvironment = {"ORBIT_VALIDATION=1",
-                                                           "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"};
+                                                           "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1"};
 
 /// Runs ORBIT_EXECUTABLE with `args` (the subcommand first).
 inline ProcessResult runOrbit(std::vector<std::string> args) {

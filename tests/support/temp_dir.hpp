@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +21,9 @@ class TempDir {
   explicit TempDir(std::string_view tag = "orbit-test") {
     static std::atomic<int> counter{0};
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::string test = info != nullptr ? std::string(info->test_suite_name()) + "." + info->name() : "none";
+    std::string test = info != nullptr ? std::string(info->test_suite_name()) + "." + info->name() : "none";
+    // Parameterized tests are named Prefix/Suite.Test/Row: one folder, not three.
+    std::replace(test.begin(), test.end(), '/', '_');
     path_ = std::filesystem::temp_directory_path() /
             (std::string(tag) + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + test);
     std::filesystem::remove_all(path_);

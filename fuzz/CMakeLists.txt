@@ -1,0 +1,56 @@
+# Fuzz targets (README, "Fuzzing"): the rotation SPEC parser, scene files, the OBJ path and the
+# viewer's scripts. Each NAME_fuzz.cpp defines LLVMFuzzerTestOneInput; its seed corpus of real
+# files is fuzz/corpus/NAME, and every input that ever broke it is kept in fuzz/regressions/NAME.
+#
+# With clang (the sanitizer build of scripts/test.sh) each target is a libFuzzer binary: CTest's
+# fuzz.NAME.smoke fuzzes it for ORBIT_FUZZ_SECONDS over its corpus and regressions, under
+# AddressSanitizer and UndefinedBehaviorSanitizer, with the code it drives instrumented for
+# coverage. With any other compiler each target is linked with replay_main.cpp instead, and
+# fuzz.NAME.replay runs the corpus and the regressions through it once.
+
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=fuzzer)
+check_cxx_source_compiles([[
+  #include <cstddef>
+  #include <cstdint>
+  extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }
+]] ORBIT_HAVE_LIBFUZZER)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+
+set(ORBIT_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz.NAME.smoke test fuzzes, in seconds")
+set(fuzz_targets rotation_spec scene_json obj view_script)
+
+if(ORBIT_HAVE_LIBFUZZER)
+  # Coverage feedback from the code the targets reach (libFuzzer's main is linked below).
+  foreach(library orbit_math orbit_camera orbit_scene orbit_app)
+    target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()
+
+foreach(name IN LISTS fuzz_targets)
+  set(target fuzz_${name})
+  add_executable(${target} ${name}_fuzz.cpp)
+  target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${target} PRIVATE orbit_app orbit_warnings)
+  orbit_link_sanitizer_support(${target})
+  set(seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
+  set(inputs "${seeds}")
+  if(IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
+    list(APPEND inputs "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
+  endif()
+  if(ORBIT_HAVE_LIBFUZZER)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    # New inputs go to the build tree's corpus (the first folder), never into the sources.
+    set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus/${name}")
+    file(MAKE_DIRECTORY "${work}" "${CMAKE_CURRENT_BINARY_DIR}/artifacts")
+    add_test(NAME fuzz.${name}.smoke
+             COMMAND ${target} -max_total_time=${ORBIT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+                     -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}-
+                     "${work}" ${inputs})
+    set_tests_properties(fuzz.${name}.smoke PROPERTIES LABELS fuzz ${ORBIT_TEST_ENVIRONMENT})
+  else()
+    target_sources(${target} PRIVATE replay_main.cpp)
+    add_test(NAME fuzz.${name}.replay COMMAND ${target} ${inputs})
+    set_tests_properties(fuzz.${name}.replay PROPERTIES LABELS fuzz)
+  endif()
+endforeach()

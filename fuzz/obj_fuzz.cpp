@@ -1,0 +1,61 @@
+// Fuzz target: the OBJ path, from text to a framed camera: tinyobjloader, triangulation, the
+// vertex dedupe, smooth normals, the closed-mesh test, validation (scene/obj_loader.hpp), then
+// the scene's extent and the "auto" camera that frames it (app/frame_setup.hpp). Any text either
+// is refused with an InputError or gives a valid mesh and a finite camera.
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+
+#include "app/frame_setup.hpp"
+#include "fuzz_checks.hpp"
+#include "math/error.hpp"
+#include "scene/obj_loader.hpp"
+
+namespace {
+
+using orbit::fuzz::finite;
+using orbit::fuzz::require;
+using orbit::fuzz::requireUnit;
+
+void checkMesh(const orbit::scene::Mesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  require(n > 0 && !mesh.indices.empty() && mesh.indices.size() % 3 == 0, "a mesh without whole triangles");
+  require(mesh.normals.size() == n && mesh.uvs.size() == n, "attribute arrays of different lengths");
+  require(mesh.triangleMaterial.size() * 3 == mesh.indices.size(), "a material count unlike the triangles'");
+  for (std::uint32_t i : mesh.indices) require(i < n, "an index out of range");
+  for (std::uint32_t m : mesh.triangleMaterial) require(m < mesh.materials.size(), "a material out of range");
+  for (std::size_t v = 0; v < n; ++v) {
+    const glm::vec3& p = mesh.positions[v];
+    const glm::vec3& normal = mesh.normals[v];
+    require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z), "a non-finite position");
+    require(std::isfinite(normal.x) && std::isfinite(normal.y) && std::isfinite(normal.z), "a non-finite normal");
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    // mtllib names resolve in a folder that does not exist: a missing .mtl is a warning.
+    const orbit::scene::LoadedMesh loaded = orbit::scene::parseObj(std::move(text), "/nonexistent/orbit-fuzz", "fuzz.obj");
+    checkMesh(loaded.mesh);
+
+    orbit::scene::Scene scene;
+    scene.meshes = {orbit::scene::MeshInstance{}};
+    scene.meshes.front().source = "fuzz.obj";
+    const std::map<std::string, orbit::scene::Mesh> meshes{{"fuzz.obj", loaded.mesh}};
+    const orbit::app::SceneExtent extent = orbit::app::sceneExtent(scene, meshes, 0.0);
+    require(finite(extent.center) && std::isfinite(extent.radius) && extent.radius >= 0.0, "a non-finite extent");
+    const orbit::app::CameraView view = orbit::app::resolveCamera(scene.camera, extent, 4.0 / 3.0);
+    requireUnit(view.pose.orientation, "a non-unit camera orientation");
+    require(finite(view.pose.position), "a non-finite camera position");
+    require(view.depth.near > 0.0 && view.depth.far > view.depth.near && std::isfinite(view.depth.far),
+            "a depth range that is empty or not finite");
+  } catch (const orbit::InputError&) {
+  }
+  return 0;
+}
