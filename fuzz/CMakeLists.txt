@@ -47,7 +47,8 @@ foreach(name IN LISTS fuzz_targets)
              COMMAND ${target} -max_total_time=${ORBIT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
                      -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}-
                      "${work}" ${inputs})
-    set_tests_properties(fuzz.${name}.smoke PROPERTIES LABELS fuzz ${ORBIT_TEST_ENVIRONMENT})
+    # COST: among the longest tests, started first so that the short ones fill the other core.
+    set_tests_properties(fuzz.${name}.smoke PROPERTIES LABELS fuzz COST 25 ${ORBIT_TEST_ENVIRONMENT})
   else()
     target_sources(${target} PRIVATE replay_main.cpp)
     add_test(NAME fuzz.${name}.replay COMMAND ${target} ${inputs})

@@ -18,13 +18,13 @@ function(orbit_gtest name label)
   # and GLM are parsed and instantiated once per batch instead of once per file, which takes
   # minutes off the two builds of scripts/test.sh. Each file's helpers live in its own named
   # namespace, so batching cannot make two of them collide.
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
-  # The code under test is built as configured; the tests themselves need no -O2 (nor, under
-  # the sanitizers, which instrument them all the same, -O1).
-  if(ORBIT_SANITIZE)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  # The code under test is built as configured; the tests themselves are built at -O0, which
+  # compiles GoogleTest's and nlohmann-json's templates in about half the time of -O1 (their
+  # heavy loops call into the code under test, or are the double-precision references of
+  # renderer/math).
+  if(ORBIT_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
     target_compile_options(${name} PRIVATE -O0)
-  elseif(CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
-    target_compile_options(${name} PRIVATE -O1)
   endif()
   # Parameterized tests name their rows (bad_input_test.cpp): CTest names them by those names,
   # without the printed parameter value after them.

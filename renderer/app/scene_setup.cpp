@@ -27,6 +27,10 @@ void printTimings(const StageTimings& rows) {
 }
 
 SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings) {
+  return setUpScene(scene, [&options] { return std::make_unique<gpu::Context>(options); }, timings);
+}
+
+SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings) {
   const auto record = [timings](std::string name, double ms) {
     if (timings) timings->emplace_back(std::move(name), ms);
   };
@@ -42,7 +46,7 @@ SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& opti
   std::exception_ptr contextError;
   const auto contextStart = Clock::now();
   try {
-    setup.context = std::make_unique<gpu::Context>(options);
+    setup.context = makeContext();
   } catch (...) {
     contextError = std::current_exception();
   }

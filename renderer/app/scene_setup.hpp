@@ -5,6 +5,7 @@
 // and destroyed on the main thread), the scene's extents measured, and its geometry uploaded.
 // Bad input wins over a missing device: a mesh error is reported even when the device failed.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -37,5 +38,11 @@ struct SceneSetup {
 /// frees the host copies of the meshes before returning, so that the driver's targets reuse
 /// memory already touched (heap_tuning.hpp). Appends its stages to `timings` when given.
 SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings = nullptr);
+
+/// The same with the context made by `makeContext`, on this thread while the meshes load (the
+/// viewer opens its window there, so that a bad mesh is reported, exit status 2, even when no
+/// window can open).
+using ContextFactory = std::function<std::unique_ptr<gpu::Context>()>;
+SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings = nullptr);
 
 }  // namespace orbit::app

@@ -1,9 +1,13 @@
 #include "app/sequence_command.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
@@ -29,11 +33,26 @@ namespace {
 namespace fs = std::filesystem;
 
 /// Makes the output directory (and its parents) when missing; a file in its place is an error.
-void makeOutputDirectory(const std::string& dir) {
+/// Checks, before any GPU work, that the output directory exists or can be made: the nearest
+/// folder that exists on its path must be a writable folder. Nothing is created yet, so that a
+/// run that fails before its first frame (a bad mesh, no device) leaves no empty folder.
+void checkOutputDirectory(const std::string& dir) {
   if (dir.empty()) throw InputError("-o DIR: an output directory is required");
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw std::runtime_error("cannot write frames to " + dir + ": it is not a directory");
+  fs::path existing = fs::absolute(dir, ec);
+  while (!existing.empty() && !fs::exists(existing, ec) && existing.has_parent_path() && existing.parent_path() != existing)
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec))
+    throw std::runtime_error("cannot create " + dir + ": " + existing.string() + " is not a directory");
+  if (::access(existing.c_str(), W_OK | X_OK) != 0)
+    throw std::runtime_error((fs::exists(dir, ec) ? "cannot write frames to " : "cannot create ") + dir + ": " +
+                             std::strerror(errno));
+}
+
+void makeOutputDirectory(const std::string& dir) {
+  std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
 }
@@ -114,10 +133,11 @@ using Planner = std::function<SequencePlan(const scene::Scene&, const SceneExten
 void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_t count, const Planner& planner) {
   const PoseFormats formats = parsePoseFormats(args.poses);
   const FrameRange range = args.framesRange ? parseFrameRange(*args.framesRange, count) : FrameRange{0, count};
-  makeOutputDirectory(args.output);
+  checkOutputDirectory(args.output);
   StageTimings stages;
   const SceneSetup setup = setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages);
   const SequencePlan plan = planner(scene, setup.extent);
+  makeOutputDirectory(args.output);
   const fs::path dir(args.output);
   const std::uint32_t width = scene.render.width, height = scene.render.height;
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "app/frame_setup.hpp"
@@ -46,13 +47,20 @@ void runView(const ViewArgs& args) {
   std::optional<camera::FlythroughPath> flythrough;
   if (scene.flythrough) flythrough = scenePath(scene, std::nullopt);
 
-  const GlfwLibrary glfw;
-  const std::string title = "orbit view - " + (args.scene.empty() ? std::string("default scene") : args.scene);
-  Window window(glfw, static_cast<int>(scene.render.width), static_cast<int>(scene.render.height), title);
   gpu::ContextOptions options = gpu::contextOptionsFromEnvironment(args.device);
-  options.instanceExtensions = glfw.requiredInstanceExtensions();
-  options.createSurface = [&window](VkInstance instance) { return window.createSurface(instance); };
-  const SceneSetup setup = setUpScene(scene, options);
+  // The window opens while the meshes load (scene_setup.hpp): a bad mesh is still bad input,
+  // exit status 2, when no display can be opened.
+  std::optional<GlfwLibrary> glfwLibrary;
+  std::optional<Window> windowSlot;
+  const SceneSetup setup = setUpScene(scene, [&] {
+    const GlfwLibrary& glfw = glfwLibrary.emplace();
+    const std::string title = "orbit view - " + (args.scene.empty() ? std::string("default scene") : args.scene);
+    Window& window = windowSlot.emplace(glfw, static_cast<int>(scene.render.width), static_cast<int>(scene.render.height), title);
+    options.instanceExtensions = glfw.requiredInstanceExtensions();
+    options.createSurface = [&window](VkInstance instance) { return window.createSurface(instance); };
+    return std::make_unique<gpu::Context>(options);
+  });
+  Window& window = *windowSlot;
   const gpu::Context& context = *setup.context;
 
   VkExtent2D size = window.framebufferSize();

@@ -108,9 +108,17 @@ void validate(const Mesh& mesh, const std::string& what) {
   if (mesh.indices.size() % 3 != 0) throw InputError(what + ": index count is not a multiple of 3");
   for (std::uint32_t i : mesh.indices)
     if (i >= n) throw InputError(what + ": vertex index " + std::to_string(i) + " is out of range");
+  const auto finite = [](const auto& v) {
+    for (int k = 0; k < v.length(); ++k)
+      if (!std::isfinite(v[k])) return false;
+    return true;
+  };
   for (const glm::vec3& p : mesh.positions)
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw InputError(what + ": a vertex position is not finite");
+    if (!finite(p)) throw InputError(what + ": a vertex position is not finite");
+  for (const glm::vec3& normal : mesh.normals)
+    if (!finite(normal)) throw InputError(what + ": a vertex normal is not finite");
+  for (const glm::vec2& uv : mesh.uvs)
+    if (!finite(uv)) throw InputError(what + ": a texture coordinate is not finite");
   if (mesh.materials.empty()) throw InputError(what + ": no material");
   if (mesh.triangleMaterial.size() != mesh.triangleCount())
     throw InputError(what + ": one material per triangle expected");

@@ -12,6 +12,7 @@
 #include <streambuf>
 #include <utility>
 
+#include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
 
 #include "math/error.hpp"
@@ -107,8 +108,8 @@ void screenObjText(std::string& text, const std::string& what) {
       i = static_cast<std::size_t>(static_cast<const char*>(cr) - text.data()) + 1;  // a line ended by \r alone
     } else {
       i = lineEnd + 1;
-      ++line;
     }
+    ++line;
   }
 }
 
@@ -255,9 +256,12 @@ LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const
     const std::vector<glm::vec3> smooth = smoothNormals(filePositions, trianglePositions);
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) mesh.normals[v] = smooth[positionIndex[v]];
   } else {
+    // In double: the square of a large float component (1e30) would overflow. A normal that is
+    // not finite stays so, for validate() to refuse.
     for (glm::vec3& n : mesh.normals) {
-      const float len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-      n = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+      const glm::dvec3 d(n);
+      const double len = glm::length(d);
+      if (std::isfinite(len)) n = len > 0.0 ? glm::vec3(d / len) : glm::vec3(0.0f, 0.0f, 1.0f);
     }
   }
   mesh.closed = isClosed(trianglePositions, positionCount);  // welded by the file's own v indices

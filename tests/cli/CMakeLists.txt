@@ -15,4 +15,6 @@ endif()
 add_test(NAME cli.scipy_oracle
          COMMAND "${ORBIT_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/scipy_oracle.py"
                  "$<TARGET_FILE:orbit>" ${oracle_subset})
-set_tests_properties(cli.scipy_oracle PROPERTIES LABELS cli)
+# COST: the longest test of the normal build, started first so that the short ones fill the
+# other core around it (a fresh clone has no timings from an earlier run to schedule by).
+set_tests_properties(cli.scipy_oracle PROPERTIES LABELS cli COST 30)

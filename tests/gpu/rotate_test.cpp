@@ -26,15 +26,18 @@ using math::Vec3;
 
 std::vector<PackedVertex> randomVertices(std::size_t n, unsigned seed, std::uint32_t objects = 0) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f), mag(-3.0f, 3.0f);
+  // Uniform floats from the top 24 bits of each draw (libstdc++'s uniform_real_distribution
+  // computes a long double logarithm per number: most of this test's time for 5M vertices).
+  const auto uniform = [&rng](float lo, float hi) { return lo + (hi - lo) * float(rng() >> 40) * 0x1p-24f; };
+  const auto u = [&uniform] { return uniform(-1.0f, 1.0f); };
   std::vector<PackedVertex> v(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const float s = std::pow(10.0f, mag(rng));  // magnitudes from 1e-3 to 1e3
-    glm::vec4 nrm(u(rng), u(rng), u(rng), 0.0f);
+    const float s = std::pow(10.0f, uniform(-3.0f, 3.0f));  // magnitudes from 1e-3 to 1e3
+    glm::vec4 nrm(u(), u(), u(), 0.0f);
     const float len = std::sqrt(nrm.x * nrm.x + nrm.y * nrm.y + nrm.z * nrm.z);
     nrm = len > 1e-3f ? nrm / len : glm::vec4(0, 0, 1, 0);
     const float w = objects ? math::objectIndexBits(static_cast<std::uint32_t>(rng() % objects)) : 1.0f;
-    v[i] = {glm::vec4(s * u(rng), s * u(rng), s * u(rng), w), nrm};
+    v[i] = {glm::vec4(s * u(), s * u(), s * u(), w), nrm};
   }
   return v;
 }
@@ -73,6 +76,33 @@ math::PoseError compare(const std::vector<PackedVertex>& in, const std::vector<P
 
 class Rotate : public orbit::testing::GpuTest {
  protected:
+  /// `in` uploaded once, with an output buffer, for running several passes and transforms over
+  /// the same vertices (each new buffer of millions of vertices costs its pages' first touch).
+  class Rig {
+   public:
+    Rig(const gpu::Context& context, const std::vector<PackedVertex>& in)
+        : context_(context),
+          count_(in.size()),
+          bytes_(in.size() * sizeof(PackedVertex)),
+          src_(context, bytes_, gpu::kVertexStreamUsage, gpu::MemoryUse::Device),
+          dst_(context, bytes_, gpu::kVertexStreamUsage, gpu::MemoryUse::Device),
+          out_(in.size()) {
+      gpu::upload(context_, src_, in.data(), bytes_);
+    }
+    const std::vector<PackedVertex>& run(gpu::RotatePass& pass, const RigidTransform& t) {
+      gpu::CommandRunner(context_).run([&](VkCommandBuffer cmd) { pass.record(cmd, src_, dst_, count_, t); });
+      gpu::download(context_, dst_, out_.data(), bytes_);
+      return out_;
+    }
+
+   private:
+    const gpu::Context& context_;
+    std::uint64_t count_;
+    VkDeviceSize bytes_;
+    gpu::Buffer src_, dst_;
+    std::vector<PackedVertex> out_;
+  };
+
   /// Runs the pass over `in` and returns the output.
   std::vector<PackedVertex> run(gpu::RotatePass& pass, const std::vector<PackedVertex>& in,
                                 const RigidTransform& t) {
@@ -95,12 +125,13 @@ TEST_F(Rotate, MatchesTheDoublePrecisionReferenceAtEveryVertexCount) {
   const std::uint64_t counts[] = {0, 1, 2, 3, 5, 63, 64, 65, 1000003, beyondOneRange};
   for (std::uint64_t count : counts) {
     const auto in = randomVertices(count, static_cast<unsigned>(count));
+    Rig rig(context(), in);
     const auto transforms = awkwardTransforms();
     // Large counts: a few transforms suffice; small ones see them all.
     const std::size_t used = count > 100000 ? 2 : transforms.size();
     for (std::size_t k = 0; k < used; ++k) {
       for (gpu::RotatePass* pass : {&fast, &baseline}) {
-        const auto out = run(*pass, in, transforms[k]);
+        const auto& out = rig.run(*pass, transforms[k]);
         const math::PoseError e = compare(in, out, {transforms[k]}, false);
         ASSERT_LE(e.positionUlps, 4.0) << "count " << count << " transform " << k;
         ASSERT_LE(e.normalUlps, 4.0) << "count " << count << " transform " << k;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
@@ -342,6 +343,48 @@ TEST_F(ObjFiles, BadFilesNameThemselves) {
       EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
       EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
     }
+  }
+}
+
+TEST(ObjText, CoordinatesThatAreNotNumbersAreRefusedWithTheirLine) {
+  // tinyobjloader alone reads these as 0; whatever ends the lines (\n, \r\n, \r).
+  for (const char* end : {"\n", "\r\n", "\r"}) {
+    const auto text = [end](std::initializer_list<const char*> lines) {
+      std::string t;
+      for (const char* l : lines) t += std::string(l) + end;
+      return t;
+    };
+    for (const char* bad : {"v 0 nan 0", "vn inf 0 1", "  vt 0.5 abc", "v 1,5 0 0"}) {
+      try {
+        parseObj(text({"# a triangle", "v 0 0 0", "v 1 0 0", "v 0 1 0", bad, "f 1 2 3"}), "/nonexistent", "OBJ 't'");
+        ADD_FAILURE() << bad << " was accepted";
+      } catch (const orbit::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("OBJ 't': line 5: '"), std::string::npos) << e.what();
+      }
+    }
+    // Numbers in every form tinyobjloader reads, a comment after them, and vertex colours.
+    const LoadedMesh ok = parseObj(
+        text({"v -1.5e+0 +0 .5 # a comment", "v 1 0 0 0.2 0.4 0.6", "v 0 1E-3 0", "vt 0 1", "vn 0 0 1", "f 1/1/1 2/1/1 3/1/1"}),
+        "/nonexistent", "OBJ 't'");
+    EXPECT_EQ(ok.mesh.positions.size(), 3u);
+    EXPECT_FLOAT_EQ(ok.mesh.positions[0].x, -1.5f);
+  }
+}
+
+TEST(ObjText, SkinWeightLinesAreIgnored) {
+  // fuzz/regressions/obj: a joint number beyond int was undefined behaviour inside tinyobjloader
+  // (the sanitizer build, which compiles its parser instrumented, aborted on it).
+  const LoadedMesh loaded = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\n\tvw 0 1e30 0.5\nvw 2 5 1\nf 1 2 3\n", "/nonexistent", "OBJ 'w'");
+  EXPECT_EQ(loaded.mesh.positions.size(), 3u);
+  EXPECT_EQ(loaded.mesh.indices.size(), 3u);
+}
+
+TEST(ObjText, AFaceCutShortIsRefused) {
+  try {
+    parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2", "/nonexistent", "OBJ 'cut'");
+    ADD_FAILURE() << "a two-vertex face was accepted";
+  } catch (const orbit::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("OBJ 'cut': a face has fewer than three vertices"), std::string::npos) << e.what();
   }
 }
 
