@@ -2,10 +2,10 @@
 # viewer's scripts. Each NAME_fuzz.cpp defines LLVMFuzzerTestOneInput; its seed corpus of real
 # files is fuzz/corpus/NAME, and every input that ever broke it is kept in fuzz/regressions/NAME.
 #
-# With clang (the sanitizer build of scripts/test.sh) each target is a libFuzzer binary: CTest's
+# With clang in the sanitizer build (-DORBIT_SANITIZE=ON, as scripts/test.sh builds it) each target is a libFuzzer binary: CTest's
 # fuzz.NAME.smoke fuzzes it for ORBIT_FUZZ_SECONDS over its corpus and regressions, under
 # AddressSanitizer and UndefinedBehaviorSanitizer, with the code it drives instrumented for
-# coverage. With any other compiler each target is linked with replay_main.cpp instead, and
+# coverage. In any other build each target is linked with replay_main.cpp instead, and
 # fuzz.NAME.replay runs the corpus and the regressions through it once.
 
 include(CheckCXXSourceCompiles)
@@ -20,7 +20,7 @@ unset(CMAKE_REQUIRED_LINK_OPTIONS)
 set(ORBIT_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz.NAME.smoke test fuzzes, in seconds")
 set(fuzz_targets rotation_spec scene_json obj view_script)
 
-if(ORBIT_HAVE_LIBFUZZER)
+if(ORBIT_SANITIZE AND ORBIT_HAVE_LIBFUZZER)
   # Coverage feedback from the code the targets reach (libFuzzer's main is linked below).
   foreach(library orbit_math orbit_camera orbit_scene orbit_app)
     target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
@@ -38,7 +38,7 @@ foreach(name IN LISTS fuzz_targets)
   if(IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
     list(APPEND inputs "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
   endif()
-  if(ORBIT_HAVE_LIBFUZZER)
+  if(ORBIT_SANITIZE AND ORBIT_HAVE_LIBFUZZER)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     # New inputs go to the build tree's corpus (the first folder), never into the sources.
     set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus/${name}")

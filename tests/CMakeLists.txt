@@ -26,9 +26,17 @@ function(orbit_gtest name label)
   if(ORBIT_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
     target_compile_options(${name} PRIVATE -O0)
   endif()
-  # Parameterized tests name their rows (bad_input_test.cpp): CTest names them by those names,
-  # without the printed parameter value after them.
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${serial} ${ORBIT_TEST_ENVIRONMENT} DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES)
+  if(ORBIT_SANITIZE AND label STREQUAL "unit" AND NOT serial)
+    # Under the sanitizers a process takes a fifth of a second to start: the unit tests (290
+    # cases of milliseconds each) run as one process per binary there, which saves about 40 s
+    # of CPU; GoogleTest's output still names every failing case.
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS ${label} ${ORBIT_TEST_ENVIRONMENT})
+  else()
+    # Parameterized tests name their rows (bad_input_test.cpp): CTest names them by those names,
+    # without the printed parameter value after them.
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${serial} ${ORBIT_TEST_ENVIRONMENT} DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES)
+  endif()
 endfunction()
 
 add_subdirectory(unit)

@@ -32,10 +32,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Makes the output directory (and its parents) when missing; a file in its place is an error.
 /// Checks, before any GPU work, that the output directory exists or can be made: the nearest
 /// folder that exists on its path must be a writable folder. Nothing is created yet, so that a
-/// run that fails before its first frame (a bad mesh, no device) leaves no empty folder.
+/// run that fails before its first frame (a bad mesh, no device, a target too large) leaves no
+/// empty folder.
 void checkOutputDirectory(const std::string& dir) {
   if (dir.empty()) throw InputError("-o DIR: an output directory is required");
   std::error_code ec;
@@ -46,11 +46,14 @@ void checkOutputDirectory(const std::string& dir) {
     existing = existing.parent_path();
   if (!fs::is_directory(existing, ec))
     throw std::runtime_error("cannot create " + dir + ": " + existing.string() + " is not a directory");
-  if (::access(existing.c_str(), W_OK | X_OK) != 0)
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    const int error = errno;  // before anything else can change it
     throw std::runtime_error((fs::exists(dir, ec) ? "cannot write frames to " : "cannot create ") + dir + ": " +
-                             std::strerror(errno));
+                             std::strerror(error));
+  }
 }
 
+/// Makes the output directory (and its parents) when missing, once the first frame can be drawn.
 void makeOutputDirectory(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -137,9 +140,14 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   StageTimings stages;
   const SceneSetup setup = setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages);
   const SequencePlan plan = planner(scene, setup.extent);
+  const std::uint32_t width = scene.render.width, height = scene.render.height;
+  // The targets before the folder: a size the device cannot hold leaves nothing behind.
+  auto start = std::chrono::steady_clock::now();
+  gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,
+                                  gpu::Posing::Gpu);
+  stages.emplace_back("target, pipelines, shader compile", msSince(start));
   makeOutputDirectory(args.output);
   const fs::path dir(args.output);
-  const std::uint32_t width = scene.render.width, height = scene.render.height;
 
   std::vector<camera::PosedImage> images;
   for (std::size_t k = 0; k < plan.frames.size(); ++k) images.push_back({frameFileName(k), plan.frames[k].pose});
@@ -150,10 +158,6 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   for (std::size_t k = range.begin; k < range.end; ++k)
     if (!args.resume || !isWholeFrame(dir / frameFileName(k), width, height)) todo.push_back(k);
 
-  auto start = std::chrono::steady_clock::now();
-  gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,
-                                  gpu::Posing::Gpu);
-  stages.emplace_back("target, pipelines, shader compile", msSince(start));
   image::PngOptions png;
   png.alpha = scene.background.a < 1.0f;
   FrameWriter writer(png);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,9 @@ std::uint64_t parseMemoryLimit(const std::string& text) {
     else if (unit == 'G') shift = 30;
     else throw bad();
   }
-  const std::uint64_t value = std::stoull(text.substr(0, digits)) << shift;
-  if (value == 0) throw bad();
-  return value;
+  const std::uint64_t count = std::stoull(text.substr(0, digits));
+  if (count == 0 || count > (std::numeric_limits<std::uint64_t>::max() >> shift)) throw bad();
+  return count << shift;
 }
 
 }  // namespace

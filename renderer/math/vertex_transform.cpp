@@ -72,7 +72,11 @@ PoseError poseError(const RigidTransform& t, const PackedVertex& in, const Packe
   const PosedVertex ref = poseReference(t, in);
   const Vec3 p(out.position.x, out.position.y, out.position.z), n(out.normal.x, out.normal.y, out.normal.z);
   const Vec3 pin(in.position.x, in.position.y, in.position.z), nin(in.normal.x, in.normal.y, in.normal.z);
-  const double pu = floatUlp(std::max(glm::length(pin), glm::length(ref.position)));
+  // Float arithmetic rounds at the size of what it handles: the input, the scaled and rotated
+  // input and the translation before they add up, and the result. When s·R·p and t nearly
+  // cancel, the result is small but its rounding is the size of the terms.
+  const double pu = floatUlp(std::max({glm::length(pin), t.scale * glm::length(pin), glm::length(t.translation),
+                                       glm::length(ref.position)}));
   const double nu = floatUlp(std::max(glm::length(nin), glm::length(ref.normal)));
   PoseError e;
   for (int k = 0; k < 3; ++k) {

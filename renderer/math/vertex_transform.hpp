@@ -60,9 +60,10 @@ PosedVertex poseReference(const RigidTransform& t, const PackedVertex& v);
 /// One float ULP at magnitude m: the spacing of floats in [2^e, 2^(e+1)) that holds m.
 double floatUlp(double magnitude);
 
-/// How far a posed vertex is from the double-precision reference, in float ULPs of the larger
-/// of the input's and the output's magnitude (positions and normals separately), and how far
-/// the normal's length moved, in ULPs of 1.
+/// How far a posed vertex is from the double-precision reference, in float ULPs of the largest
+/// magnitude float arithmetic handles on the way (positions: the input p, s·|p|, the
+/// translation and the output; normals: input and output), and how far the normal's length
+/// moved, in ULPs of 1.
 struct PoseError {
   double positionUlps = 0.0;
   double normalUlps = 0.0;

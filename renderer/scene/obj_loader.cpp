@@ -10,6 +10,8 @@
 #include <optional>
 #include <sstream>
 #include <streambuf>
+#include <string>
+#include <string_view>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -70,45 +72,86 @@ std::optional<fs::path> findTexture(const fs::path& folder, std::string name) {
   return std::nullopt;
 }
 
+/// True when `field` is a whole number as OBJ files write them: [+-] digits [. digits] or
+/// [+-] . digits, then an optional exponent of at most nine digits. tinyobjloader reads such a
+/// field whole; anything else it reads as 0 ("nan", "abc", ".", "-", "1e") or in part ("1.2.3"
+/// is 1.2, "1,5" is 1), without a word.
+bool isObjNumber(std::string_view f) {
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  std::size_t i = 0, digits = 0;
+  if (i < f.size() && (f[i] == '+' || f[i] == '-')) ++i;
+  for (; i < f.size() && digit(f[i]); ++i) ++digits;
+  if (i < f.size() && f[i] == '.')
+    for (++i; i < f.size() && digit(f[i]); ++i) ++digits;
+  if (digits == 0) return false;
+  if (i < f.size() && (f[i] == 'e' || f[i] == 'E')) {
+    ++i;
+    if (i < f.size() && (f[i] == '+' || f[i] == '-')) ++i;
+    std::size_t exponent = 0;
+    for (; i < f.size() && digit(f[i]); ++i) ++exponent;
+    if (exponent == 0 || exponent > 9) return false;
+  }
+  return i == f.size();
+}
+
 /// Prepares OBJ text for tinyobjloader, in one pass over its lines (split at \n or \r, as
 /// tinyobjloader splits them; the keyword may follow blanks):
 ///   - skin-weight lines ("vw ...") become comments: nothing here uses them, and tinyobjloader
 ///     converts their joint numbers to int unchecked, undefined behaviour for "vw 0 1e30 1"
 ///     (found by the OBJ fuzz target; fuzz/regressions/obj);
-///   - a coordinate of a v, vn or vt line that is not a number ("nan", "inf", "1,5") is an
-///     InputError naming the line: tinyobjloader would read it as 0 without a word.
+///   - the fields of a v, vn or vt line, up to a field that starts a comment (#), must be
+///     numbers (isObjNumber), at least three of them (one for vt): otherwise an InputError names
+///     the line, where tinyobjloader would read 0 without a word.
 void screenObjText(std::string& text, const std::string& what) {
   const auto blank = [](char c) { return c == ' ' || c == '\t'; };
-  const auto numeric = [](char c) { return (c >= '0' && c <= '9') || c == '.' || c == '+' || c == '-' || c == 'e' || c == 'E'; };
+  const auto lineEnd = [](char c) { return c == '\n' || c == '\r'; };
   const std::size_t n = text.size();
+  const char* const data = text.data();
   std::size_t line = 1;
+  std::size_t nextNewline = 0;  // of the \n at or after i; found again only once passed
   for (std::size_t i = 0; i < n;) {
     while (i < n && blank(text[i])) ++i;
-    const bool vertexLine = i + 1 < n && text[i] == 'v' &&
-                            (blank(text[i + 1]) || ((text[i + 1] == 'n' || text[i + 1] == 't') && i + 2 < n && blank(text[i + 2])));
     if (i + 2 < n && text[i] == 'v' && text[i + 1] == 'w' && blank(text[i + 2])) text[i] = '#';
-    if (vertexLine) {
-      // Past the keyword, every field up to the line's end or a comment is a number.
-      i += blank(text[i + 1]) ? 1 : 2;
-      for (; i < n && text[i] != '\n' && text[i] != '\r' && text[i] != '#'; ++i) {
-        if (blank(text[i]) || numeric(text[i])) continue;
-        std::size_t begin = i, end = i;
-        while (begin > 0 && !blank(text[begin - 1])) --begin;
-        while (end < n && !blank(text[end]) && text[end] != '\n' && text[end] != '\r') ++end;
-        throw InputError(what + ": line " + std::to_string(line) + ": '" + text.substr(begin, std::min<std::size_t>(end - begin, 40)) +
-                         "' is not a number");
+    std::size_t keyword = 0, needed = 0;  // the keyword's length, and the numbers it needs
+    if (i + 1 < n && text[i] == 'v' && blank(text[i + 1])) {
+      keyword = 1;
+      needed = 3;
+    } else if (i + 2 < n && text[i] == 'v' && (text[i + 1] == 'n' || text[i + 1] == 't') && blank(text[i + 2])) {
+      keyword = 2;
+      needed = text[i + 1] == 'n' ? 3 : 1;
+    }
+    if (keyword > 0) {
+      const std::string name = text.substr(i, keyword);
+      std::size_t numbers = 0;
+      for (i += keyword; i < n && !lineEnd(text[i]);) {
+        if (blank(text[i])) {
+          ++i;
+          continue;
+        }
+        std::size_t end = i;
+        while (end < n && !blank(text[end]) && !lineEnd(text[end])) ++end;
+        const std::string_view field(data + i, end - i);
+        if (field.front() == '#') break;
+        if (!isObjNumber(field))
+          throw InputError(what + ": line " + std::to_string(line) + ": '" +
+                           std::string(field.substr(0, 40)) + "' is not a number");
+        ++numbers;
+        i = end;
       }
+      if (numbers < needed)
+        throw InputError(what + ": line " + std::to_string(line) + ": a '" + name + "' line needs " +
+                         std::to_string(needed) + (needed == 1 ? " number" : " numbers") + ", it has " +
+                         std::to_string(numbers));
     }
-    // On to the next line: memchr finds a \n fast; a lone \r (old Mac files) also ends one.
-    const char* start = text.data() + i;
-    const void* newline = std::memchr(start, '\n', n - i);
-    const std::size_t lineEnd = newline != nullptr ? static_cast<std::size_t>(static_cast<const char*>(newline) - text.data()) : n;
-    const void* cr = std::memchr(start, '\r', lineEnd - i);
-    if (cr != nullptr && static_cast<const char*>(cr) + 1 < text.data() + lineEnd) {
-      i = static_cast<std::size_t>(static_cast<const char*>(cr) - text.data()) + 1;  // a line ended by \r alone
-    } else {
-      i = lineEnd + 1;
+    // On to the next line: memchr finds a \n fast; a \r before it that is not part of \r\n
+    // ends a line too (old Mac files).
+    if (nextNewline < i || nextNewline == 0) {
+      const void* found = std::memchr(data + i, '\n', n - i);
+      nextNewline = found != nullptr ? static_cast<std::size_t>(static_cast<const char*>(found) - data) : n;
     }
+    const void* cr = std::memchr(data + i, '\r', nextNewline - i);
+    const std::size_t crAt = cr != nullptr ? static_cast<std::size_t>(static_cast<const char*>(cr) - data) : n;
+    i = (crAt + 1 < nextNewline ? crAt : nextNewline) + 1;
     ++line;
   }
 }

@@ -313,9 +313,9 @@ std::vector<Row> table() {
       {"turntable_frames_range_past_the_end", {"turntable", "-o", "@/frames", "--frames", "4", "--frames-range", "4:"},
        kBadInput, {"--frames-range '4:'"}},
       {"turntable_samples_2", {"turntable", "-o", "@/frames", "--samples", "2"}, kBadInput, {"--samples '2'"}},
-      // Into a folder that exists: a new one would be made before the device is looked for.
+      // The folder does not exist, and is not made when there is no device to draw the frames.
       {"turntable_device_99", {"turntable", "-o", "@/frames", "--device", "99"}, kRuntime,
-       {"no Vulkan device matches '99'"}, folder("frames")},
+       {"no Vulkan device matches '99'"}},
       {"flythrough_fps_0", {"flythrough", "-o", "@/frames", "--fps", "0"}, kBadInput, {"--fps"}},
       {"flythrough_fps_nan", {"flythrough", "-o", "@/frames", "--fps", "nan"}, kBadInput, {"--fps 'nan'"}},
       {"flythrough_interp_nlerp", {"flythrough", "-o", "@/frames", "--interp", "nlerp"}, kBadInput, {"'nlerp'"}},

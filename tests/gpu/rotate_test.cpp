@@ -27,17 +27,21 @@ using math::Vec3;
 std::vector<PackedVertex> randomVertices(std::size_t n, unsigned seed, std::uint32_t objects = 0) {
   std::mt19937_64 rng(seed);
   // Uniform floats from the top 24 bits of each draw (libstdc++'s uniform_real_distribution
-  // computes a long double logarithm per number: most of this test's time for 5M vertices).
+  // computes a long double logarithm per number, a tenth of this file's time for 5M vertices).
+  // Every draw is a statement of its own: the order in which a call's arguments are evaluated
+  // is unspecified, and gcc and clang would otherwise test different vertices.
   const auto uniform = [&rng](float lo, float hi) { return lo + (hi - lo) * float(rng() >> 40) * 0x1p-24f; };
   const auto u = [&uniform] { return uniform(-1.0f, 1.0f); };
   std::vector<PackedVertex> v(n);
   for (std::size_t i = 0; i < n; ++i) {
     const float s = std::pow(10.0f, uniform(-3.0f, 3.0f));  // magnitudes from 1e-3 to 1e3
-    glm::vec4 nrm(u(), u(), u(), 0.0f);
+    const float nx = u(), ny = u(), nz = u();
+    glm::vec4 nrm(nx, ny, nz, 0.0f);
     const float len = std::sqrt(nrm.x * nrm.x + nrm.y * nrm.y + nrm.z * nrm.z);
     nrm = len > 1e-3f ? nrm / len : glm::vec4(0, 0, 1, 0);
     const float w = objects ? math::objectIndexBits(static_cast<std::uint32_t>(rng() % objects)) : 1.0f;
-    v[i] = {glm::vec4(s * u(), s * u(), s * u(), w), nrm};
+    const float px = u(), py = u(), pz = u();
+    v[i] = {glm::vec4(s * px, s * py, s * pz, w), nrm};
   }
   return v;
 }

@@ -6,7 +6,8 @@
 // LeakSanitizer reports as "<unknown module>" frames that no suppression can name. Kept loaded,
 // the driver's global state stays reachable (no report), and what the layers really leak is
 // reported against the library's name, which tests/lsan.supp then suppresses by name, entry by
-// entry. Our own code never calls dlclose.
+// entry. Our own code never calls dlclose. The price: this build cannot catch a call into a
+// driver after its unloading.
 //
 // The executable's definition takes precedence over libc's (and over the sanitizer runtime's
 // weak interceptor) for every library that calls it.

@@ -26,9 +26,16 @@ struct ProcessResult {
 };
 
 /// This process's environment with `env` entries ("NAME=value") added, replacing variables of
-/// the same name.
+/// the same name; of two entries of `env` with one name, the later wins (so a test can append
+/// to kOrbitEnvironment to change one of its variables).
 inline std::vector<std::string> environmentWith(const std::vector<std::string>& env) {
-  std::vector<std::string> environment(env.begin(), env.end());
+  std::vector<std::string> environment;
+  for (std::size_t i = env.size(); i-- > 0;) {
+    const std::string name = env[i].substr(0, env[i].find('='));
+    bool later = false;
+    for (const std::string& kept : environment) later = later || kept.substr(0, kept.find('=')) == name;
+    if (!later) environment.push_back(env[i]);
+  }
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string entry(*e);
     const std::string name = entry.substr(0, entry.find('='));

@@ -354,17 +354,30 @@ TEST(ObjText, CoordinatesThatAreNotNumbersAreRefusedWithTheirLine) {
       for (const char* l : lines) t += std::string(l) + end;
       return t;
     };
-    for (const char* bad : {"v 0 nan 0", "vn inf 0 1", "  vt 0.5 abc", "v 1,5 0 0"}) {
+    struct Bad {
+      const char* line;
+      const char* says;
+    };
+    for (const Bad& bad : {Bad{"v 0 nan 0", "'nan' is not a number"}, Bad{"vn inf 0 1", "'inf' is not a number"},
+                           Bad{"  vt 0.5 abc", "'abc' is not a number"}, Bad{"v 1,5 0 0", "'1,5' is not a number"},
+                           Bad{"v 1.2.3 0 0", "'1.2.3' is not a number"}, Bad{"v . 0 0", "'.' is not a number"},
+                           Bad{"v - 0 0", "'-' is not a number"}, Bad{"v 1e 0 0", "'1e' is not a number"},
+                           Bad{"v 1e1234567890 0 0", "'1e1234567890' is not a number"},
+                           Bad{"v 1 2", "a 'v' line needs 3 numbers, it has 2"},
+                           Bad{"v 1 2 # 3", "a 'v' line needs 3 numbers, it has 2"},
+                           Bad{"vn 0 1", "a 'vn' line needs 3 numbers, it has 2"},
+                           Bad{"vt ", "a 'vt' line needs 1 number, it has 0"}}) {
       try {
-        parseObj(text({"# a triangle", "v 0 0 0", "v 1 0 0", "v 0 1 0", bad, "f 1 2 3"}), "/nonexistent", "OBJ 't'");
-        ADD_FAILURE() << bad << " was accepted";
+        parseObj(text({"# a triangle", "v 0 0 0", "v 1 0 0", "v 0 1 0", bad.line, "f 1 2 3"}), "/nonexistent", "OBJ 't'");
+        ADD_FAILURE() << bad.line << " was accepted";
       } catch (const orbit::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("OBJ 't': line 5: '"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(std::string("OBJ 't': line 5: ") + bad.says), std::string::npos)
+            << bad.line << ": " << e.what();
       }
     }
     // Numbers in every form tinyobjloader reads, a comment after them, and vertex colours.
     const LoadedMesh ok = parseObj(
-        text({"v -1.5e+0 +0 .5 # a comment", "v 1 0 0 0.2 0.4 0.6", "v 0 1E-3 0", "vt 0 1", "vn 0 0 1", "f 1/1/1 2/1/1 3/1/1"}),
+        text({"v -1.5e+0 +0 .5 # a comment", "v 1. 0 0 0.2 0.4 0.6", "v 0 1E-3 0", "vt 0", "vn 0 0 1", "f 1/1/1 2/1/1 3/1/1"}),
         "/nonexistent", "OBJ 't'");
     EXPECT_EQ(ok.mesh.positions.size(), 3u);
     EXPECT_FLOAT_EQ(ok.mesh.positions[0].x, -1.5f);
