@@ -1,7 +1,9 @@
 #include "app/sequence_plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "camera/flythrough_path.hpp"
@@ -79,8 +81,9 @@ FrameRange parseFrameRange(const std::string& text, std::size_t count) {
     throw bad("expected A:B (frames A to B-1), A: or :B");
   const auto whole = [&](const std::string& part, std::size_t fallback) -> std::size_t {
     if (part.empty()) return fallback;
-    if (part.size() > 12 || part.find_first_not_of("0123456789") != std::string::npos)
-      throw bad("'" + part + "' is not a whole number");
+    if (part.find_first_not_of("0123456789") != std::string::npos) throw bad("'" + part + "' is not a whole number");
+    // More digits than any sequence has frames (at most 1000000): past the end, whatever it is.
+    if (part.size() > 12) return std::numeric_limits<std::size_t>::max();
     return static_cast<std::size_t>(std::stoull(part));
   };
   FrameRange r;

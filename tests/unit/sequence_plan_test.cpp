@@ -127,6 +127,13 @@ TEST(FrameRange, HalfOpenSlicesCutToTheSequence) {
   EXPECT_EQ(range("7:"), Range(7, 10));
   EXPECT_EQ(range(":"), Range(0, 10));
   EXPECT_EQ(range("8:12"), Range(8, 10));  // a job array's last slice
+  EXPECT_EQ(range("3:12345678901234567890"), Range(3, 10));  // more digits than any sequence: its end
+  try {
+    parseFrameRange("1234567890123:", 10);
+    ADD_FAILURE() << "a start past the end was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("starts at or past the end"), std::string::npos) << e.what();
+  }
   for (const char* bad : {"3:2", "4:4", "10:", "12:20", "a:b", "1:2:3", "", "5", "-1:2", "1.5:3", " 1:2"})
     EXPECT_THROW(parseFrameRange(bad, 10), InputError) << bad;
 }
