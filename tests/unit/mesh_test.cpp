@@ -392,6 +392,21 @@ TEST(ObjText, SkinWeightLinesAreIgnored) {
   EXPECT_EQ(loaded.mesh.indices.size(), 3u);
 }
 
+TEST(ObjText, NormalsBeyondFloatRangeAreRefusedAndLargeOnesNormalized) {
+  // fuzz/regressions/obj: a vn beyond float range became a NaN normal when normalized.
+  try {
+    parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 6e104 0 1\nf 1//1 2//1 3//1\n", "/nonexistent", "OBJ 'n'");
+    ADD_FAILURE() << "an infinite normal was accepted";
+  } catch (const orbit::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("OBJ 'n': a vertex normal is not finite"), std::string::npos) << e.what();
+  }
+  // Finite, but its squared length overflows a float: normalized in double all the same.
+  const LoadedMesh big = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 3e30 0 4e30\nf 1//1 2//1 3//1\n", "/nonexistent", "OBJ 'n'");
+  ASSERT_EQ(big.mesh.normals.size(), 3u);
+  EXPECT_FLOAT_EQ(big.mesh.normals[0].x, 0.6f);
+  EXPECT_FLOAT_EQ(big.mesh.normals[0].z, 0.8f);
+}
+
 TEST(ObjText, AFaceCutShortIsRefused) {
   try {
     parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2", "/nonexistent", "OBJ 'cut'");
