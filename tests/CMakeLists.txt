@@ -26,12 +26,17 @@ function(orbit_gtest name label)
   if(ORBIT_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
     target_compile_options(${name} PRIVATE -O0)
   endif()
-  if(ORBIT_SANITIZE AND label STREQUAL "unit" AND NOT serial)
-    # Under the sanitizers a process takes a fifth of a second to start: the unit tests (290
-    # cases of milliseconds each) run as one process per binary there, which saves about 40 s
-    # of CPU; GoogleTest's output still names every failing case.
-    add_test(NAME ${name} COMMAND ${name})
+  if(label STREQUAL "unit" AND NOT serial)
+    # The unit tests (290 cases of milliseconds each) run as one process per binary: a process
+    # takes tens of milliseconds to start here, and a fifth of a second under the sanitizers,
+    # which was most of their time (25 and 51 s of CPU in the two builds, 3 and 10 s this way).
+    # GoogleTest's output names every failing case; run one with --gtest_filter. The cases that
+    # need ../shared have "Shared" in their names and stay CTest tests of their own, so that
+    # CTest reports them as skipped in a fresh clone instead of inside a passing process.
+    add_test(NAME ${name} COMMAND ${name} --gtest_filter=-*Shared*)
     set_tests_properties(${name} PROPERTIES LABELS ${label} ${ORBIT_TEST_ENVIRONMENT})
+    gtest_discover_tests(${name} TEST_FILTER "*Shared*" PROPERTIES LABELS ${label} ${ORBIT_TEST_ENVIRONMENT}
+                         DISCOVERY_MODE PRE_TEST)
   else()
     # Parameterized tests name their rows (bad_input_test.cpp): CTest names them by those names,
     # without the printed parameter value after them.

@@ -468,7 +468,7 @@ TEST(MeshClosed, TetrahedronByHand) {
   EXPECT_TRUE(isClosed(withDegenerate, 4));
 }
 
-TEST(MeshClosed, TheBunnyHasHoles) {
+TEST(MeshClosed, TheSharedBunnyHasHoles) {
   const std::string bunny = std::string(ORBIT_SHARED_MODELS) + "/stanford-bunny.obj";
   if (!std::filesystem::exists(bunny)) GTEST_SKIP() << bunny << " is absent";
   EXPECT_FALSE(loadObj(bunny).mesh.closed);
