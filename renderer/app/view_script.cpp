@@ -2,18 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <sstream>
-#include <system_error>
 
 #include "app/rotation_spec.hpp"
 #include "math/error.hpp"
+#include "scene/text_file.hpp"
 
 namespace orbit::app {
 namespace {
@@ -139,22 +134,8 @@ std::vector<ScriptCommand> parseScript(const std::string& text, const std::strin
 }
 
 std::vector<ScriptCommand> loadScript(const std::string& path) {
-  // Checked first: a directory opens as a stream that reads nothing, which would pass for an
-  // empty script and open the window. A pipe is fine (`--script <(...)`).
-  std::error_code ec;
-  const std::filesystem::file_status st = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(st)) throw InputError(path + ": script file does not exist");
-  if (std::filesystem::is_directory(st)) throw InputError(path + ": is a directory, not a script file");
-  errno = 0;
-  std::ifstream file(path, std::ios::binary);
-  if (!file)
-    throw InputError(path + ": cannot open the script file for reading" +
-                     (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
-  const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-  if (file.bad()) throw InputError(path + ": error while reading the script file");
-  if (text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0)
-    throw InputError(path + ": script file is UTF-16 (it starts with a byte order mark); save it as UTF-8");
-  return parseScript(text, path);
+  // A pipe is fine (`--script <(...)`).
+  return parseScript(scene::readUserText(path, "script file", /*regularOnly=*/false), path);
 }
 
 void ScriptPlayer::step(ViewerInput& input, const std::function<void(const std::string&)>& screenshot) {

@@ -10,6 +10,7 @@ add_library(orbit_scene STATIC
   obj_loader.cpp
   texture.cpp
   json_read.cpp
+  text_file.cpp
   rotation_json.cpp
   scene_json.cpp
   default_scene.cpp)

@@ -1,12 +1,8 @@
 #include "scene/scene_json.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string_view>
 #include <vector>
 
@@ -16,6 +12,7 @@
 #include "scene/default_scene.hpp"
 #include "scene/json_read.hpp"
 #include "scene/rotation_json.hpp"
+#include "scene/text_file.hpp"
 
 namespace orbit::scene {
 namespace {
@@ -359,24 +356,8 @@ Scene parseScene(const json& doc, const std::string& baseDir) {
 }
 
 Scene loadSceneFile(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw InputError(path + ": scene file does not exist");
-  if (fs::is_directory(st)) throw InputError(path + ": is a directory, not a scene file");
-  if (!fs::is_regular_file(st)) throw InputError(path + ": is not a regular file");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(path + ": cannot open the scene file for reading" +
-                     (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw InputError(path + ": error while reading the scene file");
+  const std::string text = readUserText(path, "scene file", /*regularOnly=*/true);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": scene file is empty");
-  // JSON is UTF-8; a UTF-16 file (as Windows editors save "Unicode") would otherwise be reported
-  // as an invalid literal at its first byte.
-  if (text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0)
-    throw InputError(path + ": scene file is UTF-16 (it starts with a byte order mark); save it as UTF-8");
-
   return parseSceneText(text, path, fs::path(path).parent_path().string());
 }
 
