@@ -1,13 +1,14 @@
-# cmake -DDIR=<folder> -DSTAMP=<file> -P check_layering.cmake
+# cmake -DDIR=<folder> -DSTAMP=<file> -DREGEX=<forbidden include paths> -DALLOWED=<words>
+#       -P check_layering.cmake
 file(GLOB_RECURSE files "${DIR}/*.hpp" "${DIR}/*.cpp")
 set(bad "")
 foreach(f IN LISTS files)
-  file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](vulkan/|GLFW/|imgui)")
+  file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]${REGEX}")
   foreach(line IN LISTS lines)
     string(APPEND bad "\n  ${f}: ${line}")
   endforeach()
 endforeach()
 if(bad)
-  message(FATAL_ERROR "layering: this library must not include Vulkan, GLFW or ImGui:${bad}")
+  message(FATAL_ERROR "layering: this library may include ${ALLOWED}; found:${bad}")
 endif()
 file(TOUCH "${STAMP}")

@@ -11,7 +11,7 @@
 
 #include "app/frame_setup.hpp"
 #include "fuzz_checks.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "scene/obj_loader.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 
 #include "app/rotation_spec.hpp"
 #include "fuzz_checks.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

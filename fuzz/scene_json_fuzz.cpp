@@ -9,7 +9,7 @@
 
 #include "app/sequence_plan.hpp"
 #include "fuzz_checks.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "scene/scene_json.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 
 #include "app/view_script.hpp"
 #include "fuzz_checks.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace {
 

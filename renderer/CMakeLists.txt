@@ -1,5 +1,7 @@
-# One library target per folder; dependencies point one way: math <- camera <- scene <- gpu <- app.
-# image (PNG and comparison) depends on nothing of ours; gpu reads back into it.
+# One library target per folder; dependencies point one way: base <- math <- camera <- scene <- gpu <- app.
+# base (errors, the output writer, signals) is below everything and needs nothing of ours.
+# image (PNG and comparison) depends on base only; gpu reads back into it.
+add_subdirectory(base)
 add_subdirectory(math)
 add_subdirectory(camera)
 add_subdirectory(scene)

@@ -20,7 +20,7 @@
 #include "app/sequence_command.hpp"
 #include "app/view_command.hpp"
 #include "gpu/context.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace orbit::app {
 namespace {
@@ -300,6 +300,9 @@ int runCli(int argc, char** argv) {
   } catch (const InputError& e) {
     fail(e.what());
     return kExitBadInput;
+  } catch (const Interrupted& e) {
+    fail(e.what());
+    return 128 + e.signal();  // as a shell reports a process its signal ended: 130, 143, 129
   } catch (const std::bad_alloc&) {
     fail("out of memory");
     return kExitRuntime;

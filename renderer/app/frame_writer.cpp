@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "image/atomic_file.hpp"
+#include "base/output_file.hpp"
 
 namespace orbit::app {
 
@@ -14,7 +14,7 @@ void FrameWriter::write(image::Image picture, std::string path) {
   finish();
   pending_ = std::async(std::launch::async, [picture = std::move(picture), path = std::move(path), this] {
     const auto start = std::chrono::steady_clock::now();
-    image::writeFileAtomically(path, image::encodePng(picture, options_));
+    base::writeOutput(path, image::encodePng(picture, options_));
     frameMs_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   });
 }

@@ -2,6 +2,7 @@
 
 #include "app/cli.hpp"
 #include "app/heap_tuning.hpp"
+#include "base/interrupt.hpp"
 
 int main(int argc, char** argv) {
   // Before anything fills the heap (see heap_tuning.hpp): costs a few system calls, touches no
@@ -13,5 +14,7 @@ int main(int argc, char** argv) {
   // Likewise a file-size limit (`ulimit -f`) must make the write fail with EFBIG, reported like a
   // full disk, instead of killing the process halfway through a file.
   std::signal(SIGXFSZ, SIG_IGN);
+  // SIGINT, SIGTERM and SIGHUP stop the work at the next frame boundary (base/interrupt.hpp).
+  orbit::base::installInterruptHandlers();
   return orbit::app::runCli(argc, argv);
 }

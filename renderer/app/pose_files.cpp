@@ -5,14 +5,14 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "image/atomic_file.hpp"
-#include "math/error.hpp"
+#include "base/output_file.hpp"
+#include "base/error.hpp"
 
 namespace orbit::app {
 namespace {
 
 void writeText(const std::filesystem::path& path, const std::string& text) {
-  image::writeFileAtomically(path.string(), std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+  base::writeOutput(path.string(), std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }
 
 }  // namespace

@@ -16,9 +16,10 @@
 #include "gpu/context.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "gpu/scene_geometry.hpp"
-#include "image/atomic_file.hpp"
+#include "base/interrupt.hpp"
+#include "base/output_file.hpp"
 #include "image/png.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "scene/scene_json.hpp"
 
 namespace orbit::app {
@@ -119,15 +120,10 @@ void runRender(const RenderArgs& args) {
   scene::Scene scene = loadScene(args.scene);
   applyOverrides(scene, args.overrides);
 
-  // The output path is checked before any GPU work: a directory that does not exist should
-  // not cost a render. The write itself stays atomic (image::writeFileAtomically).
+  // The output is resolved and checked before any GPU work (base/output_file.hpp): a folder
+  // that does not exist, a directory or an input named by -o should not cost a render.
   const std::string output = args.output.empty() ? defaultOutputPath(args.scene) : args.output;
-  if (output != "-") {
-    const std::filesystem::path parent = std::filesystem::path(output).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent))
-      throw std::runtime_error("cannot write " + output + ": " + parent.string() + " is not a directory");
-    if (std::filesystem::is_directory(output)) throw std::runtime_error("cannot write " + output + ": it is a directory");
-  }
+  base::resolveOutput(output);
 
   timings.emplace_back("scene parsing", msSince(start));
   const SceneSetup setup = setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &timings);
@@ -152,7 +148,8 @@ void runRender(const RenderArgs& args) {
   timings.emplace_back("PNG encoding", msSince(start));
 
   start = Clock::now();
-  image::writeFileAtomically(output, bytes);
+  base::throwIfInterrupted("; nothing was written");  // the one frame boundary of a render
+  base::writeOutput(output, bytes);
   timings.emplace_back("writing", msSince(start));
   // Warnings (a missing .mtl or texture) once the picture is written: a failed render says
   // one line, its error.

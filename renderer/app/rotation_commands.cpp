@@ -2,7 +2,7 @@
 
 #include "app/json_output.hpp"
 #include "math/axis_angle.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"
 

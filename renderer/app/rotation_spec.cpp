@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "math/axis_angle.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/euler.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"

@@ -5,7 +5,8 @@
 #include <optional>
 #include <set>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
+#include "base/input_files.hpp"
 #include "scene/builtin_meshes.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/obj_loader.hpp"
@@ -24,8 +25,13 @@ bool endsWithJson(std::string path) {
 
 scene::Scene loadScene(const std::string& sceneArgument) {
   if (sceneArgument.empty()) return scene::defaultScene();
-  if (endsWithJson(sceneArgument)) return scene::loadSceneFile(sceneArgument);
-  return scene::sceneForObj(sceneArgument);
+  scene::Scene scene =
+      endsWithJson(sceneArgument) ? scene::loadSceneFile(sceneArgument) : scene::sceneForObj(sceneArgument);
+  // Noted now, before they are read, so that an output named like one is refused before any
+  // work (base/input_files.hpp); textures and .mtl files are noted as they are read.
+  for (const scene::MeshInstance& instance : scene.meshes)
+    if (instance.source.rfind(scene::kBuiltinPrefix, 0) != 0) base::noteInputFile(instance.source);
+  return scene;
 }
 
 LoadedMeshes loadMeshes(const scene::Scene& scene) {

@@ -23,9 +23,10 @@
 #include "app/scene_loading.hpp"
 #include "app/scene_setup.hpp"
 #include "app/sequence_plan.hpp"
+#include "base/interrupt.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "image/png.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace orbit::app {
 namespace {
@@ -73,7 +74,7 @@ bool isWholeFrame(const fs::path& path, std::uint32_t width, std::uint32_t heigh
 }
 
 /// Removes temporary files that a killed run left for frames in [range.begin, range.end):
-/// ".frame_0007.png.tmp-<pid>-<n>" (image/atomic_file.hpp). Nobody else writes those frames.
+/// ".frame_0007.png.tmp-<pid>-<n>" (base/output_file.hpp). Nobody else writes those frames.
 void removeStaleTemporaries(const fs::path& dir, const FrameRange& range) {
   std::error_code ec;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
@@ -129,6 +130,20 @@ void printSequenceTimings(StageTimings stages, const std::vector<gpu::FrameTimin
                drawAndReadback > 0.0 ? wall / drawAndReadback : 0.0);
 }
 
+/// After SIGINT or SIGTERM (base/interrupt.hpp): waits for the frame in flight, which is either
+/// renamed into place whole or removed, and throws Interrupted saying how many frames of this
+/// run are on disk. Pose files were written for the whole sequence first, so they stay right.
+void stopAtFrameBoundary(FrameWriter& writer, std::size_t done, std::size_t todo) {
+  if (base::interruptSignal() == 0) return;
+  try {
+    writer.finish();
+  } catch (const Interrupted&) {
+    --done;  // the frame in flight was not renamed into place
+  }
+  base::throwIfInterrupted("; " + std::to_string(done) + " of the " + std::to_string(todo) +
+                           " frames of this run are written, each whole (--resume renders the rest)");
+}
+
 using Planner = std::function<SequencePlan(const scene::Scene&, const SceneExtent&)>;
 
 /// `count` frames, planned by `planner` once the scene's extent is known. Everything that can
@@ -146,6 +161,7 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,
                                   gpu::Posing::Gpu);
   stages.emplace_back("target, pipelines, shader compile", msSince(start));
+  base::throwIfInterrupted("; nothing was written");
   makeOutputDirectory(args.output);
   const fs::path dir(args.output);
 
@@ -168,6 +184,7 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   std::vector<double> frameWallMs;  // each frame's whole turn of the loop
   ResidentSamples resident;
   for (std::size_t i = 0; i < todo.size(); ++i) {
+    stopAtFrameBoundary(writer, i, todo.size());
     start = std::chrono::steady_clock::now();
     const SequenceFrame& frame = plan.frames[todo[i]];
     const CameraView view = cameraView(frame.pose, plan.fovY, aspect, setup.swept);

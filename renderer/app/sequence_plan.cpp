@@ -8,7 +8,7 @@
 
 #include "camera/flythrough_path.hpp"
 #include "math/axis_angle.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/frame.hpp"
 #include "math/quaternion.hpp"
 

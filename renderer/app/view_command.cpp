@@ -20,7 +20,8 @@
 #include "app/window.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "gpu/presenter.hpp"
-#include "image/atomic_file.hpp"
+#include "base/interrupt.hpp"
+#include "base/output_file.hpp"
 #include "image/png.hpp"
 
 namespace orbit::app {
@@ -64,10 +65,11 @@ void runView(const ViewArgs& args) {
   const gpu::Context& context = *setup.context;
 
   VkExtent2D size = window.framebufferSize();
-  while ((size.width == 0 || size.height == 0) && !window.closeRequested()) {
+  while ((size.width == 0 || size.height == 0) && !window.closeRequested() && base::interruptSignal() == 0) {
     window.waitEvents();
     size = window.framebufferSize();
   }
+  base::throwIfInterrupted("; the viewer closed");
   if (window.closeRequested()) return;  // closed before it was ever shown
   gpu::Presenter presenter(context, size);
   const auto makeRenderer = [&](VkExtent2D extent) {
@@ -101,7 +103,7 @@ void runView(const ViewArgs& args) {
   const auto screenshot = [&](const std::string& path) {
     image::PngOptions png;
     png.alpha = scene.background.a < 1.0f;
-    image::writeFileAtomically(path, image::encodePng(renderer->render(frame()), png));
+    base::writeOutput(path, image::encodePng(renderer->render(frame()), png));
   };
 
   bool stale = false;  // the swapchain no longer matches the window
@@ -110,7 +112,8 @@ void runView(const ViewArgs& args) {
   auto last = start;
   double frameMs = 0.0;
   std::vector<double> drawMs, presentMs;  // per frame, for --timings
-  while (!input.quitRequested() && !window.closeRequested()) {
+  // A signal ends the loop like Esc, then exits 128 + signal (base/interrupt.hpp).
+  while (!input.quitRequested() && !window.closeRequested() && base::interruptSignal() == 0) {
     window.pollEvents();
     const VkExtent2D now = window.framebufferSize();
     if (now.width == 0 || now.height == 0) {  // minimized: nothing to draw until restored
@@ -172,6 +175,7 @@ void runView(const ViewArgs& args) {
                  median(drawMs), median(presentMs));
   }
   for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+  base::throwIfInterrupted("; the viewer closed");
 }
 
 }  // namespace orbit::app

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "app/rotation_spec.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "scene/text_file.hpp"
 
 namespace orbit::app {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/interpolation.hpp"
 #include "math/quaternion.hpp"
 

@@ -13,10 +13,11 @@
 
 #include "gpu/context.hpp"
 #include "gpu/unique_handle.hpp"
+#include "scene/scene.hpp"
 
 namespace orbit::gpu {
 
-inline constexpr std::uint32_t kMaxLights = 4;
+inline constexpr std::uint32_t kMaxLights = scene::kMaxLights;  // what scene files may ask for
 
 /// std140 block `Frame` of shaders/mesh_interface.glsl.
 struct FrameUniforms {

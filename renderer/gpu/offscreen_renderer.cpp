@@ -7,7 +7,7 @@
 
 #include "gpu/vulkan_error.hpp"
 #include "image/alpha.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace orbit::gpu {
 namespace {
@@ -81,7 +81,7 @@ OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry
 void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms) {
   const auto objects = geometry_->objects();
   if (transforms.size() != objects.size())
-    throw InputError("a frame needs " + std::to_string(objects.size()) + " object transforms, got " +
+    throw InternalError("a frame needs " + std::to_string(objects.size()) + " object transforms, got " +
                      std::to_string(transforms.size()));
   const auto same = [](const math::RigidTransform& a, const math::RigidTransform& b) {
     return a.rotation == b.rotation && a.translation == b.translation && a.scale == b.scale;
@@ -111,7 +111,7 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
 
 void OffscreenRenderer::writeFrameUniforms(const FrameParams& frame) {
   if (frame.lights.size() > kMaxLights)
-    throw InputError("at most " + std::to_string(kMaxLights) + " lights, got " + std::to_string(frame.lights.size()));
+    throw InternalError("at most " + std::to_string(kMaxLights) + " lights reach the GPU, got " + std::to_string(frame.lights.size()));
   FrameUniforms u{};
   u.viewProjection = glm::mat4(frame.viewProjection);
   u.eye = glm::vec4(glm::vec3(frame.eye), 1.0f);

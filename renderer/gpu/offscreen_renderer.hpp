@@ -63,8 +63,8 @@ class OffscreenRenderer {
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
-  /// Throws InputError when the transforms do not match the objects, a transform is bad (see
-  /// math::checked) or there are too many lights.
+  /// Throws InputError when a transform is bad (see math::checked), InternalError when the
+  /// transforms do not match the objects or there are more than kMaxLights lights.
   image::Image render(const FrameParams& frame, FrameTimings* timings = nullptr);
 
   /// Poses and draws the frame without reading it back: the picture stays in colorImage() (in

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gpu/vulkan_error.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace orbit::gpu {
 namespace {

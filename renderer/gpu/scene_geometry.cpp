@@ -10,7 +10,7 @@
 
 #include "gpu/rotate_pass.hpp"
 #include "image/srgb.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace orbit::gpu {
 struct SceneGeometry::Gathered {

@@ -1,13 +1,12 @@
-# orbit_image: PNG writing and reading (libpng), atomic file output, image comparison and
+# orbit_image: PNG writing and reading (libpng), image comparison and
 # golden-image checks.
 # No Vulkan, no GLFW (checked at build).
 add_library(orbit_image STATIC
   png.cpp
-  atomic_file.cpp
   compare.cpp
   alpha.cpp
   golden.cpp)
 add_library(orbit::image ALIAS orbit_image)
 target_include_directories(orbit_image PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
-target_link_libraries(orbit_image PRIVATE PNG::PNG orbit_warnings)
+target_link_libraries(orbit_image PUBLIC orbit::base PRIVATE PNG::PNG orbit_warnings)
 orbit_forbid_gpu_includes(orbit_image)

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace orbit::image {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "image/compare.hpp"
 #include "image/png.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace orbit::image {
 namespace {

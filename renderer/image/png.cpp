@@ -10,8 +10,8 @@
 #include <new>
 #include <stdexcept>
 
-#include "image/atomic_file.hpp"
-#include "math/error.hpp"
+#include "base/output_file.hpp"
+#include "base/error.hpp"
 
 // libpng reports errors by calling an error function that must not return. It is a C library,
 // so the error function must not throw through its frames either: it longjmps back to a setjmp
@@ -230,7 +230,7 @@ Image readPng(const std::string& path) {
 }
 
 void writePngFile(const std::string& path, const Image& image, const PngOptions& options) {
-  writeFileAtomically(path, encodePng(image, options));
+  base::writeOutput(path, encodePng(image, options));
 }
 
 }  // namespace orbit::image

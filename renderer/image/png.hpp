@@ -44,7 +44,7 @@ Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name = "
 /// missing, a directory, unreadable or not a valid PNG file.
 Image readPng(const std::string& path);
 
-/// Encodes `image` and writes it to `path` with writeFileAtomically (atomic_file.hpp): "-" is
+/// Encodes `image` and writes it to `path` with base::writeOutput (base/output_file.hpp): "-" is
 /// standard output; otherwise an existing file is replaced only once the new one is complete.
 void writePngFile(const std::string& path, const Image& image, const PngOptions& options = {});
 

@@ -10,7 +10,7 @@ add_library(orbit_math STATIC
   vertex_transform.cpp)
 add_library(orbit::math ALIAS orbit_math)
 target_include_directories(orbit_math PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
-target_link_libraries(orbit_math PUBLIC glm::glm PRIVATE orbit_warnings Threads::Threads)
+target_link_libraries(orbit_math PUBLIC glm::glm orbit::base PRIVATE orbit_warnings Threads::Threads)
 # The float posing loop is meant to vectorize: -O3 for that file whatever the build type.
 set_source_files_properties(vertex_transform.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 # No GLM_FORCE_CTOR_INIT: it makes GLM's copies user-provided, so vertex structs stop being

@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/quaternion.hpp"
 
 namespace orbit::math {

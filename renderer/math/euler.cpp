@@ -3,7 +3,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"
 

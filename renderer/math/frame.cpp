@@ -5,7 +5,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/quaternion.hpp"
 
 namespace orbit::math {

@@ -7,7 +7,7 @@
 
 #include <glm/matrix.hpp>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/quaternion.hpp"
 
 namespace orbit::math {

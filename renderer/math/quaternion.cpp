@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace orbit::math {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/types.hpp"
 
 namespace orbit::scene {

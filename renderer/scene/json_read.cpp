@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace orbit::scene {
 namespace {

@@ -8,7 +8,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 namespace orbit::scene {
 

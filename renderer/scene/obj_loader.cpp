@@ -17,7 +17,8 @@
 #include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
+#include "base/input_files.hpp"
 
 namespace orbit::scene {
 namespace {
@@ -48,6 +49,7 @@ class MtlReader : public tinyobj::MaterialReader {
       if (warn) *warn += "material file '" + file.string() + "' not found; faces drawn with the default material\n";
       return false;
     }
+    base::noteInputFile(file.string());
     tinyobj::LoadMtl(materialIndex, materials, &in, warn, err);
     folderOf.resize(materials->size(), file.parent_path());
     return true;
@@ -172,6 +174,7 @@ LoadedMesh loadObj(const std::string& path) {
 
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(what + ": cannot be opened");
+  base::noteInputFile(path);
   std::string text;
   if (const std::uintmax_t size = fs::file_size(path, ec); !ec) text.reserve(static_cast<std::size_t>(size));
   std::array<char, 1 << 16> chunk;

@@ -4,6 +4,7 @@
 // (quaternions (w, x, y, z), rotations of column vectors, angles in degrees where the name says
 // so, colours sRGB in 0..1). Parsing lives in scene_json.hpp.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <variant>
@@ -45,6 +46,9 @@ struct CameraSettings {
   /// --orientation); when set it replaces azimuth and elevation.
   std::optional<math::Quat> orientation;
 };
+
+/// The most lights a scene may have (the mesh shader's light array; gpu/mesh_pipeline.hpp).
+inline constexpr std::size_t kMaxLights = 4;
 
 /// A directional light: light travels along `direction` (unit length, world space).
 struct Light {

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/euler.hpp"
 #include "scene/builtin_meshes.hpp"
 #include "scene/default_scene.hpp"
@@ -303,6 +303,10 @@ class StrictDomBuilder : public nlohmann::json_sax<json> {
     return true;
   }
   bool open(json container) {
+    if (stack_.size() >= kMaxJsonDepth) {
+      error_ = "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (the limit for scene files)";
+      return false;
+    }
     auto [node, path] = slot();
     *node = std::move(container);
     stack_.push_back({node, std::move(path), {}});
@@ -344,6 +348,8 @@ Scene parseScene(const json& doc, const std::string& baseDir) {
   if (const json* v = find(doc, "camera")) s.camera = parseCamera(*v, "camera");
   if (const json* v = find(doc, "lights")) {
     if (!v->is_array()) failAt("lights", "must be an array of lights, got " + describeJson(*v));
+    if (v->size() > kMaxLights)
+      failAt("lights", "has " + std::to_string(v->size()) + " lights; at most " + std::to_string(kMaxLights) + " are drawn");
     for (std::size_t i = 0; i < v->size(); ++i) s.lights.push_back(parseLight((*v)[i], jsonIndex("lights", i)));
   }
   if (const json* v = find(doc, "background")) {

@@ -40,6 +40,11 @@
 
 namespace orbit::scene {
 
+/// Deepest nesting of arrays and objects a scene file may have. A scene needs 6; the limit keeps
+/// every walk over the document (parsing, checking, printing a value in a message, destruction)
+/// far from the stack's end whatever the file holds.
+inline constexpr std::size_t kMaxJsonDepth = 256;
+
 /// Largest render width or height a scene may ask for.
 inline constexpr std::uint32_t kMaxImageSize = 16384;
 

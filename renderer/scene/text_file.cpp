@@ -7,7 +7,8 @@
 #include <iterator>
 #include <system_error>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
+#include "base/input_files.hpp"
 
 namespace orbit::scene {
 
@@ -25,6 +26,7 @@ std::string readUserText(const std::string& path, const std::string& kind, bool 
   if (!in)
     throw InputError(path + ": cannot open the " + kind + " for reading" +
                      (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
+  base::noteInputFile(path);
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw InputError(path + ": error while reading the " + kind);
   if (text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0)

@@ -10,7 +10,8 @@
 // STB_IMAGE_IMPLEMENTATION is not defined here: a second copy would clash with it.
 #include <stb_image.h>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
+#include "base/input_files.hpp"
 
 namespace orbit::scene {
 
@@ -19,6 +20,7 @@ Texture loadTexture(const std::string& path) {
   std::error_code ec;
   // fopen() opens a directory on Linux, and stb_image would call it an unknown image type.
   if (std::filesystem::is_directory(path, ec)) throw InputError(what + "is a directory");
+  base::noteInputFile(path);
   int width = 0, height = 0, channels = 0;
   const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load(path.c_str(), &width, &height, &channels, 4),
                                                          stbi_image_free);

@@ -597,8 +597,10 @@ TEST_P(BadInput, IsRefused) {
     GTEST_SKIP() << "util-linux's prlimit is needed to limit the file size";
   constexpr fs::perms kReadable = fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read;
   constexpr fs::perms kTraversable = kReadable | fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec;
-  if (asNobody) {  // whatever the umask: everything readable by nobody, except what a row locks
-    fs::permissions(dir, kTraversable | fs::perms::owner_write);
+  if (asNobody) {  // whatever the umask: everything readable by nobody, except what a row locks;
+    // the folder writable by nobody too, so that an unreadable input is what the row tests (the
+    // output's folder is checked before any input is read)
+    fs::permissions(dir, fs::perms::all);
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir))
       fs::permissions(e.path(), (e.is_directory() ? kTraversable : kReadable) | fs::perms::owner_write);
   }

@@ -12,7 +12,7 @@
 #include "gpu/commands.hpp"
 #include "gpu/rotate_pass.hpp"
 #include "gpu_fixture.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/quaternion.hpp"
 #include "math/vertex_transform.hpp"
 

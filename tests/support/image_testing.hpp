@@ -29,12 +29,12 @@
 #include <gtest/gtest.h>
 
 #include "temp_dir.hpp"
-#include "image/atomic_file.hpp"
+#include "base/output_file.hpp"
 #include "image/compare.hpp"
 #include "image/golden.hpp"
 #include "image/image.hpp"
 #include "image/png.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 
 
 namespace orbit::testing::images {
@@ -43,6 +43,7 @@ using namespace orbit::image;
 namespace fs = std::filesystem;
 using Bytes = std::vector<std::uint8_t>;
 using orbit::testing::TempDir;
+namespace base = orbit::base;
 
 /// The names in `dir`, sorted.
 inline std::vector<std::string> listDir(const fs::path& dir) {

@@ -18,7 +18,7 @@ orbit_gtest(orbit_unit_tests unit
   flythrough_path_test.cpp
   pose_export_test.cpp
   png_test.cpp
-  atomic_file_test.cpp
+  output_file_test.cpp
   compare_test.cpp
   frame_setup_test.cpp
   sequence_plan_test.cpp

@@ -17,7 +17,7 @@
 
 #include "math/axis_angle.hpp"
 #include "math/convert.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/euler.hpp"
 #include "math/frame.hpp"
 #include "math/matrix.hpp"

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "math/convert.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/euler.hpp"
 #include "math/interpolation.hpp"
 #include "rotation_testing.hpp"

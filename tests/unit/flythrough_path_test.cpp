@@ -15,7 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "camera/flythrough_path.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/interpolation.hpp"
 #include "math/quaternion.hpp"
 #include "math/types.hpp"

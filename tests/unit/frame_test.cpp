@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/frame.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"

@@ -7,7 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "math/axis_angle.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/interpolation.hpp"
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"

@@ -8,7 +8,7 @@
 #include <glm/matrix.hpp>
 
 #include "math/axis_angle.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"

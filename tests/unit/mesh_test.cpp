@@ -16,7 +16,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "scene/builtin_meshes.hpp"
 #include "scene/obj_loader.hpp"
 #include "scene/teapot.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "app/rotation_spec.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"
 

@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/rotation_commands.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/euler.hpp"
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"

@@ -9,7 +9,7 @@
 #include "app/pose_files.hpp"
 #include "app/progress.hpp"
 #include "app/sequence_plan.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/quaternion.hpp"
 #include "scene/default_scene.hpp"
 

@@ -17,7 +17,7 @@
 
 #include <unistd.h>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "scene/obj_loader.hpp"
 #include "scene/texture.hpp"
 

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/vertex_transform.hpp"
 
 namespace vertex_transform_test {

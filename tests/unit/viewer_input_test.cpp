@@ -10,7 +10,7 @@
 #include "app/view_script.hpp"
 #include "app/viewer_input.hpp"
 #include "camera/camera_geometry.hpp"
-#include "math/error.hpp"
+#include "base/error.hpp"
 #include "math/quaternion.hpp"
 
 namespace orbit::app {

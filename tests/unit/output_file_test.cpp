@@ -6,19 +6,19 @@
 
 using namespace orbit::testing::images;
 
-// ---- writeFileAtomically -----------------------------------------------------------------------
+// ---- base::writeOutput -----------------------------------------------------------------------
 
 TEST(AtomicFile, CreatesTheFile) {
   TempDir dir;
   const Bytes bytes = {0, 1, 2, 255, 13, 10, 26};
-  writeFileAtomically(dir.file("new.bin"), bytes);
+  base::writeOutput(dir.file("new.bin"), bytes);
   EXPECT_EQ(readBytes(dir.file("new.bin")), bytes);
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"new.bin"});
 }
 
 TEST(AtomicFile, WritesAnEmptyFile) {
   TempDir dir;
-  writeFileAtomically(dir.file("empty"), {});
+  base::writeOutput(dir.file("empty"), {});
   EXPECT_TRUE(fs::exists(dir.file("empty")));
   EXPECT_EQ(fs::file_size(dir.file("empty")), 0u);
 }
@@ -26,7 +26,7 @@ TEST(AtomicFile, WritesAnEmptyFile) {
 TEST(AtomicFile, ReplacesAnExistingFile) {
   TempDir dir;
   writeBytes(dir.file("out.png"), bytesOf("the old contents, longer than the new"));
-  writeFileAtomically(dir.file("out.png"), bytesOf("new"));
+  base::writeOutput(dir.file("out.png"), bytesOf("new"));
   EXPECT_EQ(readBytes(dir.file("out.png")), bytesOf("new"));
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"out.png"});
 }
@@ -35,7 +35,7 @@ TEST(AtomicFile, RelativePathInTheCurrentDirectory) {
   TempDir dir;
   const fs::path before = fs::current_path();
   fs::current_path(dir.path());
-  EXPECT_NO_THROW(writeFileAtomically("here.bin", bytesOf("x")));
+  EXPECT_NO_THROW(base::writeOutput("here.bin", bytesOf("x")));
   fs::current_path(before);
   EXPECT_EQ(readBytes(dir.file("here.bin")), bytesOf("x"));
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"here.bin"});
@@ -44,7 +44,7 @@ TEST(AtomicFile, RelativePathInTheCurrentDirectory) {
 TEST(AtomicFile, MissingDirectoryFails) {
   TempDir dir;
   const std::string path = (dir.path() / "no-such-dir" / "x.png").string();
-  EXPECT_EQ(messageOf<std::runtime_error>([&] { writeFileAtomically(path, bytesOf("data")); }),
+  EXPECT_EQ(messageOf<std::runtime_error>([&] { base::writeOutput(path, bytesOf("data")); }),
             "cannot write " + path + ": " + std::strerror(ENOENT));
   EXPECT_TRUE(listDir(dir.path()).empty());
 }
@@ -61,7 +61,7 @@ TEST(AtomicFile, FailedWriteLeavesTheOldFileAndNoTemporary) {
   rlimit small = saved;
   small.rlim_cur = 1000;
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  const std::string message = messageOf<std::runtime_error>([&] { writeFileAtomically(path, Bytes(5000, 7)); });
+  const std::string message = messageOf<std::runtime_error>([&] { base::writeOutput(path, Bytes(5000, 7)); });
   ::setrlimit(RLIMIT_FSIZE, &saved);
   std::signal(SIGXFSZ, savedHandler);
   EXPECT_EQ(message, "cannot write " + path + ": " + std::strerror(EFBIG));
@@ -74,14 +74,14 @@ TEST(AtomicFile, DirectoryAsTargetFails) {
   fs::create_directory(dir.path() / "sub");
   writeBytes((dir.path() / "sub" / "inside").string(), bytesOf("untouched"));
   const std::string path = (dir.path() / "sub").string();
-  EXPECT_EQ(messageOf<std::runtime_error>([&] { writeFileAtomically(path, bytesOf("data")); }),
+  EXPECT_EQ(messageOf<std::runtime_error>([&] { base::writeOutput(path, bytesOf("data")); }),
             "cannot write " + path + ": " + std::strerror(EISDIR));
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"sub"});
   EXPECT_EQ(listDir(dir.path() / "sub"), std::vector<std::string>{"inside"});
   EXPECT_EQ(readBytes((dir.path() / "sub" / "inside").string()), bytesOf("untouched"));
   // A name ending in a slash names a directory too, even one that does not exist.
   const std::string slash = dir.file("notyet") + "/";
-  EXPECT_EQ(messageOf<std::runtime_error>([&] { writeFileAtomically(slash, bytesOf("data")); }),
+  EXPECT_EQ(messageOf<std::runtime_error>([&] { base::writeOutput(slash, bytesOf("data")); }),
             "cannot write " + slash + ": " + std::strerror(EISDIR));
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"sub"});
 }
@@ -98,7 +98,7 @@ TEST(AtomicFile, ConcurrentWritersNeverMixTheirBytes) {
       const Bytes mine(65536, static_cast<std::uint8_t>(t + 1));
       for (int i = 0; i < 25; ++i) {
         try {
-          writeFileAtomically(path, mine);
+          base::writeOutput(path, mine);
         } catch (const std::exception&) {
           ++failures;
         }
@@ -114,7 +114,7 @@ TEST(AtomicFile, ConcurrentWritersNeverMixTheirBytes) {
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"shared.bin"});
 }
 
-namespace atomic_file_test {
+namespace output_file_test {
 
 /// Runs `f` with file descriptor 1 sent to `target`, then puts stdout back.
 template <typename F>
@@ -138,7 +138,7 @@ TEST(AtomicFile, DashWritesToStandardOutput) {
   TempDir dir;
   const std::string captured = dir.file("stdout.bin");
   const Bytes bytes = {0x89, 'P', 'N', 'G', 0, 1, 2, 3, '\n', '\r'};
-  withStdoutTo(captured, O_WRONLY | O_CREAT | O_TRUNC, [&] { writeFileAtomically("-", bytes); });
+  withStdoutTo(captured, O_WRONLY | O_CREAT | O_TRUNC, [&] { base::writeOutput("-", bytes); });
   EXPECT_EQ(readBytes(captured), bytes);
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"stdout.bin"}) << "no file named '-'";
 }
@@ -146,9 +146,9 @@ TEST(AtomicFile, DashWritesToStandardOutput) {
 TEST(AtomicFile, DashReportsAFailingStandardOutput) {
   std::string message;
   withStdoutTo("/dev/full", O_WRONLY, [&] {
-    message = messageOf<std::runtime_error>([] { writeFileAtomically("-", Bytes(10, 'x')); });
+    message = messageOf<std::runtime_error>([] { base::writeOutput("-", Bytes(10, 'x')); });
   });
   EXPECT_EQ(message, std::string("cannot write to standard output: ") + std::strerror(ENOSPC));
 }
 
-}  // namespace atomic_file_test
+}  // namespace output_file_test

@@ -1,0 +1,13 @@
+# orbit_base: what every layer may use (DESIGN.md): the error types, the one output writer,
+# the inputs it must never overwrite, and stopping on signals. The standard library and POSIX
+# only: no other folder of ours, no third-party header (checked at build).
+add_library(orbit_base STATIC
+  input_files.cpp
+  interrupt.cpp
+  output_file.cpp)
+add_library(orbit::base ALIAS orbit_base)
+target_include_directories(orbit_base PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
+target_link_libraries(orbit_base PRIVATE orbit_warnings)
+orbit_forbid_includes(orbit_base
+  "(vulkan/|GLFW/|imgui|glm/|nlohmann/|CLI/|png\\.h|stb|tiny_obj|math/|camera/|scene/|image/|gpu/|app/)"
+  "the standard library, POSIX and base/ only")
