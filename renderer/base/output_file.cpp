@@ -203,7 +203,7 @@ OutputTarget resolveOutput(const std::string& path) {
   if (!fs::path(path).has_filename()) fail(path, EISDIR);  // "out/" names a directory, existing or not
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) {
-    if (errno != ENOENT) fail(path, errno);
+    if (errno != ENOENT && errno != ENOTDIR) fail(path, errno);  // ENOTDIR: checkFolder names the folder
     checkFolder(path, path);
     return {OutputKind::NewFile, path};
   }

@@ -91,6 +91,19 @@ Prepare folder(std::string name) {
   return [name = std::move(name)](const TempDir& t) { fs::create_directories(t.path() / name); };
 }
 
+/// A symbolic link `name` whose target is `target` (relative to the link's folder).
+Prepare symlink(std::string name, std::string target) {
+  return [name = std::move(name), target = std::move(target)](const TempDir& t) {
+    fs::create_symlink(target, t.path() / name);
+  };
+}
+
+/// A scene whose one mesh's position is an array nested `depth` levels deep.
+std::string nestedScene(std::size_t depth) {
+  return R"({"meshes": [{"mesh": "builtin:cube", "position": )" + std::string(depth, '[') + std::string(depth, ']') +
+         "}]}";
+}
+
 Prepare all(std::vector<Prepare> steps) {
   return [steps = std::move(steps)](const TempDir& t) {
     for (const Prepare& step : steps) step(t);
@@ -140,8 +153,10 @@ std::vector<std::string> render(const std::string& scene) {
 }
 
 /// `render -o OUTPUT` of the default scene, small and single-sampled: it reaches the write.
-std::vector<std::string> renderTo(const std::string& output) {
-  return {"render", "-o", output, "--size", "64x64", "--samples", "1"};
+std::vector<std::string> renderTo(const std::string& output, const std::string& scene = "") {
+  std::vector<std::string> args{"render", "-o", output, "--size", "64x64", "--samples", "1"};
+  if (!scene.empty()) args.insert(args.begin() + 1, scene);
+  return args;
 }
 
 /// `render -o @/out.png OPTION VALUE` (the default scene).
@@ -452,6 +467,38 @@ std::vector<Row> table() {
       {"turntable_file_size_limit",
        {"turntable", "-o", "@/frames", "--frames", "2", "--size", "64x64", "--samples", "1", "--poses", "none"},
        kRuntime, {"@/frames/frame_0000.png", "File too large"}, folder("frames"), Runner::FileSizeLimit},
+      // Outputs that are inputs, through links or not (issue 12): refused, nothing replaced.
+      {"render_onto_its_own_scene", renderTo("@/scene.json", "@/scene.json"), kBadInput,
+       {"@/scene.json", "is an input of this command"}, file("scene.json", kCubeScene)},
+      {"render_onto_its_own_obj", renderTo("@/mesh.obj", "@/mesh.obj"), kBadInput,
+       {"@/mesh.obj", "is an input of this command"}, file("mesh.obj", kTriangle)},
+      {"render_onto_the_scenes_obj", renderTo("@/mesh.obj", "@/scene.json"), kBadInput,
+       {"@/mesh.obj", "is an input of this command"},
+       all({file("scene.json", sceneWithMesh("mesh.obj")), file("mesh.obj", kTriangle)})},
+      {"render_through_a_link_onto_its_scene", renderTo("@/alias.png", "@/scene.json"), kBadInput,
+       {"@/alias.png", "is an input of this command (", "scene.json)"},
+       all({file("scene.json", kCubeScene), symlink("alias.png", "scene.json")})},
+      {"turntable_frame_onto_its_obj",
+       {"turntable", "@/frames/frame_0000.png", "-o", "@/frames", "--frames", "1", "--size", "64x64", "--samples", "1",
+        "--poses", "none"},
+       kBadInput, {"@/frames/frame_0000.png", "is an input of this command"},
+       all({folder("frames"), file("frames/frame_0000.png", kTriangle)})},
+      // Outputs the writer must not rename over, or cannot resolve.
+      {"render_into_a_link_loop", renderTo("@/loop.png"), kRuntime, {"@/loop.png", "Too many levels of symbolic links"},
+       all({symlink("loop.png", "loop2.png"), symlink("loop2.png", "loop.png")})},
+      {"render_through_a_link_into_a_missing_folder", renderTo("@/link.png"), kRuntime,
+       {"@/link.png (a link to ", "gone/x.png)", "No such file or directory"}, symlink("link.png", "gone/x.png")},
+      {"render_onto_a_link_to_a_folder", renderTo("@/link.png"), kRuntime, {"@/link.png", "Is a directory"},
+       all({folder("sub"), symlink("link.png", "sub")})},
+      {"turntable_onto_a_link_to_a_file", {"turntable", "-o", "@/frames", "--frames", "2", "--size", "64x64"}, kRuntime,
+       {"@/frames", "not a directory"}, all({file("target", kPreviousPng), symlink("frames", "target")})},
+      // Hostile structure (issue 12): refused before memory is spent, with the limit named.
+      {"scene_nested_100000_levels", render("@/scene.json"), kBadInput, {"@/scene.json", "deeper than 256 levels"},
+       generated("scene.json", [] { return nestedScene(100'000); })},
+      {"scene_nested_257_levels", {"turntable", "@/scene.json", "-o", "@/frames"}, kBadInput,
+       {"@/scene.json", "deeper than 256 levels"}, generated("scene.json", [] { return nestedScene(254); })},  // 3 levels above the position
+      {"scene_five_lights", render("@/scene.json"), kBadInput, {"@/scene.json", "lights", "at most 4"},
+       file("scene.json", R"({"meshes": [{"mesh": "builtin:cube"}], "lights": [{}, {}, {}, {}, {}]})")},
       {"flythrough_into_unwritable_folder", {"flythrough", "-o", "@/locked/frames", "--fps", "1", "--size", "64x64"},
        kRuntime, {"@/locked/frames", "Permission denied"}, folder("locked"), Runner::Plain, {}, {"locked"}},
   };
@@ -504,8 +551,10 @@ using Snapshot = std::map<std::string, std::string>;
 Snapshot snapshot(const fs::path& dir) {
   Snapshot entries;
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
-    const std::string name = fs::relative(e.path(), dir).string();
-    if (e.is_directory()) {
+    const std::string name = e.path().lexically_relative(dir).string();  // no link is resolved
+    if (e.is_symlink()) {  // the link itself: its target is an entry of its own when it is here
+      entries[name] = "link to " + fs::read_symlink(e.path()).string();
+    } else if (e.is_directory()) {
       entries[name] = "folder";
     } else if (::access(e.path().c_str(), R_OK) != 0) {  // mode 000 and not root
       entries[name] = "unreadable, " + std::to_string(e.file_size()) + " bytes";
@@ -575,7 +624,8 @@ class BadInput : public ::testing::TestWithParam<Row> {
     constexpr fs::perms kOwnerReadWrite = fs::perms::owner_read | fs::perms::owner_write;
     std::error_code ec;
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(temp_.path(), ec))
-      fs::permissions(e.path(), e.is_directory() ? fs::perms::owner_all : kOwnerReadWrite, fs::perm_options::add, ec);
+      if (!e.is_symlink(ec))
+        fs::permissions(e.path(), e.is_directory(ec) ? fs::perms::owner_all : kOwnerReadWrite, fs::perm_options::add, ec);
   }
 
   TempDir temp_{"orbit-bad-input"};
@@ -602,7 +652,7 @@ TEST_P(BadInput, IsRefused) {
     // output's folder is checked before any input is read)
     fs::permissions(dir, fs::perms::all);
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir))
-      fs::permissions(e.path(), (e.is_directory() ? kTraversable : kReadable) | fs::perms::owner_write);
+      if (!e.is_symlink()) fs::permissions(e.path(), (e.is_directory() ? kTraversable : kReadable) | fs::perms::owner_write);
   }
   for (const std::string& name : row.unreadable) fs::permissions(dir / name, fs::perms::none);
   for (const std::string& name : row.unwritable) fs::permissions(dir / name, kTraversable);

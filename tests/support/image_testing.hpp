@@ -3,6 +3,10 @@
 // listings, and the message of an expected exception.
 
 #include <fcntl.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/un.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -17,6 +21,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <optional>
 #include <random>
@@ -29,6 +34,7 @@
 #include <gtest/gtest.h>
 
 #include "temp_dir.hpp"
+#include "base/input_files.hpp"
 #include "base/output_file.hpp"
 #include "image/compare.hpp"
 #include "image/golden.hpp"

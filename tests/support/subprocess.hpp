@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,6 +23,7 @@ namespace orbit::testing {
 struct ProcessResult {
   int exitStatus = -1;  ///< the exit code, or -1 when the process died of a signal
   int signal = 0;       ///< the signal that ended it, if any
+  long maxResidentKiB = 0;  ///< its peak resident memory (getrusage's ru_maxrss)
   std::string out, err;
 };
 
@@ -125,7 +127,9 @@ inline ProcessResult runProcess(const std::vector<std::string>& argv,
     }
   }
   int status = 0;
-  waitpid(pid, &status, 0);
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  result.maxResidentKiB = usage.ru_maxrss;
   if (WIFEXITED(status)) result.exitStatus = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   return result;

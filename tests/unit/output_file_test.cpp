@@ -1,6 +1,7 @@
-// Atomic file writes (atomic_file.hpp): the target changes only when the whole write
-// succeeded, no temporary file is left behind, "-" is standard output. Every test works in a
-// temporary directory of its own.
+// The output writer (base/output_file.hpp): a file changes only when the whole write succeeded,
+// no temporary file is left behind, "-" is standard output, symbolic links are followed and
+// stay, devices, FIFOs and sockets are written in place and stay what they are, inputs and block
+// devices are refused. Every test works in a temporary directory of its own.
 
 #include "image_testing.hpp"
 
@@ -149,6 +150,180 @@ TEST(AtomicFile, DashReportsAFailingStandardOutput) {
     message = messageOf<std::runtime_error>([] { base::writeOutput("-", Bytes(10, 'x')); });
   });
   EXPECT_EQ(message, std::string("cannot write to standard output: ") + std::strerror(ENOSPC));
+}
+
+}  // namespace output_file_test
+
+// ---- what the writer looks at: links, streams, devices, inputs --------------------------------
+
+namespace output_file_test {
+
+std::string linkTarget(const std::string& link) {
+  struct stat st {};
+  EXPECT_EQ(::lstat(link.c_str(), &st), 0) << link;
+  EXPECT_TRUE(S_ISLNK(st.st_mode)) << link << " is no longer a symbolic link";
+  return fs::read_symlink(link).string();
+}
+
+/// Reads everything from a FIFO or socket descriptor on a thread of its own.
+class Drain {
+ public:
+  explicit Drain(std::function<int()> open) : thread_([this, open] {
+      const int fd = open();
+      if (fd < 0) return;
+      std::uint8_t chunk[4096];
+      for (ssize_t n; (n = ::read(fd, chunk, sizeof chunk)) > 0;) bytes_.insert(bytes_.end(), chunk, chunk + n);
+      ::close(fd);
+    }) {}
+  Bytes get() {
+    thread_.join();
+    return bytes_;
+  }
+
+ private:
+  Bytes bytes_;
+  std::thread thread_;
+};
+
+/// A device node made in the test's own folder (never the real /dev entry), or nothing when
+/// this user may not make one.
+bool makeNode(const std::string& path, mode_t type, unsigned major, unsigned minor) {
+  return ::mknod(path.c_str(), type | 0666, makedev(major, minor)) == 0;
+}
+
+TEST(OutputFile, ALinkIsFollowedItsTargetReplacedAndTheLinkStays) {
+  TempDir dir;
+  fs::create_directory(dir.path() / "data");
+  writeBytes(dir.file("data/real.png"), bytesOf("old"));
+  fs::create_symlink("data/real.png", dir.path() / "link.png");  // relative to the link's folder
+  const Bytes bytes(70000, 42);
+  base::writeOutput(dir.file("link.png"), bytes);
+  EXPECT_EQ(linkTarget(dir.file("link.png")), "data/real.png");
+  EXPECT_EQ(readBytes(dir.file("data/real.png")), bytes);
+  EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"data", "link.png"}));
+  EXPECT_EQ(listDir(dir.path() / "data"), std::vector<std::string>{"real.png"}) << "no temporary file left";
+}
+
+TEST(OutputFile, AChainOfLinksEndsInTheFileThatIsReplaced) {
+  TempDir dir, other;
+  writeBytes(other.file("end.png"), bytesOf("old"));
+  fs::create_symlink(other.file("end.png"), dir.path() / "b");  // absolute, into another folder
+  fs::create_symlink("b", dir.path() / "a");
+  const base::OutputTarget target = base::resolveOutput(dir.file("a"));
+  EXPECT_EQ(target.kind, base::OutputKind::RegularFile);
+  EXPECT_EQ(target.path, other.file("end.png"));
+  base::writeOutput(dir.file("a"), bytesOf("new"));
+  EXPECT_EQ(readBytes(other.file("end.png")), bytesOf("new"));
+  EXPECT_EQ(linkTarget(dir.file("a")), "b");
+  EXPECT_EQ(linkTarget(dir.file("b")), other.file("end.png"));
+  EXPECT_EQ(listDir(other.path()), std::vector<std::string>{"end.png"});
+}
+
+TEST(OutputFile, ADanglingLinkCreatesItsTarget) {
+  TempDir dir;
+  fs::create_symlink("made.png", dir.path() / "link.png");
+  EXPECT_EQ(base::resolveOutput(dir.file("link.png")).kind, base::OutputKind::NewFile);
+  base::writeOutput(dir.file("link.png"), bytesOf("png"));
+  EXPECT_EQ(linkTarget(dir.file("link.png")), "made.png");
+  EXPECT_EQ(readBytes(dir.file("made.png")), bytesOf("png"));
+  // One into a folder that does not exist is the folder's error, naming the link and its target.
+  fs::create_symlink("missing/x.png", dir.path() / "deep.png");
+  const std::string message = messageOf<std::runtime_error>([&] { base::writeOutput(dir.file("deep.png"), bytesOf("x")); });
+  EXPECT_NE(message.find(dir.file("deep.png") + " (a link to "), std::string::npos) << message;
+  EXPECT_NE(message.find(std::strerror(ENOENT)), std::string::npos) << message;
+}
+
+TEST(OutputFile, ALinkLoopIsAnErrorAndCreatesNothing) {
+  TempDir dir;
+  fs::create_symlink("two", dir.path() / "one");
+  fs::create_symlink("one", dir.path() / "two");
+  EXPECT_EQ(messageOf<std::runtime_error>([&] { base::writeOutput(dir.file("one"), bytesOf("x")); }),
+            "cannot write " + dir.file("one") + ": " + std::strerror(ELOOP));
+  EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"one", "two"}));
+}
+
+TEST(OutputFile, AFifoIsWrittenInPlaceAndStaysAFifo) {
+  TempDir dir;
+  const std::string fifo = dir.file("pipe");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(base::resolveOutput(fifo).kind, base::OutputKind::Stream);
+  Drain reader([&] { return ::open(fifo.c_str(), O_RDONLY); });
+  const Bytes bytes(300000, 7);  // several times a pipe's buffer
+  base::writeOutput(fifo, bytes);
+  EXPECT_EQ(reader.get(), bytes);
+  struct stat st {};
+  ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"pipe"});
+}
+
+TEST(OutputFile, AUnixSocketIsConnectedToAndStays) {
+  TempDir dir;
+  const std::string path = dir.file("sock");
+  const int server = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  ASSERT_LT(path.size(), sizeof address.sun_path);
+  std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
+  ASSERT_EQ(::bind(server, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(::listen(server, 1), 0);
+  Drain reader([&] { return ::accept(server, nullptr, nullptr); });
+  base::writeOutput(path, bytesOf("through a socket"));
+  EXPECT_EQ(reader.get(), bytesOf("through a socket"));
+  ::close(server);
+  struct stat st {};
+  ASSERT_EQ(::lstat(path.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISSOCK(st.st_mode));
+}
+
+TEST(OutputFile, CharacterDevicesAreWrittenInPlaceAndStayDevices) {
+  TempDir dir;
+  const std::string null = dir.file("null"), full = dir.file("full");
+  if (!makeNode(null, S_IFCHR, 1, 3) || !makeNode(full, S_IFCHR, 1, 7))
+    GTEST_SKIP() << "making device nodes needs root (mknod: " << std::strerror(errno) << ")";
+  base::writeOutput(null, Bytes(5000, 1));
+  EXPECT_EQ(messageOf<std::runtime_error>([&] { base::writeOutput(full, Bytes(5000, 1)); }),
+            "cannot write " + full + ": " + std::strerror(ENOSPC));
+  for (const std::string& node : {null, full}) {
+    struct stat st {};
+    ASSERT_EQ(::lstat(node.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode)) << node << " is no longer a device";
+  }
+  // Through a link, as /dev/stdout is one.
+  fs::create_symlink(null, dir.path() / "link");
+  EXPECT_EQ(base::resolveOutput(dir.file("link")).kind, base::OutputKind::Stream);
+  base::writeOutput(dir.file("link"), Bytes(10, 1));
+  EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"full", "link", "null"}));
+}
+
+TEST(OutputFile, ABlockDeviceIsRefused) {
+  TempDir dir;
+  const std::string disk = dir.file("disk");
+  if (!makeNode(disk, S_IFBLK, 7, 0)) GTEST_SKIP() << "making device nodes needs root (mknod: " << std::strerror(errno) << ")";
+  const std::string message = messageOf<orbit::InputError>([&] { base::writeOutput(disk, bytesOf("x")); });
+  EXPECT_NE(message.find("block device"), std::string::npos) << message;
+  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"disk"});
+}
+
+TEST(OutputFile, AnInputIsNeverWrittenNorReplacedThroughALink) {
+  TempDir dir;
+  writeBytes(dir.file("scene.json"), bytesOf("{}"));
+  fs::create_symlink("scene.json", dir.path() / "alias.png");
+  base::noteInputFile(dir.file("scene.json"));
+  const std::string message = messageOf<orbit::InputError>([&] { base::writeOutput(dir.file("scene.json"), bytesOf("x")); });
+  EXPECT_EQ(message, "cannot write " + dir.file("scene.json") + ": it is an input of this command");
+  const std::string viaLink = messageOf<orbit::InputError>([&] { base::writeOutput(dir.file("alias.png"), bytesOf("x")); });
+  EXPECT_NE(viaLink.find("it is an input of this command (" + dir.file("scene.json") + ")"), std::string::npos) << viaLink;
+  base::forgetInputFiles();
+  EXPECT_EQ(readBytes(dir.file("scene.json")), bytesOf("{}"));
+  EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"alias.png", "scene.json"}));
+}
+
+TEST(OutputFile, AFolderThatIsNoFolderIsNamed) {
+  TempDir dir;
+  writeBytes(dir.file("plain"), bytesOf("a file"));
+  EXPECT_EQ(messageOf<std::runtime_error>([&] { base::resolveOutput(dir.file("plain") + "/x.png"); }),
+            "cannot write " + dir.file("plain") + "/x.png: " + dir.file("plain") + " is not a directory");
 }
 
 }  // namespace output_file_test
