@@ -3,15 +3,22 @@
 // an existing output survives a failed render. The validation layer is on and must stay silent.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "image/png.hpp"
 #include "orbit_process.hpp"
 #include "temp_dir.hpp"
 
@@ -132,6 +139,67 @@ TEST_F(RenderCli, AnAllocationTheDeviceCannotMakeIsOneLineAndExitStatus1) {
   EXPECT_EQ(bad.exitStatus, 2) << bad.err;
   EXPECT_NE(bad.err.find("ORBIT_DEVICE_MEMORY_LIMIT 'lots' is not a size"), std::string::npos) << bad.err;
   expectOnly({});
+}
+
+// ---- Outputs that are not plain files (issue 12) ------------------------------------------------
+
+mode_t typeOf(const fs::path& p) {
+  struct stat st {};
+  EXPECT_EQ(::lstat(p.c_str(), &st), 0) << p;
+  return st.st_mode & S_IFMT;
+}
+
+TEST_F(RenderCli, AFifoIsWrittenInPlaceAndItsReaderDecodesThePng) {
+  const fs::path fifo = dir_ / "pipe.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] { received = readFile(fifo); });  // blocks until orbit opens the FIFO
+  const ProcessResult r = orbit({"render", "--size", "96x64", "-o", fifo.string()});
+  reader.join();
+  EXPECT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const orbit::image::Image picture =
+      orbit::image::decodePng(std::span(reinterpret_cast<const std::uint8_t*>(received.data()), received.size()));
+  EXPECT_EQ(picture.width, 96u);
+  EXPECT_EQ(picture.height, 64u);
+  EXPECT_EQ(typeOf(fifo), S_IFIFO) << "the FIFO was replaced";
+  expectOnly({"pipe.png"});
+}
+
+TEST_F(RenderCli, ASymbolicLinkSurvivesAndItsTargetHoldsThePng) {
+  fs::create_directory(dir_ / "renders");
+  fs::create_symlink("renders/latest.png", dir_ / "link.png");  // dangling at first: its target is made
+  for (const char* size : {"32x32", "48x40"}) {                 // then replaced through the link
+    const ProcessResult r = orbit({"render", "--size", size, "-o", (dir_ / "link.png").string()});
+    ASSERT_EQ(r.exitStatus, 0) << r.err;
+    EXPECT_EQ(typeOf(dir_ / "link.png"), S_IFLNK);
+    EXPECT_EQ(fs::read_symlink(dir_ / "link.png"), "renders/latest.png");
+  }
+  EXPECT_EQ(orbit::image::readPng((dir_ / "renders/latest.png").string()).width, 48u);
+  std::vector<std::string> inRenders;
+  for (const auto& e : fs::directory_iterator(dir_ / "renders")) inRenders.push_back(e.path().filename().string());
+  EXPECT_EQ(inRenders, std::vector<std::string>{"latest.png"}) << "a temporary file was left";
+  // /dev/stdout is a link too, to whatever stdout is: here the test's pipe.
+  const ProcessResult out = orbit({"render", "--size", "16x16", "-o", "/dev/stdout"});
+  EXPECT_EQ(out.exitStatus, 0) << out.err;
+  EXPECT_TRUE(isPng(out.out));
+}
+
+TEST_F(RenderCli, DeviceNodesAreWrittenInPlaceAndStayDevices) {
+  // Nodes made here, never the machine's own /dev/null (which a rename would destroy).
+  const fs::path null = dir_ / "null", full = dir_ / "full";
+  if (::mknod(null.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0 || ::mknod(full.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0)
+    GTEST_SKIP() << "making device nodes needs root (mknod: " << std::strerror(errno) << ")";
+  const ProcessResult ok = orbit({"render", "--size", "32x32", "-o", null.string()});
+  EXPECT_EQ(ok.exitStatus, 0) << ok.err;
+  const ProcessResult failed = orbit({"render", "--size", "32x32", "-o", full.string()});
+  EXPECT_EQ(failed.exitStatus, 1) << failed.err;
+  EXPECT_EQ(failed.err, "orbit: cannot write " + full.string() + ": " + std::strerror(ENOSPC) + "\n");
+  const ProcessResult frames = orbit({"turntable", "--frames", "2", "--size", "16x16", "-o", dir_.string(), "-q",
+                                      "--poses", "none"});
+  EXPECT_EQ(frames.exitStatus, 0) << frames.err;
+  for (const fs::path& node : {null, full}) EXPECT_EQ(typeOf(node), S_IFCHR) << node << " is no longer a device";
+  expectOnly({"frame_0000.png", "frame_0001.png", "full", "null"});
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstring>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -310,8 +311,11 @@ TEST_F(SequenceCli, GnuParallelSplitsTheSequenceOverTwoJobs) {
   EXPECT_EQ(tree(whole).size(), 7u + 4u);  // 7 frames, 3 COLMAP files, transforms.json
 }
 
-TEST_F(SequenceCli, ResumeAfterAKilledRunFinishesTheSameOutput) {
-  const fs::path whole = dir_ / "whole", resumed = dir_ / "resumed";
+TEST_F(SequenceCli, ResumeAfterAKilledOrInterruptedRunFinishesTheSameOutput) {
+  // SIGKILL allows nothing: temporary files may be left, and --resume removes them. SIGINT and
+  // SIGTERM stop the run at a frame boundary (base/interrupt.hpp): exit 128 + signal, one line,
+  // whole frames only and no temporary file. Either way --resume makes the same bytes.
+  const fs::path whole = dir_ / "whole";
   const std::vector<std::string> args = {"turntable", scene().string(), "--frames", "60", "--size", "320x240", "-q"};
   auto withOutput = [&](const fs::path& out) {
     std::vector<std::string> a = args;
@@ -320,32 +324,50 @@ TEST_F(SequenceCli, ResumeAfterAKilledRunFinishesTheSameOutput) {
   };
   ASSERT_EQ(orbit(withOutput(whole)).exitStatus, 0);
 
-  std::vector<std::string> killed = withOutput(resumed);
-  killed.insert(killed.begin(), ORBIT_EXECUTABLE);
-  const pid_t pid = orbit::testing::spawnInBackground(killed, orbit::testing::kOrbitEnvironment);
-  // Kill it without warning once a few frames are out, well before the end.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  std::size_t frames = 0;
-  while (frames < 5 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    frames = 0;
-    std::error_code ec;  // the directory appears once the process is under way
-    for (const auto& e : fs::directory_iterator(resumed, ec)) frames += e.path().extension() == ".png";
-  }
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
-  const std::size_t before = tree(resumed).size();
-  ASSERT_LT(before, tree(whole).size());
+  for (const int sig : {SIGKILL, SIGINT, SIGTERM}) {
+    SCOPED_TRACE(strsignal(sig));
+    const fs::path resumed = dir_ / ("resumed-" + std::to_string(sig));
+    const fs::path errors = dir_ / ("stderr-" + std::to_string(sig));
+    std::vector<std::string> killed = withOutput(resumed);
+    killed.insert(killed.begin(), ORBIT_EXECUTABLE);
+    const pid_t pid = orbit::testing::spawnInBackground(killed, orbit::testing::kOrbitEnvironment, errors.string());
+    // Signal it once a few frames are out, well before the end.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    std::size_t frames = 0;
+    while (frames < 5 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      frames = 0;
+      std::error_code ec;  // the directory appears once the process is under way
+      for (const auto& e : fs::directory_iterator(resumed, ec)) frames += e.path().extension() == ".png";
+    }
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    const std::map<std::string, std::string> before = tree(resumed);
+    ASSERT_LT(before.size(), tree(whole).size()) << "the run finished before the signal";
+    if (sig == SIGKILL) {
+      ASSERT_TRUE(WIFSIGNALED(status));
+    } else {
+      ASSERT_TRUE(WIFEXITED(status));
+      EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+      const std::string err = orbit::testing::readFile(errors);
+      EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+      EXPECT_EQ(err.rfind(std::string("orbit: interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"), 0), 0u) << err;
+      for (const auto& [name, bytes] : before) {
+        EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name << " was left behind";
+        if (name.rfind("frame_", 0) == 0) EXPECT_EQ(bytes, tree(whole).at(name)) << name << " is not whole";
+      }
+      EXPECT_EQ(before.at("transforms.json"), tree(whole).at("transforms.json"));
+    }
 
-  std::vector<std::string> resume = withOutput(resumed);
-  resume.erase(std::find(resume.begin(), resume.end(), "-q"));
-  resume.push_back("--resume");
-  const ProcessResult r = orbit(resume);
-  ASSERT_EQ(r.exitStatus, 0) << r.err;
-  EXPECT_NE(r.err.find("already there"), std::string::npos) << r.err;
-  EXPECT_EQ(tree(resumed), tree(whole));  // hidden temporary files of the killed run included
+    std::vector<std::string> resume = withOutput(resumed);
+    resume.erase(std::find(resume.begin(), resume.end(), "-q"));
+    resume.push_back("--resume");
+    const ProcessResult r = orbit(resume);
+    ASSERT_EQ(r.exitStatus, 0) << r.err;
+    EXPECT_NE(r.err.find("already there"), std::string::npos) << r.err;
+    EXPECT_EQ(tree(resumed), tree(whole));  // hidden temporary files of the killed run included
+  }
 }
 
 TEST_F(SequenceCli, AFrameThatCannotBeWrittenIsOneLineAndExitStatus1) {

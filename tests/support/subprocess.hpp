@@ -55,14 +55,16 @@ inline std::vector<char*> pointers(std::vector<std::string>& strings) {
   return p;
 }
 
-/// Starts argv[0] in the background with stdout and stderr discarded and returns its pid, for
-/// tests that interrupt a process (kill, then waitpid).
-inline pid_t spawnInBackground(std::vector<std::string> argv, const std::vector<std::string>& env = {}) {
+/// Starts argv[0] in the background with stdout discarded and stderr discarded or sent to the
+/// file `stderrPath`, and returns its pid, for tests that interrupt a process (kill, then
+/// waitpid).
+inline pid_t spawnInBackground(std::vector<std::string> argv, const std::vector<std::string>& env = {},
+                               const std::string& stderrPath = "/dev/null") {
   std::vector<std::string> environment = environmentWith(env);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, stderrPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, pointers(argv).data(),
                              pointers(environment).data());
