@@ -1,8 +1,13 @@
 #version 450
 // Poses vertices: out.position = s R in.position + t (w = 1) and out.normal = R in.normal
 // (w = 0), R the rotation of a unit quaternion (see rotate_common.glsl for how it arrives). One
-// object per dispatch (transform in push constants), or batched: in.position.w holds the
-// vertex's object index as uint bits and the transform comes from the objects buffer.
+// object per dispatch (transform in push constants); batched: in.position.w holds the vertex's
+// object index as uint bits and the transform comes from the objects buffer; or instanced: one
+// mesh's vertices, stored once, posed for one of its objects into that object's range of the
+// output (inFirst and outFirst), transform in push constants. The transform comes in push
+// constants rather than from the objects buffer because on lavapipe a storage-buffer load at a
+// computed index is a loop over the SIMD lanes: posing 2,000 teapots read their transforms that
+// way took 2.2 s, 16 times the vertices' own time (bench/memory_notes.md).
 //
 // Why the input is a texel buffer: on lavapipe (Mesa 22.3) a storage-buffer load whose address
 // is not a constant or push constant becomes a loop over the 8 SIMD lanes, with a branch and a
@@ -26,6 +31,7 @@ layout(local_size_x_id = 0) in;
 layout(constant_id = 1) const uint VERTICES_PER_INVOCATION = 2;
 layout(constant_id = 2) const bool BATCHED = false;
 layout(constant_id = 3) const bool BOUNDS_CHECK = false;  // the tail: one vertex per invocation
+layout(constant_id = 4) const bool INSTANCED = false;
 
 #include "rotate_common.glsl"
 
@@ -43,18 +49,23 @@ layout(push_constant) uniform Push {
   uint first;   // first vertex of this dispatch, relative to the bound range
   uint count;   // vertices in this dispatch (read by the BOUNDS_CHECK tail only)
   uint objectCount;  // batched: indices past the end use the last object (memory safety)
+  // Instanced only: where the object's mesh starts in the bound input range, and where its
+  // posed copy starts in the bound output range.
+  uint inFirst;
+  uint outFirst;
 } pc;
 
 void main() {
   if (BOUNDS_CHECK && gl_GlobalInvocationID.x >= pc.count) return;
   const uint base = pc.first + gl_GlobalInvocationID.x * VERTICES_PER_INVOCATION;
   for (uint k = 0; k < VERTICES_PER_INVOCATION; ++k) {
-    const uint i = base + k;
+    const uint i = INSTANCED ? pc.inFirst + base + k : base + k;
+    const uint o = INSTANCED ? pc.outFirst + base + k : i;
     const uvec4 p = texelFetch(vin, int(2 * i));
     const uvec4 n = texelFetch(vin, int(2 * i + 1));
     Transform x = pc.single;
     if (BATCHED) x = objects[min(p.w, pc.objectCount - 1u)];
-    vout[i].position = posePosition(x, uintBitsToFloat(p));
-    vout[i].normal = poseNormal(x, uintBitsToFloat(n));
+    vout[o].position = posePosition(x, uintBitsToFloat(p));
+    vout[o].normal = poseNormal(x, uintBitsToFloat(n));
   }
 }

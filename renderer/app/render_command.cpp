@@ -154,7 +154,10 @@ void runRender(const RenderArgs& args) {
   // Warnings (a missing .mtl or texture) once the picture is written: a failed render says
   // one line, its error.
   for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
-  if (args.timings) printTimings(timings);
+  if (args.timings) {
+    printTimings(timings);
+    std::fprintf(stderr, "%s\n", describeMemory(setup.memory, true).c_str());
+  }
 }
 
 }  // namespace orbit::app

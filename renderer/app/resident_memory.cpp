@@ -1,5 +1,6 @@
 #include "app/resident_memory.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -15,6 +16,12 @@ std::optional<std::size_t> residentBytes() {
   const long pageSize = sysconf(_SC_PAGESIZE);
   if (pageSize <= 0) return std::nullopt;
   return residentPages * static_cast<std::size_t>(pageSize);
+}
+
+std::optional<std::size_t> peakResidentBytes() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return std::nullopt;
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024;  // Linux reports KiB
 }
 
 void ResidentSamples::frameDone(std::size_t done, std::size_t total) {

@@ -12,6 +12,9 @@ namespace orbit::app {
 /// The resident set size in bytes (Linux: /proc/self/statm), or nothing where it cannot be read.
 std::optional<std::size_t> residentBytes();
 
+/// The most this process has had resident so far (getrusage), or nothing.
+std::optional<std::size_t> peakResidentBytes();
+
 /// Resident memory after the first frame, the 100th and the last of a sequence: flat from the
 /// 100th on means that nothing grows per frame (the first frames pay for caches and pools).
 class ResidentSamples {

@@ -4,8 +4,15 @@
 #include <cstdio>
 #include <exception>
 #include <future>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
 
+#include "app/resident_memory.hpp"
 #include "app/scene_loading.hpp"
+#include "gpu/memory.hpp"
+#include "gpu/offscreen_target.hpp"
 
 namespace orbit::app {
 namespace {
@@ -16,7 +23,43 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+std::string mib(std::uint64_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", double(bytes) / double(1 << 20));
+  return text;
+}
+
+/// "posed vertices 783.3, meshes 0.7, indices 0.3, textures 0.0, frame targets 10.0" (MiB).
+std::string breakdown(const MemoryNeed& need) {
+  return "posed vertices " + mib(need.geometry.posedVertices) + ", meshes " + mib(need.geometry.meshVertices) +
+         ", indices " + mib(need.geometry.indices) + ", textures " + mib(need.geometry.textures) + ", frame targets " +
+         mib(need.targets);
+}
+
+MemoryNeed checkMemory(const gpu::Context& context, std::span<const gpu::GeometryObject> objects,
+                       const scene::RenderSettings& render) {
+  MemoryNeed need;
+  need.geometry = gpu::estimateGeometry(objects);
+  need.targets = gpu::OffscreenTarget::bytesFor(render.width, render.height, render.samples);
+  need.heap = gpu::deviceLocalHeapSize(context);
+  if (need.total() > need.heap)
+    throw std::runtime_error("the scene needs " + mib(need.total()) + " MiB of GPU memory for " +
+                             std::to_string(objects.size()) + " objects (" + breakdown(need) + " MiB" +
+                             "), more than the device's " + mib(need.heap) + " MiB");
+  return need;
+}
+
 }  // namespace
+
+std::string describeMemory(const MemoryNeed& need, bool resident) {
+  std::string text = "GPU memory (MiB): " + mib(need.total()) + " needed of " + mib(need.heap) + " (" +
+                     breakdown(need) + ")";
+  if (resident) {
+    if (const std::optional<std::size_t> now = residentBytes()) text += "; resident now " + mib(*now);
+    if (const std::optional<std::size_t> peak = peakResidentBytes()) text += ", peak " + mib(*peak);
+  }
+  return text;
+}
 
 void printTimings(const StageTimings& rows) {
   double total = 0.0;
@@ -57,13 +100,20 @@ SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeConte
   std::snprintf(overlapped, sizeof overlapped, "mesh loading | instance and device (%.0f | %.0f)", meshMs, contextMs);
   record(overlapped, msSince(start));
 
+  // Before anything per object is gathered or allocated: a scene of 20,000 teapots is refused
+  // here in milliseconds, not after gigabytes (issue 12).
+  start = Clock::now();
+  const std::vector<gpu::GeometryObject> objects = geometryObjects(scene, loaded);
+  setup.memory = checkMemory(*setup.context, objects, scene.render);
+  record("memory estimate", msSince(start));
+
   start = Clock::now();
   setup.extent = sceneExtent(scene, loaded.meshes, 0.0);
   setup.swept = sweptExtent(scene, loaded.meshes);
   record("framing", msSince(start));
 
   start = Clock::now();
-  setup.geometry = std::make_unique<gpu::SceneGeometry>(*setup.context, geometryObjects(scene, loaded));
+  setup.geometry = std::make_unique<gpu::SceneGeometry>(*setup.context, objects);
   record("geometry and texture upload", msSince(start));
   setup.warnings = std::move(loaded.warnings);
   return setup;  // `loaded` goes here, before the caller's renderer allocates its targets

@@ -204,6 +204,7 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   if (args.timings) {
     printSequenceTimings(stages, frameTimings, frameWallMs, writer.frameMs(), lastWriteMs);
     resident.print();
+    std::fprintf(stderr, "%s\n", describeMemory(setup.memory, true).c_str());
   }
   for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
 }

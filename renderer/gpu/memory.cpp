@@ -42,4 +42,12 @@ Allocation allocateMemory(const Context& context, const VkMemoryRequirements& re
   return {UniqueMemory(context.device(), memory), mem.memoryTypes[*type].propertyFlags};
 }
 
+VkDeviceSize deviceLocalHeapSize(const Context& context) {
+  const VkPhysicalDeviceMemoryProperties& mem = context.memory();
+  for (std::uint32_t i = 0; i < mem.memoryTypeCount; ++i)
+    if (mem.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)
+      return mem.memoryHeaps[mem.memoryTypes[i].heapIndex].size;
+  return mem.memoryHeapCount > 0 ? mem.memoryHeaps[0].size : 0;
+}
+
 }  // namespace orbit::gpu

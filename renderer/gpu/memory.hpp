@@ -22,4 +22,8 @@ struct Allocation {
 Allocation allocateMemory(const Context& context, const VkMemoryRequirements& requirements,
                           VkMemoryPropertyFlags preferred, VkMemoryPropertyFlags required, const char* what);
 
+/// Bytes in the heap that device-local memory comes from (as cut by ORBIT_DEVICE_MEMORY_LIMIT):
+/// what a scene's buffers and images must fit together.
+VkDeviceSize deviceLocalHeapSize(const Context& context);
+
 }  // namespace orbit::gpu

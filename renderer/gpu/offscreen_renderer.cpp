@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <optional>
 #include <string>
+
+#include <glm/vec2.hpp>
 
 #include "gpu/vulkan_error.hpp"
 #include "image/alpha.hpp"
@@ -30,10 +33,32 @@ UniqueDescriptorPool makePool(const Context& context, std::uint32_t sets) {
   return UniqueDescriptorPool(context.device(), pool);
 }
 
+/// The draws in order, cut into submissions of at most `triangles` triangles (at least one
+/// triangle each): a draw larger than that is cut at triangle boundaries.
+std::vector<std::vector<DrawPiece>> splitIntoParts(std::span<const Draw> draws, std::uint64_t triangles) {
+  const std::uint64_t budget = 3 * std::max<std::uint64_t>(triangles, 1);  // indices
+  std::vector<std::vector<DrawPiece>> parts(1);
+  std::uint64_t used = 0;
+  for (std::uint32_t d = 0; d < draws.size(); ++d) {
+    for (std::uint32_t done = 0; done < draws[d].indexCount;) {
+      if (used == budget) {
+        parts.emplace_back();
+        used = 0;
+      }
+      const auto n = static_cast<std::uint32_t>(std::min<std::uint64_t>(budget - used, draws[d].indexCount - done));
+      parts.back().push_back({d, draws[d].firstIndex + done, n});
+      used += n;
+      done += n;
+    }
+  }
+  return parts;
+}
+
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry& geometry, std::uint32_t width,
-                                     std::uint32_t height, std::uint32_t samples, Posing posing)
+                                     std::uint32_t height, std::uint32_t samples, Posing posing,
+                                     std::uint64_t trianglesPerSubmission)
     : context_(&context),
       geometry_(&geometry),
       posing_(posing),
@@ -42,14 +67,13 @@ OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry
       pipeline_(context, layout_, target_.renderPass(), target_.samples(), false),
       cullPipeline_(context, layout_, target_.renderPass(), target_.samples(), true),
       rotate_(posing == Posing::Gpu ? std::make_unique<RotatePass>(context) : nullptr),
-      objects_(context, geometry.objects().size() * sizeof(GpuTransform), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-               MemoryUse::Staging),
       frameUniforms_(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Staging),
       white_(context, 1, 1, kWhite),
       sampler_(makeTextureSampler(context)),
       pool_(makePool(context, 1 + static_cast<std::uint32_t>(geometry.textures().size()))),
-      runner_(context) {
-  if (posing == Posing::Cpu) cpuPosed_.resize(geometry.vertices().size());
+      runner_(context),
+      parts_(splitIntoParts(geometry.draws(), trianglesPerSubmission)) {
+  if (posing == Posing::Cpu) cpuPosed_.resize(geometry.posedVertexCount());
   std::vector<VkImageView> views{white_.view()};
   for (const auto& t : geometry.textures()) views.push_back(t->view());
   std::vector<VkDescriptorSetLayout> layouts(views.size(), layout_.set());
@@ -90,20 +114,19 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
     return;
   posedWith_.reset();  // until the new posing has completed
   if (posing_ == Posing::Gpu) {
-    std::vector<GpuTransform> rows;
-    rows.reserve(transforms.size());
-    for (const math::RigidTransform& t : transforms) rows.push_back(toGpu(t));
-    std::memcpy(objects_.mapped(), rows.data(), rows.size() * sizeof(GpuTransform));
+    // Transforms in the posing order: each distinct mesh's objects consecutive (scene_geometry.hpp).
+    std::vector<GpuTransform> rows(transforms.size());
+    for (std::size_t i = 0; i < objects.size(); ++i) rows[objects[i].slot] = toGpu(transforms[i]);
     runner_.run([&](VkCommandBuffer cmd) {
-      rotate_->recordBatched(cmd, geometry_->source(), geometry_->posed(), geometry_->vertices().size(), objects_,
-                             static_cast<std::uint32_t>(objects.size()));
+      rotate_->recordInstanced(cmd, geometry_->source(), geometry_->posed(), geometry_->posingBlocks(), rows);
     });
     posedWith_ = transforms;
     return;
   }
   const auto in = geometry_->vertices();
+  const auto meshes = geometry_->meshes();
   for (std::size_t i = 0; i < objects.size(); ++i)
-    math::poseVertices(in.subspan(objects[i].firstVertex, objects[i].vertexCount),
+    math::poseVertices(in.subspan(meshes[objects[i].mesh].firstVertex, objects[i].vertexCount),
                        std::span(cpuPosed_).subspan(objects[i].firstVertex, objects[i].vertexCount), transforms[i]);
   upload(*context_, geometry_->posed(), cpuPosed_.data(), cpuPosed_.size() * sizeof(math::PackedVertex));
   posedWith_ = transforms;
@@ -141,42 +164,55 @@ void OffscreenRenderer::draw(const FrameParams& frame, FrameTimings* timings) {
 
   start = std::chrono::steady_clock::now();
   writeFrameUniforms(frame);
-  runner_.run([&](VkCommandBuffer cmd) {
-    VkClearValue clears[2]{};
-    clears[0].color = {{frame.clear.r, frame.clear.g, frame.clear.b, frame.clear.a}};
-    clears[1].depthStencil = {1.0f, 0};
-    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    begin.renderPass = target_.renderPass();
-    begin.framebuffer = target_.framebuffer();
-    begin.renderArea = {{0, 0}, target_.extent()};
-    begin.clearValueCount = 2;
-    begin.pClearValues = clears;
-    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    const VkExtent2D extent = target_.extent();
-    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    const VkBuffer vertexBuffers[2] = {geometry_->posed().get(), geometry_->uvs().get()};
-    const VkDeviceSize offsets[2] = {0, 0};
-    vkCmdBindVertexBuffers(cmd, 0, 2, vertexBuffers, offsets);
-    vkCmdBindIndexBuffer(cmd, geometry_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
-    VkPipeline bound = VK_NULL_HANDLE;
-    for (const Draw& draw : geometry_->draws()) {
-      // Both pipelines share layout_: bound descriptor sets and push constants stay valid.
-      const VkPipeline pipeline = draw.cullBackFaces ? cullPipeline_.get() : pipeline_.get();
-      if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
-      const VkDescriptorSet set = sets_[static_cast<std::size_t>(draw.texture + 1)];
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 0, nullptr);
-      MaterialPush push{};
-      push.color = draw.linearColor;
-      push.textured = draw.texture >= 0 ? 1u : 0u;
-      vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
-      vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);
-    }
-    vkCmdEndRenderPass(cmd);
-  });
+  for (std::size_t p = 0; p < parts_.size(); ++p) {
+    const VkRenderPass pass = parts_.size() == 1 ? target_.renderPass() : p == 0 ? target_.firstPartPass() : target_.nextPartPass();
+    runner_.run([&](VkCommandBuffer cmd) { recordPart(cmd, pass, parts_[p], frame); });
+  }
   if (timings) timings->drawMs = millisecondsSince(start);
+}
+
+void OffscreenRenderer::recordPart(VkCommandBuffer cmd, VkRenderPass pass, const std::vector<DrawPiece>& pieces,
+                                   const FrameParams& frame) {
+  VkClearValue clears[2]{};
+  clears[0].color = {{frame.clear.r, frame.clear.g, frame.clear.b, frame.clear.a}};
+  clears[1].depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  begin.renderPass = pass;
+  begin.framebuffer = target_.framebuffer();
+  begin.renderArea = {{0, 0}, target_.extent()};
+  begin.clearValueCount = 2;
+  begin.pClearValues = clears;
+  vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+  const VkExtent2D extent = target_.extent();
+  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindIndexBuffer(cmd, geometry_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
+  VkPipeline bound = VK_NULL_HANDLE;
+  std::optional<std::uint32_t> boundObject;
+  for (const DrawPiece& piece : pieces) {
+    const Draw& draw = geometry_->draws()[piece.draw];
+    if (draw.object != boundObject) {  // its own posed vertices, its mesh's coordinates
+      const ObjectRange& object = geometry_->objects()[draw.object];
+      const VkBuffer vertexBuffers[2] = {geometry_->posed().get(), geometry_->uvs().get()};
+      const VkDeviceSize offsets[2] = {object.firstVertex * VkDeviceSize{sizeof(math::PackedVertex)},
+                                       geometry_->meshes()[object.mesh].firstVertex * VkDeviceSize{sizeof(glm::vec2)}};
+      vkCmdBindVertexBuffers(cmd, 0, 2, vertexBuffers, offsets);
+      boundObject = draw.object;
+    }
+    // Both pipelines share layout_: bound descriptor sets and push constants stay valid.
+    const VkPipeline pipeline = draw.cullBackFaces ? cullPipeline_.get() : pipeline_.get();
+    if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
+    const VkDescriptorSet set = sets_[static_cast<std::size_t>(draw.texture + 1)];
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 0, nullptr);
+    MaterialPush push{};
+    push.color = draw.linearColor;
+    push.textured = draw.texture >= 0 ? 1u : 0u;
+    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+    vkCmdDrawIndexed(cmd, piece.indexCount, 1, piece.firstIndex, 0, 0);
+  }
+  vkCmdEndRenderPass(cmd);
 }
 
 }  // namespace orbit::gpu

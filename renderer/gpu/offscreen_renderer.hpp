@@ -55,11 +55,24 @@ struct FrameTimings {
   double readbackMs = 0.0;
 };
 
+/// Triangles drawn per submission. Lavapipe (Mesa 22.3) keeps about 160 bytes per triangle of
+/// a multisampled submission until it completes (1.1 GB for 100 bunnies' 6.9 million): a frame
+/// with more is drawn in parts (bench/memory_notes.md).
+inline constexpr std::uint64_t kTrianglesPerSubmission = std::uint64_t{1} << 20;
+
+/// Part of a frame's drawing: a range of the indices of one of the geometry's draws.
+struct DrawPiece {
+  std::uint32_t draw, firstIndex, indexCount;
+};
+
 class OffscreenRenderer {
  public:
-  /// Throws InputError for a bad size or sample count (see OffscreenTarget).
+  /// Throws InputError for a bad size or sample count (see OffscreenTarget). A frame of more
+  /// than `trianglesPerSubmission` triangles is drawn in several submissions, each as many whole
+  /// draws (or pieces of one) as fit; the picture is the same bit for bit.
   OffscreenRenderer(const Context& context, const SceneGeometry& geometry, std::uint32_t width, std::uint32_t height,
-                    std::uint32_t samples, Posing posing = Posing::Gpu);
+                    std::uint32_t samples, Posing posing = Posing::Gpu,
+                    std::uint64_t trianglesPerSubmission = kTrianglesPerSubmission);
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
@@ -73,10 +86,13 @@ class OffscreenRenderer {
   /// The resolved colour image the last draw() or render() left, and its size.
   VkImage colorImage() const { return target_.colorImage(); }
   VkExtent2D extent() const { return target_.extent(); }
+  /// How many submissions draw one frame (trianglesPerSubmission).
+  std::size_t submissionsPerFrame() const { return parts_.size(); }
 
  private:
   void pose(const std::vector<math::RigidTransform>& transforms);
   void writeFrameUniforms(const FrameParams& frame);
+  void recordPart(VkCommandBuffer cmd, VkRenderPass pass, const std::vector<DrawPiece>& pieces, const FrameParams& frame);
 
   const Context* context_;
   const SceneGeometry* geometry_;
@@ -86,7 +102,6 @@ class OffscreenRenderer {
   MeshPipeline pipeline_;      // two-sided, for open meshes
   MeshPipeline cullPipeline_;  // back faces culled, for closed ones
   std::unique_ptr<RotatePass> rotate_;  // Posing::Gpu only
-  Buffer objects_;                      // GpuTransform per object, read by the rotate pass
   Buffer frameUniforms_;
   std::vector<math::PackedVertex> cpuPosed_;  // Posing::Cpu only
   /// The transforms the posed buffer holds: a frame with the same ones (a still scene in the
@@ -97,6 +112,7 @@ class OffscreenRenderer {
   UniqueDescriptorPool pool_;            // frees sets_ with it
   std::vector<VkDescriptorSet> sets_;    // [0]: white; [1 + i]: geometry texture i
   CommandRunner runner_;
+  std::vector<std::vector<DrawPiece>> parts_;  // one submission each
 };
 
 }  // namespace orbit::gpu

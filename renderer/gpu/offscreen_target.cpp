@@ -41,25 +41,31 @@ VkFormat depthFormat(const Context& context) {
   throw GpuError("the device offers no depth attachment format");
 }
 
-UniqueRenderPass makeRenderPass(VkDevice device, VkSampleCountFlagBits samples, VkFormat depth) {
+/// The render pass of one frame drawn in one submission (Whole), or of the first and later
+/// parts of a frame drawn in several (First, Next: colour and depth kept between them).
+enum class PassPart { Whole, First, Next };
+
+UniqueRenderPass makeRenderPass(VkDevice device, VkSampleCountFlagBits samples, VkFormat depth, PassPart part) {
   const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
+  const bool keep = part != PassPart::Whole, load = part == PassPart::Next;
   std::vector<VkAttachmentDescription> attachments;
   // 0: what the subpass draws into (MSAA or the final image).
   VkAttachmentDescription color{};
   color.format = kColorFormat;
   color.samples = samples;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  color.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+  color.loadOp = load ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = msaa && !keep ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
   color.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
   color.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  color.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   color.finalLayout = msaa ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  color.initialLayout = load ? color.finalLayout : VK_IMAGE_LAYOUT_UNDEFINED;
   attachments.push_back(color);
-  // 1: depth, never stored.
+  // 1: depth, stored only for a later part of the frame.
   VkAttachmentDescription depthAttachment = color;
   depthAttachment.format = depth;
-  depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depthAttachment.storeOp = keep ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depthAttachment.finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  depthAttachment.initialLayout = load ? depthAttachment.finalLayout : VK_IMAGE_LAYOUT_UNDEFINED;
   attachments.push_back(depthAttachment);
   // 2: the single-sample image the MSAA one resolves into.
   if (msaa) {
@@ -67,6 +73,7 @@ UniqueRenderPass makeRenderPass(VkDevice device, VkSampleCountFlagBits samples, 
     resolve.samples = VK_SAMPLE_COUNT_1_BIT;
     resolve.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     resolve.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    resolve.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     resolve.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     attachments.push_back(resolve);
   }
@@ -80,17 +87,20 @@ UniqueRenderPass makeRenderPass(VkDevice device, VkSampleCountFlagBits samples, 
   subpass.pResolveAttachments = msaa ? &resolveRef : nullptr;
   subpass.pDepthStencilAttachment = &depthRef;
 
-  // Before: earlier frames' transfers out of the colour image and their depth use are done.
+  // Before: earlier frames' transfers out of the colour image and their depth use are done, and
+  // so are an earlier part's colour and depth writes (read again by LOAD and the depth test).
   // After: the colour writes (and resolve) are done before the readback copy.
   VkSubpassDependency deps[2]{};
   deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
   deps[0].dstSubpass = 0;
-  deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-  deps[0].srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT |
+                         VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  deps[0].srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                          VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
   deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
                          VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-  deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-                          VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+  deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
+                          VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
   deps[1].srcSubpass = 0;
   deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
   deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -131,7 +141,9 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
                                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
                                 samples_, VK_IMAGE_ASPECT_DEPTH_BIT}),
       readback_(context, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Staging),
-      renderPass_(makeRenderPass(context.device(), samples_, depthFormat_)) {
+      renderPass_(makeRenderPass(context.device(), samples_, depthFormat_, PassPart::Whole)),
+      firstPartPass_(makeRenderPass(context.device(), samples_, depthFormat_, PassPart::First)),
+      nextPartPass_(makeRenderPass(context.device(), samples_, depthFormat_, PassPart::Next)) {
   std::vector<VkImageView> views;
   views.push_back(multisampled_ ? multisampled_->view() : color_.view());
   views.push_back(depth_.view());
@@ -146,6 +158,13 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
   VkFramebuffer framebuffer = VK_NULL_HANDLE;
   check(vkCreateFramebuffer(context.device(), &info, nullptr, &framebuffer), "vkCreateFramebuffer");
   framebuffer_ = UniqueFramebuffer(context.device(), framebuffer);
+}
+
+std::uint64_t OffscreenTarget::bytesFor(std::uint32_t width, std::uint32_t height, std::uint32_t samples) {
+  const std::uint64_t pixels = std::uint64_t{width} * height;
+  const std::uint64_t perSample = 4 + 4;                     // colour (RGBA8) and depth (32-bit)
+  const std::uint64_t resolved = samples > 1 ? 4 : 0;        // the single-sample image MSAA resolves into
+  return pixels * (samples * perSample + resolved + 4);      // + the readback buffer
 }
 
 void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {

@@ -23,9 +23,16 @@ class OffscreenTarget {
   /// framebuffer limits, or a sample count other than 1 or 4 (or one the device lacks).
   OffscreenTarget(const Context& context, std::uint32_t width, std::uint32_t height, std::uint32_t samples);
   OffscreenTarget(const OffscreenTarget&) = delete;
+  /// Bytes of the images and the readback buffer of a target of that size (for the memory
+  /// estimate a scene is checked against before anything is allocated).
+  static std::uint64_t bytesFor(std::uint32_t width, std::uint32_t height, std::uint32_t samples);
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
 
   VkRenderPass renderPass() const { return renderPass_.get(); }
+  /// Compatible with renderPass(), for a frame drawn in several submissions: the first part
+  /// clears and keeps colour and depth, the next ones load and keep them (every part resolves).
+  VkRenderPass firstPartPass() const { return firstPartPass_.get(); }
+  VkRenderPass nextPartPass() const { return nextPartPass_.get(); }
   VkFramebuffer framebuffer() const { return framebuffer_.get(); }
   VkExtent2D extent() const { return extent_; }
   VkSampleCountFlagBits samples() const { return samples_; }
@@ -49,6 +56,8 @@ class OffscreenTarget {
   Image depth_;
   Buffer readback_;
   UniqueRenderPass renderPass_;
+  UniqueRenderPass firstPartPass_;
+  UniqueRenderPass nextPartPass_;
   UniqueFramebuffer framebuffer_;
 };
 

@@ -61,22 +61,23 @@ RotatePass::RotatePass(const Context& context, RotateKernel kernel, RotateTuning
   // range stays below 2^27 vertices (maxStorageBufferRange is 32-bit), so texel indices fit the
   // shader's int.
   perRange_ = std::max<std::uint64_t>(4096, rangeLimit / 4096 * 4096);
+  if (tuning_.rangeVertices != 0) perRange_ = std::min(perRange_, std::max<std::uint64_t>(4096, tuning_.rangeVertices / 4096 * 4096));
   maxGroups_ = limits.maxComputeWorkGroupCount[0];
 
-  const UniqueShaderModule module =
-      makeShaderModule(context, kernel_ == RotateKernel::Baseline ? shaders::rotateBaseline() : shaders::rotate());
-  if (kernel_ == RotateKernel::Baseline) {
-    pipelines_[0][0] = makeComputePipeline(context, layout_, module.get(), {});  // single, bounds-checked
-  } else {
-    for (std::uint32_t batched = 0; batched < 2; ++batched) {
-      for (std::uint32_t tail = 0; tail < 2; ++tail) {
-        // constant_id 0..3: local size, vertices per invocation, BATCHED, BOUNDS_CHECK.
-        const std::array<std::uint32_t, 4> spec{tuning_.localSize, tail ? 1u : tuning_.verticesPerInvocation,
-                                                batched, tail};
-        pipelines_[batched][tail] = makeComputePipeline(context, layout_, module.get(), spec);
-      }
-    }
+  module_ = makeShaderModule(context, kernel_ == RotateKernel::Baseline ? shaders::rotateBaseline() : shaders::rotate());
+  if (kernel_ == RotateKernel::Baseline)
+    pipelines_[0][0] = makeComputePipeline(context, layout_, module_.get(), {});  // single, bounds-checked
+}
+
+VkPipeline RotatePass::pipeline(Form form, bool tail) {
+  UniquePipeline& slot = pipelines_[form][tail ? 1 : 0];
+  if (!slot) {  // made at first use: each costs a shader compile, and a renderer uses one form
+    // constant_id 0..4: local size, vertices per invocation, BATCHED, BOUNDS_CHECK, INSTANCED.
+    const std::array<std::uint32_t, 5> spec{tuning_.localSize, tail ? 1u : tuning_.verticesPerInvocation,
+                                            form == kBatched, tail, form == kInstanced};
+    slot = makeComputePipeline(*context_, layout_, module_.get(), spec);
   }
+  return slot.get();
 }
 
 void RotatePass::record(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, std::uint64_t count,
@@ -133,7 +134,8 @@ void RotatePass::recordRanges(VkCommandBuffer cmd, const Buffer& in, const Buffe
     std::uint64_t first = 0;
     for (int tail = 0; tail < 2; ++tail) {
       if (pieces[tail] == 0) continue;
-      const VkPipeline pipeline = pipelines_[batched][tail].get();
+      const VkPipeline pipeline = kernel_ == RotateKernel::Baseline ? pipelines_[0][0].get()
+                                                                    : this->pipeline(batched ? kBatched : kSingle, tail);
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.pipeline(), 0, 1, &set, 0, nullptr);
       const std::uint64_t perInvocation = tail ? 1 : vpi;
@@ -157,6 +159,104 @@ void RotatePass::recordRanges(VkCommandBuffer cmd, const Buffer& in, const Buffe
               VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
           VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT |
               VK_ACCESS_SHADER_READ_BIT);
+}
+
+// Bound ranges start at a multiple of kAlignVertices vertices (2 KiB), whatever
+// minStorageBufferOffsetAlignment and minTexelBufferOffsetAlignment a device reports; the
+// push constants say where in the range the piece begins.
+constexpr std::uint64_t kAlignVertices = 64;
+
+std::vector<RotatePass::InstancePiece> RotatePass::instancePieces(std::span<const InstanceBlock> blocks) const {
+  // A piece's input (one mesh, or a chunk of it) and its output (some instances) must each fit
+  // one bound range after the alignment slack.
+  const std::uint64_t room = perRange_ - kAlignVertices;
+  std::vector<InstancePiece> pieces;
+  for (const InstanceBlock& b : blocks) {
+    if (b.vertexCount == 0 || b.instanceCount == 0) continue;
+    if (b.vertexCount <= room) {  // whole instances, as many per piece as fit
+      const std::uint64_t perPiece = room / b.vertexCount;
+      for (std::uint64_t k = 0; k < b.instanceCount; k += perPiece) {
+        const auto n = static_cast<std::uint32_t>(std::min<std::uint64_t>(perPiece, b.instanceCount - k));
+        pieces.push_back({b.sourceFirst, b.vertexCount, b.posedFirst + k * b.vertexCount, b.vertexCount, n,
+                          static_cast<std::uint32_t>(b.firstObject + k)});
+      }
+      continue;
+    }
+    for (std::uint32_t k = 0; k < b.instanceCount; ++k)  // a mesh larger than a range: chunks of it
+      for (std::uint64_t c = 0; c < b.vertexCount; c += room)
+        pieces.push_back({b.sourceFirst + c, std::min(room, b.vertexCount - c), b.posedFirst + k * b.vertexCount + c,
+                          b.vertexCount, 1, b.firstObject + k});
+  }
+  return pieces;
+}
+
+void RotatePass::recordInstanced(VkCommandBuffer cmd, const Buffer& in, const Buffer& out,
+                                 std::span<const InstanceBlock> blocks, std::span<const GpuTransform> transforms) {
+  if (kernel_ == RotateKernel::Baseline) throw GpuError("the baseline rotate kernel has no instanced form");
+  for (const InstanceBlock& b : blocks)
+    if ((b.sourceFirst + b.vertexCount) * kVertexBytes > in.size() ||
+        (b.posedFirst + std::uint64_t{b.instanceCount} * b.vertexCount) * kVertexBytes > out.size() ||
+        std::uint64_t{b.firstObject} + b.instanceCount > transforms.size())
+      throw GpuError("rotate pass: an instance block lies outside its buffers or transforms");
+  const std::vector<InstancePiece> pieces = instancePieces(blocks);
+  if (pieces.empty()) return;
+  descriptors_.reset(static_cast<std::uint32_t>(pieces.size()));
+  inputViews_.clear();  // the previous recording has finished executing (see record())
+  barrier(cmd, VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+          VK_ACCESS_HOST_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+          VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  for (const InstancePiece& piece : pieces) recordPiece(cmd, in, out, piece, transforms);
+  barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+          VK_PIPELINE_STAGE_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT |
+              VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+          VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT |
+              VK_ACCESS_SHADER_READ_BIT);
+}
+
+void RotatePass::recordPiece(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, const InstancePiece& piece,
+                             std::span<const GpuTransform> transforms) {
+  // Bound ranges: the input from its aligned start to the piece's end; the output likewise,
+  // over all the piece's instances (the last instance's vertices end it).
+  const std::uint64_t inStart = piece.sourceFirst / kAlignVertices * kAlignVertices;
+  const std::uint64_t outStart = piece.posedFirst / kAlignVertices * kAlignVertices;
+  const std::uint64_t outEnd = piece.posedFirst + (piece.instanceCount - 1) * piece.stride + piece.vertexCount;
+  const std::array<VkDescriptorBufferInfo, 3> buffers{
+      VkDescriptorBufferInfo{in.get(), inStart * kVertexBytes, (piece.sourceFirst + piece.vertexCount - inStart) * kVertexBytes},
+      VkDescriptorBufferInfo{out.get(), outStart * kVertexBytes, (outEnd - outStart) * kVertexBytes},
+      VkDescriptorBufferInfo{dummyObjects_.get(), 0, VK_WHOLE_SIZE}};
+  inputViews_.push_back(makeBufferView(*context_, in.get(), kInputTexelFormat, buffers[0].offset, buffers[0].range));
+  const VkDescriptorSet set = descriptors_.allocate();
+  for (std::uint32_t b = 0; b < buffers.size(); ++b)
+    descriptors_.write(set, b, buffers[b], b == 0 ? inputViews_.back().get() : VK_NULL_HANDLE);
+
+  Push push{};
+  push.objectCount = 1;
+  push.inFirst = static_cast<std::uint32_t>(piece.sourceFirst - inStart);
+  // Whole workgroups of each object's vertices, then the rest one vertex per invocation with a
+  // bounds check: all objects' first parts, then all their rests, so that each pipeline is bound
+  // once per piece.
+  const std::uint64_t local = tuning_.localSize, vpi = tuning_.verticesPerInvocation;
+  const std::uint64_t whole = piece.vertexCount / (local * vpi) * (local * vpi);
+  const std::array<std::uint64_t, 2> parts{whole, piece.vertexCount - whole};
+  for (int tail = 0; tail < 2; ++tail) {
+    if (parts[tail] == 0) continue;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(kInstanced, tail == 1));
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.pipeline(), 0, 1, &set, 0, nullptr);
+    const std::uint64_t perInvocation = tail ? 1 : vpi;
+    const std::uint64_t perDispatch = maxGroups_ * local * perInvocation;
+    for (std::uint32_t k = 0; k < piece.instanceCount; ++k) {
+      push.single = transforms[piece.firstObject + k];
+      push.outFirst = static_cast<std::uint32_t>(piece.posedFirst - outStart + k * piece.stride);
+      for (std::uint64_t done = 0; done < parts[tail]; done += perDispatch) {
+        const std::uint64_t m = std::min(perDispatch, parts[tail] - done);
+        push.first = static_cast<std::uint32_t>((tail ? whole : 0) + done);
+        push.count = static_cast<std::uint32_t>(m);
+        vkCmdPushConstants(cmd, layout_.pipeline(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+        const std::uint64_t invocations = (m + perInvocation - 1) / perInvocation;
+        vkCmdDispatch(cmd, static_cast<std::uint32_t>((invocations + local - 1) / local), 1, 1);
+      }
+    }
+  }
 }
 
 }  // namespace orbit::gpu

@@ -11,6 +11,7 @@
 // work.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -51,6 +52,20 @@ constexpr VkBufferUsageFlags kVertexStreamUsage = VK_BUFFER_USAGE_STORAGE_BUFFER
 struct RotateTuning {
   std::uint32_t localSize = 512;
   std::uint32_t verticesPerInvocation = 2;
+  /// Vertices bound per descriptor range, a multiple of 4096; 0: as many as the device allows.
+  /// Tests set it low to reach the splitting paths with small buffers.
+  std::uint64_t rangeVertices = 0;
+};
+
+/// One mesh stored once in the input and posed for `instanceCount` objects: instance k's
+/// vertices go to out[posedFirst + k * vertexCount, +vertexCount) with transform firstObject + k
+/// (gpu/scene_geometry.hpp keeps the objects of one mesh consecutive).
+struct InstanceBlock {
+  std::uint64_t sourceFirst = 0;
+  std::uint64_t vertexCount = 0;
+  std::uint64_t posedFirst = 0;
+  std::uint32_t instanceCount = 0;
+  std::uint32_t firstObject = 0;
 };
 
 class RotatePass {
@@ -70,6 +85,13 @@ class RotatePass {
   void recordBatched(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, std::uint64_t count,
                      const Buffer& objects, std::uint32_t objectCount);
 
+  /// Records the instanced form: every block of `blocks`, with `transforms` (one per object).
+  /// One dispatch per object and part (whole workgroups, the rest), its transform in push
+  /// constants. Any vertex count works (a mesh larger than one bound range is posed in pieces);
+  /// the blocks' output ranges must not overlap. Fast kernel only.
+  void recordInstanced(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, std::span<const InstanceBlock> blocks,
+                       std::span<const GpuTransform> transforms);
+
   /// Vertices bound per descriptor range (what maxStorageBufferRange and, for the fast kernel,
   /// maxTexelBufferElements allow, rounded down to a multiple of 4096).
   std::uint64_t verticesPerRange() const { return perRange_; }
@@ -77,10 +99,21 @@ class RotatePass {
  private:
   struct Push {
     GpuTransform single;
-    std::uint32_t first, count, objectCount, pad;
+    std::uint32_t first, count, objectCount;
+    std::uint32_t inFirst, outFirst;  // the instanced form's
   };
+  static_assert(sizeof(Push) <= 128, "the push constants every device must allow");
+  /// A piece of an instanced block that fits one bound range for input and output.
+  struct InstancePiece {
+    std::uint64_t sourceFirst, vertexCount, posedFirst, stride;
+    std::uint32_t instanceCount, firstObject;
+  };
+  enum Form : std::uint32_t { kSingle = 0, kBatched = 1, kInstanced = 2 };
   void recordRanges(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, std::uint64_t count,
                     const Buffer& objects, bool batched, Push push);
+  std::vector<InstancePiece> instancePieces(std::span<const InstanceBlock> blocks) const;
+  void recordPiece(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, const InstancePiece& piece,
+                   std::span<const GpuTransform> transforms);
 
   const Context* context_;
   RotateKernel kernel_;
@@ -90,10 +123,12 @@ class RotatePass {
   // Binding 0, the input, is a uniform texel buffer (fast kernel) or a storage buffer
   // (baseline); 1, the output, and 2, the objects, are storage buffers.
   ComputeLayout layout_;
-  // [batched][tail]; the tail pipelines handle what whole workgroups leave, one vertex per
+  VkPipeline pipeline(Form form, bool tail);
+  // [form][tail]; the tail pipelines handle what whole workgroups leave, one vertex per
   // invocation with a bounds check. The baseline kernel has only [0][0]. Destroyed before
   // layout_ (declared after it).
-  UniquePipeline pipelines_[2][2];
+  UniqueShaderModule module_;
+  UniquePipeline pipelines_[3][2];
   DescriptorSets descriptors_;                // one set per bound range, reset at each recording
   std::vector<UniqueBufferView> inputViews_;  // the fast kernel's, one per range of the last recording
   Buffer dummyObjects_;  // bound at binding 2 by the single-transform form

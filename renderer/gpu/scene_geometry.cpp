@@ -8,16 +8,27 @@
 
 #include <glm/vec2.hpp>
 
-#include "gpu/rotate_pass.hpp"
-#include "image/srgb.hpp"
 #include "base/error.hpp"
+#include "image/srgb.hpp"
 
 namespace orbit::gpu {
+
+/// A distinct mesh's triangles of one material: a range of indices().
+struct MaterialRange {
+  std::uint32_t material = 0;
+  std::uint32_t firstIndex = 0;
+  std::uint32_t indexCount = 0;
+};
+
 struct SceneGeometry::Gathered {
   std::vector<math::PackedVertex> vertices;
   std::vector<glm::vec2> uvs;
   std::vector<std::uint32_t> indices;
+  std::vector<MeshRange> meshes;
+  std::vector<std::vector<MaterialRange>> materials;  // per distinct mesh
   std::vector<ObjectRange> objects;
+  std::vector<InstanceBlock> blocks;
+  std::uint64_t posedCount = 0;
   std::vector<Draw> draws;
   std::vector<const scene::Texture*> textures;  // distinct, in first-use order
 };
@@ -31,53 +42,113 @@ Buffer makeFilled(const Context& context, const std::vector<T>& data, VkBufferUs
   return buffer;
 }
 
+/// Each distinct mesh once, in first-use order, and which one every object uses.
+std::vector<const scene::Mesh*> distinctMeshes(std::span<const GeometryObject> objects, std::vector<std::uint32_t>* use) {
+  std::vector<const scene::Mesh*> meshes;
+  std::map<const scene::Mesh*, std::uint32_t> index;
+  for (const GeometryObject& o : objects) {
+    const auto [it, added] = index.emplace(o.mesh, static_cast<std::uint32_t>(meshes.size()));
+    if (added) meshes.push_back(o.mesh);
+    if (use) use->push_back(it->second);
+  }
+  return meshes;
+}
+
+constexpr std::uint64_t kMaxCount = std::numeric_limits<std::uint32_t>::max() - 1;
+
+
+/// Appends one mesh's vertices, coordinates and material-sorted triangles (stable within a
+/// material), indices numbered from the mesh's first vertex.
+void appendMesh(SceneGeometry::Gathered& g, const scene::Mesh& mesh) {
+  g.meshes.push_back({static_cast<std::uint32_t>(g.vertices.size()), static_cast<std::uint32_t>(mesh.positions.size())});
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    math::PackedVertex v;
+    v.position = glm::vec4(mesh.positions[i], 0.0f);
+    v.normal = glm::vec4(mesh.normals[i], 0.0f);
+    g.vertices.push_back(v);
+    g.uvs.push_back(mesh.uvs[i]);
+  }
+  std::vector<std::uint32_t> order(mesh.triangleCount());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return mesh.triangleMaterial[a] < mesh.triangleMaterial[b];
+  });
+  std::vector<MaterialRange>& ranges = g.materials.emplace_back();
+  for (std::size_t k = 0; k < order.size();) {
+    MaterialRange range{mesh.triangleMaterial[order[k]], static_cast<std::uint32_t>(g.indices.size()), 0};
+    for (; k < order.size() && mesh.triangleMaterial[order[k]] == range.material; ++k)
+      for (int c = 0; c < 3; ++c) g.indices.push_back(mesh.indices[order[k] * 3 + c]);
+    range.indexCount = static_cast<std::uint32_t>(g.indices.size()) - range.firstIndex;
+    ranges.push_back(range);
+  }
+}
+
+/// The objects of each distinct mesh consecutive in posed() and in the posing order.
+void placeObjects(SceneGeometry::Gathered& g, std::span<const std::uint32_t> meshOf) {
+  g.objects.resize(meshOf.size());
+  std::vector<std::vector<std::uint32_t>> users(g.meshes.size());
+  for (std::uint32_t o = 0; o < meshOf.size(); ++o) users[meshOf[o]].push_back(o);
+  std::uint32_t slot = 0;
+  for (std::uint32_t m = 0; m < g.meshes.size(); ++m) {
+    InstanceBlock block{g.meshes[m].firstVertex, g.meshes[m].vertexCount, g.posedCount, 0, slot};
+    for (const std::uint32_t o : users[m]) {
+      g.objects[o] = {static_cast<std::uint32_t>(g.posedCount), g.meshes[m].vertexCount, m, slot++};
+      g.posedCount += g.meshes[m].vertexCount;
+      ++block.instanceCount;
+    }
+    g.blocks.push_back(block);
+  }
+}
+
 }  // namespace
+
+GeometryBytes estimateGeometry(std::span<const GeometryObject> objects) {
+  GeometryBytes bytes;
+  for (const scene::Mesh* mesh : distinctMeshes(objects, nullptr)) {
+    bytes.meshVertices += mesh->positions.size() * (sizeof(math::PackedVertex) + sizeof(glm::vec2));
+    bytes.indices += mesh->indices.size() * sizeof(std::uint32_t);
+  }
+  std::map<const scene::Texture*, bool> seen;
+  for (const GeometryObject& o : objects) {
+    bytes.posedVertices += o.mesh->positions.size() * sizeof(math::PackedVertex);
+    for (const scene::Texture* t : o.textures)
+      if (t != nullptr && seen.emplace(t, true).second) bytes.textures += std::uint64_t{t->width} * t->height * 4;
+  }
+  return bytes;
+}
 
 SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> objects) {
   SceneGeometry::Gathered g;
-  std::size_t vertexTotal = 0, indexTotal = 0;
-  for (const GeometryObject& o : objects) {
-    vertexTotal += o.mesh->positions.size();
-    indexTotal += o.mesh->indices.size();
+  std::vector<std::uint32_t> meshOf;
+  const std::vector<const scene::Mesh*> meshes = distinctMeshes(objects, &meshOf);
+  std::uint64_t vertexTotal = 0, indexTotal = 0, posedTotal = 0;
+  for (const scene::Mesh* mesh : meshes) {
+    vertexTotal += mesh->positions.size();
+    indexTotal += mesh->indices.size();
   }
+  for (const GeometryObject& o : objects) posedTotal += o.mesh->positions.size();
   if (indexTotal == 0) throw InputError("the scene has no triangles to draw");
-  if (vertexTotal >= std::numeric_limits<std::uint32_t>::max() || indexTotal >= std::numeric_limits<std::uint32_t>::max())
-    throw InputError("the scene has " + std::to_string(vertexTotal) + " vertices; at most 4294967294 fit");
+  if (posedTotal > kMaxCount || indexTotal > kMaxCount)
+    throw InputError("the scene has " + std::to_string(posedTotal) + " vertices to pose; at most " +
+                     std::to_string(kMaxCount) + " fit");
   g.vertices.reserve(vertexTotal);
   g.uvs.reserve(vertexTotal);
   g.indices.reserve(indexTotal);
+  for (const scene::Mesh* mesh : meshes) appendMesh(g, *mesh);
+  placeObjects(g, meshOf);
+
   std::map<const scene::Texture*, int> textureSlot;
-
-  for (std::uint32_t objectIndex = 0; objectIndex < objects.size(); ++objectIndex) {
-    const GeometryObject& object = objects[objectIndex];
+  for (std::uint32_t o = 0; o < objects.size(); ++o) {
+    const GeometryObject& object = objects[o];
     const scene::Mesh& mesh = *object.mesh;
-    const auto base = static_cast<std::uint32_t>(g.vertices.size());
-    const float objectBits = math::objectIndexBits(objectIndex);
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-      math::PackedVertex v;
-      v.position = glm::vec4(mesh.positions[i], objectBits);
-      v.normal = glm::vec4(mesh.normals[i], 0.0f);
-      g.vertices.push_back(v);
-      g.uvs.push_back(mesh.uvs[i]);
-    }
-    g.objects.push_back({base, static_cast<std::uint32_t>(mesh.positions.size())});
-
-    // Triangles regrouped by material, keeping their order within a material (stable).
-    std::vector<std::uint32_t> order(mesh.triangleCount());
-    std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return mesh.triangleMaterial[a] < mesh.triangleMaterial[b];
-    });
-    for (std::size_t k = 0; k < order.size();) {
-      const std::uint32_t material = mesh.triangleMaterial[order[k]];
+    for (const MaterialRange& range : g.materials[meshOf[o]]) {
       Draw draw;
-      draw.firstIndex = static_cast<std::uint32_t>(g.indices.size());
+      draw.object = o;
+      draw.firstIndex = range.firstIndex;
+      draw.indexCount = range.indexCount;
       draw.cullBackFaces = mesh.closed;
-      for (; k < order.size() && mesh.triangleMaterial[order[k]] == material; ++k)
-        for (int c = 0; c < 3; ++c) g.indices.push_back(base + mesh.indices[order[k] * 3 + c]);
-      draw.indexCount = static_cast<std::uint32_t>(g.indices.size()) - draw.firstIndex;
-      draw.linearColor = glm::vec4(image::linearFromSrgb(object.color.value_or(mesh.materials[material].diffuse)), 1.0f);
-      const scene::Texture* texture = material < object.textures.size() ? object.textures[material] : nullptr;
+      draw.linearColor = glm::vec4(image::linearFromSrgb(object.color.value_or(mesh.materials[range.material].diffuse)), 1.0f);
+      const scene::Texture* texture = range.material < object.textures.size() ? object.textures[range.material] : nullptr;
       if (texture != nullptr) {
         auto [it, added] = textureSlot.emplace(texture, static_cast<int>(g.textures.size()));
         if (added) g.textures.push_back(texture);
@@ -94,10 +165,13 @@ SceneGeometry::SceneGeometry(const Context& context, std::span<const GeometryObj
 
 SceneGeometry::SceneGeometry(const Context& context, Gathered&& g)
     : vertices_(std::move(g.vertices)),
+      meshes_(std::move(g.meshes)),
       objects_(std::move(g.objects)),
       draws_(std::move(g.draws)),
+      blocks_(std::move(g.blocks)),
+      posedCount_(g.posedCount),
       source_(makeFilled(context, vertices_, kVertexStreamUsage)),
-      posed_(context, vertices_.size() * sizeof(math::PackedVertex), kVertexStreamUsage, MemoryUse::Device),
+      posed_(context, posedCount_ * sizeof(math::PackedVertex), kVertexStreamUsage, MemoryUse::Device),
       uvs_(makeFilled(context, g.uvs, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT)),
       indices_(makeFilled(context, g.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT)) {
   for (const scene::Texture* t : g.textures)

@@ -1,9 +1,13 @@
 #pragma once
 // A scene's meshes as GPU buffers, ready for the compute pass to pose and the raster pass to
-// draw: every object's vertices in one stream (math::PackedVertex, object index in position.w
-// as the batched rotate pass reads it), its texture coordinates, one index buffer (indices
-// already offset to the shared stream), and a draw per object and material (triangles
-// regrouped so that each is one contiguous range), with the textures those draws sample.
+// draw. Each distinct mesh is stored and uploaded once, however many objects use it (a scene of
+// 2,000 teapots holds one teapot): its vertices (math::PackedVertex) in source(), its texture
+// coordinates in uvs(), its triangles in indices() (regrouped by material so that each material
+// is one contiguous range, numbered from the mesh's own first vertex). What every object needs
+// for itself is its posed copy of the vertices in posed(): the objects of one mesh are
+// consecutive there and in the posing order, so that one instanced dispatch poses them all
+// (gpu/rotate_pass.hpp). A draw per object and material names the object (whose posed vertices
+// and whose mesh's coordinates it binds) and the mesh's index range.
 
 #include <cstdint>
 #include <memory>
@@ -16,6 +20,7 @@
 
 #include "gpu/buffer.hpp"
 #include "gpu/context.hpp"
+#include "gpu/rotate_pass.hpp"
 #include "gpu/texture.hpp"
 #include "math/vertex_transform.hpp"
 #include "scene/mesh.hpp"
@@ -24,7 +29,7 @@
 namespace orbit::gpu {
 
 struct GeometryObject {
-  const scene::Mesh* mesh = nullptr;
+  const scene::Mesh* mesh = nullptr;  ///< objects with the same pointer share one stored mesh
   /// Replaces every material's diffuse colour (sRGB) when set; textures still apply.
   std::optional<glm::vec3> color;
   /// One entry per mesh material: its diffuse texture, or nullptr. Empty: no textures.
@@ -32,41 +37,74 @@ struct GeometryObject {
 };
 
 struct Draw {
-  std::uint32_t firstIndex = 0;
+  std::uint32_t object = 0;      ///< whose posed vertices (index into objects())
+  std::uint32_t firstIndex = 0;  ///< into indices(), numbered from the mesh's first vertex
   std::uint32_t indexCount = 0;
   glm::vec4 linearColor{1.0f};
   int texture = -1;  ///< index into SceneGeometry::textures(), -1 for none
   bool cullBackFaces = false;  ///< the mesh is closed (scene::Mesh::closed)
 };
 
-struct ObjectRange {
+/// A distinct mesh, stored once: its vertices in source() and uvs().
+struct MeshRange {
   std::uint32_t firstVertex = 0;
   std::uint32_t vertexCount = 0;
 };
 
+/// An object of the scene, in scene order.
+struct ObjectRange {
+  std::uint32_t firstVertex = 0;  ///< in posed()
+  std::uint32_t vertexCount = 0;
+  std::uint32_t mesh = 0;         ///< index into meshes()
+  std::uint32_t slot = 0;         ///< its transform's place in the posing order (posingBlocks())
+};
+
+/// Bytes of GPU memory the geometry of a scene takes, by what they hold (estimateGeometry).
+struct GeometryBytes {
+  std::uint64_t meshVertices = 0;  ///< source() and uvs(): each distinct mesh once
+  std::uint64_t indices = 0;       ///< indices(): each distinct mesh once
+  std::uint64_t posedVertices = 0; ///< posed(): every object's own
+  std::uint64_t textures = 0;
+  std::uint64_t total() const { return meshVertices + indices + posedVertices + textures; }
+};
+
+/// What SceneGeometry(objects) will allocate, from the meshes alone: cheap, so that a scene
+/// too large for the device is refused before anything is gathered or allocated.
+GeometryBytes estimateGeometry(std::span<const GeometryObject> objects);
+
 class SceneGeometry {
  public:
-  /// Throws InputError when the scene has no triangles or more than 2^32 - 1 vertices.
+  /// Throws InputError when the scene has no triangles or more than 2^32 - 1 posed vertices.
   SceneGeometry(const Context& context, std::span<const GeometryObject> objects);
 
-  std::span<const math::PackedVertex> vertices() const { return vertices_; }
+  std::span<const math::PackedVertex> vertices() const { return vertices_; }  ///< each mesh once, unposed
+  std::span<const MeshRange> meshes() const { return meshes_; }
   std::span<const ObjectRange> objects() const { return objects_; }
   std::span<const Draw> draws() const { return draws_; }
   std::span<const std::unique_ptr<Texture>> textures() const { return textures_; }
+  /// The instanced posing of every object (rotate_pass.hpp): one block per distinct mesh, object
+  /// transforms in slot order.
+  std::span<const InstanceBlock> posingBlocks() const { return blocks_; }
+  std::uint64_t posedVertexCount() const { return posedCount_; }
 
-  const Buffer& source() const { return source_; }  ///< the unposed vertices
+  const Buffer& source() const { return source_; }  ///< the unposed vertices, each mesh once
   const Buffer& posed() const { return posed_; }    ///< written by posing, read by drawing
   const Buffer& uvs() const { return uvs_; }
   const Buffer& indices() const { return indices_; }
 
- private:
+  /// The host-side arrays before upload; defined (and only usable) in scene_geometry.cpp.
   struct Gathered;
+
+ private:
   static Gathered gather(std::span<const GeometryObject> objects);
   SceneGeometry(const Context& context, Gathered&& gathered);
 
   std::vector<math::PackedVertex> vertices_;
+  std::vector<MeshRange> meshes_;
   std::vector<ObjectRange> objects_;
   std::vector<Draw> draws_;
+  std::vector<InstanceBlock> blocks_;
+  std::uint64_t posedCount_ = 0;
   std::vector<std::unique_ptr<Texture>> textures_;
   Buffer source_;
   Buffer posed_;

@@ -105,7 +105,7 @@ PosingRows posingRows(const RigidTransform& transform) {
 
 void poseVertices(std::span<const PackedVertex> in, std::span<PackedVertex> out, const RigidTransform& transform,
                   unsigned threads) {
-  if (in.size() != out.size()) throw InputError("poseVertices: input and output sizes differ");
+  if (in.size() != out.size()) throw InternalError("poseVertices: input and output sizes differ");
   const PosingRows f = posingRows(transform);
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   // Below ~64k vertices a thread costs more to start than it saves.

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -117,12 +118,13 @@ TEST_F(RenderCli, AClosedPipeOrAFullDiskIsAWriteErrorNotASignal) {
 
 TEST_F(RenderCli, AnAllocationTheDeviceCannotMakeIsOneLineAndExitStatus1) {
   // ORBIT_DEVICE_MEMORY_LIMIT makes the device's heaps that small, as on a small GPU: a 2048x2048
-  // 4x MSAA colour target (64 MiB) cannot fit 16 MiB, nor the default scene's vertices 64 KiB.
+  // 4x MSAA target (160 MiB with depth and readback) cannot fit 16 MiB, nor the default scene's
+  // vertices 64 KiB. The estimate refuses both before anything is allocated.
   struct Case {
     std::string limit, size, expected;
   };
-  for (const Case& c : {Case{"16M", "2048x2048", "an image of 67108864 bytes is larger than the device's memory heap"},
-                        Case{"64K", "16x16", "a buffer of"}}) {
+  for (const Case& c : {Case{"16M", "2048x2048", "frame targets 160.0 MiB), more than the device's 16.0 MiB"},
+                        Case{"64K", "16x16", "more than the device's 0.1 MiB"}}) {
     std::vector<std::string> env = orbit::testing::kOrbitEnvironment;
     env.push_back("ORBIT_DEVICE_MEMORY_LIMIT=" + c.limit);
     const ProcessResult r = runProcess(
@@ -200,6 +202,38 @@ TEST_F(RenderCli, DeviceNodesAreWrittenInPlaceAndStayDevices) {
   EXPECT_EQ(frames.exitStatus, 0) << frames.err;
   for (const fs::path& node : {null, full}) EXPECT_EQ(typeOf(node), S_IFCHR) << node << " is no longer a device";
   expectOnly({"frame_0000.png", "frame_0001.png", "full", "null"});
+}
+
+TEST_F(RenderCli, HostileStructureFailsFastInBoundedMemory) {
+  // Issue 12: JSON nested 100,000 levels deep, and 20,000 teapots against a 1 GiB device (each
+  // needs its own 374 KiB of posed vertices: 7.3 GiB). Both are refused before memory is spent:
+  // the child's peak resident memory stays that of a process that read a small file.
+  std::string deep = R"({"meshes": [{"mesh": "builtin:cube", "position": )";
+  deep += std::string(100'000, '[') + std::string(100'000, ']') + "}]}";
+  writeFile(dir_ / "deep.json", deep);
+  std::string many = R"({"meshes": [)";
+  for (int i = 0; i < 20'000; ++i)
+    many += std::string(i ? ", " : "") + R"({"mesh": "builtin:teapot", "position": [)" + std::to_string(i % 100 * 2) + ", " +
+            std::to_string(i / 100 * 2) + ", 0]}";
+  writeFile(dir_ / "many.json", many + "]}");
+  std::vector<std::string> env = orbit::testing::kOrbitEnvironment;
+  env.push_back("ORBIT_DEVICE_MEMORY_LIMIT=1G");
+  struct Case {
+    std::string scene;
+    int status;
+    std::string expected;
+  };
+  for (const Case& c : {Case{"deep.json", 2, "deep.json: JSON nested deeper than 256 levels"},
+                        Case{"many.json", 1, "GPU memory for 20000 objects (posed vertices 7470.1, "}}) {
+    const ProcessResult r =
+        runProcess({ORBIT_EXECUTABLE, "render", (dir_ / c.scene).string(), "-o", (dir_ / "out.png").string()}, std::nullopt, env);
+    EXPECT_EQ(r.exitStatus, c.status) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
+    EXPECT_LT(r.maxResidentKiB, 400 * 1024) << c.scene << ": peak resident memory " << r.maxResidentKiB << " KiB";
+    std::printf("%s: exit %d, peak resident memory %.1f MiB\n", c.scene.c_str(), r.exitStatus, r.maxResidentKiB / 1024.0);
+  }
+  expectOnly({"deep.json", "many.json"});
 }
 
 }  // namespace

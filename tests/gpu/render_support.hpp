@@ -15,15 +15,19 @@
 
 namespace orbit::testing {
 
+/// `submissions`, when given, receives how many submissions drew the frame.
 inline image::Image renderScene(const gpu::Context& context, const scene::Scene& scene,
-                                gpu::Posing posing = gpu::Posing::Gpu, bool textures = true, double time = 0.0) {
+                                gpu::Posing posing = gpu::Posing::Gpu, bool textures = true, double time = 0.0,
+                                std::uint64_t trianglesPerSubmission = gpu::kTrianglesPerSubmission,
+                                std::size_t* submissions = nullptr) {
   const app::LoadedMeshes loaded = app::loadMeshes(scene);
   std::vector<gpu::GeometryObject> objects = app::geometryObjects(scene, loaded);
   if (!textures)
     for (gpu::GeometryObject& o : objects) o.textures.clear();
   const gpu::SceneGeometry geometry(context, objects);
   gpu::OffscreenRenderer renderer(context, geometry, scene.render.width, scene.render.height, scene.render.samples,
-                                  posing);
+                                  posing, trianglesPerSubmission);
+  if (submissions) *submissions = renderer.submissionsPerFrame();
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const app::CameraView view = app::resolveCamera(scene.camera, app::sceneExtent(scene, loaded.meshes, time), aspect);
   return renderer.render(app::frameParams(scene, view, time));

@@ -218,6 +218,23 @@ TEST_F(Render, StagingUploadsGiveTheSameImage) {
   EXPECT_EQ(staging.instance().validationMessages(), 0u);
 }
 
+TEST_F(Render, AFrameDrawnInManySubmissionsIsTheSameBitForBit) {
+  // Lavapipe's memory per submission is bounded by drawing large frames in parts (colour and
+  // depth loaded and kept between them, gpu/offscreen_renderer.hpp): the picture must not change.
+  for (auto [name, s] : goldenScenes()) {
+    for (const std::uint32_t samples : {1u, 4u}) {
+      s.render.samples = samples;
+      std::size_t whole = 0, parts = 0;
+      const image::Image one = renderScene(context(), s, gpu::Posing::Gpu, true, 0.0, gpu::kTrianglesPerSubmission, &whole);
+      const image::Image many = renderScene(context(), s, gpu::Posing::Gpu, true, 0.0, 97, &parts);
+      EXPECT_EQ(whole, 1u) << name;
+      EXPECT_GT(parts, 10u) << name;
+      const image::ImageDifference d = image::compareImages(many, one, 0);
+      EXPECT_EQ(d.differingPixels, 0u) << name << " at " << samples << " samples, in " << parts << " parts";
+    }
+  }
+}
+
 TEST_F(Render, RenderingTwiceGivesIdenticalBytes) {
   scene::Scene s = scene::defaultScene();
   s.render.width = 200;

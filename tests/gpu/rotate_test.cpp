@@ -196,6 +196,66 @@ TEST_F(Rotate, BatchedFormEqualsThePerObjectForm) {
   }
 }
 
+TEST_F(Rotate, InstancedFormPosesEachMeshOnceStoredForEveryObject) {
+  // Meshes stored once at offsets that are no multiple of the binding alignment, posed for
+  // several objects each (rotate_pass.hpp): every output vertex within 4 ULPs of the double
+  // reference and bit for bit the single-transform form of the same shader; vertices outside
+  // the blocks untouched. A 4096-vertex bound range makes the 1000-vertex mesh share ranges
+  // four instances at a time and the 10,000-vertex mesh go in chunks.
+  const auto transforms = awkwardTransforms();
+  struct Mesh {
+    std::uint64_t first, count;
+    std::vector<std::uint32_t> objects;
+  };
+  const std::vector<Mesh> meshes = {{0, 1000, {0, 1, 2, 3, 4, 5, 6}}, {1003, 10000, {7, 8}}, {11010, 3, {9}},
+                                    {11013, 517, {10, 11}}};
+  const auto source = randomVertices(11530, 11);
+  std::vector<gpu::InstanceBlock> blocks;
+  std::vector<gpu::GpuTransform> rows;
+  std::uint64_t posed = 5;  // a gap before the first block, and one after each
+  for (const Mesh& m : meshes) {
+    blocks.push_back({m.first, m.count, posed, static_cast<std::uint32_t>(m.objects.size()),
+                      static_cast<std::uint32_t>(rows.size())});
+    for (const std::uint32_t o : m.objects) rows.push_back(gpu::toGpu(transforms.at(o)));
+    posed += m.count * m.objects.size() + 3;
+  }
+  gpu::Buffer src(context(), source.size() * sizeof(PackedVertex), gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
+  gpu::upload(context(), src, source.data(), src.size());
+  const std::vector<PackedVertex> sentinel(posed, PackedVertex{glm::vec4(7.0f), glm::vec4(-7.0f)});
+  gpu::Buffer dst(context(), posed * sizeof(PackedVertex), gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
+
+  for (const std::uint64_t range : {std::uint64_t{0}, std::uint64_t{4096}}) {
+    SCOPED_TRACE("range " + std::to_string(range));
+    gpu::RotatePass pass(context(), gpu::RotateKernel::Fast, {512, 2, range});
+    gpu::upload(context(), dst, sentinel.data(), dst.size());
+    gpu::CommandRunner(context()).run([&](VkCommandBuffer cmd) {
+      pass.recordInstanced(cmd, src, dst, blocks, rows);
+    });
+    std::vector<PackedVertex> out(posed);
+    gpu::download(context(), dst, out.data(), dst.size());
+
+    std::vector<bool> written(posed, false);
+    for (std::size_t b = 0; b < meshes.size(); ++b) {
+      const std::vector<PackedVertex> mesh(source.begin() + meshes[b].first,
+                                           source.begin() + meshes[b].first + meshes[b].count);
+      for (std::size_t k = 0; k < meshes[b].objects.size(); ++k) {
+        const RigidTransform& t = transforms.at(meshes[b].objects[k]);
+        const std::size_t at = blocks[b].posedFirst + k * meshes[b].count;
+        const std::vector<PackedVertex> mine(out.begin() + at, out.begin() + at + meshes[b].count);
+        const math::PoseError e = compare(mesh, mine, {t}, false);
+        EXPECT_LE(e.positionUlps, 4.0) << "mesh " << b << " instance " << k;
+        EXPECT_LE(e.normalUlps, 4.0) << "mesh " << b << " instance " << k;
+        const std::vector<PackedVertex> single = run(pass, mesh, t);
+        ASSERT_EQ(std::memcmp(single.data(), mine.data(), mine.size() * sizeof(PackedVertex)), 0)
+            << "mesh " << b << " instance " << k << " differs from the single-transform form";
+        std::fill(written.begin() + at, written.begin() + at + meshes[b].count, true);
+      }
+    }
+    for (std::size_t i = 0; i < posed; ++i)
+      if (!written[i]) ASSERT_EQ(std::memcmp(&out[i], &sentinel[i], sizeof(PackedVertex)), 0) << "vertex " << i << " overwritten";
+  }
+}
+
 TEST_F(Rotate, RefusesBadQuaternionsBeforeTheGpu) {
   gpu::RotatePass pass(context());
   gpu::Buffer buf(context(), 64 * sizeof(PackedVertex), gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
