@@ -297,19 +297,20 @@ int runCli(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     fail(std::string(e.what()) + " (see orbit --help)");
     return kExitBadInput;
-  } catch (const InputError& e) {
-    fail(e.what());
-    return kExitBadInput;
-  } catch (const Interrupted& e) {
-    fail(e.what());
-    return 128 + e.signal();  // as a shell reports a process its signal ended: 130, 143, 129
   } catch (const std::bad_alloc&) {
     fail("out of memory");
     return kExitRuntime;
   } catch (const std::exception& e) {
     fail(e.what());
-    return kExitRuntime;
+    return exitStatusFor(e);
   }
+}
+
+int exitStatusFor(const std::exception& e) {
+  if (dynamic_cast<const InputError*>(&e) != nullptr) return kExitBadInput;
+  if (const auto* interrupted = dynamic_cast<const Interrupted*>(&e))
+    return 128 + interrupted->signal();  // as a shell reports a process its signal ended: 130, 143, 129
+  return kExitRuntime;  // devices, memory, I/O, and InternalError: not the user's input
 }
 
 }  // namespace orbit::app

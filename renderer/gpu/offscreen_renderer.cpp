@@ -11,6 +11,7 @@
 #include "gpu/vulkan_error.hpp"
 #include "image/alpha.hpp"
 #include "base/error.hpp"
+#include "base/interrupt.hpp"
 
 namespace orbit::gpu {
 namespace {
@@ -165,6 +166,9 @@ void OffscreenRenderer::draw(const FrameParams& frame, FrameTimings* timings) {
   start = std::chrono::steady_clock::now();
   writeFrameUniforms(frame);
   for (std::size_t p = 0; p < parts_.size(); ++p) {
+    // A frame of many parts takes seconds: SIGINT and SIGTERM stop it between parts
+    // (base/interrupt.hpp), before anything of it is read back or written.
+    if (p > 0) base::throwIfInterrupted("; the frame in progress was not finished");
     const VkRenderPass pass = parts_.size() == 1 ? target_.renderPass() : p == 0 ? target_.firstPartPass() : target_.nextPartPass();
     runner_.run([&](VkCommandBuffer cmd) { recordPart(cmd, pass, parts_[p], frame); });
   }

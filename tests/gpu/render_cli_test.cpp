@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -234,6 +237,35 @@ TEST_F(RenderCli, HostileStructureFailsFastInBoundedMemory) {
     std::printf("%s: exit %d, peak resident memory %.1f MiB\n", c.scene.c_str(), r.exitStatus, r.maxResidentKiB / 1024.0);
   }
   expectOnly({"deep.json", "many.json"});
+}
+
+TEST_F(RenderCli, SigintOrSigtermStopsARenderAndWritesNothing) {
+  // 1,000 teapots (22 million triangles) take seconds to draw, in parts: a signal at any time
+  // before the write stops the render at the next boundary (between parts, or before writing),
+  // exit 128 + signal, one line, no PNG and no temporary file.
+  std::string scene = R"({"meshes": [)";
+  for (int i = 0; i < 1000; ++i)
+    scene += std::string(i ? ", " : "") + R"({"mesh": "builtin:teapot", "position": [)" + std::to_string(i % 40 * 2.5) +
+             ", " + std::to_string(i / 40 * 2.5) + ", 0]}";
+  writeFile(dir_ / "teapots.json", scene + "]}");
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path err = dir_ / "stderr.txt";
+    const pid_t pid = orbit::testing::spawnInBackground(
+        {ORBIT_EXECUTABLE, "render", (dir_ / "teapots.json").string(), "--size", "256x256", "--samples", "1", "-o",
+         (dir_ / "out.png").string()},
+        orbit::testing::kOrbitEnvironment, err.string());
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ::kill(pid, sig);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << readFile(err);
+    const std::string text = readFile(err);
+    EXPECT_EQ(text.rfind(std::string("orbit: interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"), 0), 0u) << text;
+    EXPECT_EQ(text.find('\n'), text.size() - 1) << "not one line: " << text;
+    fs::remove(err);
+    expectOnly({"teapots.json"});
+  }
 }
 
 }  // namespace

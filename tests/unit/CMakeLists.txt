@@ -19,6 +19,7 @@ orbit_gtest(orbit_unit_tests unit
   pose_export_test.cpp
   png_test.cpp
   output_file_test.cpp
+  error_test.cpp
   compare_test.cpp
   frame_setup_test.cpp
   sequence_plan_test.cpp

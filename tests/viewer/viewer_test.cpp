@@ -182,6 +182,22 @@ TEST_F(Viewer, SurvivesAResizeStormUnmappingAndQuittingMidFlythrough) {
   EXPECT_EQ(orbit::testing::readFile(dir_ / "stderr.txt"), "");
 }
 
+TEST_F(Viewer, SigintAndSigtermCloseTheViewerWithOneLine) {
+  if (!fs::exists("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (scripts/setup.sh installs it)";
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string command =
+        "exec '" + std::string(ORBIT_EXECUTABLE) + "' view --size " + kSize + " 2> '" + err.string() + "'";
+    const pid_t pid = orbit::testing::spawnInBackground({"/bin/sh", "-c", command}, env_);
+    xdotool(env_, {"search", "--sync", "--onlyvisible", "--name", "orbit view"});
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // drawing
+    kill(pid, sig);
+    EXPECT_EQ(waitForExit(pid, 30.0), 128 + sig) << orbit::testing::readFile(err);
+    EXPECT_EQ(orbit::testing::readFile(err),
+              std::string("orbit: interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + "; the viewer closed\n");
+  }
+}
+
 TEST_F(Viewer, FlythroughScreenshotsEqualOrbitFlythroughFrames) {
   const fs::path a = dir_ / "t0.5.png", b = dir_ / "t1.png";
   // Each frame of a script is 1/30 s: after 15 and 30 frames the fly-through is at 0.5 and 1 s.
