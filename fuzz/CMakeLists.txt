@@ -19,6 +19,10 @@ unset(CMAKE_REQUIRED_LINK_OPTIONS)
 
 set(ORBIT_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz.NAME.smoke test fuzzes, in seconds")
 set(fuzz_targets rotation_spec scene_json obj view_script)
+# Room for grow_mutator.hpp's deep nests and repeated spans (libFuzzer's default is the largest
+# seed, here about 4 KiB).
+set(fuzz_max_len_scene_json -max_len=131072)
+set(fuzz_max_len_obj -max_len=65536)  # OBJ parsing is slower per byte
 
 if(ORBIT_SANITIZE AND ORBIT_HAVE_LIBFUZZER)
   # Coverage feedback from the code the targets reach (libFuzzer's main is linked below).
@@ -40,11 +44,12 @@ foreach(name IN LISTS fuzz_targets)
   endif()
   if(ORBIT_SANITIZE AND ORBIT_HAVE_LIBFUZZER)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(${target} PRIVATE ORBIT_LIBFUZZER)
     # New inputs go to the build tree's corpus (the first folder), never into the sources.
     set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus/${name}")
     file(MAKE_DIRECTORY "${work}" "${CMAKE_CURRENT_BINARY_DIR}/artifacts")
     add_test(NAME fuzz.${name}.smoke
-             COMMAND ${target} -max_total_time=${ORBIT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+             COMMAND ${target} -max_total_time=${ORBIT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 ${fuzz_max_len_${name}}
                      -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}-
                      "${work}" ${inputs})
     # COST: among the longest tests, started first so that the short ones fill the other core.

@@ -11,6 +11,7 @@
 
 #include "app/frame_setup.hpp"
 #include "fuzz_checks.hpp"
+#include "grow_mutator.hpp"
 #include "base/error.hpp"
 #include "scene/obj_loader.hpp"
 

@@ -1,6 +1,7 @@
 // Fuzz target: scene files (scene/scene_json.hpp), and the fly-through a scene describes. Any
 // text either is refused with an InputError or gives a scene whose values keep the ranges
 // scene_json.hpp documents, and whose fly-through poses are finite and unit wherever sampled.
+// Mutations also grow depth and counts (grow_mutator.hpp).
 
 #include <cstddef>
 #include <cstdint>
@@ -9,6 +10,7 @@
 
 #include "app/sequence_plan.hpp"
 #include "fuzz_checks.hpp"
+#include "grow_mutator.hpp"
 #include "base/error.hpp"
 #include "scene/scene_json.hpp"
 

@@ -234,7 +234,7 @@ TEST_F(RenderCli, HostileStructureFailsFastInBoundedMemory) {
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
     EXPECT_LT(r.maxResidentKiB, 400 * 1024) << c.scene << ": peak resident memory " << r.maxResidentKiB << " KiB";
-    std::printf("%s: exit %d, peak resident memory %.1f MiB\n", c.scene.c_str(), r.exitStatus, r.maxResidentKiB / 1024.0);
+    std::printf("%s: exit %d, peak resident memory %.1f MiB\n", c.scene.c_str(), r.exitStatus, static_cast<double>(r.maxResidentKiB) / 1024.0);
   }
   expectOnly({"deep.json", "many.json"});
 }

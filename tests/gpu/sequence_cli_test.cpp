@@ -323,6 +323,7 @@ TEST_F(SequenceCli, ResumeAfterAKilledOrInterruptedRunFinishesTheSameOutput) {
     return a;
   };
   ASSERT_EQ(orbit(withOutput(whole)).exitStatus, 0);
+  const std::map<std::string, std::string> wholeTree = tree(whole);
 
   for (const int sig : {SIGKILL, SIGINT, SIGTERM}) {
     SCOPED_TRACE(strsignal(sig));
@@ -344,7 +345,7 @@ TEST_F(SequenceCli, ResumeAfterAKilledOrInterruptedRunFinishesTheSameOutput) {
     int status = 0;
     waitpid(pid, &status, 0);
     const std::map<std::string, std::string> before = tree(resumed);
-    ASSERT_LT(before.size(), tree(whole).size()) << "the run finished before the signal";
+    ASSERT_LT(before.size(), wholeTree.size()) << "the run finished before the signal";
     if (sig == SIGKILL) {
       ASSERT_TRUE(WIFSIGNALED(status));
     } else {
@@ -355,9 +356,11 @@ TEST_F(SequenceCli, ResumeAfterAKilledOrInterruptedRunFinishesTheSameOutput) {
       EXPECT_EQ(err.rfind(std::string("orbit: interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"), 0), 0u) << err;
       for (const auto& [name, bytes] : before) {
         EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name << " was left behind";
-        if (name.rfind("frame_", 0) == 0) EXPECT_EQ(bytes, tree(whole).at(name)) << name << " is not whole";
+        if (name.rfind("frame_", 0) == 0) {
+          EXPECT_EQ(bytes, wholeTree.at(name)) << name << " is not whole";
+        }
       }
-      EXPECT_EQ(before.at("transforms.json"), tree(whole).at("transforms.json"));
+      EXPECT_EQ(before.at("transforms.json"), wholeTree.at("transforms.json"));
     }
 
     std::vector<std::string> resume = withOutput(resumed);
@@ -366,7 +369,7 @@ TEST_F(SequenceCli, ResumeAfterAKilledOrInterruptedRunFinishesTheSameOutput) {
     const ProcessResult r = orbit(resume);
     ASSERT_EQ(r.exitStatus, 0) << r.err;
     EXPECT_NE(r.err.find("already there"), std::string::npos) << r.err;
-    EXPECT_EQ(tree(resumed), tree(whole));  // hidden temporary files of the killed run included
+    EXPECT_EQ(tree(resumed), wholeTree);  // hidden temporary files of the killed run included
   }
 }
 
