@@ -10,11 +10,15 @@
 // then those rows run orbit as nobody (setpriv), on a folder made traversable for it.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -69,6 +73,7 @@ struct Row {
   Runner runner = Runner::Plain;
   std::vector<std::string> unreadable = {};  ///< files made mode 000 (read as nobody when root)
   std::vector<std::string> unwritable = {};  ///< folders made mode 0555 (written as nobody when root)
+  bool needsRoot = false;  ///< makes device nodes: skipped, with a message, for other users
 };
 
 void PrintTo(const Row& row, std::ostream* os) {
@@ -95,6 +100,16 @@ Prepare folder(std::string name) {
 Prepare symlink(std::string name, std::string target) {
   return [name = std::move(name), target = std::move(target)](const TempDir& t) {
     fs::create_symlink(target, t.path() / name);
+  };
+}
+
+/// A device node made in the row's own folder (never the machine's /dev entry), with the numbers
+/// of /dev/full (character 1, 7) or of a loop disk (block 7, 0). Rows that use one need root.
+Prepare node(std::string name, mode_t type, unsigned major, unsigned minor) {
+  return [name = std::move(name), type, major, minor](const TempDir& t) {
+    const fs::path p = t.path() / name;
+    if (::mknod(p.c_str(), type | 0666, makedev(major, minor)) != 0)
+      throw std::runtime_error("mknod " + p.string() + ": " + std::strerror(errno));
   };
 }
 
@@ -488,6 +503,17 @@ std::vector<Row> table() {
        all({symlink("loop.png", "loop2.png"), symlink("loop2.png", "loop.png")})},
       {"render_through_a_link_into_a_missing_folder", renderTo("@/link.png"), kRuntime,
        {"@/link.png (a link to ", "gone/x.png)", "No such file or directory"}, symlink("link.png", "gone/x.png")},
+      // Device nodes the row makes itself: written in place or refused, never renamed over.
+      {"render_onto_a_full_device", renderTo("@/full"), kRuntime, {"@/full", "No space left on device"},
+       node("full", S_IFCHR, 1, 7), Runner::Plain, {}, {}, true},
+      {"render_through_a_link_onto_a_full_device", renderTo("@/out.png"), kRuntime, {"@/out.png", "No space left"},
+       all({node("full", S_IFCHR, 1, 7), symlink("out.png", "full")}), Runner::Plain, {}, {}, true},
+      {"render_onto_a_block_device", renderTo("@/disk"), kBadInput, {"@/disk", "block device"},
+       node("disk", S_IFBLK, 7, 0), Runner::Plain, {}, {}, true},
+      {"turntable_frame_onto_a_block_device",
+       {"turntable", "-o", "@/frames", "--frames", "1", "--size", "64x64", "--samples", "1", "--poses", "none"},
+       kBadInput, {"@/frames/frame_0000.png", "block device"},
+       all({folder("frames"), node("frames/frame_0000.png", S_IFBLK, 7, 0)}), Runner::Plain, {}, {}, true},
       {"render_onto_a_link_to_a_folder", renderTo("@/link.png"), kRuntime, {"@/link.png", "Is a directory"},
        all({folder("sub"), symlink("link.png", "sub")})},
       {"turntable_onto_a_link_to_a_file", {"turntable", "-o", "@/frames", "--frames", "2", "--size", "64x64"}, kRuntime,
@@ -552,8 +578,13 @@ Snapshot snapshot(const fs::path& dir) {
   Snapshot entries;
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
     const std::string name = e.path().lexically_relative(dir).string();  // no link is resolved
+    struct stat st {};
     if (e.is_symlink()) {  // the link itself: its target is an entry of its own when it is here
       entries[name] = "link to " + fs::read_symlink(e.path()).string();
+    } else if (::lstat(e.path().c_str(), &st) == 0 && (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode))) {
+      // Never read: /dev/full's numbers give endless zeros. Still the same node?
+      entries[name] = std::string(S_ISCHR(st.st_mode) ? "character" : "block") + " device " +
+                      std::to_string(major(st.st_rdev)) + "," + std::to_string(minor(st.st_rdev));
     } else if (e.is_directory()) {
       entries[name] = "folder";
     } else if (::access(e.path().c_str(), R_OK) != 0) {  // mode 000 and not root
@@ -635,6 +666,7 @@ class BadInput : public ::testing::TestWithParam<Row> {
 TEST_P(BadInput, IsRefused) {
   const Row& row = GetParam();
   const fs::path& dir = temp_.path();
+  if (row.needsRoot && ::geteuid() != 0) GTEST_SKIP() << "making device nodes needs root";
   if (row.prepare) row.prepare(temp_);
 
   // Mode bits stop everyone but root; root runs those rows' process as nobody instead.
