@@ -10,9 +10,9 @@
 #include <utility>
 
 #include "app/frame_setup.hpp"
+#include "base/error.hpp"
 #include "fuzz_checks.hpp"
 #include "grow_mutator.hpp"
-#include "base/error.hpp"
 #include "scene/obj_loader.hpp"
 
 namespace {

@@ -6,8 +6,8 @@
 #include <string_view>
 
 #include "app/rotation_spec.hpp"
-#include "fuzz_checks.hpp"
 #include "base/error.hpp"
+#include "fuzz_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

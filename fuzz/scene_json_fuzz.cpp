@@ -9,9 +9,9 @@
 #include <string_view>
 
 #include "app/sequence_plan.hpp"
+#include "base/error.hpp"
 #include "fuzz_checks.hpp"
 #include "grow_mutator.hpp"
-#include "base/error.hpp"
 #include "scene/scene_json.hpp"
 
 namespace {

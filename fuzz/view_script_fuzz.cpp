@@ -9,8 +9,8 @@
 #include <string>
 
 #include "app/view_script.hpp"
-#include "fuzz_checks.hpp"
 #include "base/error.hpp"
+#include "fuzz_checks.hpp"
 
 namespace {
 

@@ -19,8 +19,8 @@
 #include "app/rotation_spec.hpp"
 #include "app/sequence_command.hpp"
 #include "app/view_command.hpp"
-#include "gpu/context.hpp"
 #include "base/error.hpp"
+#include "gpu/context.hpp"
 
 namespace orbit::app {
 namespace {

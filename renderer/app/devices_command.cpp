@@ -3,8 +3,8 @@
 #include <cstdio>
 
 #include "gpu/instance.hpp"
-#include "gpu/vulkan_error.hpp"
 #include "gpu/physical_device.hpp"
+#include "gpu/vulkan_error.hpp"
 
 namespace orbit::app {
 

@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "base/output_file.hpp"
 #include "base/error.hpp"
+#include "base/output_file.hpp"
 
 namespace orbit::app {
 namespace {

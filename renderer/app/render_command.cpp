@@ -13,13 +13,13 @@
 #include "app/rotation_spec.hpp"
 #include "app/scene_loading.hpp"
 #include "app/scene_setup.hpp"
+#include "base/error.hpp"
+#include "base/interrupt.hpp"
+#include "base/output_file.hpp"
 #include "gpu/context.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "gpu/scene_geometry.hpp"
-#include "base/interrupt.hpp"
-#include "base/output_file.hpp"
 #include "image/png.hpp"
-#include "base/error.hpp"
 #include "scene/scene_json.hpp"
 
 namespace orbit::app {
@@ -127,6 +127,7 @@ void runRender(const RenderArgs& args) {
 
   timings.emplace_back("scene parsing", msSince(start));
   const SceneSetup setup = setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &timings);
+  base::resolveOutput(output);  // again: textures and .mtl files are inputs now known too
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const CameraView view = resolveCamera(scene.camera, setup.extent, aspect);
 

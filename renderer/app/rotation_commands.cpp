@@ -1,8 +1,8 @@
 #include "app/rotation_commands.hpp"
 
 #include "app/json_output.hpp"
-#include "math/axis_angle.hpp"
 #include "base/error.hpp"
+#include "math/axis_angle.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"
 

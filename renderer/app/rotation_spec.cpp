@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "math/axis_angle.hpp"
 #include "base/error.hpp"
+#include "math/axis_angle.hpp"
 #include "math/euler.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"

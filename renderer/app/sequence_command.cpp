@@ -23,10 +23,11 @@
 #include "app/scene_loading.hpp"
 #include "app/scene_setup.hpp"
 #include "app/sequence_plan.hpp"
+#include "base/error.hpp"
 #include "base/interrupt.hpp"
+#include "base/output_file.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "image/png.hpp"
-#include "base/error.hpp"
 
 namespace orbit::app {
 namespace {
@@ -130,18 +131,58 @@ void printSequenceTimings(StageTimings stages, const std::vector<gpu::FrameTimin
                drawAndReadback > 0.0 ? wall / drawAndReadback : 0.0);
 }
 
-/// After SIGINT or SIGTERM (base/interrupt.hpp): waits for the frame in flight, which is either
-/// renamed into place whole or removed, and throws Interrupted saying how many frames of this
-/// run are on disk. Pose files were written for the whole sequence first, so they stay right.
-void stopAtFrameBoundary(FrameWriter& writer, std::size_t done, std::size_t todo) {
-  if (base::interruptSignal() == 0) return;
-  try {
-    writer.finish();
-  } catch (const Interrupted&) {
-    --done;  // the frame in flight was not renamed into place
+/// What the frame loop measured, for --timings.
+struct FrameRun {
+  // Kept only for --timings, so that a long sequence's memory stays flat without it.
+  std::vector<gpu::FrameTimings> timings;
+  std::vector<double> wallMs;  // each frame's whole turn of the loop
+  double lastWriteMs = 0.0;
+  ResidentSamples resident;
+};
+
+/// Renders the frames `todo` of `plan` into `dir`, each written by `writer` while the next one
+/// renders. SIGINT and SIGTERM (base/interrupt.hpp) stop it before the next frame (or between
+/// a large frame's draw parts), with orbit::Interrupted.
+FrameRun renderFrames(const SequenceArgs& args, const scene::Scene& scene, const SceneSetup& setup,
+                      const SequencePlan& plan, gpu::OffscreenRenderer& renderer, const std::vector<std::size_t>& todo,
+                      FrameWriter& writer, Progress& progress) {
+  const fs::path dir(args.output);
+  const double aspect = double(scene.render.width) / double(scene.render.height);
+  FrameRun run;
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    base::throwIfInterrupted();
+    const auto start = std::chrono::steady_clock::now();
+    const SequenceFrame& frame = plan.frames[todo[i]];
+    const CameraView view = cameraView(frame.pose, plan.fovY, aspect, setup.swept);
+    gpu::FrameTimings timing;
+    writer.write(renderer.render(frameParams(scene, view, frame.time), &timing), (dir / frameFileName(todo[i])).string());
+    if (args.timings) {
+      run.timings.push_back(timing);
+      run.wallMs.push_back(msSince(start));
+      run.resident.frameDone(i + 1, todo.size());
+    }
+    progress.frameDone();
   }
-  base::throwIfInterrupted("; " + std::to_string(done) + " of the " + std::to_string(todo) +
-                           " frames of this run are written, each whole (--resume renders the rest)");
+  const auto start = std::chrono::steady_clock::now();
+  writer.finish();
+  run.lastWriteMs = msSince(start);
+  return run;
+}
+
+/// renderFrames, with an interruption told as how far it got: the frame in flight is either
+/// renamed into place whole or removed, and the pose files (written first, for the whole
+/// sequence) stay right.
+FrameRun renderFramesOrSayHowFar(const SequenceArgs& args, const scene::Scene& scene, const SceneSetup& setup,
+                                 const SequencePlan& plan, gpu::OffscreenRenderer& renderer,
+                                 const std::vector<std::size_t>& todo, FrameWriter& writer, Progress& progress) {
+  try {
+    return renderFrames(args, scene, setup, plan, renderer, todo, writer, progress);
+  } catch (const Interrupted& e) {
+    writer.settle();
+    throw Interrupted(e.signal(), std::string("interrupted by ") + base::signalName(e.signal()) + "; " +
+                                      std::to_string(writer.written()) + " of the " + std::to_string(todo.size()) +
+                                      " frames of this run are written, each whole (--resume renders the rest)");
+  }
 }
 
 using Planner = std::function<SequencePlan(const scene::Scene&, const SceneExtent&)>;
@@ -165,45 +206,27 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   makeOutputDirectory(args.output);
   const fs::path dir(args.output);
 
-  std::vector<camera::PosedImage> images;
-  for (std::size_t k = 0; k < plan.frames.size(); ++k) images.push_back({frameFileName(k), plan.frames[k].pose});
-  writePoseFiles(args.output, formats, camera::pinholeIntrinsics(width, height, plan.fovY), images);
-
   std::vector<std::size_t> todo;
   if (args.resume) removeStaleTemporaries(dir, range);
   for (std::size_t k = range.begin; k < range.end; ++k)
     if (!args.resume || !isWholeFrame(dir / frameFileName(k), width, height)) todo.push_back(k);
+  // Every frame's path before the first is drawn (a folder, a block device or an input where a
+  // frame should go fails now, not after hours of frames; base/output_file.hpp).
+  for (const std::size_t k : todo) base::resolveOutput((dir / frameFileName(k)).string());
+
+  std::vector<camera::PosedImage> images;
+  for (std::size_t k = 0; k < plan.frames.size(); ++k) images.push_back({frameFileName(k), plan.frames[k].pose});
+  writePoseFiles(args.output, formats, camera::pinholeIntrinsics(width, height, plan.fovY), images);
 
   image::PngOptions png;
   png.alpha = scene.background.a < 1.0f;
   FrameWriter writer(png);
   Progress progress(Progress::styleFor(args.quiet), todo.size(), (range.end - range.begin) - todo.size(), args.output);
-  const double aspect = double(width) / double(height);
-  // Kept only for --timings, so that a long sequence's memory stays flat without it.
-  std::vector<gpu::FrameTimings> frameTimings;
-  std::vector<double> frameWallMs;  // each frame's whole turn of the loop
-  ResidentSamples resident;
-  for (std::size_t i = 0; i < todo.size(); ++i) {
-    stopAtFrameBoundary(writer, i, todo.size());
-    start = std::chrono::steady_clock::now();
-    const SequenceFrame& frame = plan.frames[todo[i]];
-    const CameraView view = cameraView(frame.pose, plan.fovY, aspect, setup.swept);
-    gpu::FrameTimings timing;
-    writer.write(renderer.render(frameParams(scene, view, frame.time), &timing), (dir / frameFileName(todo[i])).string());
-    if (args.timings) {
-      frameTimings.push_back(timing);
-      frameWallMs.push_back(msSince(start));
-      resident.frameDone(i + 1, todo.size());
-    }
-    progress.frameDone();
-  }
-  start = std::chrono::steady_clock::now();
-  writer.finish();
-  const double lastWriteMs = msSince(start);
+  const FrameRun run = renderFramesOrSayHowFar(args, scene, setup, plan, renderer, todo, writer, progress);
   progress.finish();
   if (args.timings) {
-    printSequenceTimings(stages, frameTimings, frameWallMs, writer.frameMs(), lastWriteMs);
-    resident.print();
+    printSequenceTimings(stages, run.timings, run.wallMs, writer.frameMs(), run.lastWriteMs);
+    run.resident.print();
     std::fprintf(stderr, "%s\n", describeMemory(setup.memory, true).c_str());
   }
   for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());

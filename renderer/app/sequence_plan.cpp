@@ -6,9 +6,9 @@
 #include <limits>
 #include <numbers>
 
+#include "base/error.hpp"
 #include "camera/flythrough_path.hpp"
 #include "math/axis_angle.hpp"
-#include "base/error.hpp"
 #include "math/frame.hpp"
 #include "math/quaternion.hpp"
 

@@ -18,10 +18,10 @@
 #include "app/view_script.hpp"
 #include "app/viewer_input.hpp"
 #include "app/window.hpp"
-#include "gpu/offscreen_renderer.hpp"
-#include "gpu/presenter.hpp"
 #include "base/interrupt.hpp"
 #include "base/output_file.hpp"
+#include "gpu/offscreen_renderer.hpp"
+#include "gpu/presenter.hpp"
 #include "image/png.hpp"
 
 namespace orbit::app {

@@ -28,6 +28,12 @@ std::optional<std::string> inputFileAt(dev_t device, ino_t inode) {
   const std::lock_guard lock(mutex);
   const auto it = noted().find({device, inode});
   if (it == noted().end()) return std::nullopt;
+  // Still that file? A removed input's inode number may since belong to a new file.
+  struct stat st {};
+  if (::stat(it->second.c_str(), &st) != 0 || st.st_dev != device || st.st_ino != inode) {
+    noted().erase(it);
+    return std::nullopt;
+  }
   return it->second;
 }
 

@@ -16,17 +16,20 @@ constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
 constexpr int kSlots = 64;
 constexpr std::size_t kSlotPath = 4096;
+// A slot is free, being written (claimed, its name not yet whole) or ready; the handler reads
+// only ready ones, so it never unlinks half a name.
+enum SlotState : int { kFree = 0, kWriting = 1, kReady = 2 };
 char slotPath[kSlots][kSlotPath];
-std::atomic<bool> slotUsed[kSlots];
+std::atomic<int> slotState[kSlots];
+static_assert(std::atomic<int>::is_always_lock_free, "the handler may only touch lock-free atomics");
 
 std::atomic<int> received{0};
-static_assert(std::atomic<int>::is_always_lock_free, "the handler may only touch lock-free atomics");
 
 extern "C" void onInterrupt(int sig) {
   int expected = 0;
   if (received.compare_exchange_strong(expected, sig)) return;  // the first: recorded, work stops soon
   for (int i = 0; i < kSlots; ++i)
-    if (slotUsed[i].load()) ::unlink(slotPath[i]);
+    if (slotState[i].load() == kReady) ::unlink(slotPath[i]);
   ::signal(sig, SIG_DFL);
   ::raise(sig);
 }
@@ -61,18 +64,17 @@ void throwIfInterrupted(const std::string& what) {
 
 TemporaryFileRegistration::TemporaryFileRegistration(const std::string& path) {
   if (path.size() >= kSlotPath) return;
-  // Claim a slot first, then fill it: a stale name the handler might catch in between belongs
-  // to a temporary file that is already gone (names are never reused).
   for (int i = 0; i < kSlots && slot_ < 0; ++i) {
-    bool expected = false;
-    if (!slotUsed[i].compare_exchange_strong(expected, true)) continue;
+    int expected = kFree;
+    if (!slotState[i].compare_exchange_strong(expected, kWriting)) continue;
     std::memcpy(slotPath[i], path.c_str(), path.size() + 1);
+    slotState[i].store(kReady);  // the name is whole before the handler may read it
     slot_ = i;
   }
 }
 
 TemporaryFileRegistration::~TemporaryFileRegistration() {
-  if (slot_ >= 0) slotUsed[slot_].store(false);
+  if (slot_ >= 0) slotState[slot_].store(kFree);
 }
 
 }  // namespace orbit::base

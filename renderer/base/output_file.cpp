@@ -38,6 +38,34 @@ std::string describe(const std::string& path, const std::string& resolved) {
   return resolved == path ? path : path + " (a link to " + resolved + ")";
 }
 
+/// The target of the link `current` (st: its lstat). st_size can be short of the truth (the
+/// kernel's own links under /proc say 64), so the buffer grows until the target fits.
+std::string readLink(const std::string& path, const std::string& current, const struct stat& st) {
+  std::string target(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : 255) + 1, '\0');
+  for (;;) {
+    const ssize_t n = ::readlink(current.c_str(), target.data(), target.size());
+    if (n < 0) fail(path, errno);
+    if (static_cast<std::size_t>(n) < target.size()) return target.substr(0, static_cast<std::size_t>(n));
+    target.resize(target.size() * 2);
+  }
+}
+
+/// The descriptor a path names when it is one of this process's own (/dev/stdout, /dev/stderr,
+/// /dev/fd/N, /proc/self/fd/N), or -1. Written as the descriptor, not as the file it leads to:
+/// `orbit render -o /dev/stdout >> log` appends to the log as `-o -` would, where following
+/// the link and renaming over its target would replace the log.
+int ownDescriptor(const std::string& path) {
+  if (path == "/dev/stdout") return 1;
+  if (path == "/dev/stderr") return 2;
+  for (const char* prefix : {"/dev/fd/", "/proc/self/fd/"}) {
+    const std::size_t length = std::strlen(prefix);
+    if (path.size() <= length || path.size() > length + 9 || path.compare(0, length, prefix) != 0) continue;
+    if (path.find_first_not_of("0123456789", length) != std::string::npos) return -1;
+    return std::stoi(path.substr(length));
+  }
+  return -1;
+}
+
 /// The end of the chain of symbolic links that starts at `path`: the first name that is no
 /// link (it may not exist: a dangling link). Relative link targets are taken from the link's
 /// own folder, as the kernel does.
@@ -46,10 +74,7 @@ std::string followLinks(const std::string& path) {
   for (int hop = 0; hop < 40; ++hop) {
     struct stat st {};
     if (::lstat(current.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return current;
-    std::string target(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : 256) + 1, '\0');
-    const ssize_t n = ::readlink(current.c_str(), target.data(), target.size());
-    if (n < 0) fail(path, errno);
-    target.resize(static_cast<std::size_t>(n));
+    const std::string target = readLink(path, current, st);
     const fs::path link(current);
     current = fs::path(target).is_absolute() ? target : (link.parent_path() / target).string();
   }
@@ -111,6 +136,13 @@ int writeAll(int fd, std::span<const std::uint8_t> bytes) {
   return 0;
 }
 
+/// /dev/stdout is stdout itself (stdio's buffer first); another descriptor is written as it is.
+void writeDescriptor(const std::string& path, int fd, std::span<const std::uint8_t> bytes) {
+  if (fd == 1) return writeToStdout(bytes);
+  if (::fcntl(fd, F_GETFD) < 0) fail(path, EBADF);
+  if (const int error = writeAll(fd, bytes); error != 0) fail(path, error);
+}
+
 /// Closes the descriptor whatever path leads out.
 struct Descriptor {
   int fd = -1;
@@ -141,7 +173,8 @@ int openStream(const std::string& path) {
       ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
       return fd;
     }
-    if (errno == ENXIO) {
+    const int error = errno;
+    if (error == ENXIO) {
       struct stat st {};
       if (::stat(path.c_str(), &st) == 0 && S_ISSOCK(st.st_mode)) return connectSocket(path);
       if (::stat(path.c_str(), &st) == 0 && S_ISFIFO(st.st_mode)) {
@@ -150,12 +183,17 @@ int openStream(const std::string& path) {
         continue;
       }
     }
-    if (errno != EINTR) fail(path, errno);
+    if (error != EINTR) fail(path, error);
   }
 }
 
 void writeStream(const std::string& path, std::span<const std::uint8_t> bytes) {
   Descriptor d{openStream(path)};
+  // Resolved as a stream a moment ago; a regular file now (replaced in between) would be
+  // overwritten in place, untruncated: refused instead.
+  struct stat st {};
+  if (::fstat(d.fd, &st) == 0 && S_ISREG(st.st_mode))
+    throw std::runtime_error("cannot write " + path + ": it became a regular file while being opened");
   if (const int error = writeAll(d.fd, bytes); error != 0) fail(path, error);
   if (::close(d.release()) != 0 && errno != EINTR) fail(path, errno);
 }
@@ -199,6 +237,7 @@ void writeReplacing(const std::string& path, const std::string& resolved, std::s
 
 OutputTarget resolveOutput(const std::string& path) {
   if (path == "-") return {OutputKind::Stdout, path};
+  if (ownDescriptor(path) >= 0) return {OutputKind::Descriptor, path};
   if (path.empty()) throw std::runtime_error("cannot write a file with an empty name");
   if (!fs::path(path).has_filename()) fail(path, EISDIR);  // "out/" names a directory, existing or not
   struct stat st {};
@@ -220,6 +259,7 @@ void writeOutput(const std::string& path, std::span<const std::uint8_t> bytes) {
   switch (target.kind) {
     case OutputKind::Stdout: return writeToStdout(bytes);
     case OutputKind::Stream: return writeStream(target.path, bytes);
+    case OutputKind::Descriptor: return writeDescriptor(path, ownDescriptor(path), bytes);
     case OutputKind::NewFile:
     case OutputKind::RegularFile: return writeReplacing(path, target.path, bytes);
   }

@@ -3,6 +3,8 @@
 // looks at what it is writing to before it writes (DESIGN.md, "The `orbit` command"):
 //
 //   "-"                        standard output (binary, then flushed)
+//   /dev/stdout, /dev/stderr,  that descriptor of this process, written as it is (appending
+//   /dev/fd/N, /proc/self/fd/N where it appends), never followed to a file and renamed over
 //   a new path                 a temporary file in the target's folder (".<name>.tmp-<pid>-<n>",
 //   an existing regular file   created exclusively), renamed over the target once complete:
 //                              a reader, a crash or a kill sees the old file or the whole new one
@@ -36,6 +38,7 @@ enum class OutputKind {
   NewFile,      ///< nothing there yet: created through a temporary file and a rename
   RegularFile,  ///< replaced through a temporary file and a rename
   Stream,       ///< a character device, FIFO or socket: written directly
+  Descriptor,   ///< /dev/stdout, /dev/fd/N and the like: that descriptor of this process
 };
 
 struct OutputTarget {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "gpu/vulkan_error.hpp"
 #include "base/error.hpp"
+#include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {
 namespace {

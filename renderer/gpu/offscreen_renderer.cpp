@@ -8,10 +8,10 @@
 
 #include <glm/vec2.hpp>
 
-#include "gpu/vulkan_error.hpp"
-#include "image/alpha.hpp"
 #include "base/error.hpp"
 #include "base/interrupt.hpp"
+#include "gpu/vulkan_error.hpp"
+#include "image/alpha.hpp"
 
 namespace orbit::gpu {
 namespace {
@@ -135,7 +135,8 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
 
 void OffscreenRenderer::writeFrameUniforms(const FrameParams& frame) {
   if (frame.lights.size() > kMaxLights)
-    throw InternalError("at most " + std::to_string(kMaxLights) + " lights reach the GPU, got " + std::to_string(frame.lights.size()));
+    throw InternalError("at most " + std::to_string(kMaxLights) + " lights reach the GPU, got " +
+                        std::to_string(frame.lights.size()));
   FrameUniforms u{};
   u.viewProjection = glm::mat4(frame.viewProjection);
   u.eye = glm::vec4(glm::vec3(frame.eye), 1.0f);
@@ -169,7 +170,9 @@ void OffscreenRenderer::draw(const FrameParams& frame, FrameTimings* timings) {
     // A frame of many parts takes seconds: SIGINT and SIGTERM stop it between parts
     // (base/interrupt.hpp), before anything of it is read back or written.
     if (p > 0) base::throwIfInterrupted("; the frame in progress was not finished");
-    const VkRenderPass pass = parts_.size() == 1 ? target_.renderPass() : p == 0 ? target_.firstPartPass() : target_.nextPartPass();
+    const VkRenderPass pass = parts_.size() == 1 ? target_.renderPass()
+                              : p == 0           ? target_.firstPartPass()
+                                                 : target_.nextPartPass();
     runner_.run([&](VkCommandBuffer cmd) { recordPart(cmd, pass, parts_[p], frame); });
   }
   if (timings) timings->drawMs = millisecondsSince(start);

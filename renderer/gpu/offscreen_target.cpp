@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "gpu/vulkan_error.hpp"
 #include "base/error.hpp"
+#include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {
 namespace {
@@ -45,11 +45,12 @@ VkFormat depthFormat(const Context& context) {
 /// parts of a frame drawn in several (First, Next: colour and depth kept between them).
 enum class PassPart { Whole, First, Next };
 
-UniqueRenderPass makeRenderPass(VkDevice device, VkSampleCountFlagBits samples, VkFormat depth, PassPart part) {
+/// The attachments of `part`: 0 what the subpass draws into (MSAA or the final image), 1 depth,
+/// 2 with MSAA the single-sample image it resolves into. Colour and depth are stored only for a
+/// later part of the frame, and loaded by one.
+std::vector<VkAttachmentDescription> attachmentsFor(VkSampleCountFlagBits samples, VkFormat depth, PassPart part) {
   const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
   const bool keep = part != PassPart::Whole, load = part == PassPart::Next;
-  std::vector<VkAttachmentDescription> attachments;
-  // 0: what the subpass draws into (MSAA or the final image).
   VkAttachmentDescription color{};
   color.format = kColorFormat;
   color.samples = samples;
@@ -59,24 +60,24 @@ UniqueRenderPass makeRenderPass(VkDevice device, VkSampleCountFlagBits samples, 
   color.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   color.finalLayout = msaa ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
   color.initialLayout = load ? color.finalLayout : VK_IMAGE_LAYOUT_UNDEFINED;
-  attachments.push_back(color);
-  // 1: depth, stored only for a later part of the frame.
   VkAttachmentDescription depthAttachment = color;
   depthAttachment.format = depth;
   depthAttachment.storeOp = keep ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depthAttachment.finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
   depthAttachment.initialLayout = load ? depthAttachment.finalLayout : VK_IMAGE_LAYOUT_UNDEFINED;
-  attachments.push_back(depthAttachment);
-  // 2: the single-sample image the MSAA one resolves into.
-  if (msaa) {
-    VkAttachmentDescription resolve = color;
-    resolve.samples = VK_SAMPLE_COUNT_1_BIT;
-    resolve.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    resolve.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    resolve.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    resolve.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    attachments.push_back(resolve);
-  }
+  if (!msaa) return {color, depthAttachment};
+  VkAttachmentDescription resolve = color;
+  resolve.samples = VK_SAMPLE_COUNT_1_BIT;
+  resolve.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  resolve.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  resolve.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  resolve.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  return {color, depthAttachment, resolve};
+}
+
+UniqueRenderPass makeRenderPass(VkDevice device, VkSampleCountFlagBits samples, VkFormat depth, PassPart part) {
+  const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
+  const std::vector<VkAttachmentDescription> attachments = attachmentsFor(samples, depth, part);
   const VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
   const VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
   const VkAttachmentReference resolveRef{2, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
@@ -131,15 +132,14 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
       color_(context, ImageDesc{width, height, kColorFormat,
                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                 VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT}),
+      // Not transient: a frame drawn in parts stores and loads them (firstPartPass()).
       multisampled_(samples_ == VK_SAMPLE_COUNT_1_BIT
                         ? nullptr
                         : std::make_unique<Image>(context, ImageDesc{width, height, kColorFormat,
-                                                                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                                                                         VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                                                                     samples_, VK_IMAGE_ASPECT_COLOR_BIT})),
-      depth_(context, ImageDesc{width, height, depthFormat_,
-                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                                samples_, VK_IMAGE_ASPECT_DEPTH_BIT}),
+                                                                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, samples_,
+                                                                     VK_IMAGE_ASPECT_COLOR_BIT})),
+      depth_(context, ImageDesc{width, height, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples_,
+                                VK_IMAGE_ASPECT_DEPTH_BIT}),
       readback_(context, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Staging),
       renderPass_(makeRenderPass(context.device(), samples_, depthFormat_, PassPart::Whole)),
       firstPartPass_(makeRenderPass(context.device(), samples_, depthFormat_, PassPart::First)),

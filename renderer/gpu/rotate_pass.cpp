@@ -61,7 +61,8 @@ RotatePass::RotatePass(const Context& context, RotateKernel kernel, RotateTuning
   // range stays below 2^27 vertices (maxStorageBufferRange is 32-bit), so texel indices fit the
   // shader's int.
   perRange_ = std::max<std::uint64_t>(4096, rangeLimit / 4096 * 4096);
-  if (tuning_.rangeVertices != 0) perRange_ = std::min(perRange_, std::max<std::uint64_t>(4096, tuning_.rangeVertices / 4096 * 4096));
+  if (tuning_.rangeVertices != 0)
+    perRange_ = std::min(perRange_, std::max<std::uint64_t>(4096, tuning_.rangeVertices / 4096 * 4096));
   maxGroups_ = limits.maxComputeWorkGroupCount[0];
 
   module_ = makeShaderModule(context, kernel_ == RotateKernel::Baseline ? shaders::rotateBaseline() : shaders::rotate());
@@ -131,24 +132,13 @@ void RotatePass::recordRanges(VkCommandBuffer cmd, const Buffer& in, const Buffe
     // check. The baseline checks bounds itself and takes everything in the first piece.
     const std::uint64_t whole = kernel_ == RotateKernel::Fast ? n / (local * vpi) * (local * vpi) : n;
     const std::array<std::uint64_t, 2> pieces{whole, n - whole};
-    std::uint64_t first = 0;
     for (int tail = 0; tail < 2; ++tail) {
       if (pieces[tail] == 0) continue;
       const VkPipeline pipeline = kernel_ == RotateKernel::Baseline ? pipelines_[0][0].get()
                                                                     : this->pipeline(batched ? kBatched : kSingle, tail);
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.pipeline(), 0, 1, &set, 0, nullptr);
-      const std::uint64_t perInvocation = tail ? 1 : vpi;
-      const std::uint64_t perDispatch = maxGroups_ * local * perInvocation;
-      for (std::uint64_t done = 0; done < pieces[tail]; done += perDispatch) {
-        const std::uint64_t m = std::min(perDispatch, pieces[tail] - done);
-        push.first = static_cast<std::uint32_t>(first + done);
-        push.count = static_cast<std::uint32_t>(m);
-        vkCmdPushConstants(cmd, layout_.pipeline(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-        const std::uint64_t invocations = (m + perInvocation - 1) / perInvocation;
-        vkCmdDispatch(cmd, static_cast<std::uint32_t>((invocations + local - 1) / local), 1, 1);
-      }
-      first += pieces[tail];
+      dispatch(cmd, push, tail ? pieces[0] : 0, pieces[tail], tail == 1);
     }
   }
 
@@ -159,6 +149,20 @@ void RotatePass::recordRanges(VkCommandBuffer cmd, const Buffer& in, const Buffe
               VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
           VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT |
               VK_ACCESS_SHADER_READ_BIT);
+}
+
+void RotatePass::dispatch(VkCommandBuffer cmd, Push& push, std::uint64_t first, std::uint64_t count, bool tail) {
+  const std::uint64_t local = tuning_.localSize;
+  const std::uint64_t perInvocation = tail ? 1 : tuning_.verticesPerInvocation;
+  const std::uint64_t perDispatch = maxGroups_ * local * perInvocation;
+  for (std::uint64_t done = 0; done < count; done += perDispatch) {
+    const std::uint64_t m = std::min(perDispatch, count - done);
+    push.first = static_cast<std::uint32_t>(first + done);
+    push.count = static_cast<std::uint32_t>(m);
+    vkCmdPushConstants(cmd, layout_.pipeline(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    const std::uint64_t invocations = (m + perInvocation - 1) / perInvocation;
+    vkCmdDispatch(cmd, static_cast<std::uint32_t>((invocations + local - 1) / local), 1, 1);
+  }
 }
 
 // Bound ranges start at a multiple of kAlignVertices vertices (2 KiB), whatever
@@ -221,7 +225,8 @@ void RotatePass::recordPiece(VkCommandBuffer cmd, const Buffer& in, const Buffer
   const std::uint64_t outStart = piece.posedFirst / kAlignVertices * kAlignVertices;
   const std::uint64_t outEnd = piece.posedFirst + (piece.instanceCount - 1) * piece.stride + piece.vertexCount;
   const std::array<VkDescriptorBufferInfo, 3> buffers{
-      VkDescriptorBufferInfo{in.get(), inStart * kVertexBytes, (piece.sourceFirst + piece.vertexCount - inStart) * kVertexBytes},
+      VkDescriptorBufferInfo{in.get(), inStart * kVertexBytes,
+                             (piece.sourceFirst + piece.vertexCount - inStart) * kVertexBytes},
       VkDescriptorBufferInfo{out.get(), outStart * kVertexBytes, (outEnd - outStart) * kVertexBytes},
       VkDescriptorBufferInfo{dummyObjects_.get(), 0, VK_WHOLE_SIZE}};
   inputViews_.push_back(makeBufferView(*context_, in.get(), kInputTexelFormat, buffers[0].offset, buffers[0].range));
@@ -242,19 +247,10 @@ void RotatePass::recordPiece(VkCommandBuffer cmd, const Buffer& in, const Buffer
     if (parts[tail] == 0) continue;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(kInstanced, tail == 1));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.pipeline(), 0, 1, &set, 0, nullptr);
-    const std::uint64_t perInvocation = tail ? 1 : vpi;
-    const std::uint64_t perDispatch = maxGroups_ * local * perInvocation;
     for (std::uint32_t k = 0; k < piece.instanceCount; ++k) {
       push.single = transforms[piece.firstObject + k];
       push.outFirst = static_cast<std::uint32_t>(piece.posedFirst - outStart + k * piece.stride);
-      for (std::uint64_t done = 0; done < parts[tail]; done += perDispatch) {
-        const std::uint64_t m = std::min(perDispatch, parts[tail] - done);
-        push.first = static_cast<std::uint32_t>((tail ? whole : 0) + done);
-        push.count = static_cast<std::uint32_t>(m);
-        vkCmdPushConstants(cmd, layout_.pipeline(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-        const std::uint64_t invocations = (m + perInvocation - 1) / perInvocation;
-        vkCmdDispatch(cmd, static_cast<std::uint32_t>((invocations + local - 1) / local), 1, 1);
-      }
+      dispatch(cmd, push, tail ? whole : 0, parts[tail], tail == 1);
     }
   }
 }

@@ -112,6 +112,9 @@ class RotatePass {
   void recordRanges(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, std::uint64_t count,
                     const Buffer& objects, bool batched, Push push);
   std::vector<InstancePiece> instancePieces(std::span<const InstanceBlock> blocks) const;
+  /// Dispatches `count` vertices from `first` on of the bound ranges with the bound pipeline
+  /// (tail: one vertex per invocation), in as many dispatches as maxComputeWorkGroupCount needs.
+  void dispatch(VkCommandBuffer cmd, Push& push, std::uint64_t first, std::uint64_t count, bool tail);
   void recordPiece(VkCommandBuffer cmd, const Buffer& in, const Buffer& out, const InstancePiece& piece,
                    std::span<const GpuTransform> transforms);
 

@@ -147,7 +147,8 @@ SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> ob
       draw.firstIndex = range.firstIndex;
       draw.indexCount = range.indexCount;
       draw.cullBackFaces = mesh.closed;
-      draw.linearColor = glm::vec4(image::linearFromSrgb(object.color.value_or(mesh.materials[range.material].diffuse)), 1.0f);
+      const glm::vec3 srgb = object.color.value_or(mesh.materials[range.material].diffuse);
+      draw.linearColor = glm::vec4(image::linearFromSrgb(srgb), 1.0f);
       const scene::Texture* texture = range.material < object.textures.size() ? object.textures[range.material] : nullptr;
       if (texture != nullptr) {
         auto [it, added] = textureSlot.emplace(texture, static_cast<int>(g.textures.size()));

@@ -3,10 +3,10 @@
 #include <cstring>
 #include <string>
 
+#include "base/error.hpp"
 #include "gpu/buffer.hpp"
 #include "gpu/commands.hpp"
 #include "gpu/vulkan_error.hpp"
-#include "base/error.hpp"
 
 namespace orbit::gpu {
 namespace {

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "base/error.hpp"
 #include "image/compare.hpp"
 #include "image/png.hpp"
-#include "base/error.hpp"
 
 namespace orbit::image {
 namespace {

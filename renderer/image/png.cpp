@@ -10,8 +10,8 @@
 #include <new>
 #include <stdexcept>
 
-#include "base/output_file.hpp"
 #include "base/error.hpp"
+#include "base/output_file.hpp"
 
 // libpng reports errors by calling an error function that must not return. It is a C library,
 // so the error function must not throw through its frames either: it longjmps back to a setjmp

@@ -160,6 +160,10 @@ TEST_F(RenderCli, AFifoIsWrittenInPlaceAndItsReaderDecodesThePng) {
   std::string received;
   std::thread reader([&] { received = readFile(fifo); });  // blocks until orbit opens the FIFO
   const ProcessResult r = orbit({"render", "--size", "96x64", "-o", fifo.string()});
+  // Had orbit failed before opening it, the reader would wait for ever: open it here (a write
+  // end that closes at once gives the reader its end of file).
+  const int unblock = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+  if (unblock >= 0) ::close(unblock);
   reader.join();
   EXPECT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_EQ(r.err, "");
@@ -255,8 +259,10 @@ TEST_F(RenderCli, SigintOrSigtermStopsARenderAndWritesNothing) {
          (dir_ / "out.png").string()},
         orbit::testing::kOrbitEnvironment, err.string());
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    ::kill(pid, sig);
     int status = 0;
+    // A device that draws it all in half a second leaves nothing to stop (lavapipe here: 3 s).
+    if (::waitpid(pid, &status, WNOHANG) == pid) GTEST_SKIP() << "the render finished before the signal";
+    ::kill(pid, sig);
     ::waitpid(pid, &status, 0);
     ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
     EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << readFile(err);

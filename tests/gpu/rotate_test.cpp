@@ -8,11 +8,11 @@
 #include <random>
 #include <vector>
 
+#include "base/error.hpp"
 #include "gpu/buffer.hpp"
 #include "gpu/commands.hpp"
 #include "gpu/rotate_pass.hpp"
 #include "gpu_fixture.hpp"
-#include "base/error.hpp"
 #include "math/quaternion.hpp"
 #include "math/vertex_transform.hpp"
 
@@ -252,7 +252,9 @@ TEST_F(Rotate, InstancedFormPosesEachMeshOnceStoredForEveryObject) {
       }
     }
     for (std::size_t i = 0; i < posed; ++i)
-      if (!written[i]) ASSERT_EQ(std::memcmp(&out[i], &sentinel[i], sizeof(PackedVertex)), 0) << "vertex " << i << " overwritten";
+      if (!written[i]) {
+        ASSERT_EQ(std::memcmp(&out[i], &sentinel[i], sizeof(PackedVertex)), 0) << "vertex " << i << " overwritten";
+      }
   }
 }
 

@@ -353,7 +353,13 @@ TEST_F(SequenceCli, ResumeAfterAKilledOrInterruptedRunFinishesTheSameOutput) {
       EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
       const std::string err = orbit::testing::readFile(errors);
       EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-      EXPECT_EQ(err.rfind(std::string("orbit: interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"), 0), 0u) << err;
+      // "orbit: interrupted by SIGINT; 7 of the 60 frames of this run are written, each whole
+      // (--resume renders the rest)": the count is what is on disk.
+      const std::size_t frameFiles = static_cast<std::size_t>(std::count_if(
+          before.begin(), before.end(), [](const auto& entry) { return entry.first.rfind("frame_", 0) == 0; }));
+      EXPECT_EQ(err, std::string("orbit: interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + "; " +
+                         std::to_string(frameFiles) +
+                         " of the 60 frames of this run are written, each whole (--resume renders the rest)\n");
       for (const auto& [name, bytes] : before) {
         EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name << " was left behind";
         if (name.rfind("frame_", 0) == 0) {
@@ -380,10 +386,10 @@ TEST_F(SequenceCli, AFrameThatCannotBeWrittenIsOneLineAndExitStatus1) {
   EXPECT_EQ(r.exitStatus, 1) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("frame_0001.png"), std::string::npos) << r.err;
-  // Frame 0 went out whole before the failure; nothing half-written is left.
-  EXPECT_EQ(orbit::image::readPng((out / "frame_0000.png").string()).width, 32u);
-  for (const auto& e : fs::directory_iterator(out))
-    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  // Every frame's path is checked before the first is drawn: nothing was rendered or written.
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"frame_0001.png"});
 }
 
 TEST_F(SequenceCli, BadInputIsOneLineAndExitStatus2) {

@@ -33,14 +33,14 @@
 
 #include <gtest/gtest.h>
 
-#include "temp_dir.hpp"
+#include "base/error.hpp"
 #include "base/input_files.hpp"
 #include "base/output_file.hpp"
 #include "image/compare.hpp"
 #include "image/golden.hpp"
 #include "image/image.hpp"
 #include "image/png.hpp"
-#include "base/error.hpp"
+#include "temp_dir.hpp"
 
 
 namespace orbit::testing::images {

@@ -15,9 +15,9 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "base/error.hpp"
 #include "math/axis_angle.hpp"
 #include "math/convert.hpp"
-#include "base/error.hpp"
 #include "math/euler.hpp"
 #include "math/frame.hpp"
 #include "math/matrix.hpp"

@@ -34,6 +34,12 @@ TEST(ExitStatus, BadInputIsTwoInterruptionIs128PlusTheSignalEverythingElseOne) {
 TEST(Interrupt, TheFirstSignalIsRecordedAndNothingIsRenamedAfterIt) {
   TempDir dir;
   writeBytes(dir.file("frame.png"), bytesOf("the whole previous frame"));
+  struct Restore {  // whatever assertion ends the test: the default handlers, nothing recorded
+    ~Restore() {
+      orbit::base::clearInterrupt();
+      for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);
+    }
+  } restore;
   orbit::base::installInterruptHandlers();
   ASSERT_EQ(orbit::base::interruptSignal(), 0);
   EXPECT_NO_THROW(orbit::base::throwIfInterrupted());
@@ -50,7 +56,6 @@ TEST(Interrupt, TheFirstSignalIsRecordedAndNothingIsRenamedAfterIt) {
   EXPECT_EQ(readBytes(dir.file("frame.png")), bytesOf("the whole previous frame"));
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"frame.png"}) << "the temporary file was left";
   orbit::base::clearInterrupt();
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);
   base::writeOutput(dir.file("frame.png"), bytesOf("new"));
   EXPECT_EQ(readBytes(dir.file("frame.png")), bytesOf("new"));
 }

@@ -7,8 +7,8 @@
 #include <set>
 #include <string>
 
-#include "math/convert.hpp"
 #include "base/error.hpp"
+#include "math/convert.hpp"
 #include "math/euler.hpp"
 #include "math/interpolation.hpp"
 #include "rotation_testing.hpp"

@@ -14,8 +14,8 @@
 
 #include <gtest/gtest.h>
 
-#include "camera/flythrough_path.hpp"
 #include "base/error.hpp"
+#include "camera/flythrough_path.hpp"
 #include "math/interpolation.hpp"
 #include "math/quaternion.hpp"
 #include "math/types.hpp"

@@ -6,8 +6,8 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "math/axis_angle.hpp"
 #include "base/error.hpp"
+#include "math/axis_angle.hpp"
 #include "math/interpolation.hpp"
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"

@@ -7,8 +7,8 @@
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/matrix.hpp>
 
-#include "math/axis_angle.hpp"
 #include "base/error.hpp"
+#include "math/axis_angle.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"

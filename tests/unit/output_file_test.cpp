@@ -165,24 +165,50 @@ std::string linkTarget(const std::string& link) {
   return fs::read_symlink(link).string();
 }
 
-/// Reads everything from a FIFO or socket descriptor on a thread of its own.
+/// Reads everything from a FIFO or socket descriptor on a thread of its own. `unblock` makes
+/// a reader still waiting to open (the writer failed before it connected) give up: get() and
+/// the destructor call it, so that a failing test ends instead of waiting for ever.
 class Drain {
  public:
-  explicit Drain(std::function<int()> open) : thread_([this, open] {
-      const int fd = open();
-      if (fd < 0) return;
-      std::uint8_t chunk[4096];
-      for (ssize_t n; (n = ::read(fd, chunk, sizeof chunk)) > 0;) bytes_.insert(bytes_.end(), chunk, chunk + n);
-      ::close(fd);
-    }) {}
+  Drain(std::function<int()> open, std::function<void()> unblock)
+      : unblock_(std::move(unblock)), thread_([this, open] {
+          const int fd = open();
+          if (fd < 0) return;
+          std::uint8_t chunk[4096];
+          for (ssize_t n; (n = ::read(fd, chunk, sizeof chunk)) > 0;) bytes_.insert(bytes_.end(), chunk, chunk + n);
+          ::close(fd);
+        }) {}
+  ~Drain() {
+    if (thread_.joinable()) get();
+  }
+  Drain(const Drain&) = delete;
+  Drain& operator=(const Drain&) = delete;
   Bytes get() {
+    unblock_();
     thread_.join();
     return bytes_;
   }
 
  private:
+  std::function<void()> unblock_;
   Bytes bytes_;
   std::thread thread_;
+};
+
+/// Connects to a Unix socket and hangs up: an accept() still waiting returns.
+void connectAndClose(const std::string& path) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  std::memcpy(address.sun_path, path.c_str(), std::min(path.size() + 1, sizeof address.sun_path - 1));
+  ::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address);
+  ::close(fd);
+}
+
+/// Undoes what a test did to this process's state, whatever assertion ends it.
+struct Finally {
+  std::function<void()> undo;
+  ~Finally() { undo(); }
 };
 
 /// A device node made in the test's own folder (never the real /dev entry), or nothing when
@@ -247,7 +273,11 @@ TEST(OutputFile, AFifoIsWrittenInPlaceAndStaysAFifo) {
   const std::string fifo = dir.file("pipe");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(base::resolveOutput(fifo).kind, base::OutputKind::Stream);
-  Drain reader([&] { return ::open(fifo.c_str(), O_RDONLY); });
+  Drain reader([&] { return ::open(fifo.c_str(), O_RDONLY); },
+               [&] {
+                 const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);  // a reader waits: end of file for it
+                 if (fd >= 0) ::close(fd);
+               });
   const Bytes bytes(300000, 7);  // several times a pipe's buffer
   base::writeOutput(fifo, bytes);
   EXPECT_EQ(reader.get(), bytes);
@@ -267,8 +297,13 @@ TEST(OutputFile, AUnixSocketIsConnectedToAndStays) {
   std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
   ASSERT_EQ(::bind(server, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
   ASSERT_EQ(::listen(server, 1), 0);
-  Drain reader([&] { return ::accept(server, nullptr, nullptr); });
+  bool wrote = false;
+  Drain reader([&] { return ::accept(server, nullptr, nullptr); },
+               [&] {
+                 if (!wrote) connectAndClose(path);
+               });
   base::writeOutput(path, bytesOf("through a socket"));
+  wrote = true;
   EXPECT_EQ(reader.get(), bytesOf("through a socket"));
   ::close(server);
   struct stat st {};
@@ -310,13 +345,43 @@ TEST(OutputFile, AnInputIsNeverWrittenNorReplacedThroughALink) {
   writeBytes(dir.file("scene.json"), bytesOf("{}"));
   fs::create_symlink("scene.json", dir.path() / "alias.png");
   base::noteInputFile(dir.file("scene.json"));
+  const Finally forget{[] { base::forgetInputFiles(); }};
   const std::string message = messageOf<orbit::InputError>([&] { base::writeOutput(dir.file("scene.json"), bytesOf("x")); });
   EXPECT_EQ(message, "cannot write " + dir.file("scene.json") + ": it is an input of this command");
   const std::string viaLink = messageOf<orbit::InputError>([&] { base::writeOutput(dir.file("alias.png"), bytesOf("x")); });
   EXPECT_NE(viaLink.find("it is an input of this command (" + dir.file("scene.json") + ")"), std::string::npos) << viaLink;
-  base::forgetInputFiles();
   EXPECT_EQ(readBytes(dir.file("scene.json")), bytesOf("{}"));
   EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"alias.png", "scene.json"}));
+}
+
+TEST(OutputFile, DevStdoutIsTheDescriptorNotTheFileItLeadsTo) {
+  // `orbit render -o /dev/stdout >> log`: appended to the log, which stays the same file (a
+  // rename over the link's target would have replaced it, the log lost).
+  TempDir dir;
+  const std::string log = dir.file("log");
+  writeBytes(log, bytesOf("earlier lines\n"));
+  struct stat before {};
+  ASSERT_EQ(::stat(log.c_str(), &before), 0);
+  EXPECT_EQ(base::resolveOutput("/dev/stdout").kind, base::OutputKind::Descriptor);
+  withStdoutTo(log, O_WRONLY | O_APPEND, [&] { base::writeOutput("/dev/stdout", bytesOf("PNG")); });
+  EXPECT_EQ(readBytes(log), bytesOf("earlier lines\nPNG"));
+  struct stat after {};
+  ASSERT_EQ(::stat(log.c_str(), &after), 0);
+  EXPECT_EQ(after.st_ino, before.st_ino) << "the log was replaced";
+  EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"log"});
+  // /dev/fd/N and /proc/self/fd/N: a pipe's write end.
+  int ends[2];
+  ASSERT_EQ(::pipe(ends), 0);
+  base::writeOutput("/dev/fd/" + std::to_string(ends[1]), bytesOf("one "));
+  base::writeOutput("/proc/self/fd/" + std::to_string(ends[1]), bytesOf("two"));
+  ::close(ends[1]);
+  char buffer[16] = {};
+  EXPECT_EQ(::read(ends[0], buffer, sizeof buffer), 7);
+  EXPECT_EQ(std::string(buffer), "one two");
+  ::close(ends[0]);
+  // A descriptor that is not open is the system's error, not a file named like it.
+  EXPECT_EQ(messageOf<std::runtime_error>([] { base::writeOutput("/dev/fd/987", bytesOf("x")); }),
+            std::string("cannot write /dev/fd/987: ") + std::strerror(EBADF));
 }
 
 TEST(OutputFile, AFolderThatIsNoFolderIsNamed) {

@@ -8,8 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "math/axis_angle.hpp"
 #include "base/error.hpp"
+#include "math/axis_angle.hpp"
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"
 

@@ -9,8 +9,8 @@
 #include "app/readout.hpp"
 #include "app/view_script.hpp"
 #include "app/viewer_input.hpp"
-#include "camera/camera_geometry.hpp"
 #include "base/error.hpp"
+#include "camera/camera_geometry.hpp"
 #include "math/quaternion.hpp"
 
 namespace orbit::app {
