@@ -31,7 +31,7 @@ MeshLayout::MeshLayout(const Context& context) {
 }
 
 MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
-                           VkSampleCountFlagBits samples, bool cullBackFaces) {
+                           VkSampleCountFlagBits samples, VkCullModeFlags cull) {
   VkDevice device = context.device();
   const UniqueShaderModule vert = makeShaderModule(context, shaders::meshVertex());
   const UniqueShaderModule frag = makeShaderModule(context, shaders::meshFragment());
@@ -64,7 +64,7 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
   viewport.scissorCount = 1;
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = cullBackFaces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
+  raster.cullMode = cull;
   // Counter-clockwise as seen in the upright image: the projection flips y into Vulkan's clip
   // space, and Vulkan's facing rule is stated in framebuffer coordinates (y down) with the sign
   // that makes this the counter-clockwise of the picture.

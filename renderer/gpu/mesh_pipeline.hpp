@@ -56,7 +56,7 @@ class MeshLayout {
 class MeshPipeline {
  public:
   MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
-               VkSampleCountFlagBits samples, bool cullBackFaces);
+               VkSampleCountFlagBits samples, VkCullModeFlags cull);  ///< cull: VK_CULL_MODE_*
 
   VkPipeline get() const { return pipeline_.get(); }
 

@@ -65,8 +65,8 @@ OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry
       posing_(posing),
       target_(context, width, height, samples),
       layout_(context),
-      pipeline_(context, layout_, target_.renderPass(), target_.samples(), false),
-      cullPipeline_(context, layout_, target_.renderPass(), target_.samples(), true),
+      frontFaces_(context, layout_, target_.renderPass(), target_.samples(), VK_CULL_MODE_BACK_BIT),
+      backFaces_(context, layout_, target_.renderPass(), target_.samples(), VK_CULL_MODE_FRONT_BIT),
       rotate_(posing == Posing::Gpu ? std::make_unique<RotatePass>(context) : nullptr),
       frameUniforms_(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Staging),
       white_(context, 1, 1, kWhite),
@@ -178,6 +178,27 @@ void OffscreenRenderer::draw(const FrameParams& frame, FrameTimings* timings) {
   if (timings) timings->drawMs = millisecondsSince(start);
 }
 
+void OffscreenRenderer::recordDraw(VkCommandBuffer cmd, const DrawPiece& piece,
+                                   std::optional<std::uint32_t>& boundObject) {
+  const Draw& draw = geometry_->draws()[piece.draw];
+  if (draw.object != boundObject) {  // its own posed vertices, its mesh's coordinates
+    const ObjectRange& object = geometry_->objects()[draw.object];
+    const VkBuffer vertexBuffers[2] = {geometry_->posed().get(), geometry_->uvs().get()};
+    const VkDeviceSize offsets[2] = {object.firstVertex * VkDeviceSize{sizeof(math::PackedVertex)},
+                                     geometry_->meshes()[object.mesh].firstVertex * VkDeviceSize{sizeof(glm::vec2)}};
+    vkCmdBindVertexBuffers(cmd, 0, 2, vertexBuffers, offsets);
+    boundObject = draw.object;
+  }
+  // Both pipelines share layout_: bound descriptor sets and push constants stay valid.
+  const VkDescriptorSet set = sets_[static_cast<std::size_t>(draw.texture + 1)];
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 0, nullptr);
+  MaterialPush push{};
+  push.color = draw.linearColor;
+  push.textured = draw.texture >= 0 ? 1u : 0u;
+  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+  vkCmdDrawIndexed(cmd, piece.indexCount, 1, piece.firstIndex, 0, 0);
+}
+
 void OffscreenRenderer::recordPart(VkCommandBuffer cmd, VkRenderPass pass, const std::vector<DrawPiece>& pieces,
                                    const FrameParams& frame) {
   VkClearValue clears[2]{};
@@ -196,28 +217,16 @@ void OffscreenRenderer::recordPart(VkCommandBuffer cmd, VkRenderPass pass, const
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindIndexBuffer(cmd, geometry_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
-  VkPipeline bound = VK_NULL_HANDLE;
+  // Every draw's front faces first, then the back faces of open meshes against the filled depth:
+  // the back faces hidden behind front ones then fail the depth test before they are shaded
+  // (12 % of the bunny's draw at one sample, bench/draw_notes.md), where one two-sided pass
+  // shades whichever comes first. The picture is the same.
   std::optional<std::uint32_t> boundObject;
-  for (const DrawPiece& piece : pieces) {
-    const Draw& draw = geometry_->draws()[piece.draw];
-    if (draw.object != boundObject) {  // its own posed vertices, its mesh's coordinates
-      const ObjectRange& object = geometry_->objects()[draw.object];
-      const VkBuffer vertexBuffers[2] = {geometry_->posed().get(), geometry_->uvs().get()};
-      const VkDeviceSize offsets[2] = {object.firstVertex * VkDeviceSize{sizeof(math::PackedVertex)},
-                                       geometry_->meshes()[object.mesh].firstVertex * VkDeviceSize{sizeof(glm::vec2)}};
-      vkCmdBindVertexBuffers(cmd, 0, 2, vertexBuffers, offsets);
-      boundObject = draw.object;
-    }
-    // Both pipelines share layout_: bound descriptor sets and push constants stay valid.
-    const VkPipeline pipeline = draw.cullBackFaces ? cullPipeline_.get() : pipeline_.get();
-    if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
-    const VkDescriptorSet set = sets_[static_cast<std::size_t>(draw.texture + 1)];
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 0, nullptr);
-    MaterialPush push{};
-    push.color = draw.linearColor;
-    push.textured = draw.texture >= 0 ? 1u : 0u;
-    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
-    vkCmdDrawIndexed(cmd, piece.indexCount, 1, piece.firstIndex, 0, 0);
+  for (const VkPipeline pipeline : {frontFaces_.get(), backFaces_.get()}) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    for (const DrawPiece& piece : pieces)
+      if (pipeline == frontFaces_.get() || !geometry_->draws()[piece.draw].cullBackFaces)
+        recordDraw(cmd, piece, boundObject);
   }
   vkCmdEndRenderPass(cmd);
 }

@@ -93,14 +93,15 @@ class OffscreenRenderer {
   void pose(const std::vector<math::RigidTransform>& transforms);
   void writeFrameUniforms(const FrameParams& frame);
   void recordPart(VkCommandBuffer cmd, VkRenderPass pass, const std::vector<DrawPiece>& pieces, const FrameParams& frame);
+  void recordDraw(VkCommandBuffer cmd, const DrawPiece& piece, std::optional<std::uint32_t>& boundObject);
 
   const Context* context_;
   const SceneGeometry* geometry_;
   Posing posing_;
   OffscreenTarget target_;
   MeshLayout layout_;
-  MeshPipeline pipeline_;      // two-sided, for open meshes
-  MeshPipeline cullPipeline_;  // back faces culled, for closed ones
+  MeshPipeline frontFaces_;  // back faces culled: every mesh's front faces, first
+  MeshPipeline backFaces_;   // front faces culled: open meshes' back faces, after them
   std::unique_ptr<RotatePass> rotate_;  // Posing::Gpu only
   Buffer frameUniforms_;
   std::vector<math::PackedVertex> cpuPosed_;  // Posing::Cpu only
