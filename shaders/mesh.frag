@@ -6,6 +6,11 @@
 #include "mesh_interface.glsl"
 
 layout(set = 0, binding = 1) uniform sampler2D diffuseTexture;
+// Specialized per pipeline (gpu/mesh_pipeline.hpp): on lavapipe a loop over a uniform count,
+// and a texture read behind a uniform branch, cost nearly as much when they do nothing (the
+// bunny's draw: 19 % for the loop, 12 % for the texture and its coordinates; bench/draw_notes.md).
+layout(constant_id = 0) const uint LIGHTS = 1u;
+layout(constant_id = 1) const bool TEXTURED = false;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
@@ -34,11 +39,11 @@ void main() {
     shade = kBackFaceShade;
   }
   vec3 base = material.color.rgb;
-  if (material.textured != 0u) base *= texture(diffuseTexture, uv).rgb;
+  if (TEXTURED) base *= texture(diffuseTexture, uv).rgb;
   vec3 toEye = normalize(frame.eye.xyz - worldPosition);
 
   vec3 color = frame.ambient.rgb * base;
-  for (uint i = 0u; i < frame.counts.x; ++i) {
+  for (uint i = 0u; i < LIGHTS; ++i) {
     vec3 toLight = frame.toLight[i].xyz;
     float diffuse = max(dot(n, toLight), 0.0);
     vec3 halfway = normalize(toLight + toEye);

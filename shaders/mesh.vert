@@ -10,11 +10,13 @@ layout(location = 2) in vec2 inUv;
 
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
-layout(location = 2) out vec2 uv;
+layout(location = 2) out vec2 uv;  // written only when TEXTURED: otherwise nothing reads it
+
+layout(constant_id = 1) const bool TEXTURED = false;
 
 void main() {
   worldPosition = inPosition.xyz;
   worldNormal = inNormal.xyz;
-  uv = vec2(inUv.x, 1.0 - inUv.y);  // OBJ: v = 0 at the bottom; texture rows are stored top first
+  if (TEXTURED) uv = vec2(inUv.x, 1.0 - inUv.y);  // OBJ: v = 0 at the bottom; texture rows are stored top first
   gl_Position = frame.viewProjection * vec4(inPosition.xyz, 1.0);
 }

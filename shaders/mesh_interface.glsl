@@ -11,10 +11,9 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   vec4 ambient;         // linear rgb
   vec4 toLight[kMaxLights];         // world space, unit, toward each light; w unused
   vec4 lightColor[kMaxLights];      // linear rgb times intensity
-  uvec4 counts;                     // x: lights in use
+  uvec4 counts;                     // x: lights in use (also the pipeline's LIGHTS)
 } frame;
 
 layout(push_constant, std430) uniform Material {
-  vec4 color;     // linear rgb, a unused
-  uint textured;  // 1: multiply by the texture of set 0, binding 1
+  vec4 color;  // linear rgb, a unused
 } material;

@@ -96,6 +96,10 @@ SceneExtent sweptExtent(const scene::Scene& scene, const std::map<std::string, s
   return extent;
 }
 
+std::uint32_t frameLightCount(const scene::Scene& scene) {
+  return scene.lights.empty() ? 1u : static_cast<std::uint32_t>(scene.lights.size());
+}
+
 gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, double time) {
   gpu::FrameParams frame;
   frame.viewProjection = view.viewProjection;

@@ -60,4 +60,7 @@ CameraView cameraView(const camera::Pose& pose, double fovY, double aspect, cons
 /// Everything the renderer needs for the frame at `time`.
 gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, double time);
 
+/// How many lights frameParams gives every frame of `scene`: its own, or the one headlight.
+std::uint32_t frameLightCount(const scene::Scene& scene);
+
 }  // namespace orbit::app

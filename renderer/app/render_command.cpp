@@ -134,6 +134,7 @@ void runRender(const RenderArgs& args) {
   start = Clock::now();
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, scene.render.width, scene.render.height, scene.render.samples,
                                   args.posing == "cpu" ? gpu::Posing::Cpu : gpu::Posing::Gpu);
+  renderer.preparePipelines(frameLightCount(scene));
   timings.emplace_back("target, pipelines, shader compile", msSince(start));
 
   gpu::FrameTimings frame;

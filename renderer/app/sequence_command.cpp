@@ -201,6 +201,7 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   auto start = std::chrono::steady_clock::now();
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,
                                   gpu::Posing::Gpu);
+  renderer.preparePipelines(frameLightCount(scene));
   stages.emplace_back("target, pipelines, shader compile", msSince(start));
   base::throwIfInterrupted("; nothing was written");
   makeOutputDirectory(args.output);

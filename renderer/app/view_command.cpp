@@ -73,8 +73,10 @@ void runView(const ViewArgs& args) {
   if (window.closeRequested()) return;  // closed before it was ever shown
   gpu::Presenter presenter(context, size);
   const auto makeRenderer = [&](VkExtent2D extent) {
-    return std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, extent.width, extent.height,
-                                                    scene.render.samples);
+    auto renderer = std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, extent.width, extent.height,
+                                                             scene.render.samples);
+    renderer->preparePipelines(frameLightCount(scene));
+    return renderer;
   };
   std::unique_ptr<gpu::OffscreenRenderer> renderer = makeRenderer(presenter.extent());
   auto overlay = std::make_unique<Overlay>(window, context, presenter);

@@ -31,7 +31,7 @@ MeshLayout::MeshLayout(const Context& context) {
 }
 
 MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
-                           VkSampleCountFlagBits samples, VkCullModeFlags cull) {
+                           VkSampleCountFlagBits samples, const MeshVariant& variant) {
   VkDevice device = context.device();
   const UniqueShaderModule vert = makeShaderModule(context, shaders::meshVertex());
   const UniqueShaderModule frag = makeShaderModule(context, shaders::meshFragment());
@@ -43,6 +43,12 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = frag.get();
+  // constant_id 0: LIGHTS, 1: TEXTURED (a VkBool32), in both stages.
+  const std::uint32_t constants[2] = {variant.lights, variant.textured ? VK_TRUE : VK_FALSE};
+  const VkSpecializationMapEntry entries[2] = {{0, 0, 4}, {1, 4, 4}};
+  const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
+  stages[0].pSpecializationInfo = &specialization;
+  stages[1].pSpecializationInfo = &specialization;
 
   const VkVertexInputBindingDescription vertexBindings[2] = {
       {0, sizeof(math::PackedVertex), VK_VERTEX_INPUT_RATE_VERTEX},
@@ -64,7 +70,7 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
   viewport.scissorCount = 1;
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = cull;
+  raster.cullMode = variant.cull;
   // Counter-clockwise as seen in the upright image: the projection flips y into Vulkan's clip
   // space, and Vulkan's facing rule is stated in framebuffer coordinates (y down) with the sign
   // that makes this the counter-clockwise of the picture.

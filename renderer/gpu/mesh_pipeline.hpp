@@ -5,6 +5,7 @@
 // blending; back faces culled for closed meshes only (open ones show their insides). Viewport
 // and scissor are dynamic.
 
+#include <compare>
 #include <cstdint>
 
 #include <glm/mat4x4.hpp>
@@ -33,10 +34,16 @@ static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 + 64 + 64 + 16);
 /// Push constants `Material` of shaders/mesh_interface.glsl.
 struct MaterialPush {
   glm::vec4 color;
-  std::uint32_t textured;
-  std::uint32_t pad[3];
 };
-static_assert(sizeof(MaterialPush) == 32);
+static_assert(sizeof(MaterialPush) == 16);
+
+/// What a mesh pipeline is specialized for (shaders/mesh.frag and mesh.vert).
+struct MeshVariant {
+  VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
+  std::uint32_t lights = 1;  ///< 0 to kMaxLights: the light loop's fixed count
+  bool textured = false;     ///< multiply by the texture of binding 1, and pass coordinates on
+  auto operator<=>(const MeshVariant&) const = default;
+};
 
 /// What the mesh shaders bind: set 0 (binding 0 the Frame uniform buffer, binding 1 the
 /// material's texture) and the Material push constants. One layout serves every mesh pipeline,
@@ -56,7 +63,7 @@ class MeshLayout {
 class MeshPipeline {
  public:
   MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
-               VkSampleCountFlagBits samples, VkCullModeFlags cull);  ///< cull: VK_CULL_MODE_*
+               VkSampleCountFlagBits samples, const MeshVariant& variant);
 
   VkPipeline get() const { return pipeline_.get(); }
 

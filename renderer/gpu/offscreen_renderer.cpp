@@ -65,8 +65,6 @@ OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry
       posing_(posing),
       target_(context, width, height, samples),
       layout_(context),
-      frontFaces_(context, layout_, target_.renderPass(), target_.samples(), VK_CULL_MODE_BACK_BIT),
-      backFaces_(context, layout_, target_.renderPass(), target_.samples(), VK_CULL_MODE_FRONT_BIT),
       rotate_(posing == Posing::Gpu ? std::make_unique<RotatePass>(context) : nullptr),
       frameUniforms_(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Staging),
       white_(context, 1, 1, kWhite),
@@ -178,6 +176,20 @@ void OffscreenRenderer::draw(const FrameParams& frame, FrameTimings* timings) {
   if (timings) timings->drawMs = millisecondsSince(start);
 }
 
+void OffscreenRenderer::preparePipelines(std::uint32_t lights) {
+  for (const Draw& draw : geometry_->draws()) {
+    pipeline({VK_CULL_MODE_BACK_BIT, lights, draw.texture >= 0});
+    if (!draw.cullBackFaces) pipeline({VK_CULL_MODE_FRONT_BIT, lights, draw.texture >= 0});
+  }
+}
+
+VkPipeline OffscreenRenderer::pipeline(const MeshVariant& variant) {
+  auto it = pipelines_.find(variant);
+  if (it == pipelines_.end())
+    it = pipelines_.try_emplace(variant, *context_, layout_, target_.renderPass(), target_.samples(), variant).first;
+  return it->second.get();
+}
+
 void OffscreenRenderer::recordDraw(VkCommandBuffer cmd, const DrawPiece& piece,
                                    std::optional<std::uint32_t>& boundObject) {
   const Draw& draw = geometry_->draws()[piece.draw];
@@ -189,12 +201,11 @@ void OffscreenRenderer::recordDraw(VkCommandBuffer cmd, const DrawPiece& piece,
     vkCmdBindVertexBuffers(cmd, 0, 2, vertexBuffers, offsets);
     boundObject = draw.object;
   }
-  // Both pipelines share layout_: bound descriptor sets and push constants stay valid.
+  // Every pipeline shares layout_: bound descriptor sets and push constants stay valid.
   const VkDescriptorSet set = sets_[static_cast<std::size_t>(draw.texture + 1)];
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 0, nullptr);
   MaterialPush push{};
   push.color = draw.linearColor;
-  push.textured = draw.texture >= 0 ? 1u : 0u;
   vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
   vkCmdDrawIndexed(cmd, piece.indexCount, 1, piece.firstIndex, 0, 0);
 }
@@ -222,11 +233,16 @@ void OffscreenRenderer::recordPart(VkCommandBuffer cmd, VkRenderPass pass, const
   // (12 % of the bunny's draw at one sample, bench/draw_notes.md), where one two-sided pass
   // shades whichever comes first. The picture is the same.
   std::optional<std::uint32_t> boundObject;
-  for (const VkPipeline pipeline : {frontFaces_.get(), backFaces_.get()}) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    for (const DrawPiece& piece : pieces)
-      if (pipeline == frontFaces_.get() || !geometry_->draws()[piece.draw].cullBackFaces)
-        recordDraw(cmd, piece, boundObject);
+  VkPipeline bound = VK_NULL_HANDLE;
+  const auto lights = static_cast<std::uint32_t>(frame.lights.size());
+  for (const VkCullModeFlags cull : {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT}) {
+    for (const DrawPiece& piece : pieces) {
+      const Draw& draw = geometry_->draws()[piece.draw];
+      if (cull == VK_CULL_MODE_FRONT_BIT && draw.cullBackFaces) continue;  // closed: no back face shows
+      const VkPipeline p = pipeline({cull, lights, draw.texture >= 0});
+      if (p != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = p);
+      recordDraw(cmd, piece, boundObject);
+    }
   }
   vkCmdEndRenderPass(cmd);
 }

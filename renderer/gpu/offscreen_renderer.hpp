@@ -6,6 +6,7 @@
 // the time of each is known.
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -86,6 +87,9 @@ class OffscreenRenderer {
   /// The resolved colour image the last draw() or render() left, and its size.
   VkImage colorImage() const { return target_.colorImage(); }
   VkExtent2D extent() const { return target_.extent(); }
+  /// Makes now the pipelines frames with `lights` lights will use (otherwise the first frame
+  /// makes them, paying their shader compile inside its draw).
+  void preparePipelines(std::uint32_t lights);
   /// How many submissions draw one frame (trianglesPerSubmission).
   std::size_t submissionsPerFrame() const { return parts_.size(); }
 
@@ -94,14 +98,16 @@ class OffscreenRenderer {
   void writeFrameUniforms(const FrameParams& frame);
   void recordPart(VkCommandBuffer cmd, VkRenderPass pass, const std::vector<DrawPiece>& pieces, const FrameParams& frame);
   void recordDraw(VkCommandBuffer cmd, const DrawPiece& piece, std::optional<std::uint32_t>& boundObject);
+  VkPipeline pipeline(const MeshVariant& variant);
 
   const Context* context_;
   const SceneGeometry* geometry_;
   Posing posing_;
   OffscreenTarget target_;
   MeshLayout layout_;
-  MeshPipeline frontFaces_;  // back faces culled: every mesh's front faces, first
-  MeshPipeline backFaces_;   // front faces culled: open meshes' back faces, after them
+  // By variant, made at first use (each costs a shader compile): back faces culled for every
+  // mesh's front faces, first; front faces culled for open meshes' back faces, after them.
+  std::map<MeshVariant, MeshPipeline> pipelines_;
   std::unique_ptr<RotatePass> rotate_;  // Posing::Gpu only
   Buffer frameUniforms_;
   std::vector<math::PackedVertex> cpuPosed_;  // Posing::Cpu only
