@@ -9,6 +9,7 @@
 #include "base/input_files.hpp"
 #include "scene/builtin_meshes.hpp"
 #include "scene/default_scene.hpp"
+#include "scene/mesh.hpp"
 #include "scene/obj_loader.hpp"
 #include "scene/scene_json.hpp"
 #include "scene/texture.hpp"
@@ -34,7 +35,7 @@ scene::Scene loadScene(const std::string& sceneArgument) {
   return scene;
 }
 
-LoadedMeshes loadMeshes(const scene::Scene& scene) {
+LoadedMeshes loadMeshes(const scene::Scene& scene, MeshUse use) {
   LoadedMeshes loaded;
   std::set<std::string> warned;
   std::set<std::string> triedTextures;
@@ -47,6 +48,7 @@ LoadedMeshes loadMeshes(const scene::Scene& scene) {
       continue;
     }
     scene::LoadedMesh obj = scene::loadObj(instance.source);
+    if (use == MeshUse::ManyFrames) scene::optimizeTriangleOrder(obj.mesh);
     warnings.insert(warnings.end(), obj.warnings.begin(), obj.warnings.end());
     for (const scene::Material& material : obj.mesh.materials) {
       if (material.diffuseTexture.empty() || !triedTextures.insert(material.diffuseTexture).second) continue;

@@ -27,7 +27,12 @@ struct LoadedMeshes {
 
 /// Loads what the scene's instances name. A texture that cannot be read is a warning (the
 /// material's colour is used instead), as a missing .mtl is.
-LoadedMeshes loadMeshes(const scene::Scene& scene);
+/// How many frames the meshes will be drawn for. For many (sequences, the viewer) the OBJ files'
+/// triangles are put in vertex-cache order (scene::optimizeTriangleOrder), which costs more
+/// time to load than one frame's draw gains.
+enum class MeshUse { OneFrame, ManyFrames };
+
+LoadedMeshes loadMeshes(const scene::Scene& scene, MeshUse use = MeshUse::OneFrame);
 
 /// The objects to draw, one per scene instance, pointing into `loaded`.
 std::vector<gpu::GeometryObject> geometryObjects(const scene::Scene& scene, const LoadedMeshes& loaded);

@@ -69,20 +69,22 @@ void printTimings(const StageTimings& rows) {
   std::fprintf(stderr, "  %-48s %8.1f\n", "total", total);
 }
 
-SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings) {
-  return setUpScene(scene, [&options] { return std::make_unique<gpu::Context>(options); }, timings);
+SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings,
+                      MeshUse use) {
+  return setUpScene(scene, [&options] { return std::make_unique<gpu::Context>(options); }, timings, use);
 }
 
-SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings) {
+SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings,
+                      MeshUse use) {
   const auto record = [timings](std::string name, double ms) {
     if (timings) timings->emplace_back(std::move(name), ms);
   };
   SceneSetup setup;
   auto start = Clock::now();
   double meshMs = 0.0;
-  std::future<LoadedMeshes> pendingMeshes = std::async(std::launch::async, [&scene, &meshMs] {
+  std::future<LoadedMeshes> pendingMeshes = std::async(std::launch::async, [&scene, &meshMs, use] {
     const auto begin = Clock::now();
-    LoadedMeshes meshes = loadMeshes(scene);
+    LoadedMeshes meshes = loadMeshes(scene, use);
     meshMs = msSince(begin);
     return meshes;
   });

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/frame_setup.hpp"
+#include "app/scene_loading.hpp"
 #include "gpu/context.hpp"
 #include "gpu/scene_geometry.hpp"
 #include "scene/scene.hpp"
@@ -53,12 +54,14 @@ struct SceneSetup {
 /// is), and
 /// frees the host copies of the meshes before returning, so that the driver's targets reuse
 /// memory already touched (heap_tuning.hpp). Appends its stages to `timings` when given.
-SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings = nullptr);
+SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings = nullptr,
+                      MeshUse use = MeshUse::OneFrame);
 
 /// The same with the context made by `makeContext`, on this thread while the meshes load (the
 /// viewer opens its window there, so that a bad mesh is reported, exit status 2, even when no
 /// window can open).
 using ContextFactory = std::function<std::unique_ptr<gpu::Context>()>;
-SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings = nullptr);
+SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings = nullptr,
+                      MeshUse use = MeshUse::OneFrame);
 
 }  // namespace orbit::app

@@ -194,7 +194,8 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   const FrameRange range = args.framesRange ? parseFrameRange(*args.framesRange, count) : FrameRange{0, count};
   checkOutputDirectory(args.output);
   StageTimings stages;
-  const SceneSetup setup = setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages);
+  const SceneSetup setup =
+      setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages, MeshUse::ManyFrames);
   const SequencePlan plan = planner(scene, setup.extent);
   const std::uint32_t width = scene.render.width, height = scene.render.height;
   // The targets before the folder: a size the device cannot hold leaves nothing behind.

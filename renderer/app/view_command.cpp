@@ -60,7 +60,7 @@ void runView(const ViewArgs& args) {
     options.instanceExtensions = glfw.requiredInstanceExtensions();
     options.createSurface = [&window](VkInstance instance) { return window.createSurface(instance); };
     return std::make_unique<gpu::Context>(options);
-  });
+  }, nullptr, MeshUse::ManyFrames);
   Window& window = *windowSlot;
   const gpu::Context& context = *setup.context;
 

@@ -18,7 +18,7 @@ add_library(orbit::scene ALIAS orbit_scene)
 target_include_directories(orbit_scene PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_scene
   PUBLIC orbit::math orbit::camera nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::STB orbit_warnings)
+  PRIVATE PkgConfig::STB meshoptimizer::meshoptimizer orbit_warnings)
 if(ORBIT_SANITIZE)
   # The parser itself instrumented, from the same Debian package's header (see the file).
   target_sources(orbit_scene PRIVATE tinyobj_implementation.cpp)

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <tuple>
+#include <vector>
 
 #include <glm/common.hpp>
+#include <meshoptimizer.h>
 #include <glm/geometric.hpp>
 
 #include "base/error.hpp"
@@ -124,6 +127,29 @@ void validate(const Mesh& mesh, const std::string& what) {
     throw InputError(what + ": one material per triangle expected");
   for (std::uint32_t m : mesh.triangleMaterial)
     if (m >= mesh.materials.size()) throw InputError(what + ": material index out of range");
+}
+
+void optimizeTriangleOrder(Mesh& mesh) {
+  const std::size_t triangles = mesh.triangleCount();
+  std::vector<std::uint32_t> order(triangles);
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return mesh.triangleMaterial[a] < mesh.triangleMaterial[b]; });
+  std::vector<std::uint32_t> indices(mesh.indices.size()), materials(triangles);
+  for (std::size_t t = 0; t < triangles; ++t) {
+    std::copy_n(mesh.indices.begin() + 3 * order[t], 3, indices.begin() + 3 * t);
+    materials[t] = mesh.triangleMaterial[order[t]];
+  }
+  for (std::size_t first = 0; first < triangles;) {
+    std::size_t last = first;
+    while (last < triangles && materials[last] == materials[first]) ++last;
+    const std::size_t count = 3 * (last - first);
+    std::uint32_t* range = indices.data() + 3 * first;
+    meshopt_optimizeVertexCache(range, range, count, mesh.positions.size());
+    first = last;
+  }
+  mesh.indices = std::move(indices);
+  mesh.triangleMaterial = std::move(materials);
 }
 
 }  // namespace orbit::scene

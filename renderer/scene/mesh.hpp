@@ -52,6 +52,12 @@ struct Mesh {
 /// triangle uses get (0, 0, 1).
 std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices);
 
+/// Reorders the triangles (never the vertices, nor what any triangle is) for the rasterizer:
+/// grouped by material, and within each material in meshoptimizer's vertex-cache order, so that
+/// fewer vertices are shaded more than once (bench/draw_notes.md: 16 % of the bunny's draw at
+/// one sample, for about 18 ms of loading).
+void optimizeTriangleOrder(Mesh& mesh);
+
 /// True when the triangles, given as three welded vertex ids each (ids below vertexCount; ids
 /// equal for vertices at one point), use every edge exactly once in each direction: a closed
 /// surface, all triangles wound alike. Degenerate triangles (a repeated id) are ignored.

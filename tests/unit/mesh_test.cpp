@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -18,6 +19,7 @@
 
 #include "base/error.hpp"
 #include "scene/builtin_meshes.hpp"
+#include "scene/mesh.hpp"
 #include "scene/obj_loader.hpp"
 #include "scene/teapot.hpp"
 
@@ -476,3 +478,65 @@ TEST(MeshClosed, TheSharedBunnyHasHoles) {
 
 }  // namespace
 }  // namespace orbit::scene
+
+// ---- optimizeTriangleOrder ---------------------------------------------------------------------
+
+namespace mesh_order_test {
+
+using namespace orbit::scene;
+
+/// Each triangle as its smallest rotation (winding kept) with its material, sorted: what a
+/// reordering must leave unchanged.
+std::vector<std::array<std::uint32_t, 4>> triangleSet(const Mesh& m) {
+  std::vector<std::array<std::uint32_t, 4>> set;
+  for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+    std::array<std::uint32_t, 3> v{m.indices[3 * t], m.indices[3 * t + 1], m.indices[3 * t + 2]};
+    while (v[0] != std::min({v[0], v[1], v[2]})) std::rotate(v.begin(), v.begin() + 1, v.end());
+    set.push_back({v[0], v[1], v[2], m.triangleMaterial[t]});
+  }
+  std::sort(set.begin(), set.end());
+  return set;
+}
+
+/// Vertices shaded per triangle with a FIFO cache of 16, as a rasterizer's vertex reuse works:
+/// the figure vertex-cache order lowers (written out here, not meshoptimizer's own analysis).
+double missesPerTriangle(const Mesh& m) {
+  std::vector<std::uint32_t> cache;
+  std::size_t misses = 0;
+  for (const std::uint32_t v : m.indices) {
+    if (std::find(cache.begin(), cache.end(), v) != cache.end()) continue;
+    ++misses;
+    cache.push_back(v);
+    if (cache.size() > 16) cache.erase(cache.begin());
+  }
+  return double(misses) / double(m.triangleCount());
+}
+
+TEST(TriangleOrder, KeepsEveryTriangleAndItsMaterialGroupsMaterialsAndReusesVertices) {
+  const Mesh m = builtinMesh("torus");
+  // Shuffle the triangles (a scanned mesh's order can be about this bad) and give them two
+  // materials, interleaved.
+  std::vector<std::uint32_t> order(m.triangleCount());
+  for (std::uint32_t t = 0; t < order.size(); ++t) order[t] = t;
+  std::uint32_t state = 7;
+  for (std::size_t i = order.size(); i > 1; --i) {
+    state = state * 1664525u + 1013904223u;
+    std::swap(order[i - 1], order[state % i]);
+  }
+  Mesh shuffled = m;
+  shuffled.materials.push_back(Material{"second", glm::vec3(0.2f), ""});
+  for (std::size_t t = 0; t < order.size(); ++t) {
+    std::copy_n(m.indices.begin() + 3 * order[t], 3, shuffled.indices.begin() + 3 * t);
+    shuffled.triangleMaterial[t] = static_cast<std::uint32_t>(t % 2);
+  }
+  Mesh optimized = shuffled;
+  optimizeTriangleOrder(optimized);
+  EXPECT_EQ(triangleSet(optimized), triangleSet(shuffled));
+  EXPECT_TRUE(std::is_sorted(optimized.triangleMaterial.begin(), optimized.triangleMaterial.end()));
+  EXPECT_EQ(optimized.positions, shuffled.positions);  // vertices untouched
+  const double before = missesPerTriangle(shuffled), after = missesPerTriangle(optimized);
+  std::printf("vertices shaded per triangle: %.2f shuffled, %.2f in vertex-cache order\n", before, after);
+  EXPECT_LT(after, 0.6 * before);
+}
+
+}  // namespace mesh_order_test
