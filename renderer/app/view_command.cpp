@@ -38,6 +38,26 @@ std::string nextScreenshotName() {
   }
 }
 
+/// What a drawn frame shows: when nothing of it changed (no input, no animation, no resize) the
+/// viewer draws nothing and waits, so that an idle window costs no CPU (issue 13).
+struct ShownState {
+  camera::Pose pose;
+  double sceneTime = 0.0;
+  bool readout = true, turntable = false, playing = false;
+  math::EulerSequence sequence{};
+  VkExtent2D extent{};
+  bool operator==(const ShownState& o) const {
+    return pose.position == o.pose.position && pose.orientation == o.pose.orientation && sceneTime == o.sceneTime &&
+           readout == o.readout && turntable == o.turntable && playing == o.playing && sequence == o.sequence &&
+           extent.width == o.extent.width && extent.height == o.extent.height;
+  }
+};
+
+ShownState shownState(const ViewerInput& input, VkExtent2D extent) {
+  return {input.pose(),    input.sceneTime(), input.readoutVisible(), input.controller().mode() == camera::OrbitMode::Turntable,
+          input.playing(), input.eulerSequence(), extent};
+}
+
 }  // namespace
 
 void runView(const ViewArgs& args) {
@@ -109,6 +129,7 @@ void runView(const ViewArgs& args) {
   };
 
   bool stale = false;  // the swapchain no longer matches the window
+  std::optional<ShownState> shown;  // what the window shows now
   std::size_t frames = 0;
   const auto start = Clock::now();
   auto last = start;
@@ -128,6 +149,7 @@ void runView(const ViewArgs& args) {
         continue;
       }
       requested = now;
+      shown.reset();
       renderer = makeRenderer(presenter.extent());
       input.setViewport(viewportOf(presenter.extent()));
       if (presenter.overlayPass() != overlayPass) {  // a new format: the readout's pipeline too
@@ -148,6 +170,14 @@ void runView(const ViewArgs& args) {
       input.advance(seconds);
     }
     if (input.takeScreenshotRequest()) screenshot(nextScreenshotName());
+    // Scripts draw every frame (their waits count frames); real input only what changed.
+    const ShownState state = shownState(input, renderer->extent());
+    if (window.takeRefreshRequest()) shown.reset();
+    if (!player && shown == state) {
+      window.waitEvents();
+      continue;
+    }
+    shown = state;
     const auto drawStart = Clock::now();
     renderer->draw(frame());
     const auto drawEnd = Clock::now();

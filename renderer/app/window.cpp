@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -67,6 +68,7 @@ Window::Window(const GlfwLibrary&, int width, int height, const std::string& tit
   glfwSetCursorPosCallback(window_, &Window::onCursor);
   glfwSetScrollCallback(window_, &Window::onScroll);
   glfwSetKeyCallback(window_, &Window::onKey);
+  glfwSetWindowRefreshCallback(window_, &Window::onRefresh);
 }
 
 Window::~Window() { glfwDestroyWindow(window_); }
@@ -86,6 +88,12 @@ VkExtent2D Window::framebufferSize() const {
 bool Window::closeRequested() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
 void Window::pollEvents() const { glfwPollEvents(); }
 void Window::waitEvents() const { glfwWaitEventsTimeout(0.1); }
+
+bool Window::takeRefreshRequest() { return std::exchange(refreshRequested_, false); }
+
+void Window::onRefresh(GLFWwindow* w) {
+  if (Window* window = self(w)) window->refreshRequested_ = true;
+}
 
 Window* Window::self(GLFWwindow* w) { return static_cast<Window*>(glfwGetWindowUserPointer(w)); }
 

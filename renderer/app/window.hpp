@@ -41,8 +41,11 @@ class Window {
   VkExtent2D framebufferSize() const;
   bool closeRequested() const;
   void pollEvents() const;
-  /// Blocks until an event arrives (a minimized window waits for its restore).
+  /// Blocks until an event arrives or 0.1 s have passed (a minimized or idle window waits).
   void waitEvents() const;
+  /// Whether the window system asked for the contents to be drawn again (an expose) since the
+  /// last call.
+  bool takeRefreshRequest();
   GLFWwindow* handle() const { return window_; }
 
  private:
@@ -51,9 +54,11 @@ class Window {
   static void onCursor(GLFWwindow* w, double x, double y);
   static void onScroll(GLFWwindow* w, double dx, double dy);
   static void onKey(GLFWwindow* w, int key, int scancode, int action, int mods);
+  static void onRefresh(GLFWwindow* w);
 
   GLFWwindow* window_ = nullptr;
   ViewerInput* input_ = nullptr;
+  bool refreshRequested_ = true;
 };
 
 }  // namespace orbit::app

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -180,6 +181,27 @@ TEST_F(Viewer, SurvivesAResizeStormUnmappingAndQuittingMidFlythrough) {
   xdotool(env_, {"key", "--window", window, "q"});
   EXPECT_EQ(waitForExit(pid, 30.0), 0) << orbit::testing::readFile(dir_ / "stderr.txt");
   EXPECT_EQ(orbit::testing::readFile(dir_ / "stderr.txt"), "");
+}
+
+TEST_F(Viewer, AnIdleWindowDrawsNothing) {
+  // Issue 13: draw only when something changed. Shown, then left alone for 1.5 s, then a drag
+  // (which must draw), then quit: --timings counts the frames drawn.
+  if (!fs::exists("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (scripts/setup.sh installs it)";
+  const fs::path err = dir_ / "stderr.txt";
+  const std::string command =
+      "exec '" + std::string(ORBIT_EXECUTABLE) + "' view --timings --size " + kSize + " 2> '" + err.string() + "'";
+  const pid_t pid = orbit::testing::spawnInBackground({"/bin/sh", "-c", command}, env_);
+  const std::string id = xdotool(env_, {"search", "--sync", "--onlyvisible", "--name", "orbit view"});
+  const std::string window = id.substr(0, id.find('\n'));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  xdotool(env_, {"key", "--window", window, "q"});
+  ASSERT_EQ(waitForExit(pid, 30.0), 0) << orbit::testing::readFile(err);
+  const std::string text = orbit::testing::readFile(err);
+  unsigned frames = 0;
+  double seconds = 0.0;
+  ASSERT_EQ(std::sscanf(text.c_str(), "orbit: %u frames in %lf s", &frames, &seconds), 2) << text;
+  EXPECT_GE(seconds, 1.5) << text;
+  EXPECT_LE(frames, 3u) << "an idle window kept drawing: " << text;  // the first frame, and an expose or two
 }
 
 TEST_F(Viewer, SigintAndSigtermCloseTheViewerWithOneLine) {
