@@ -22,6 +22,7 @@ add_library(orbit_app STATIC
   readout.cpp
   window.cpp
   overlay.cpp
+  frame_quality.cpp
   view_command.cpp
   heap_tuning.cpp
   cli.cpp)

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/frame_quality.hpp"
 #include "app/frame_setup.hpp"
 #include "app/median.hpp"
 #include "app/overlay.hpp"
@@ -37,21 +38,6 @@ std::string nextScreenshotName() {
     if (!std::filesystem::exists(name)) return name;
   }
 }
-
-/// What a drawn frame shows: when nothing of it changed (no input, no animation, no resize) the
-/// viewer draws nothing and waits, so that an idle window costs no CPU (issue 13).
-struct ShownState {
-  camera::Pose pose;
-  double sceneTime = 0.0;
-  bool readout = true, turntable = false, playing = false;
-  math::EulerSequence sequence{};
-  VkExtent2D extent{};
-  bool operator==(const ShownState& o) const {
-    return pose.position == o.pose.position && pose.orientation == o.pose.orientation && sceneTime == o.sceneTime &&
-           readout == o.readout && turntable == o.turntable && playing == o.playing && sequence == o.sequence &&
-           extent.width == o.extent.width && extent.height == o.extent.height;
-  }
-};
 
 ShownState shownState(const ViewerInput& input, VkExtent2D extent) {
   return {input.pose(),    input.sceneTime(), input.readoutVisible(), input.controller().mode() == camera::OrbitMode::Turntable,
@@ -92,13 +78,17 @@ void runView(const ViewArgs& args) {
   base::throwIfInterrupted("; the viewer closed");
   if (window.closeRequested()) return;  // closed before it was ever shown
   gpu::Presenter presenter(context, size);
-  const auto makeRenderer = [&](VkExtent2D extent) {
+  const auto makeRenderer = [&](VkExtent2D extent, std::uint32_t samples) {
     auto renderer = std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, extent.width, extent.height,
-                                                             scene.render.samples);
+                                                             samples);
     renderer->preparePipelines(frameLightCount(scene));
     return renderer;
   };
-  std::unique_ptr<gpu::OffscreenRenderer> renderer = makeRenderer(presenter.extent());
+  // The full-quality renderer (screenshots and settled frames), and with MSAA a one-sample one
+  // for the frames drawn while the view moves (frame_quality.hpp).
+  const bool cheapAvailable = scene.render.samples > 1;
+  std::unique_ptr<gpu::OffscreenRenderer> renderer = makeRenderer(presenter.extent(), scene.render.samples);
+  std::unique_ptr<gpu::OffscreenRenderer> moving = cheapAvailable ? makeRenderer(presenter.extent(), 1) : nullptr;
   auto overlay = std::make_unique<Overlay>(window, context, presenter);
   VkRenderPass overlayPass = presenter.overlayPass();
   VkExtent2D requested = size;  // what the swapchain was last made for
@@ -129,8 +119,8 @@ void runView(const ViewArgs& args) {
   };
 
   bool stale = false;  // the swapchain no longer matches the window
-  std::optional<ShownState> shown;  // what the window shows now
-  std::size_t frames = 0;
+  FrameQuality quality(cheapAvailable);
+  std::size_t frames = 0, cheapFrames = 0;
   const auto start = Clock::now();
   auto last = start;
   double frameMs = 0.0;
@@ -149,8 +139,9 @@ void runView(const ViewArgs& args) {
         continue;
       }
       requested = now;
-      shown.reset();
-      renderer = makeRenderer(presenter.extent());
+      quality.invalidate();
+      renderer = makeRenderer(presenter.extent(), scene.render.samples);
+      if (cheapAvailable) moving = makeRenderer(presenter.extent(), 1);
       input.setViewport(viewportOf(presenter.extent()));
       if (presenter.overlayPass() != overlayPass) {  // a new format: the readout's pipeline too
         overlay.reset();
@@ -171,15 +162,16 @@ void runView(const ViewArgs& args) {
     }
     if (input.takeScreenshotRequest()) screenshot(nextScreenshotName());
     // Scripts draw every frame (their waits count frames); real input only what changed.
-    const ShownState state = shownState(input, renderer->extent());
-    if (window.takeRefreshRequest()) shown.reset();
-    if (!player && shown == state) {
+    const bool refresh = window.takeRefreshRequest();
+    const FrameDraw kind = quality.next(shownState(input, renderer->extent()), player.has_value() || refresh);
+    if (kind == FrameDraw::Nothing) {
       window.waitEvents();
       continue;
     }
-    shown = state;
+    gpu::OffscreenRenderer& drawing = kind == FrameDraw::Cheap ? *moving : *renderer;
+    cheapFrames += kind == FrameDraw::Cheap;
     const auto drawStart = Clock::now();
-    renderer->draw(frame());
+    drawing.draw(frame());
     const auto drawEnd = Clock::now();
     ReadoutState readout;
     readout.orientation = input.pose().orientation;
@@ -187,9 +179,11 @@ void runView(const ViewArgs& args) {
     readout.turntable = input.controller().mode() == camera::OrbitMode::Turntable;
     readout.playing = input.playing();
     readout.frameMs = frameMs;
+    readout.quality = kind == FrameDraw::Cheap ? "1 sample while moving" : std::to_string(scene.render.samples) +
+                                                                              (scene.render.samples == 1 ? " sample" : " samples");
     overlay->build(input.readoutVisible() ? readoutLines(readout) : std::vector<std::string>{});
     const auto presentStart = Clock::now();
-    stale = !presenter.present(renderer->colorImage(), renderer->extent(),
+    stale = !presenter.present(drawing.colorImage(), drawing.extent(),
                                [&overlay](VkCommandBuffer cmd) { overlay->record(cmd); });
     const auto end = Clock::now();
     frameMs = std::chrono::duration<double, std::milli>(end - drawStart).count();
@@ -201,8 +195,8 @@ void runView(const ViewArgs& args) {
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
   if (args.timings) {
-    std::fprintf(stderr, "orbit: %zu frames in %.2f s (%.1f frames/s)\n", frames, total,
-                 total > 0.0 ? double(frames) / total : 0.0);
+    std::fprintf(stderr, "orbit: %zu frames in %.2f s (%.1f frames/s), %zu of them cheap (1 sample) while moving\n",
+                 frames, total, total > 0.0 ? double(frames) / total : 0.0, cheapFrames);
     std::fprintf(stderr, "orbit: per frame, medians (ms): pose and draw %.1f, blit, readout and present %.1f\n",
                  median(drawMs), median(presentMs));
   }

@@ -9,6 +9,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -99,9 +100,19 @@ TEST_F(Viewer, ScriptedDragGivesTheArcballRulesPicture) {
   const std::string to = std::to_string(kWidth / 2 + kWidth / 4);
   const fs::path s = script("# a quarter-width drag to the right\nwait 2\ndrag " + cx + " " + cy + " " + to + " " + cy +
                             " steps 8\nwait 1\nscreenshot " + shot.string() + "\nquit\n");
-  const ProcessResult r = orbit({"view", "--size", kSize, "--script", s.string()});
+  const ProcessResult r = orbit({"view", "--size", kSize, "--script", s.string(), "--timings"});
   ASSERT_EQ(r.exitStatus, 0) << r.err;
-  EXPECT_EQ(r.err, "");  // the validation layer is on and says nothing
+  // Only the two --timings lines: the validation layer is on and says nothing. The drag's steps
+  // were drawn cheaply (one sample), the screenshot after it at full quality (below).
+  unsigned frames = 0, cheap = 0;
+  double seconds = 0.0;
+  ASSERT_EQ(std::sscanf(r.err.c_str(), "orbit: %u frames in %lf s (%*f frames/s), %u of them cheap", &frames, &seconds,
+                        &cheap),
+            3)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+  EXPECT_GE(cheap, 8u) << r.err;  // the eight drag steps (and the first frame)
+  EXPECT_LT(cheap, frames) << r.err;
   const orbit::image::Image actual = orbit::image::readPng(shot.string());
   EXPECT_EQ(actual.width, unsigned(kWidth));
   expectedRender(predictedAfterQuarterDrag());
