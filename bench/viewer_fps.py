@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Frames per second of `orbit view` at 1280x720 under Xvfb on lavapipe: the default scene and the
 Stanford bunny (../shared/models, when present), at the scene's 4 samples and at 1. Each run
-replays a script that waits FRAMES frames and quits, with --timings, which prints the frames drawn,
+replays a script that drags the camera round for FRAMES frames (one step a frame: the camera moves
+in every frame, as the issue measures it) and quits, with --timings, which prints the frames drawn,
 the frames/s of the whole loop and the per-frame medians of its two halves: posing and drawing
 offscreen, then the blit, readout and present. The median of REPEAT runs is reported against the
-targets (60 frames/s for the default scene, 40 for the bunny).
+targets: issue 13 asks 60 frames/s for the default scene and 30 for the bunny while the camera moves
+(issue 6 asked 40 for the bunny).
   bench/viewer_fps.py [--orbit build/bin/orbit] [--repeat 3] [--frames 120]"""
 import argparse
 import os
@@ -33,14 +35,14 @@ def main():
         return 0
     scenes = [("default scene", [], 60)]
     if BUNNY.is_file():
-        scenes.append(("stanford-bunny.obj", [str(BUNNY)], 40))
+        scenes.append(("stanford-bunny.obj", [str(BUNNY)], 30))
     sys.path.insert(0, str(HERE))
     import render_vs_f3d  # noqa: E402  (its Xvfb start-up)
     xvfb, display = render_vs_f3d.start_xvfb(1920, 1080)
     try:
         with tempfile.TemporaryDirectory(prefix="viewer_fps.") as tmp:
-            script = Path(tmp) / "wait.txt"
-            script.write_text(f"wait {args.frames}\nquit\n")
+            script = Path(tmp) / "drag.txt"
+            script.write_text(f"drag 320 360 960 360 steps {args.frames}\nquit\n")
             env = dict(os.environ, DISPLAY=display, XDG_RUNTIME_DIR=tmp)
             print(f"orbit view at 1280x720 under Xvfb, {args.frames} frames a run, median of {args.repeat}")
             print(f"{'scene':<20} {'samples':>7} {'frames/s':>9} {'ms/frame':>9} {'draw':>6} {'present':>8}  target")
