@@ -5,6 +5,7 @@ add_library(orbit_image STATIC
   png.cpp
   compare.cpp
   alpha.cpp
+  quality.cpp
   golden.cpp)
 add_library(orbit::image ALIAS orbit_image)
 target_include_directories(orbit_image PUBLIC "${PROJECT_SOURCE_DIR}/renderer")

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "app/render_command.hpp"
@@ -13,6 +15,7 @@
 #include "image/compare.hpp"
 #include "image/golden.hpp"
 #include "image/png.hpp"
+#include "image/quality.hpp"
 #include "render_support.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/scene_json.hpp"
@@ -232,6 +235,66 @@ TEST_F(Render, AFrameDrawnInManySubmissionsIsTheSameBitForBit) {
       const image::ImageDifference d = image::compareImages(many, one, 0);
       EXPECT_EQ(d.differingPixels, 0u) << name << " at " << samples << " samples, in " << parts << " parts";
     }
+  }
+}
+
+// The SSIM of each antialiasing method against the many-sample reference, as the README's
+// table states them (measured with Mesa 22.3.6 lavapipe). The margin is small because most of
+// each picture is flat: losing MSAA altogether costs the default scene only 0.005.
+constexpr double kAaDefaultNone = 0.9941, kAaDefaultMsaa4 = 0.9992;
+constexpr double kAaBunnyNone = 0.9937, kAaBunnyMsaa4 = 0.9983;
+constexpr double kAaSpotNone = 0.9936, kAaSpotMsaa4 = 0.9972;
+constexpr double kAaMargin = 0.001;
+
+/// Issue 13: each antialiasing method against a many-sample reference, 4x MSAA at 4x the size
+/// box-filtered down in linear light (64 samples a pixel). Prints SSIM and PSNR; fails when SSIM
+/// falls below the README's table less kAaMargin.
+struct AaFloor {
+  double none, msaa4;
+};
+
+void expectAntialiasing(const gpu::Context& context, const std::string& name, scene::Scene s, AaFloor floor) {
+  const std::uint32_t w = s.render.width, h = s.render.height;
+  s.render = {4 * w, 4 * h, 4};
+  const image::Image reference = image::downsampleBox(renderScene(context, s), 4);
+  for (const auto& [method, samples, minimum] : {std::tuple{"none", 1u, floor.none}, std::tuple{"msaa4", 4u, floor.msaa4}}) {
+    s.render = {w, h, samples};
+    const image::Image picture = renderScene(context, s);
+    const double ssim = image::ssim(picture, reference), psnr = image::psnr(picture, reference);
+    std::printf("antialiasing %-14s %-6s SSIM %.4f  PSNR %.2f dB\n", name.c_str(), method, ssim, psnr);
+    EXPECT_GE(ssim, minimum - kAaMargin) << name << ", " << method;
+  }
+}
+
+TEST_F(Render, EachAntialiasingMethodHasAGolden) {
+  // The default scene drawn with each method (the goldens of the example scenes use their own
+  // settings, 4x MSAA): none is one sample, msaa4 four.
+  for (const auto& [method, samples] : {std::pair{"none", 1u}, std::pair{"msaa4", 4u}}) {
+    scene::Scene s = scene::defaultScene();
+    s.render = {128, 128, samples};
+    const image::GoldenResult r = image::checkAgainstGolden(
+        renderScene(context(), s), std::string(ORBIT_SOURCE_DIR "/tests/golden/default-aa-") + method + ".png",
+        kGoldenTolerance, kGoldenFraction, ORBIT_TEST_OUTPUT_DIR);
+    EXPECT_TRUE(r.passed) << method << ": " << r.message;
+  }
+}
+
+TEST_F(Render, AntialiasingQualityAgainstAManySampleReference) {
+  scene::Scene s = scene::defaultScene();
+  s.render.width = 256;
+  s.render.height = 192;
+  expectAntialiasing(context(), "default scene", s, {kAaDefaultNone, kAaDefaultMsaa4});
+}
+
+TEST_F(Render, AntialiasingQualityOfSharedModels) {
+  const fs::path bunny = fs::path(ORBIT_SHARED_MODELS) / "stanford-bunny.obj";
+  const fs::path spot = fs::path(ORBIT_SHARED_MODELS) / "spot_textured" / "spot.obj";
+  if (!fs::exists(bunny) || !fs::exists(spot)) GTEST_SKIP() << ORBIT_SHARED_MODELS << " lacks the bunny or spot";
+  for (const auto& [name, path, floor] : {std::tuple{"bunny", bunny, AaFloor{kAaBunnyNone, kAaBunnyMsaa4}},
+                                          std::tuple{"textured spot", spot, AaFloor{kAaSpotNone, kAaSpotMsaa4}}}) {
+    scene::Scene s = scene::sceneForObj(path.string());
+    s.render.width = s.render.height = 256;
+    expectAntialiasing(context(), name, s, floor);
   }
 }
 

@@ -21,6 +21,7 @@ orbit_gtest(orbit_unit_tests unit
   output_file_test.cpp
   error_test.cpp
   frame_quality_test.cpp
+  quality_test.cpp
   compare_test.cpp
   frame_setup_test.cpp
   sequence_plan_test.cpp
