@@ -74,10 +74,13 @@ void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
       throw InputError("--size '" + *o.size + "': width and height must be from 1 to " +
                        std::to_string(scene::kMaxImageSize));
   }
+  if (o.samples && o.aa) throw InputError("--aa and --samples: give one of them");
+  if (o.aa) scene::applyAntialiasing(scene.render, *o.aa, "--aa");
   if (o.samples) {
     const double s = parseFinite(*o.samples, "--samples");
     if (s != 1.0 && s != 4.0) throw InputError("--samples '" + *o.samples + "': must be 1 or 4");
     scene.render.samples = static_cast<std::uint32_t>(s);
+    scene.render.edgeFilter = false;
   }
   if (o.background) {
     if (*o.background == "transparent") {
@@ -135,6 +138,7 @@ void runRender(const RenderArgs& args) {
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, scene.render.width, scene.render.height, scene.render.samples,
                                   args.posing == "cpu" ? gpu::Posing::Cpu : gpu::Posing::Gpu);
   renderer.preparePipelines(frameLightCount(scene));
+  renderer.setEdgeFilter(scene.render.edgeFilter);
   timings.emplace_back("target, pipelines, shader compile", msSince(start));
 
   gpu::FrameTimings frame;

@@ -13,6 +13,7 @@ namespace orbit::app {
 struct RenderOverrides {
   std::optional<std::string> size;         ///< WxH
   std::optional<std::string> samples;      ///< 1 or 4
+  std::optional<std::string> aa;           ///< none, msaa4 or edge
   std::optional<std::string> background;   ///< #rrggbb or "transparent"
   std::optional<std::string> azimuth;      ///< degrees
   std::optional<std::string> elevation;    ///< degrees, -90..90

@@ -203,6 +203,7 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,
                                   gpu::Posing::Gpu);
   renderer.preparePipelines(frameLightCount(scene));
+  renderer.setEdgeFilter(scene.render.edgeFilter);
   stages.emplace_back("target, pipelines, shader compile", msSince(start));
   base::throwIfInterrupted("; nothing was written");
   makeOutputDirectory(args.output);

@@ -17,6 +17,7 @@ add_library(orbit_gpu STATIC
   offscreen_target.cpp
   mesh_pipeline.cpp
   scene_geometry.cpp
+  edge_filter_pass.cpp
   offscreen_renderer.cpp
   swapchain.cpp
   presenter.cpp)

@@ -1,5 +1,6 @@
 #include "gpu/embedded_shaders.hpp"
 
+#include "shaders/edge_filter_comp.h"
 #include "shaders/mesh_frag.h"
 #include "shaders/mesh_vert.h"
 #include "shaders/rotate_baseline_comp.h"
@@ -9,6 +10,7 @@ namespace orbit::gpu::shaders {
 
 std::span<const std::uint32_t> rotate() { return orbit_rotate_comp; }
 std::span<const std::uint32_t> rotateBaseline() { return orbit_rotate_baseline_comp; }
+std::span<const std::uint32_t> edgeFilter() { return orbit_edge_filter_comp; }
 std::span<const std::uint32_t> meshVertex() { return orbit_mesh_vert; }
 std::span<const std::uint32_t> meshFragment() { return orbit_mesh_frag; }
 

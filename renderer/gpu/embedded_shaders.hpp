@@ -8,6 +8,7 @@ namespace orbit::gpu::shaders {
 
 std::span<const std::uint32_t> rotate();
 std::span<const std::uint32_t> rotateBaseline();
+std::span<const std::uint32_t> edgeFilter();
 std::span<const std::uint32_t> meshVertex();
 std::span<const std::uint32_t> meshFragment();
 

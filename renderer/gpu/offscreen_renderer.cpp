@@ -150,7 +150,10 @@ void OffscreenRenderer::writeFrameUniforms(const FrameParams& frame) {
 image::Image OffscreenRenderer::render(const FrameParams& frame, FrameTimings* timings) {
   draw(frame, timings);
   const auto start = std::chrono::steady_clock::now();
-  runner_.run([&](VkCommandBuffer cmd) { target_.recordReadback(cmd); });
+  runner_.run([&](VkCommandBuffer cmd) {
+    target_.recordReadback(cmd);
+    if (edgeFilter_) edgeFilter_->record(cmd);
+  });
   image::Image picture = target_.readback();
   if (frame.clear.a < 1.0f) image::unpremultiplyAlpha(picture);
   if (timings) timings->readbackMs = millisecondsSince(start);
@@ -174,6 +177,12 @@ void OffscreenRenderer::draw(const FrameParams& frame, FrameTimings* timings) {
     runner_.run([&](VkCommandBuffer cmd) { recordPart(cmd, pass, parts_[p], frame); });
   }
   if (timings) timings->drawMs = millisecondsSince(start);
+}
+
+void OffscreenRenderer::setEdgeFilter(bool on) {
+  edgeFilter_ = on ? std::make_unique<EdgeFilterPass>(*context_, target_.colorImage(), target_.colorView(),
+                                                      target_.readbackBuffer(), target_.extent())
+                   : nullptr;
 }
 
 void OffscreenRenderer::preparePipelines(std::uint32_t lights) {

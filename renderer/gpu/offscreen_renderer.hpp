@@ -17,6 +17,7 @@
 #include "gpu/buffer.hpp"
 #include "gpu/commands.hpp"
 #include "gpu/context.hpp"
+#include "gpu/edge_filter_pass.hpp"
 #include "gpu/mesh_pipeline.hpp"
 #include "gpu/offscreen_target.hpp"
 #include "gpu/rotate_pass.hpp"
@@ -87,6 +88,9 @@ class OffscreenRenderer {
   /// The resolved colour image the last draw() or render() left, and its size.
   VkImage colorImage() const { return target_.colorImage(); }
   VkExtent2D extent() const { return target_.extent(); }
+  /// With `on`, render() runs the post-process edge filter (edge_filter_pass.hpp) on the picture
+  /// it reads back (meant for one sample: `--aa edge`); draw() and the viewer are not affected.
+  void setEdgeFilter(bool on);
   /// Makes now the pipelines frames with `lights` lights will use (otherwise the first frame
   /// makes them, paying their shader compile inside its draw).
   void preparePipelines(std::uint32_t lights);
@@ -118,6 +122,7 @@ class OffscreenRenderer {
   UniqueSampler sampler_;
   UniqueDescriptorPool pool_;            // frees sets_ with it
   std::vector<VkDescriptorSet> sets_;    // [0]: white; [1 + i]: geometry texture i
+  std::unique_ptr<EdgeFilterPass> edgeFilter_;  // render() only, when set
   CommandRunner runner_;
   std::vector<std::vector<DrawPiece>> parts_;  // one submission each
 };

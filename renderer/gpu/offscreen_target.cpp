@@ -95,7 +95,8 @@ UniqueRenderPass makeRenderPass(VkDevice device, VkSampleCountFlagBits samples, 
   deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
   deps[0].dstSubpass = 0;
   deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT |
-                         VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+                         VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;  // the edge filter's read of the last frame
   deps[0].srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
                           VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
   deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
@@ -130,7 +131,8 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
       samples_(checkedSamples(context, samples)),
       depthFormat_(depthFormat(context)),
       color_(context, ImageDesc{width, height, kColorFormat,
-                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                    VK_IMAGE_USAGE_SAMPLED_BIT,
                                 VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT}),
       // Not transient: a frame drawn in parts stores and loads them (firstPartPass()).
       multisampled_(samples_ == VK_SAMPLE_COUNT_1_BIT
@@ -140,7 +142,8 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
                                                                      VK_IMAGE_ASPECT_COLOR_BIT})),
       depth_(context, ImageDesc{width, height, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples_,
                                 VK_IMAGE_ASPECT_DEPTH_BIT}),
-      readback_(context, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Staging),
+      readback_(context, VkDeviceSize(width) * height * 4,
+                VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Staging),
       renderPass_(makeRenderPass(context.device(), samples_, depthFormat_, PassPart::Whole)),
       firstPartPass_(makeRenderPass(context.device(), samples_, depthFormat_, PassPart::First)),
       nextPartPass_(makeRenderPass(context.device(), samples_, depthFormat_, PassPart::Next)) {

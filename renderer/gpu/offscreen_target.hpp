@@ -38,6 +38,10 @@ class OffscreenTarget {
   VkSampleCountFlagBits samples() const { return samples_; }
   /// The single-sample colour image a finished render pass leaves in TRANSFER_SRC_OPTIMAL.
   VkImage colorImage() const { return color_.get(); }
+  VkImageView colorView() const { return color_.view(); }
+  /// The host-visible buffer the picture is copied into (RGBA8, rows top first); a storage
+  /// buffer too, for the edge filter (edge_filter_pass.hpp).
+  const Buffer& readbackBuffer() const { return readback_; }
 
   /// Records, after the render pass has ended, the copy of the resolved colour image into the
   /// readback buffer and the barrier that makes it visible to the host.

@@ -61,6 +61,8 @@ struct RenderSettings {
   std::uint32_t width = 1024;
   std::uint32_t height = 768;
   std::uint32_t samples = 4;  ///< 1 or 4
+  /// The post-process edge filter on the one-sample picture (`--aa edge`, `"aa": "edge"`).
+  bool edgeFilter = false;
 };
 
 /// A fly-through key's orientation: a rotation, or a point to look at from the key's position.

@@ -175,8 +175,24 @@ Light parseLight(const json& j, const std::string& path) {
   return l;
 }
 
+}  // namespace
+
+void applyAntialiasing(RenderSettings& render, const std::string& method, const std::string& where) {
+  if (method == "none") {
+    render.samples = 1, render.edgeFilter = false;
+  } else if (method == "msaa4") {
+    render.samples = 4, render.edgeFilter = false;
+  } else if (method == "edge") {
+    render.samples = 1, render.edgeFilter = true;
+  } else {
+    throw InputError(where + " '" + method + "': expected none, msaa4 or edge");
+  }
+}
+
+namespace {
+
 RenderSettings parseRender(const json& j, const std::string& path) {
-  requireObject(j, path, {"width", "height", "samples"});
+  requireObject(j, path, {"width", "height", "samples", "aa"});
   RenderSettings r;
   if (const json* v = find(j, "width")) r.width = readWhole(*v, jsonChild(path, "width"), 1, kMaxImageSize);
   if (const json* v = find(j, "height")) r.height = readWhole(*v, jsonChild(path, "height"), 1, kMaxImageSize);
@@ -185,6 +201,11 @@ RenderSettings parseRender(const json& j, const std::string& path) {
     const double s = readNumber(*v, p);
     if (s != 1.0 && s != 4.0) failAt(p, "must be 1 or 4, got " + describeJson(*v));
     r.samples = static_cast<std::uint32_t>(s);
+  }
+  if (const json* v = find(j, "aa")) {
+    const std::string p = jsonChild(path, "aa");
+    if (find(j, "samples")) failAt(p, "give either aa or samples");
+    applyAntialiasing(r, readString(*v, p), p);
   }
   return r;
 }

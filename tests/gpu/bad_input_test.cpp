@@ -330,6 +330,13 @@ std::vector<Row> table() {
       {"render_orientation_two_numbers", renderWith("--orientation", "1,2"), kBadInput, {"--orientation '1,2'"}},
       {"render_orientation_zero", renderWith("--orientation", "0,0,0,0"), kBadInput, {"--orientation '0,0,0,0'"}},
       {"render_posing_wat", renderWith("--posing", "wat"), kBadInput, {"--posing 'wat'"}},
+      {"render_aa_fxaa", renderWith("--aa", "fxaa"), kBadInput, {"--aa 'fxaa'", "none, msaa4 or edge"}},
+      {"render_aa_and_samples", {"render", "-o", "@/out.png", "--aa", "edge", "--samples", "4"}, kBadInput,
+       {"--aa and --samples"}},
+      {"scene_aa_unknown", render("@/scene.json"), kBadInput, {"@/scene.json", "render.aa 'smaa'"},
+       file("scene.json", R"({"meshes": [{"mesh": "builtin:cube"}], "render": {"aa": "smaa"}})")},
+      {"scene_aa_and_samples", render("@/scene.json"), kBadInput, {"@/scene.json", "render.aa", "either aa or samples"},
+       file("scene.json", R"({"meshes": [{"mesh": "builtin:cube"}], "render": {"aa": "edge", "samples": 4}})")},
       {"render_unknown_option", {"render", "-o", "@/out.png", "--bogus"}, kBadInput, {"--bogus"}},
       {"render_device_99", renderWith("--device", "99"), kRuntime, {"no Vulkan device matches '99'"}},
 

@@ -28,6 +28,7 @@ inline image::Image renderScene(const gpu::Context& context, const scene::Scene&
   gpu::OffscreenRenderer renderer(context, geometry, scene.render.width, scene.render.height, scene.render.samples,
                                   posing, trianglesPerSubmission);
   if (submissions) *submissions = renderer.submissionsPerFrame();
+  renderer.setEdgeFilter(scene.render.edgeFilter);
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const app::CameraView view = app::resolveCamera(scene.camera, app::sceneExtent(scene, loaded.meshes, time), aspect);
   return renderer.render(app::frameParams(scene, view, time));

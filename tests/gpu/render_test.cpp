@@ -241,24 +241,26 @@ TEST_F(Render, AFrameDrawnInManySubmissionsIsTheSameBitForBit) {
 // The SSIM of each antialiasing method against the many-sample reference, as the README's
 // table states them (measured with Mesa 22.3.6 lavapipe). The margin is small because most of
 // each picture is flat: losing MSAA altogether costs the default scene only 0.005.
-constexpr double kAaDefaultNone = 0.9941, kAaDefaultMsaa4 = 0.9992;
-constexpr double kAaBunnyNone = 0.9937, kAaBunnyMsaa4 = 0.9983;
-constexpr double kAaSpotNone = 0.9936, kAaSpotMsaa4 = 0.9972;
+constexpr double kAaDefaultNone = 0.9941, kAaDefaultMsaa4 = 0.9992, kAaDefaultEdge = 0.9951;
+constexpr double kAaBunnyNone = 0.9937, kAaBunnyMsaa4 = 0.9983, kAaBunnyEdge = 0.9950;
+constexpr double kAaSpotNone = 0.9936, kAaSpotMsaa4 = 0.9972, kAaSpotEdge = 0.9922;
 constexpr double kAaMargin = 0.001;
 
 /// Issue 13: each antialiasing method against a many-sample reference, 4x MSAA at 4x the size
 /// box-filtered down in linear light (64 samples a pixel). Prints SSIM and PSNR; fails when SSIM
 /// falls below the README's table less kAaMargin.
 struct AaFloor {
-  double none, msaa4;
+  double none, msaa4, edge;
 };
 
 void expectAntialiasing(const gpu::Context& context, const std::string& name, scene::Scene s, AaFloor floor) {
   const std::uint32_t w = s.render.width, h = s.render.height;
   s.render = {4 * w, 4 * h, 4};
   const image::Image reference = image::downsampleBox(renderScene(context, s), 4);
-  for (const auto& [method, samples, minimum] : {std::tuple{"none", 1u, floor.none}, std::tuple{"msaa4", 4u, floor.msaa4}}) {
-    s.render = {w, h, samples};
+  for (const auto& [method, minimum] :
+       {std::pair{"none", floor.none}, std::pair{"msaa4", floor.msaa4}, std::pair{"edge", floor.edge}}) {
+    s.render = {w, h};
+    scene::applyAntialiasing(s.render, method, "method");
     const image::Image picture = renderScene(context, s);
     const double ssim = image::ssim(picture, reference), psnr = image::psnr(picture, reference);
     std::printf("antialiasing %-14s %-6s SSIM %.4f  PSNR %.2f dB\n", name.c_str(), method, ssim, psnr);
@@ -268,10 +270,11 @@ void expectAntialiasing(const gpu::Context& context, const std::string& name, sc
 
 TEST_F(Render, EachAntialiasingMethodHasAGolden) {
   // The default scene drawn with each method (the goldens of the example scenes use their own
-  // settings, 4x MSAA): none is one sample, msaa4 four.
-  for (const auto& [method, samples] : {std::pair{"none", 1u}, std::pair{"msaa4", 4u}}) {
+  // settings, 4x MSAA): none is one sample, msaa4 four, edge one and the edge filter.
+  for (const char* method : {"none", "msaa4", "edge"}) {
     scene::Scene s = scene::defaultScene();
-    s.render = {128, 128, samples};
+    s.render = {128, 128};
+    scene::applyAntialiasing(s.render, method, "method");
     const image::GoldenResult r = image::checkAgainstGolden(
         renderScene(context(), s), std::string(ORBIT_SOURCE_DIR "/tests/golden/default-aa-") + method + ".png",
         kGoldenTolerance, kGoldenFraction, ORBIT_TEST_OUTPUT_DIR);
@@ -283,15 +286,15 @@ TEST_F(Render, AntialiasingQualityAgainstAManySampleReference) {
   scene::Scene s = scene::defaultScene();
   s.render.width = 256;
   s.render.height = 192;
-  expectAntialiasing(context(), "default scene", s, {kAaDefaultNone, kAaDefaultMsaa4});
+  expectAntialiasing(context(), "default scene", s, {kAaDefaultNone, kAaDefaultMsaa4, kAaDefaultEdge});
 }
 
 TEST_F(Render, AntialiasingQualityOfSharedModels) {
   const fs::path bunny = fs::path(ORBIT_SHARED_MODELS) / "stanford-bunny.obj";
   const fs::path spot = fs::path(ORBIT_SHARED_MODELS) / "spot_textured" / "spot.obj";
   if (!fs::exists(bunny) || !fs::exists(spot)) GTEST_SKIP() << ORBIT_SHARED_MODELS << " lacks the bunny or spot";
-  for (const auto& [name, path, floor] : {std::tuple{"bunny", bunny, AaFloor{kAaBunnyNone, kAaBunnyMsaa4}},
-                                          std::tuple{"textured spot", spot, AaFloor{kAaSpotNone, kAaSpotMsaa4}}}) {
+  for (const auto& [name, path, floor] : {std::tuple{"bunny", bunny, AaFloor{kAaBunnyNone, kAaBunnyMsaa4, kAaBunnyEdge}},
+                                          std::tuple{"textured spot", spot, AaFloor{kAaSpotNone, kAaSpotMsaa4, kAaSpotEdge}}}) {
     scene::Scene s = scene::sceneForObj(path.string());
     s.render.width = s.render.height = 256;
     expectAntialiasing(context(), name, s, floor);
