@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Steady draw of the Stanford bunny framed at 1024x1024 (issue 13), side by side in one run:
 the plain baseline (bench/plain_draw.cpp: position and normal, Lambert, UNORM, D32, culled and
-two-sided, 1 and 4 samples) and Orbit's own draw (`orbit turntable --timings`, the per-frame
+two-sided, 1 and 4 samples, the triangles in the vertex-cache order sequences draw them in) and Orbit's own draw (`orbit turntable --timings`, the per-frame
 draw median after the first frame), at 1 and 4 samples. Prints each figure and the two ratios
 the issue sets targets for: Orbit's 1-sample draw against the plain culled draw (<= 1.5), and
 Orbit's 4-sample draw against its 1-sample draw (<= 2.5). Names the Mesa it ran on.

@@ -56,6 +56,8 @@ Options parse(int argc, char** argv) {
       o.model = a;
     }
   }
+  if (o.samples != 1 && o.samples != 4) throw std::runtime_error("--samples must be 1 or 4");
+  if (o.frames == 0) throw std::runtime_error("--frames must be at least 1");
   if (o.model.empty()) throw std::runtime_error("usage: orbit_plain_draw MODEL.obj [--size WxH] [--cull back|none] [--samples 1|4]");
   return o;
 }
@@ -69,7 +71,8 @@ struct PlainMesh {
 
 PlainMesh loadFramed(const Options& o) {
   const scene::Scene scene = app::loadScene(o.model);
-  const app::LoadedMeshes loaded = app::loadMeshes(scene);
+  // In the triangle order Orbit draws sequences with (vertex-cache order): the same work.
+  const app::LoadedMeshes loaded = app::loadMeshes(scene, app::MeshUse::ManyFrames);
   const scene::Mesh& mesh = loaded.meshes.at(scene.meshes.front().source);
   PlainMesh plain;
   for (std::size_t i = 0; i < mesh.positions.size(); ++i)

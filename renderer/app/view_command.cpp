@@ -88,6 +88,7 @@ void runView(const ViewArgs& args) {
   // for the frames drawn while the view moves (frame_quality.hpp).
   const bool cheapAvailable = scene.render.samples > 1;
   std::unique_ptr<gpu::OffscreenRenderer> renderer = makeRenderer(presenter.extent(), scene.render.samples);
+  renderer->setEdgeFilter(scene.render.edgeFilter);  // read-back pictures: screenshots
   std::unique_ptr<gpu::OffscreenRenderer> moving = cheapAvailable ? makeRenderer(presenter.extent(), 1) : nullptr;
   auto overlay = std::make_unique<Overlay>(window, context, presenter);
   VkRenderPass overlayPass = presenter.overlayPass();
@@ -120,6 +121,8 @@ void runView(const ViewArgs& args) {
 
   bool stale = false;  // the swapchain no longer matches the window
   FrameQuality quality(cheapAvailable);
+  const std::string fullQuality = std::to_string(scene.render.samples) + (scene.render.samples == 1 ? " sample" : " samples");
+  std::string lastQuality;  // of the last frame drawn, for the readout and --timings
   std::size_t frames = 0, cheapFrames = 0;
   const auto start = Clock::now();
   auto last = start;
@@ -141,6 +144,7 @@ void runView(const ViewArgs& args) {
       requested = now;
       quality.invalidate();
       renderer = makeRenderer(presenter.extent(), scene.render.samples);
+      renderer->setEdgeFilter(scene.render.edgeFilter);
       if (cheapAvailable) moving = makeRenderer(presenter.extent(), 1);
       input.setViewport(viewportOf(presenter.extent()));
       if (presenter.overlayPass() != overlayPass) {  // a new format: the readout's pipeline too
@@ -179,8 +183,8 @@ void runView(const ViewArgs& args) {
     readout.turntable = input.controller().mode() == camera::OrbitMode::Turntable;
     readout.playing = input.playing();
     readout.frameMs = frameMs;
-    readout.quality = kind == FrameDraw::Cheap ? "1 sample while moving" : std::to_string(scene.render.samples) +
-                                                                              (scene.render.samples == 1 ? " sample" : " samples");
+    lastQuality = kind == FrameDraw::Cheap ? "1 sample while moving" : fullQuality;
+    readout.quality = lastQuality;
     overlay->build(input.readoutVisible() ? readoutLines(readout) : std::vector<std::string>{});
     const auto presentStart = Clock::now();
     stale = !presenter.present(drawing.colorImage(), drawing.extent(),
@@ -197,8 +201,8 @@ void runView(const ViewArgs& args) {
   if (args.timings) {
     std::fprintf(stderr, "orbit: %zu frames in %.2f s (%.1f frames/s), %zu of them cheap (1 sample) while moving\n",
                  frames, total, total > 0.0 ? double(frames) / total : 0.0, cheapFrames);
-    std::fprintf(stderr, "orbit: per frame, medians (ms): pose and draw %.1f, blit, readout and present %.1f\n",
-                 median(drawMs), median(presentMs));
+    std::fprintf(stderr, "orbit: per frame, medians (ms): pose and draw %.1f, blit, readout and present %.1f; last frame "
+                 "drawn with %s\n", median(drawMs), median(presentMs), lastQuality.empty() ? "nothing" : lastQuality.c_str());
   }
   for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
   base::throwIfInterrupted("; the viewer closed");

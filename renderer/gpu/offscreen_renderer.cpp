@@ -109,9 +109,10 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
   const auto same = [](const math::RigidTransform& a, const math::RigidTransform& b) {
     return a.rotation == b.rotation && a.translation == b.translation && a.scale == b.scale;
   };
-  if (posedWith_ && std::equal(transforms.begin(), transforms.end(), posedWith_->begin(), posedWith_->end(), same))
+  const auto& posedWith = geometry_->posedWith();
+  if (posedWith && std::equal(transforms.begin(), transforms.end(), posedWith->begin(), posedWith->end(), same))
     return;
-  posedWith_.reset();  // until the new posing has completed
+  geometry_->setPosedWith(std::nullopt);  // until the new posing has completed
   if (posing_ == Posing::Gpu) {
     // Transforms in the posing order: each distinct mesh's objects consecutive (scene_geometry.hpp).
     std::vector<GpuTransform> rows(transforms.size());
@@ -119,7 +120,7 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
     runner_.run([&](VkCommandBuffer cmd) {
       rotate_->recordInstanced(cmd, geometry_->source(), geometry_->posed(), geometry_->posingBlocks(), rows);
     });
-    posedWith_ = transforms;
+    geometry_->setPosedWith(transforms);
     return;
   }
   const auto in = geometry_->vertices();
@@ -128,7 +129,7 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
     math::poseVertices(in.subspan(meshes[objects[i].mesh].firstVertex, objects[i].vertexCount),
                        std::span(cpuPosed_).subspan(objects[i].firstVertex, objects[i].vertexCount), transforms[i]);
   upload(*context_, geometry_->posed(), cpuPosed_.data(), cpuPosed_.size() * sizeof(math::PackedVertex));
-  posedWith_ = transforms;
+  geometry_->setPosedWith(transforms);
 }
 
 void OffscreenRenderer::writeFrameUniforms(const FrameParams& frame) {

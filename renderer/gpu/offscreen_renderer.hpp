@@ -115,9 +115,6 @@ class OffscreenRenderer {
   std::unique_ptr<RotatePass> rotate_;  // Posing::Gpu only
   Buffer frameUniforms_;
   std::vector<math::PackedVertex> cpuPosed_;  // Posing::Cpu only
-  /// The transforms the posed buffer holds: a frame with the same ones (a still scene in the
-  /// viewer or a turntable) skips posing.
-  std::optional<std::vector<math::RigidTransform>> posedWith_;
   Texture white_;                        // bound where a draw has no texture
   UniqueSampler sampler_;
   UniqueDescriptorPool pool_;            // frees sets_ with it

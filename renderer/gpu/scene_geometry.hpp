@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -87,6 +88,15 @@ class SceneGeometry {
   std::span<const InstanceBlock> posingBlocks() const { return blocks_; }
   std::uint64_t posedVertexCount() const { return posedCount_; }
 
+  /// The transforms posed() was last written with, or nothing (being written, or never). Kept
+  /// here, not by each renderer, because the posed buffer is one for every renderer that draws
+  /// this geometry (the viewer has two): a renderer skips posing only when the buffer holds its
+  /// frame's transforms, whoever wrote them.
+  const std::optional<std::vector<math::RigidTransform>>& posedWith() const { return posedWith_; }
+  void setPosedWith(std::optional<std::vector<math::RigidTransform>> transforms) const {
+    posedWith_ = std::move(transforms);
+  }
+
   const Buffer& source() const { return source_; }  ///< the unposed vertices, each mesh once
   const Buffer& posed() const { return posed_; }    ///< written by posing, read by drawing
   const Buffer& uvs() const { return uvs_; }
@@ -105,6 +115,7 @@ class SceneGeometry {
   std::vector<Draw> draws_;
   std::vector<InstanceBlock> blocks_;
   std::uint64_t posedCount_ = 0;
+  mutable std::optional<std::vector<math::RigidTransform>> posedWith_;  // see posedWith()
   std::vector<std::unique_ptr<Texture>> textures_;
   Buffer source_;
   Buffer posed_;

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include <glm/common.hpp>
-#include <meshoptimizer.h>
 #include <glm/geometric.hpp>
+#include <meshoptimizer.h>
 
 #include "base/error.hpp"
 

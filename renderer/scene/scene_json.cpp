@@ -178,15 +178,10 @@ Light parseLight(const json& j, const std::string& path) {
 }  // namespace
 
 void applyAntialiasing(RenderSettings& render, const std::string& method, const std::string& where) {
-  if (method == "none") {
-    render.samples = 1, render.edgeFilter = false;
-  } else if (method == "msaa4") {
-    render.samples = 4, render.edgeFilter = false;
-  } else if (method == "edge") {
-    render.samples = 1, render.edgeFilter = true;
-  } else {
+  if (method != "none" && method != "msaa4" && method != "edge")
     throw InputError(where + " '" + method + "': expected none, msaa4 or edge");
-  }
+  render.samples = method == "msaa4" ? 4 : 1;
+  render.edgeFilter = method == "edge";
 }
 
 namespace {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -253,7 +254,10 @@ struct AaFloor {
   double none, msaa4, edge;
 };
 
-void expectAntialiasing(const gpu::Context& context, const std::string& name, scene::Scene s, AaFloor floor) {
+/// Returns each method's PSNR, for the callers to compare the methods.
+std::map<std::string, double> expectAntialiasing(const gpu::Context& context, const std::string& name, scene::Scene s,
+                                                 AaFloor floor) {
+  std::map<std::string, double> psnrs;
   const std::uint32_t w = s.render.width, h = s.render.height;
   s.render = {4 * w, 4 * h, 4};
   const image::Image reference = image::downsampleBox(renderScene(context, s), 4);
@@ -265,7 +269,17 @@ void expectAntialiasing(const gpu::Context& context, const std::string& name, sc
     const double ssim = image::ssim(picture, reference), psnr = image::psnr(picture, reference);
     std::printf("antialiasing %-14s %-6s SSIM %.4f  PSNR %.2f dB\n", name.c_str(), method, ssim, psnr);
     EXPECT_GE(ssim, minimum - kAaMargin) << name << ", " << method;
+    psnrs[method] = psnr;
   }
+  return psnrs;
+}
+
+/// Where silhouettes make the aliasing (the default scene, the bunny), the edge filter must
+/// bring the picture closer to the reference than no antialiasing does: a filter that does
+/// nothing fails here, which the SSIM floors alone would not catch.
+void expectEdgeFilterHelps(const std::map<std::string, double>& psnrs, const std::string& name) {
+  EXPECT_GT(psnrs.at("edge"), psnrs.at("none") + 0.5) << name;
+  EXPECT_GT(psnrs.at("msaa4"), psnrs.at("edge")) << name;
 }
 
 TEST_F(Render, EachAntialiasingMethodHasAGolden) {
@@ -286,7 +300,8 @@ TEST_F(Render, AntialiasingQualityAgainstAManySampleReference) {
   scene::Scene s = scene::defaultScene();
   s.render.width = 256;
   s.render.height = 192;
-  expectAntialiasing(context(), "default scene", s, {kAaDefaultNone, kAaDefaultMsaa4, kAaDefaultEdge});
+  expectEdgeFilterHelps(expectAntialiasing(context(), "default scene", s, {kAaDefaultNone, kAaDefaultMsaa4, kAaDefaultEdge}),
+                        "default scene");
 }
 
 TEST_F(Render, AntialiasingQualityOfSharedModels) {
@@ -297,8 +312,23 @@ TEST_F(Render, AntialiasingQualityOfSharedModels) {
                                           std::tuple{"textured spot", spot, AaFloor{kAaSpotNone, kAaSpotMsaa4, kAaSpotEdge}}}) {
     scene::Scene s = scene::sceneForObj(path.string());
     s.render.width = s.render.height = 256;
-    expectAntialiasing(context(), name, s, floor);
+    const std::map<std::string, double> psnrs = expectAntialiasing(context(), name, s, floor);
+    if (std::string(name) == "bunny") expectEdgeFilterHelps(psnrs, name);
   }
+}
+
+TEST_F(Render, TwoRenderersOfOneGeometryNeverDrawTheOthersPose) {
+  // The viewer draws one geometry with two renderers (full quality and one sample while moving),
+  // which share its posed vertices: after the other one posed another time, a renderer must pose
+  // again, not trust its own memory of the last transforms.
+  scene::Scene s = scene::defaultScene();  // its teapot spins
+  const app::LoadedMeshes loaded = app::loadMeshes(s);
+  const gpu::SceneGeometry geometry(context(), app::geometryObjects(s, loaded));
+  gpu::OffscreenRenderer full(context(), geometry, 96, 72, 4), moving(context(), geometry, 96, 72, 1);
+  const app::CameraView view = app::resolveCamera(s.camera, app::sceneExtent(s, loaded.meshes, 0.0), 96.0 / 72.0);
+  const image::Image atStart = full.render(app::frameParams(s, view, 0.0));
+  moving.render(app::frameParams(s, view, 2.0));  // poses the shared buffer at t = 2
+  EXPECT_EQ(full.render(app::frameParams(s, view, 0.0)), atStart);
 }
 
 TEST_F(Render, RenderingTwiceGivesIdenticalBytes) {

@@ -113,6 +113,7 @@ TEST_F(Viewer, ScriptedDragGivesTheArcballRulesPicture) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
   EXPECT_GE(cheap, 8u) << r.err;  // the eight drag steps (and the first frame)
   EXPECT_LT(cheap, frames) << r.err;
+  EXPECT_NE(r.err.find("last frame drawn with 4 samples"), std::string::npos) << "it did not settle: " << r.err;
   const orbit::image::Image actual = orbit::image::readPng(shot.string());
   EXPECT_EQ(actual.width, unsigned(kWidth));
   expectedRender(predictedAfterQuarterDrag());
@@ -195,8 +196,8 @@ TEST_F(Viewer, SurvivesAResizeStormUnmappingAndQuittingMidFlythrough) {
 }
 
 TEST_F(Viewer, AnIdleWindowDrawsNothing) {
-  // Issue 13: draw only when something changed. Shown, then left alone for 1.5 s, then a drag
-  // (which must draw), then quit: --timings counts the frames drawn.
+  // Issue 13: draw only when something changed. Shown, left alone for 1.5 s, then quit:
+  // --timings counts the frames drawn, and the one shown was the full-quality frame.
   if (!fs::exists("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (scripts/setup.sh installs it)";
   const fs::path err = dir_ / "stderr.txt";
   const std::string command =
@@ -212,7 +213,9 @@ TEST_F(Viewer, AnIdleWindowDrawsNothing) {
   double seconds = 0.0;
   ASSERT_EQ(std::sscanf(text.c_str(), "orbit: %u frames in %lf s", &frames, &seconds), 2) << text;
   EXPECT_GE(seconds, 1.5) << text;
+  EXPECT_GE(frames, 1u) << text;
   EXPECT_LE(frames, 3u) << "an idle window kept drawing: " << text;  // the first frame, and an expose or two
+  EXPECT_NE(text.find("last frame drawn with 4 samples"), std::string::npos) << text;
 }
 
 TEST_F(Viewer, SigintAndSigtermCloseTheViewerWithOneLine) {
