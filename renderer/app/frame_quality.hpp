@@ -1,8 +1,10 @@
 #pragma once
 // What the viewer draws next (issue 13): nothing while what it shows stays the same, a cheap
-// frame (one sample) while it keeps changing (a drag, a fly-to, playback), and the full-quality
-// frame as soon as it settles, one frame after the last change. Pure logic: view_command.cpp
-// gives it what the next frame would show.
+// frame (one sample) while the view moves (the camera, the scene's time or the window's size
+// changes: a drag, a fly-to, playback, a resize), and the full-quality frame as soon as it
+// settles, one frame after the last move. Other changes (the readout, its Euler sequence, the
+// mode) are drawn at full quality at once: nothing moves. Pure logic: view_command.cpp gives it
+// what the next frame would show.
 
 #include <optional>
 
@@ -21,6 +23,8 @@ struct ShownState {
   math::EulerSequence sequence{};
   VkExtent2D extent{};
   bool operator==(const ShownState& o) const;
+  /// The camera, the scene's time and the size are the same: nothing moved.
+  bool sameView(const ShownState& o) const;
 };
 
 enum class FrameDraw { Nothing, Cheap, Full };
@@ -31,10 +35,8 @@ class FrameQuality {
   explicit FrameQuality(bool cheapAvailable) : cheapAvailable_(cheapAvailable) {}
 
   /// What to draw for `next`. `mustDraw`: draw even when nothing changed (a script's frame, an
-  /// expose); a settled frame is then full quality.
+  /// expose, a new swapchain); a settled frame is then full quality.
   FrameDraw next(const ShownState& next, bool mustDraw);
-  /// Forget what is shown (a resize): the next frame counts as a change.
-  void invalidate() { shown_.reset(); }
 
  private:
   bool cheapAvailable_;

@@ -121,6 +121,7 @@ void runView(const ViewArgs& args) {
 
   bool stale = false;  // the swapchain no longer matches the window
   FrameQuality quality(cheapAvailable);
+  bool recreated = false;
   const std::string fullQuality = std::to_string(scene.render.samples) + (scene.render.samples == 1 ? " sample" : " samples");
   std::string lastQuality;  // of the last frame drawn, for the readout and --timings
   std::size_t frames = 0, cheapFrames = 0;
@@ -142,7 +143,7 @@ void runView(const ViewArgs& args) {
         continue;
       }
       requested = now;
-      quality.invalidate();
+      recreated = true;  // a new swapchain shows nothing yet, even at the same size
       renderer = makeRenderer(presenter.extent(), scene.render.samples);
       renderer->setEdgeFilter(scene.render.edgeFilter);
       if (cheapAvailable) moving = makeRenderer(presenter.extent(), 1);
@@ -167,7 +168,9 @@ void runView(const ViewArgs& args) {
     if (input.takeScreenshotRequest()) screenshot(nextScreenshotName());
     // Scripts draw every frame (their waits count frames); real input only what changed.
     const bool refresh = window.takeRefreshRequest();
-    const FrameDraw kind = quality.next(shownState(input, renderer->extent()), player.has_value() || refresh);
+    const FrameDraw kind =
+        quality.next(shownState(input, renderer->extent()), player.has_value() || refresh || recreated);
+    recreated = false;
     if (kind == FrameDraw::Nothing) {
       window.waitEvents();
       continue;

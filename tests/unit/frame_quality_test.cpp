@@ -20,28 +20,31 @@ ShownState at(double x) {
 
 TEST(FrameQuality, CheapWhileMovingFullOnceSettledNothingWhileIdle) {
   FrameQuality q(true);
-  EXPECT_EQ(q.next(at(0), false), FrameDraw::Cheap);  // the first frame is a change too
-  EXPECT_EQ(q.next(at(0), false), FrameDraw::Full);   // settled: full quality, one frame later
+  EXPECT_EQ(q.next(at(0), false), FrameDraw::Full);  // the first frame: nothing moved yet
   EXPECT_EQ(q.next(at(0), false), FrameDraw::Nothing);
   EXPECT_EQ(q.next(at(0), false), FrameDraw::Nothing);
   EXPECT_EQ(q.next(at(0), true), FrameDraw::Full);  // an expose, or a script's frame
   for (double x : {0.1, 0.2, 0.3}) EXPECT_EQ(q.next(at(x), false), FrameDraw::Cheap) << x;  // a drag
-  EXPECT_EQ(q.next(at(0.3), true), FrameDraw::Full);
+  EXPECT_EQ(q.next(at(0.3), false), FrameDraw::Full);  // settled: full quality, one frame later
   EXPECT_EQ(q.next(at(0.3), false), FrameDraw::Nothing);
   ShownState resized = at(0.3);
   resized.extent = {800, 600};
-  EXPECT_EQ(q.next(resized, false), FrameDraw::Cheap);
-  q.invalidate();
-  EXPECT_EQ(q.next(resized, false), FrameDraw::Cheap);
+  EXPECT_EQ(q.next(resized, false), FrameDraw::Cheap);  // a resize moves the view too
+  EXPECT_EQ(q.next(resized, true), FrameDraw::Full);
   ShownState readoutOff = resized;
   readoutOff.readout = false;
-  EXPECT_EQ(q.next(readoutOff, false), FrameDraw::Cheap);  // anything shown counts, not only the camera
+  EXPECT_EQ(q.next(readoutOff, false), FrameDraw::Full);  // drawn again, but nothing moved
+  EXPECT_EQ(q.next(readoutOff, false), FrameDraw::Nothing);
+  ShownState later = readoutOff;
+  later.sceneTime = 0.5;  // playback
+  EXPECT_EQ(q.next(later, false), FrameDraw::Cheap);
+  EXPECT_EQ(q.next(later, true), FrameDraw::Full);  // a new swapchain of the same size: drawn again
 }
 
 TEST(FrameQuality, WithoutACheaperRendererEveryChangeIsFull) {
   FrameQuality q(false);
   EXPECT_EQ(q.next(at(0), false), FrameDraw::Full);
-  EXPECT_EQ(q.next(at(1), false), FrameDraw::Full);
+  EXPECT_EQ(q.next(at(1), false), FrameDraw::Full);  // moved, but there is nothing cheaper
   EXPECT_EQ(q.next(at(1), false), FrameDraw::Nothing);
   EXPECT_EQ(q.next(at(1), true), FrameDraw::Full);
 }
