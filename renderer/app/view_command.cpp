@@ -44,6 +44,79 @@ ShownState shownState(const ViewerInput& input, VkExtent2D extent) {
           input.playing(), input.eulerSequence(), extent};
 }
 
+/// Where the viewer starts and the limits of its camera: framed as `orbit render` frames it.
+ViewerSettings viewerSettings(const scene::Scene& scene, const SceneSetup& setup, VkExtent2D extent,
+                              std::optional<camera::FlythroughPath> flythrough) {
+  ViewerSettings settings;
+  settings.home = orbitView(scene.camera, setup.extent, double(extent.width) / double(extent.height));
+  settings.orbit.fovY = math::radians(scene.camera.fovDeg);
+  settings.orbit.up = glm::normalize(scene.camera.up);
+  settings.orbit.minDistance = setup.extent.radius > 0.0 ? setup.extent.radius * 1e-4 : 1e-6;
+  settings.orbit.maxDistance = setup.extent.radius > 0.0 ? setup.extent.radius * 1e4 : 1e6;
+  settings.center = setup.extent.center;
+  settings.radius = setup.extent.radius > 0.0 ? setup.extent.radius : 1.0;
+  settings.flythrough = std::move(flythrough);
+  return settings;
+}
+
+/// The full-quality renderer (screenshots and settled frames, with the scene's edge filter), and
+/// with MSAA a one-sample one for the frames drawn while the view moves (frame_quality.hpp).
+struct ViewRenderers {
+  std::unique_ptr<gpu::OffscreenRenderer> full, moving;
+};
+
+ViewRenderers makeViewRenderers(const gpu::Context& context, const SceneSetup& setup, const scene::Scene& scene,
+                                VkExtent2D extent) {
+  const auto make = [&](std::uint32_t samples) {
+    auto renderer =
+        std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, extent.width, extent.height, samples);
+    renderer->preparePipelines(frameLightCount(scene));
+    return renderer;
+  };
+  ViewRenderers r{make(scene.render.samples), scene.render.samples > 1 ? make(1) : nullptr};
+  r.full->setEdgeFilter(scene.render.edgeFilter);
+  return r;
+}
+
+ReadoutState readoutState(const ViewerInput& input, double frameMs, const std::string& quality) {
+  ReadoutState readout;
+  readout.orientation = input.pose().orientation;
+  readout.sequence = input.eulerSequence();
+  readout.turntable = input.controller().mode() == camera::OrbitMode::Turntable;
+  readout.playing = input.playing();
+  readout.frameMs = frameMs;
+  readout.quality = quality;
+  return readout;
+}
+
+/// What --timings reports at the end: frames drawn (and how many cheaply), the per-frame
+/// medians of the two halves of a frame, and the quality of the last one.
+struct ViewTimings {
+  std::size_t frames = 0, cheapFrames = 0;
+  std::vector<double> drawMs, presentMs;
+  std::string lastQuality;
+
+  void print(double seconds) const {
+    std::fprintf(stderr, "orbit: %zu frames in %.2f s (%.1f frames/s), %zu of them cheap (1 sample) while moving\n",
+                 frames, seconds, seconds > 0.0 ? double(frames) / seconds : 0.0, cheapFrames);
+    std::fprintf(stderr,
+                 "orbit: per frame, medians (ms): pose and draw %.1f, blit, readout and present %.1f; last frame "
+                 "drawn with %s\n",
+                 median(drawMs), median(presentMs), lastQuality.empty() ? "nothing" : lastQuality.c_str());
+  }
+};
+
+/// Waits until the window has a size to draw at; false when it was closed (or a signal came)
+/// before it was ever shown.
+bool waitUntilShown(const Window& window) {
+  VkExtent2D size = window.framebufferSize();
+  while ((size.width == 0 || size.height == 0) && !window.closeRequested() && base::interruptSignal() == 0) {
+    window.waitEvents();
+    size = window.framebufferSize();
+  }
+  return !window.closeRequested() && base::interruptSignal() == 0;
+}
+
 }  // namespace
 
 void runView(const ViewArgs& args) {
@@ -70,65 +143,39 @@ void runView(const ViewArgs& args) {
   Window& window = *windowSlot;
   const gpu::Context& context = *setup.context;
 
-  VkExtent2D size = window.framebufferSize();
-  while ((size.width == 0 || size.height == 0) && !window.closeRequested() && base::interruptSignal() == 0) {
-    window.waitEvents();
-    size = window.framebufferSize();
-  }
+  const bool shown = waitUntilShown(window);
   base::throwIfInterrupted("; the viewer closed");
-  if (window.closeRequested()) return;  // closed before it was ever shown
-  gpu::Presenter presenter(context, size);
-  const auto makeRenderer = [&](VkExtent2D extent, std::uint32_t samples) {
-    auto renderer = std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, extent.width, extent.height,
-                                                             samples);
-    renderer->preparePipelines(frameLightCount(scene));
-    return renderer;
-  };
-  // The full-quality renderer (screenshots and settled frames), and with MSAA a one-sample one
-  // for the frames drawn while the view moves (frame_quality.hpp).
-  const bool cheapAvailable = scene.render.samples > 1;
-  std::unique_ptr<gpu::OffscreenRenderer> renderer = makeRenderer(presenter.extent(), scene.render.samples);
-  renderer->setEdgeFilter(scene.render.edgeFilter);  // read-back pictures: screenshots
-  std::unique_ptr<gpu::OffscreenRenderer> moving = cheapAvailable ? makeRenderer(presenter.extent(), 1) : nullptr;
+  if (!shown) return;  // closed before it was ever shown
+  VkExtent2D requested = window.framebufferSize();  // what the swapchain was last made for
+  gpu::Presenter presenter(context, requested);
+  ViewRenderers renderers = makeViewRenderers(context, setup, scene, presenter.extent());
   auto overlay = std::make_unique<Overlay>(window, context, presenter);
   VkRenderPass overlayPass = presenter.overlayPass();
-  VkExtent2D requested = size;  // what the swapchain was last made for
 
   const double fovY = math::radians(scene.camera.fovDeg);
-  ViewerSettings settings;
   const auto aspectOf = [](VkExtent2D e) { return double(e.width) / double(e.height); };
-  settings.home = orbitView(scene.camera, setup.extent, aspectOf(presenter.extent()));  // framed as orbit render frames it
-  settings.orbit.fovY = fovY;
-  settings.orbit.up = glm::normalize(scene.camera.up);
-  settings.orbit.minDistance = setup.extent.radius > 0.0 ? setup.extent.radius * 1e-4 : 1e-6;
-  settings.orbit.maxDistance = setup.extent.radius > 0.0 ? setup.extent.radius * 1e4 : 1e6;
-  settings.center = setup.extent.center;
-  settings.radius = setup.extent.radius > 0.0 ? setup.extent.radius : 1.0;
-  settings.flythrough = flythrough;
   const auto viewportOf = [](VkExtent2D e) { return camera::Viewport{double(e.width), double(e.height)}; };
-  ViewerInput input(viewportOf(presenter.extent()), settings);
+  ViewerInput input(viewportOf(presenter.extent()), viewerSettings(scene, setup, presenter.extent(), flythrough));
   if (!player) window.connect(&input);  // a script's input alone, so that its runs repeat exactly
 
   const auto frame = [&] {
-    const CameraView view = cameraView(input.pose(), fovY, aspectOf(renderer->extent()), setup.swept);
+    const CameraView view = cameraView(input.pose(), fovY, aspectOf(renderers.full->extent()), setup.swept);
     return frameParams(scene, view, input.sceneTime());
   };
   const auto screenshot = [&](const std::string& path) {
     image::PngOptions png;
     png.alpha = scene.background.a < 1.0f;
-    base::writeOutput(path, image::encodePng(renderer->render(frame()), png));
+    base::writeOutput(path, image::encodePng(renderers.full->render(frame()), png));
   };
 
   bool stale = false;  // the swapchain no longer matches the window
-  FrameQuality quality(cheapAvailable);
+  FrameQuality quality(renderers.moving != nullptr);
   bool recreated = false;
   const std::string fullQuality = std::to_string(scene.render.samples) + (scene.render.samples == 1 ? " sample" : " samples");
-  std::string lastQuality;  // of the last frame drawn, for the readout and --timings
-  std::size_t frames = 0, cheapFrames = 0;
+  ViewTimings timings;
   const auto start = Clock::now();
   auto last = start;
   double frameMs = 0.0;
-  std::vector<double> drawMs, presentMs;  // per frame, for --timings
   // A signal ends the loop like Esc, then exits 128 + signal (base/interrupt.hpp).
   while (!input.quitRequested() && !window.closeRequested() && base::interruptSignal() == 0) {
     window.pollEvents();
@@ -144,9 +191,7 @@ void runView(const ViewArgs& args) {
       }
       requested = now;
       recreated = true;  // a new swapchain shows nothing yet, even at the same size
-      renderer = makeRenderer(presenter.extent(), scene.render.samples);
-      renderer->setEdgeFilter(scene.render.edgeFilter);
-      if (cheapAvailable) moving = makeRenderer(presenter.extent(), 1);
+      renderers = makeViewRenderers(context, setup, scene, presenter.extent());
       input.setViewport(viewportOf(presenter.extent()));
       if (presenter.overlayPass() != overlayPass) {  // a new format: the readout's pipeline too
         overlay.reset();
@@ -169,44 +214,32 @@ void runView(const ViewArgs& args) {
     // Scripts draw every frame (their waits count frames); real input only what changed.
     const bool refresh = window.takeRefreshRequest();
     const FrameDraw kind =
-        quality.next(shownState(input, renderer->extent()), player.has_value() || refresh || recreated);
+        quality.next(shownState(input, renderers.full->extent()), player.has_value() || refresh || recreated);
     recreated = false;
     if (kind == FrameDraw::Nothing) {
       window.waitEvents();
       continue;
     }
-    gpu::OffscreenRenderer& drawing = kind == FrameDraw::Cheap ? *moving : *renderer;
-    cheapFrames += kind == FrameDraw::Cheap;
+    gpu::OffscreenRenderer& drawing = kind == FrameDraw::Cheap ? *renderers.moving : *renderers.full;
+    timings.cheapFrames += kind == FrameDraw::Cheap;
     const auto drawStart = Clock::now();
     drawing.draw(frame());
     const auto drawEnd = Clock::now();
-    ReadoutState readout;
-    readout.orientation = input.pose().orientation;
-    readout.sequence = input.eulerSequence();
-    readout.turntable = input.controller().mode() == camera::OrbitMode::Turntable;
-    readout.playing = input.playing();
-    readout.frameMs = frameMs;
-    lastQuality = kind == FrameDraw::Cheap ? "1 sample while moving" : fullQuality;
-    readout.quality = lastQuality;
-    overlay->build(input.readoutVisible() ? readoutLines(readout) : std::vector<std::string>{});
+    timings.lastQuality = kind == FrameDraw::Cheap ? "1 sample while moving" : fullQuality;
+    overlay->build(input.readoutVisible() ? readoutLines(readoutState(input, frameMs, timings.lastQuality))
+                                          : std::vector<std::string>{});
     const auto presentStart = Clock::now();
     stale = !presenter.present(drawing.colorImage(), drawing.extent(),
                                [&overlay](VkCommandBuffer cmd) { overlay->record(cmd); });
     const auto end = Clock::now();
     frameMs = std::chrono::duration<double, std::milli>(end - drawStart).count();
     if (args.timings) {
-      drawMs.push_back(std::chrono::duration<double, std::milli>(drawEnd - drawStart).count());
-      presentMs.push_back(std::chrono::duration<double, std::milli>(end - presentStart).count());
+      timings.drawMs.push_back(std::chrono::duration<double, std::milli>(drawEnd - drawStart).count());
+      timings.presentMs.push_back(std::chrono::duration<double, std::milli>(end - presentStart).count());
     }
-    ++frames;
+    ++timings.frames;
   }
-  const double total = std::chrono::duration<double>(Clock::now() - start).count();
-  if (args.timings) {
-    std::fprintf(stderr, "orbit: %zu frames in %.2f s (%.1f frames/s), %zu of them cheap (1 sample) while moving\n",
-                 frames, total, total > 0.0 ? double(frames) / total : 0.0, cheapFrames);
-    std::fprintf(stderr, "orbit: per frame, medians (ms): pose and draw %.1f, blit, readout and present %.1f; last frame "
-                 "drawn with %s\n", median(drawMs), median(presentMs), lastQuality.empty() ? "nothing" : lastQuality.c_str());
-  }
+  if (args.timings) timings.print(std::chrono::duration<double>(Clock::now() - start).count());
   for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
   base::throwIfInterrupted("; the viewer closed");
 }
