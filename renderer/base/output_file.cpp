@@ -50,12 +50,12 @@ std::string readLink(const std::string& path, const std::string& current, const 
   }
 }
 
-/// The descriptor a path names when it is one of this process's own (/dev/stdout, /dev/stderr,
-/// /dev/fd/N, /proc/self/fd/N), or -1. Written as the descriptor, not as the file it leads to:
+/// The descriptor a path names when it is one of this process's own ("-" and /dev/stdout,
+/// /dev/stderr, /dev/fd/N, /proc/self/fd/N), or -1. Written as the descriptor, not as the file it leads to:
 /// `orbit render -o /dev/stdout >> log` appends to the log as `-o -` would, where following
 /// the link and renaming over its target would replace the log.
 int ownDescriptor(const std::string& path) {
-  if (path == "/dev/stdout") return 1;
+  if (path == "-" || path == "/dev/stdout") return 1;
   if (path == "/dev/stderr") return 2;
   for (const char* prefix : {"/dev/fd/", "/proc/self/fd/"}) {
     const std::size_t length = std::strlen(prefix);
@@ -236,7 +236,6 @@ void writeReplacing(const std::string& path, const std::string& resolved, std::s
 }  // namespace
 
 OutputTarget resolveOutput(const std::string& path) {
-  if (path == "-") return {OutputKind::Stdout, path};
   if (ownDescriptor(path) >= 0) return {OutputKind::Descriptor, path};
   if (path.empty()) throw std::runtime_error("cannot write a file with an empty name");
   if (!fs::path(path).has_filename()) fail(path, EISDIR);  // "out/" names a directory, existing or not
@@ -257,7 +256,6 @@ OutputTarget resolveOutput(const std::string& path) {
 void writeOutput(const std::string& path, std::span<const std::uint8_t> bytes) {
   const OutputTarget target = resolveOutput(path);
   switch (target.kind) {
-    case OutputKind::Stdout: return writeToStdout(bytes);
     case OutputKind::Stream: return writeStream(target.path, bytes);
     case OutputKind::Descriptor: return writeDescriptor(path, ownDescriptor(path), bytes);
     case OutputKind::NewFile:

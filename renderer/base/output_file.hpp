@@ -34,17 +34,16 @@
 namespace orbit::base {
 
 enum class OutputKind {
-  Stdout,       ///< the path "-"
   NewFile,      ///< nothing there yet: created through a temporary file and a rename
   RegularFile,  ///< replaced through a temporary file and a rename
   Stream,       ///< a character device, FIFO or socket: written directly
-  Descriptor,   ///< /dev/stdout, /dev/fd/N and the like: that descriptor of this process
+  Descriptor,   ///< "-", /dev/stdout, /dev/fd/N and the like: that descriptor of this process
 };
 
 struct OutputTarget {
   OutputKind kind = OutputKind::NewFile;
   /// Where the bytes go: for files the end of any chain of symbolic links (the name that is
-  /// renamed over); for streams and stdout the path as given.
+  /// renamed over); for streams and descriptors the path as given.
   std::string path;
 };
 

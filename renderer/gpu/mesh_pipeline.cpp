@@ -30,6 +30,27 @@ MeshLayout::MeshLayout(const Context& context) {
   layout_ = UniquePipelineLayout(device, layout);
 }
 
+namespace {
+
+// Binding 0: the posed vertices (position, normal); binding 1: the mesh's texture coordinates.
+constexpr VkVertexInputBindingDescription kVertexBindings[2] = {
+    {0, sizeof(math::PackedVertex), VK_VERTEX_INPUT_RATE_VERTEX}, {1, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}};
+constexpr VkVertexInputAttributeDescription kAttributes[3] = {
+    {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(math::PackedVertex, position)},
+    {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(math::PackedVertex, normal)},
+    {2, 1, VK_FORMAT_R32G32_SFLOAT, 0}};
+
+VkPipelineVertexInputStateCreateInfo vertexInputState() {
+  VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vertexInput.vertexBindingDescriptionCount = 2;
+  vertexInput.pVertexBindingDescriptions = kVertexBindings;
+  vertexInput.vertexAttributeDescriptionCount = 3;
+  vertexInput.pVertexAttributeDescriptions = kAttributes;
+  return vertexInput;
+}
+
+}  // namespace
+
 MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
                            VkSampleCountFlagBits samples, const MeshVariant& variant) {
   VkDevice device = context.device();
@@ -50,18 +71,7 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
   stages[0].pSpecializationInfo = &specialization;
   stages[1].pSpecializationInfo = &specialization;
 
-  const VkVertexInputBindingDescription vertexBindings[2] = {
-      {0, sizeof(math::PackedVertex), VK_VERTEX_INPUT_RATE_VERTEX},
-      {1, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}};
-  const VkVertexInputAttributeDescription attributes[3] = {
-      {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(math::PackedVertex, position)},
-      {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(math::PackedVertex, normal)},
-      {2, 1, VK_FORMAT_R32G32_SFLOAT, 0}};
-  VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertexInput.vertexBindingDescriptionCount = 2;
-  vertexInput.pVertexBindingDescriptions = vertexBindings;
-  vertexInput.vertexAttributeDescriptionCount = 3;
-  vertexInput.pVertexAttributeDescriptions = attributes;
+  const VkPipelineVertexInputStateCreateInfo vertexInput = vertexInputState();
 
   VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;

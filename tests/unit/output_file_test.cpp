@@ -139,6 +139,7 @@ TEST(AtomicFile, DashWritesToStandardOutput) {
   TempDir dir;
   const std::string captured = dir.file("stdout.bin");
   const Bytes bytes = {0x89, 'P', 'N', 'G', 0, 1, 2, 3, '\n', '\r'};
+  EXPECT_EQ(base::resolveOutput("-").kind, base::OutputKind::Descriptor);  // as /dev/stdout
   withStdoutTo(captured, O_WRONLY | O_CREAT | O_TRUNC, [&] { base::writeOutput("-", bytes); });
   EXPECT_EQ(readBytes(captured), bytes);
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"stdout.bin"}) << "no file named '-'";
