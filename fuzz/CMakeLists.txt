@@ -50,6 +50,7 @@ foreach(name IN LISTS fuzz_targets)
     file(MAKE_DIRECTORY "${work}" "${CMAKE_CURRENT_BINARY_DIR}/artifacts")
     add_test(NAME fuzz.${name}.smoke
              COMMAND ${target} -max_total_time=${ORBIT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 ${fuzz_max_len_${name}}
+                     -seed=1
                      -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}-
                      "${work}" ${inputs})
     # COST: among the longest tests, started first so that the short ones fill the other core.

@@ -104,6 +104,9 @@ bool isObjNumber(std::string_view f) {
 ///   - the fields of a v, vn or vt line, up to a field that starts a comment (#), must be
 ///     numbers (isObjNumber), at least three of them (one for vt): otherwise an InputError names
 ///     the line, where tinyobjloader would read 0 without a word.
+/// The most corners one OBJ face may have (real files: a few, a CAD cap now and then dozens).
+constexpr std::size_t kMaxFaceCorners = 1024;
+
 void screenObjText(std::string& text, const std::string& what) {
   const auto blank = [](char c) { return c == ' ' || c == '\t'; };
   const auto lineEnd = [](char c) { return c == '\n' || c == '\r'; };
@@ -121,6 +124,20 @@ void screenObjText(std::string& text, const std::string& what) {
     } else if (i + 2 < n && text[i] == 'v' && (text[i + 1] == 'n' || text[i + 1] == 't') && blank(text[i + 2])) {
       keyword = 2;
       needed = text[i + 1] == 'n' ? 3 : 1;
+    }
+    if (i + 1 < n && text[i] == 'f' && blank(text[i + 1])) {
+      // tinyobjloader triangulates a polygon in time growing with the square of its corners (a
+      // fuzzed face of 12,298 took more than 10 s): refused before that, with the limit named.
+      std::size_t corners = 0;
+      for (std::size_t j = i + 1; j < n && !lineEnd(text[j]) && text[j] != '#';) {
+        while (j < n && blank(text[j])) ++j;
+        if (j >= n || lineEnd(text[j]) || text[j] == '#') break;
+        ++corners;
+        while (j < n && !blank(text[j]) && !lineEnd(text[j])) ++j;
+      }
+      if (corners > kMaxFaceCorners)
+        throw InputError(what + ": line " + std::to_string(line) + ": a face of " + std::to_string(corners) +
+                         " corners; at most " + std::to_string(kMaxFaceCorners) + " are read");
     }
     if (keyword > 0) {
       const std::string name = text.substr(i, keyword);

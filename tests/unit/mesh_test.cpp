@@ -418,6 +418,32 @@ TEST(ObjText, AFaceCutShortIsRefused) {
   }
 }
 
+/// A convex polygon of `corners` corners on the unit circle, as one OBJ face.
+std::string polygonObj(std::size_t corners) {
+  std::string obj;
+  for (std::size_t k = 0; k < corners; ++k) {
+    const double a = 2.0 * 3.14159265358979323846 * double(k) / double(corners);
+    obj += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+  }
+  obj += "f";
+  for (std::size_t k = 1; k <= corners; ++k) obj += " " + std::to_string(k);
+  return obj + "\n";
+}
+
+TEST(ObjText, AFaceOfMoreThan1024CornersIsRefusedBeforeTriangulation) {
+  // The fuzzer's face of 12,297 corners (fuzz/regressions/obj) took tinyobjloader's ear clipping
+  // more than 10 s. 1,024 corners triangulate into 1,022 triangles; one more is refused.
+  EXPECT_EQ(parseObj(polygonObj(1024), "/nonexistent", "OBJ 'gon'").mesh.triangleCount(), 1022u);
+  try {
+    parseObj(polygonObj(1025), "/nonexistent", "OBJ 'gon'");
+    ADD_FAILURE() << "a face of 1025 corners was accepted";
+  } catch (const orbit::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("OBJ 'gon': line 1026: a face of 1025 corners; at most 1024 are read"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SharedModels, LoadWithTheCountsOfTheirReadme) {
   const fs::path models = ORBIT_SHARED_MODELS;
   if (!fs::exists(models)) GTEST_SKIP() << "no " << models << " (a fresh clone has no ../shared): real meshes not tested";
