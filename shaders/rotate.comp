@@ -25,7 +25,14 @@
 // the main pipeline has no bounds check: a check puts the rest of the shader under an execution
 // mask, and masked texel fetches cost lavapipe 1.6 times as much. The remainder goes through a
 // second pipeline with one vertex per invocation and BOUNDS_CHECK.
+//
+// The texel buffer is declared as a texture without a sampler (GL_EXT_samplerless_texture_functions,
+// a core part of Vulkan GLSL): texelFetch then reads the image directly (OpImageFetch on an
+// OpTypeImage), where a usamplerBuffer wraps it in an OpTypeSampledImage of Dim Buffer, which
+// SPIR-V 1.6 deprecates and newer validation layers warn about. Same descriptor type (uniform
+// texel buffer), same loads on lavapipe.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_samplerless_texture_functions : require
 
 layout(local_size_x_id = 0) in;
 layout(constant_id = 1) const uint VERTICES_PER_INVOCATION = 2;
@@ -40,7 +47,7 @@ struct Vertex {
   vec4 normal;
 };
 
-layout(set = 0, binding = 0) uniform usamplerBuffer vin;  // texel 2i: position, 2i + 1: normal
+layout(set = 0, binding = 0) uniform utextureBuffer vin;  // texel 2i: position, 2i + 1: normal
 layout(std430, set = 0, binding = 1) restrict writeonly buffer Output { Vertex vout[]; };
 layout(std430, set = 0, binding = 2) restrict readonly buffer Objects { Transform objects[]; };
 

@@ -12,6 +12,7 @@ add_library(orbit_gpu STATIC
   embedded_shaders.cpp
   rotate_pass.cpp
   memory.cpp
+  memory_file.cpp
   image.cpp
   texture.cpp
   offscreen_target.cpp

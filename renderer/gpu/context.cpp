@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "base/error.hpp"
+#include "gpu/memory_file.hpp"
 #include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {
@@ -50,7 +51,8 @@ ContextOptions contextOptionsFromEnvironment(const std::string& deviceFlag) {
 }
 
 Context::Context(const ContextOptions& options)
-    : instance_(std::make_unique<Instance>(options.validation, options.instanceExtensions)),
+    : memoryFilesBefore_(driverMemoryFiles()),
+      instance_(std::make_unique<Instance>(options.validation, options.instanceExtensions)),
       info_(selectDevice(enumerateDevices(instance_->get()), options.device)),
       forceStaging_(options.forceStaging) {
   if (options.createSurface) {
@@ -100,6 +102,7 @@ Context::Context(const ContextOptions& options)
   }
   check(vkCreateDevice(info_.handle, &info, nullptr, &device_), "vkCreateDevice");
   vkGetDeviceQueue(device_, info_.computeQueueFamily, 0, &queue_);
+  memoryFiles_ = newMemoryFiles(memoryFilesBefore_, driverMemoryFiles());
 }
 
 Context::~Context() {

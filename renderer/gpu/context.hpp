@@ -61,8 +61,12 @@ class Context {
   bool forceStaging() const { return forceStaging_; }
   /// The window's surface, or VK_NULL_HANDLE offscreen.
   VkSurfaceKHR surface() const { return surface_.get(); }
+  /// The files the driver keeps this device's memory in (Mesa's lavapipe 24 and later: one;
+  /// lavapipe 22.3 and GPUs: none), which the file size limit bounds (gpu/memory_file.hpp).
+  const std::vector<int>& memoryFiles() const { return memoryFiles_; }
 
  private:
+  std::vector<int> memoryFilesBefore_;  // first: read before the instance makes the driver's screen
   std::unique_ptr<Instance> instance_;
   DeviceInfo info_;
   VkPhysicalDeviceProperties properties_{};
@@ -73,6 +77,7 @@ class Context {
   UniqueSurface surface_;             // after instance_: destroyed before it, and after the device
   VkDevice device_ = VK_NULL_HANDLE;  // destroyed in ~Context, before instance_
   VkQueue queue_ = VK_NULL_HANDLE;
+  std::vector<int> memoryFiles_;
 };
 
 }  // namespace orbit::gpu

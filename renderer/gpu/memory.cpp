@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "gpu/memory_file.hpp"
 #include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {
@@ -31,6 +32,8 @@ Allocation allocateMemory(const Context& context, const VkMemoryRequirements& re
   if (context.maxAllocationSize() > 0 && req.size > context.maxAllocationSize())
     throw GpuError(std::string(what) + " of " + size + " is larger than the device's largest allocation (" +
                    std::to_string(context.maxAllocationSize()) + " bytes)");
+
+  checkMemoryFileRoom(context.memoryFiles(), req.size, what);
 
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = req.size;

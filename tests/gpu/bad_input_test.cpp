@@ -50,6 +50,10 @@ const char* const kPrlimit = "/usr/bin/prlimit";
 // Below the size of any 64x64 PNG of the default scene (about 1.5 kB), so that the write of the
 // picture fails with EFBIG.
 constexpr int kFileSizeLimit = 512;
+// How the refusal of GPU memory under the file size limit reads (gpu/memory_file.hpp).
+const char* const kMemoryInAFile = "this driver keeps GPU memory in one file";
+const std::vector<std::string> kMemoryFileMentions = {
+    "under the file size limit (ulimit -f) of " + std::to_string(kFileSizeLimit) + " bytes"};
 // Longer than any message a person should have to read; a message that echoes a 10 MB input
 // whole would be far longer.
 constexpr std::size_t kLongestLine = 1024;
@@ -642,7 +646,11 @@ void expectRefused(const Row& row, const fs::path& dir, const ProcessResult& r, 
   EXPECT_LE(line.size(), kLongestLine) << "a message that long echoes its input: " << line.substr(0, 300) << "...";
   const auto control = [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; };
   EXPECT_FALSE(std::any_of(line.begin(), line.end(), control)) << "a control character in the message: " << line;
-  for (const std::string& m : row.mentions)
+  // Under a file size limit, a driver that keeps GPU memory in a file (lavapipe 24+) cannot
+  // have even a 64x64 frame's memory below the limit, so there the refusal comes before any
+  // write, from gpu/memory_file.hpp; lavapipe 22.3 gets as far as the PNG's write.
+  const bool memoryFirst = row.runner == Runner::FileSizeLimit && line.find(kMemoryInAFile) != std::string::npos;
+  for (const std::string& m : memoryFirst ? kMemoryFileMentions : row.mentions)
     EXPECT_NE(line.find(expand(m, dir)), std::string::npos) << "'" << expand(m, dir) << "' is not in: " << line;
 }
 
@@ -705,6 +713,8 @@ TEST_P(BadInput, IsRefused) {
   std::vector<std::string> env = orbit::testing::kOrbitEnvironment;
   env.push_back("XDG_RUNTIME_DIR=" + runtime_.path().string());
   env.push_back("DISPLAY=");  // orbit view must refuse its input before it looks for a display
+  // nobody cannot write root's shader cache, and Mesa 25 says so on stderr.
+  if (asNobody) env.push_back("MESA_SHADER_CACHE_DISABLE=true");
 
   const auto before = snapshot(dir);
   const ProcessResult r = orbit::testing::runProcess(
