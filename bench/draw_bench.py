@@ -15,6 +15,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+import bench_device
+
 HERE = Path(__file__).resolve().parent
 BUNNY = HERE.parent.parent / "shared" / "models" / "stanford-bunny.obj"
 PLAIN = re.compile(r"median ([\d.]+) ms")
@@ -49,8 +51,7 @@ def main():
         sys.exit(f"draw_bench: {args.model} is missing (../shared/models holds the bunny)")
     bin_dir = Path(args.build) / "bin"
     orbit, plain = bin_dir / "orbit", bin_dir / "orbit_plain_draw"
-    driver = next((line for line in output([orbit, "devices"]).splitlines() if "(default)" in line), "?")
-    print(f"device: {' '.join(driver.split()[1:])}")
+    print(bench_device.describe(orbit))
     size = ["--size", "1024x1024"]
     rows = {}
     for cull in ("back", "none"):

@@ -21,6 +21,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import bench_device
+
 HERE = Path(__file__).resolve().parent
 NEEDED = re.compile(r"GPU memory \(MiB\): ([\d.]+) needed of ([\d.]+) \(([^)]*)\)")
 
@@ -51,6 +53,7 @@ def main():
     args = parser.parse_args()
     if not os.access(args.orbit, os.X_OK):
         sys.exit(f"memory_bench: {args.orbit} is not an executable (build first)")
+    print(bench_device.describe(args.orbit))
     env = dict(os.environ, ORBIT_DEVICE_MEMORY_LIMIT="2G")
     with tempfile.TemporaryDirectory(prefix="orbit-memory-bench-") as tmp:
         tmp = Path(tmp)

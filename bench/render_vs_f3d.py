@@ -27,6 +27,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import bench_device
+
 HERE = Path(__file__).resolve().parent
 BUNNY = HERE.parent.parent / "shared" / "models" / "stanford-bunny.obj"
 
@@ -146,6 +148,7 @@ def compare(args, f3d, orbit, display, tmp, width, height):
     print(f"{version.splitlines()[0] if version else 'f3d'} on X display {display}; "
           f"orbit {orbit}; {width}x{height}; {args.repeat} interleaved runs each; "
           f"VK_DRIVER_FILES={os.environ.get('VK_DRIVER_FILES', '(unset)')}")
+    print(bench_device.describe(orbit))
     out_f3d, out_orbit = tmp / "f3d.png", tmp / "orbit.png"
     rows = []
     for model in models:

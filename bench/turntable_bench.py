@@ -18,6 +18,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import bench_device
+
 HERE = Path(__file__).resolve().parent
 BUNNY = HERE.parent.parent / "shared" / "models" / "stanford-bunny.obj"
 PER_FRAME = re.compile(r"draw ([\d.]+), readback ([\d.]+), PNG encoding and writing ([\d.]+).*"
@@ -70,6 +72,7 @@ def main():
     if not args.model.is_file():
         print(f"turntable_bench: {args.model} not found, nothing to measure")
         return 0
+    print(bench_device.describe(args.orbit))
     size = (1024, 1024)
     with tempfile.TemporaryDirectory(prefix="turntable_bench.") as tmp:
         tmp = Path(tmp)

@@ -18,6 +18,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+import bench_device
+
 HERE = Path(__file__).resolve().parent
 BUNNY = HERE.parent.parent / "shared" / "models" / "stanford-bunny.obj"
 RESULT = re.compile(r"(\d+) frames in ([\d.]+) s \(([\d.]+) frames/s\)")
@@ -33,6 +35,7 @@ def main():
     if not shutil.which("Xvfb"):
         print("viewer_fps: Xvfb is not installed (scripts/setup.sh installs it), nothing to measure")
         return 0
+    print(bench_device.describe(args.orbit))
     scenes = [("default scene", [], 60)]
     if BUNNY.is_file():
         scenes.append(("stanford-bunny.obj", [str(BUNNY)], 30))

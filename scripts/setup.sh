@@ -1,7 +1,22 @@
 #!/usr/bin/env bash
 # Installs what Orbit needs on Debian 12, and nothing when it is all there already (no apt call
-# at all then). Idempotent; run as root or through sudo. Sourced by run.sh and test.sh.
+# at all then). Idempotent; run as root or through sudo. Called by run.sh and test.sh.
+#
+# Newer Mesa, only when asked: ORBIT_MESA=backports also installs Mesa 25's lavapipe from
+# Debian's bookworm-backports, beside the system's Mesa 22.3 and without replacing it: the
+# package is unpacked under ORBIT_MESA_PREFIX (default /opt/orbit-mesa-backports) with an ICD
+# file of its own, lvp_icd.json, that VK_DRIVER_FILES selects per process (scripts/test.sh does
+# so under ORBIT_MESA=backports). It needs nothing newer than Debian 12's libraries. To take
+# a newer backport later, remove the folder and run this again.
 set -euo pipefail
+ORBIT_MESA=${ORBIT_MESA:-system}
+ORBIT_MESA_PREFIX=${ORBIT_MESA_PREFIX:-/opt/orbit-mesa-backports}
+if [[ $ORBIT_MESA != system && $ORBIT_MESA != backports ]]; then
+  echo "setup: ORBIT_MESA must be 'system' or 'backports', not '$ORBIT_MESA'" >&2
+  exit 2
+fi
+sudo=()
+if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
 
 ORBIT_PACKAGES=(
   build-essential cmake ninja-build pkg-config git clang libclang-rt-14-dev
@@ -21,11 +36,46 @@ done
 
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
-  sudo=()
-  if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
   export DEBIAN_FRONTEND=noninteractive
   "${sudo[@]}" apt-get update -q
   "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 else
   echo "setup: all ${#ORBIT_PACKAGES[@]} packages present"
 fi
+
+# Mesa's lavapipe from bookworm-backports, unpacked beside the system's (see the top).
+install_backports_lavapipe() {
+  local icd="$ORBIT_MESA_PREFIX/lvp_icd.json"
+  if [[ -f $icd ]]; then
+    echo "setup: backports lavapipe present ($(cat "$ORBIT_MESA_PREFIX/VERSION")): VK_DRIVER_FILES=$icd"
+    return
+  fi
+  local sources=/etc/apt/sources.list.d/orbit-bookworm-backports.sources
+  if [[ ! -f $sources ]]; then
+    # Backports are pinned below the release (priority 100): adding the suite upgrades nothing.
+    printf '%s\n' 'Types: deb' 'URIs: http://deb.debian.org/debian' 'Suites: bookworm-backports' \
+      'Components: main' 'Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg' |
+      "${sudo[@]}" tee "$sources" >/dev/null
+    "${sudo[@]}" apt-get update -q
+  fi
+  local work
+  work=$(mktemp -d)
+  # Downloaded as the calling user (apt's _apt user cannot write a private temporary folder).
+  (cd "$work" && apt-get download -q -o APT::Sandbox::User="$(id -un)" -t bookworm-backports mesa-vulkan-drivers)
+  local deb=("$work"/mesa-vulkan-drivers_*.deb)
+  local version
+  version=$(dpkg-deb -f "${deb[0]}" Version)
+  "${sudo[@]}" mkdir -p "$ORBIT_MESA_PREFIX"
+  "${sudo[@]}" dpkg-deb -x "${deb[0]}" "$ORBIT_MESA_PREFIX"
+  local lib="$ORBIT_MESA_PREFIX/usr/lib/x86_64-linux-gnu/libvulkan_lvp.so"
+  local api
+  api=$(sed -n 's/.*"api_version": *"\([^"]*\)".*/\1/p' "$ORBIT_MESA_PREFIX/usr/share/vulkan/icd.d/lvp_icd.json")
+  printf '{\n  "file_format_version": "1.0.0",\n  "ICD": {"library_path": "%s", "api_version": "%s"}\n}\n' \
+    "$lib" "$api" | "${sudo[@]}" tee "$icd.tmp" >/dev/null
+  echo "$version" | "${sudo[@]}" tee "$ORBIT_MESA_PREFIX/VERSION" >/dev/null
+  "${sudo[@]}" mv "$icd.tmp" "$icd"
+  rm -rf "$work"
+  echo "setup: backports lavapipe $version installed: VK_DRIVER_FILES=$icd"
+}
+
+if [[ $ORBIT_MESA == backports ]]; then install_backports_lavapipe; fi
