@@ -61,6 +61,20 @@ ViewerSettings viewerSettings(const scene::Scene& scene, const SceneSetup& setup
 
 /// The full-quality renderer (screenshots and settled frames, with the scene's edge filter), and
 /// with MSAA a one-sample one for the frames drawn while the view moves (frame_quality.hpp).
+/// Waits, when destroyed, for the presenter's frames in flight (gpu/presenter.hpp).
+struct FramesInFlightDrained {
+  const gpu::Presenter& presenter;
+  explicit FramesInFlightDrained(const gpu::Presenter& p) : presenter(p) {}
+  FramesInFlightDrained(const FramesInFlightDrained&) = delete;
+  FramesInFlightDrained& operator=(const FramesInFlightDrained&) = delete;
+  ~FramesInFlightDrained() {
+    try {
+      presenter.waitIdle();
+    } catch (const std::exception&) {  // a lost device: nothing is running any more
+    }
+  }
+};
+
 struct ViewRenderers {
   std::unique_ptr<gpu::OffscreenRenderer> full, moving;
 };
@@ -151,6 +165,9 @@ void runView(const ViewArgs& args) {
   ViewRenderers renderers = makeViewRenderers(context, setup, scene, presenter.extent());
   auto overlay = std::make_unique<Overlay>(window, context, presenter);
   VkRenderPass overlayPass = presenter.overlayPass();
+  // Declared after what the frames in flight read (the renderers' pictures, the overlay's
+  // buffers), so destroyed before them: however the loop ends, they finish first.
+  const FramesInFlightDrained drained{presenter};
 
   const double fovY = math::radians(scene.camera.fovDeg);
   const auto aspectOf = [](VkExtent2D e) { return double(e.width) / double(e.height); };

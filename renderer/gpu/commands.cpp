@@ -29,7 +29,15 @@ CommandRunner::CommandRunner(const Context& context) : context_(&context) {
   fence_ = UniqueFence(device, fence);
 }
 
+CommandRunner::~CommandRunner() {
+  if (pending_) {  // never free a command buffer the device may still run
+    VkFence fence = fence_.get();
+    vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, std::numeric_limits<std::uint64_t>::max());
+  }
+}
+
 void CommandRunner::record(const std::function<void(VkCommandBuffer)>& record) {
+  wait();
   check(vkResetCommandBuffer(command_, 0), "vkResetCommandBuffer");
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   check(vkBeginCommandBuffer(command_, &begin), "vkBeginCommandBuffer");
@@ -37,7 +45,8 @@ void CommandRunner::record(const std::function<void(VkCommandBuffer)>& record) {
   check(vkEndCommandBuffer(command_), "vkEndCommandBuffer");
 }
 
-void CommandRunner::submitAndWait(const SubmitSemaphores& semaphores) {
+void CommandRunner::submit(const SubmitSemaphores& semaphores) {
+  wait();
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &command_;
@@ -52,6 +61,13 @@ void CommandRunner::submitAndWait(const SubmitSemaphores& semaphores) {
   }
   VkFence fence = fence_.get();
   check(vkQueueSubmit(context_->queue(), 1, &submit, fence), "vkQueueSubmit");
+  pending_ = true;
+}
+
+void CommandRunner::wait() {
+  if (!pending_) return;
+  VkFence fence = fence_.get();
+  pending_ = false;  // a lost device is not waited for again
   check(vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, std::numeric_limits<std::uint64_t>::max()),
         "vkWaitForFences");
   check(vkResetFences(context_->device(), 1, &fence), "vkResetFences");

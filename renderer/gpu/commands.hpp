@@ -31,16 +31,30 @@ class CommandRunner {
     submitAndWait();
   }
 
-  /// Records the command buffer (replacing what it held) without submitting it.
+  ~CommandRunner();
+  CommandRunner(const CommandRunner&) = delete;
+  CommandRunner& operator=(const CommandRunner&) = delete;
+
+  /// Records the command buffer (replacing what it held) without submitting it; waits first
+  /// for its last submission, if that is still running.
   void record(const std::function<void(VkCommandBuffer)>& record);
   /// Submits what was recorded last and waits for it; may be called again to rerun it.
-  void submitAndWait(const SubmitSemaphores& semaphores = {});
+  void submitAndWait(const SubmitSemaphores& semaphores = {}) {
+    submit(semaphores);
+    wait();
+  }
+  /// Submits what was recorded last without waiting (a frame in flight): wait(), record() or
+  /// the destructor waits for it.
+  void submit(const SubmitSemaphores& semaphores = {});
+  /// Waits for the last submission, if one is still pending.
+  void wait();
 
  private:
   const Context* context_;
   UniqueCommandPool pool_;  // frees command_ with it
   UniqueFence fence_;
   VkCommandBuffer command_ = VK_NULL_HANDLE;
+  bool pending_ = false;  // submitted, fence not yet waited for
 };
 
 /// Two GPU timestamps around recorded work; elapsed time in nanoseconds after it has run.

@@ -53,13 +53,17 @@ UniqueSemaphore makeSemaphore(VkDevice device) {
 
 }  // namespace
 
-Presenter::Presenter(const Context& context, VkExtent2D size)
-    : context_(&context), acquired_(makeSemaphore(context.device())), runner_(context) {
+Presenter::Slot::Slot(const Context& context) : runner(context), acquired(makeSemaphore(context.device())) {}
+
+Presenter::Presenter(const Context& context, VkExtent2D size) : context_(&context) {
+  for (std::size_t i = 0; i < kFramesInFlight; ++i) slots_.push_back(std::make_unique<Slot>(context));
   swapchain_ = std::make_unique<Swapchain>(context, size);
   createTargets();
 }
 
 Presenter::~Presenter() { vkDeviceWaitIdle(context_->device()); }
+
+void Presenter::waitIdle() const { check(vkDeviceWaitIdle(context_->device()), "vkDeviceWaitIdle"); }
 
 void Presenter::createTargets() {
   const VkDevice device = context_->device();
@@ -97,47 +101,18 @@ bool Presenter::resize(VkExtent2D size) {
 
 bool Presenter::present(VkImage source, VkExtent2D sourceExtent, const std::function<void(VkCommandBuffer)>& overlay) {
   const VkDevice device = context_->device();
+  Slot& slot = *slots_[next_];
+  slot.runner.wait();  // the frame of kFramesInFlight presents ago: its semaphore and buffers are free
   std::uint32_t index = 0;
   const VkResult acquired = vkAcquireNextImageKHR(device, swapchain_->get(), std::numeric_limits<std::uint64_t>::max(),
-                                                  acquired_.get(), VK_NULL_HANDLE, &index);
+                                                  slot.acquired.get(), VK_NULL_HANDLE, &index);
   if (acquired == VK_ERROR_OUT_OF_DATE_KHR) return false;
   if (acquired != VK_SUBOPTIMAL_KHR) check(acquired, "vkAcquireNextImageKHR");
 
-  const VkImage target = swapchain_->image(index);
-  const VkExtent2D extent = swapchain_->extent();
-  runner_.record([&](VkCommandBuffer cmd) {
-    // The source was written by the renderer's earlier submission; make its writes visible here.
-    transitionImage(cmd, source, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                    VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                    VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                    VK_ACCESS_TRANSFER_READ_BIT);
-    transitionImage(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
-                    VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
-    VkImageBlit blit{};
-    blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    blit.srcOffsets[1] = {static_cast<std::int32_t>(sourceExtent.width), static_cast<std::int32_t>(sourceExtent.height),
-                          1};
-    blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    blit.dstOffsets[1] = {static_cast<std::int32_t>(extent.width), static_cast<std::int32_t>(extent.height), 1};
-    const bool sameSize = sourceExtent.width == extent.width && sourceExtent.height == extent.height;
-    vkCmdBlitImage(cmd, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                   &blit, sameSize ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
-    transitionImage(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                    VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-                    VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
-    VkRenderPassBeginInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    pass.renderPass = overlayPass_.get();
-    pass.framebuffer = framebuffers_[index].get();
-    pass.renderArea = {{0, 0}, extent};
-    vkCmdBeginRenderPass(cmd, &pass, VK_SUBPASS_CONTENTS_INLINE);
-    if (overlay) overlay(cmd);
-    vkCmdEndRenderPass(cmd);
-  });
+  slot.runner.record([&](VkCommandBuffer cmd) { recordFrame(cmd, source, sourceExtent, index, overlay); });
   const VkSemaphore rendered = rendered_[index].get();
-  runner_.submitAndWait({acquired_.get(), VK_PIPELINE_STAGE_TRANSFER_BIT, rendered});
+  slot.runner.submit({slot.acquired.get(), VK_PIPELINE_STAGE_TRANSFER_BIT, rendered});
+  next_ = (next_ + 1) % kFramesInFlight;
 
   VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
   present.waitSemaphoreCount = 1;
@@ -151,6 +126,41 @@ bool Presenter::present(VkImage source, VkExtent2D sourceExtent, const std::func
     return false;
   check(presented, "vkQueuePresentKHR");
   return true;
+}
+
+void Presenter::recordFrame(VkCommandBuffer cmd, VkImage source, VkExtent2D sourceExtent, std::uint32_t index,
+                            const std::function<void(VkCommandBuffer)>& overlay) {
+  const VkImage target = swapchain_->image(index);
+  const VkExtent2D extent = swapchain_->extent();
+  // The source was written by the renderer's earlier submission; make its writes visible here.
+  transitionImage(cmd, source, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                  VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_ACCESS_TRANSFER_READ_BIT);
+  transitionImage(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+  VkImageBlit blit{};
+  blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  blit.srcOffsets[1] = {static_cast<std::int32_t>(sourceExtent.width), static_cast<std::int32_t>(sourceExtent.height),
+                        1};
+  blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  blit.dstOffsets[1] = {static_cast<std::int32_t>(extent.width), static_cast<std::int32_t>(extent.height), 1};
+  const bool sameSize = sourceExtent.width == extent.width && sourceExtent.height == extent.height;
+  vkCmdBlitImage(cmd, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                 &blit, sameSize ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
+  transitionImage(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
+  VkRenderPassBeginInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  pass.renderPass = overlayPass_.get();
+  pass.framebuffer = framebuffers_[index].get();
+  pass.renderArea = {{0, 0}, extent};
+  vkCmdBeginRenderPass(cmd, &pass, VK_SUBPASS_CONTENTS_INLINE);
+  if (overlay) overlay(cmd);
+  vkCmdEndRenderPass(cmd);
 }
 
 }  // namespace orbit::gpu

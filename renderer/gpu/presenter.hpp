@@ -1,10 +1,16 @@
 #pragma once
 // Shows finished pictures in the window. Each frame: acquire a swapchain image, blit the
 // renderer's resolved colour image into it (scaling if the sizes differ), run an overlay (the
-// viewer's readout) in a render pass on top, and present. One frame in flight: the CPU waits
-// for each frame before building the next, which on lavapipe costs nothing (the CPU is the GPU)
-// and keeps the delay from input to the presented frame at one frame.
+// viewer's readout) in a render pass on top, and present. Two frames in flight: present()
+// submits its frame without waiting for it, so that the blit, the overlay and the window
+// system's copy of frame N run while the CPU handles input and draws frame N + 1; each of the
+// two slots (command buffer, fence, acquire semaphore) is waited for only when it comes round
+// again. The renderer's next draw is ordered after the blit that reads its picture by its
+// render pass's external dependency (offscreen_target.cpp), and the overlay's buffers rotate
+// over at least two frames (overlay.cpp). Whoever destroys what a frame in flight uses (the
+// renderers, the overlay) calls waitIdle() first.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -44,7 +50,20 @@ class Presenter {
   /// swapchain no longer matches the window (out of date or suboptimal): the caller resizes.
   bool present(VkImage source, VkExtent2D sourceExtent, const std::function<void(VkCommandBuffer)>& overlay);
 
+  /// Waits until the frames in flight have completed.
+  void waitIdle() const;
+
+  static constexpr std::size_t kFramesInFlight = 2;
+
  private:
+  struct Slot {
+    explicit Slot(const Context& context);
+    CommandRunner runner;
+    UniqueSemaphore acquired;  // signalled by the acquire, waited for by this slot's blit
+  };
+  void recordFrame(VkCommandBuffer cmd, VkImage source, VkExtent2D sourceExtent, std::uint32_t index,
+                   const std::function<void(VkCommandBuffer)>& overlay);
+
   void createTargets();
 
   const Context* context_;
@@ -54,8 +73,8 @@ class Presenter {
   VkFormat overlayFormat_ = VK_FORMAT_UNDEFINED;
   std::vector<UniqueFramebuffer> framebuffers_;
   std::vector<UniqueSemaphore> rendered_;  // one per swapchain image: present waits on it
-  UniqueSemaphore acquired_;
-  CommandRunner runner_;
+  std::vector<std::unique_ptr<Slot>> slots_;  // kFramesInFlight of them
+  std::size_t next_ = 0;                      // the slot the next present() uses
 };
 
 }  // namespace orbit::gpu
