@@ -2,8 +2,9 @@
 """Whole-process wall time of `orbit render MODEL --size WxH -o OUT.png` against F3D rendering the
 same OBJ to a PNG of the same size, measured interleaved in one run on one machine. Prints, per
 model, the median and minimum of each and the ratio of the medians, orbit/f3d, against the
-targets: at most 0.2 for the Stanford bunny and 0.3 for a 1M-triangle mesh (PASS/MISS; the exit
-status does not depend on them). Ends with one `orbit render --timings` run per model.
+targets (PASS/MISS; the exit status does not depend on them): for the Stanford bunny at most 0.3
+at default settings and 0.2 with `--samples 1` (issue 13; orbit runs both ways, interleaved with
+F3D), for a 1M-triangle mesh at most 0.3. Ends with one `orbit render --timings` run per model.
 
 Default models: ../shared/models/stanford-bunny.obj (next to the repository, when present) and a
 1M-triangle torus knot that bench/make_dense_mesh.py writes into a temporary folder.
@@ -38,10 +39,10 @@ def fail(message, code=1):
     sys.exit(code)
 
 
-def target_for(model, triangles):
+def target_for(model, triangles, one_sample):
     if "bunny" in model.name:
-        return 0.2
-    return 0.3 if triangles >= 500_000 else None
+        return 0.2 if one_sample else 0.3
+    return 0.3 if triangles >= 500_000 and not one_sample else None
 
 
 def count_faces(model):
@@ -157,27 +158,30 @@ def compare(args, f3d, orbit, display, tmp, width, height):
         orbit_cmd = [str(orbit), "render", str(model), "--size", f"{width}x{height}",
                      "-o", str(out_orbit)]
         print(f"  {shlex.join(f3d_cmd)}\n  {shlex.join(orbit_cmd)}")
-        jobs = {"f3d": (f3d_cmd, f3d_env, out_f3d), "orbit": (orbit_cmd, orbit_env, out_orbit)}
-        times = {"f3d": [], "orbit": []}
-        for name in ("orbit", "f3d"):        # untimed warm-up: page cache, shader caches
+        jobs = {"f3d": (f3d_cmd, f3d_env, out_f3d), "orbit": (orbit_cmd, orbit_env, out_orbit),
+                "orbit1": (orbit_cmd + ["--samples", "1"], orbit_env, out_orbit)}
+        times = {name: [] for name in jobs}
+        for name in jobs:                    # untimed warm-up: page cache, shader caches
             run(*jobs[name], name)
         for i in range(args.repeat):         # interleaved, and who goes first alternates
-            for name in (("f3d", "orbit") if i % 2 == 0 else ("orbit", "f3d")):
+            for name in (("f3d", "orbit", "orbit1") if i % 2 == 0 else ("orbit1", "orbit", "f3d")):
                 times[name].append(run(*jobs[name], name))
         triangles = count_faces(model)
-        rows.append((model, triangles, times, target_for(model, triangles), orbit_cmd))
+        rows.append((model, triangles, times, orbit_cmd))
 
-    print(f"\n{'model':<24} {'faces':>9}  {'f3d median (min)':>18}  {'orbit median (min)':>18}"
+    print(f"\n{'model':<24} {'faces':>9}  {'orbit':>10}  {'f3d median (min)':>18}  {'orbit median (min)':>18}"
           f"  {'orbit/f3d':>9}  target")
-    for model, triangles, times, target, _ in rows:
+    for model, triangles, times, _ in rows:
         med = {k: statistics.median(v) for k, v in times.items()}
-        ratio = med["orbit"] / med["f3d"]
-        verdict = f"<= {target:.1f} {'PASS' if ratio <= target else 'MISS'}" if target else "-"
-        cells = [f"{med[k]:.3f} s ({min(times[k]):.3f} s)" for k in ("f3d", "orbit")]
-        print(f"{model.name:<24} {triangles:>9,}  {cells[0]:>18}  {cells[1]:>18}"
-              f"  {ratio:>9.3f}  {verdict}")
+        for name, label in (("orbit", "default"), ("orbit1", "--samples 1")):
+            ratio = med[name] / med["f3d"]
+            target = target_for(model, triangles, name == "orbit1")
+            verdict = f"<= {target:.1f} {'PASS' if ratio <= target else 'MISS'}" if target else "-"
+            cells = [f"{med[k]:.3f} s ({min(times[k]):.3f} s)" for k in ("f3d", name)]
+            print(f"{model.name:<24} {triangles:>9,}  {label:>10}  {cells[0]:>18}  {cells[1]:>18}"
+                  f"  {ratio:>9.3f}  {verdict}")
 
-    for model, _, _, _, orbit_cmd in rows:
+    for model, _, _, orbit_cmd in rows:
         cmd = orbit_cmd + ["--timings"]
         print(f"\n$ {shlex.join(cmd)}")
         out_orbit.unlink(missing_ok=True)

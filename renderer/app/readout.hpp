@@ -20,7 +20,7 @@ struct ReadoutState {
   bool turntable = false;
   bool playing = false;
   double frameMs = 0.0;
-  std::string quality;  ///< how the frame was drawn, e.g. "4 samples", "1 sample while moving"
+  std::string quality;  ///< how the frame was drawn, e.g. "4 samples", "1 sample at 75 % size while moving"
 };
 
 /// True when the middle Euler angle of `orientation` in `sequence` is within `marginDeg` of

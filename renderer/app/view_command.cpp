@@ -59,8 +59,6 @@ ViewerSettings viewerSettings(const scene::Scene& scene, const SceneSetup& setup
   return settings;
 }
 
-/// The full-quality renderer (screenshots and settled frames, with the scene's edge filter), and
-/// with MSAA a one-sample one for the frames drawn while the view moves (frame_quality.hpp).
 /// Waits, when destroyed, for the presenter's frames in flight (gpu/presenter.hpp).
 struct FramesInFlightDrained {
   const gpu::Presenter& presenter;
@@ -75,21 +73,39 @@ struct FramesInFlightDrained {
   }
 };
 
+// While the view moves, frames are drawn with one sample at this fraction of the window's width
+// and height (56 % of its pixels), and the presenter's blit scales them up with linear
+// filtering: the bunny at 1280x720 drew in 26 ms at full size on lavapipe, too slow for 30
+// frames/s once presenting is added (bench/viewer_fps.py). The settled frame is full size.
+constexpr double kMovingScale = 0.75;
+
+/// The full-quality renderer (screenshots and settled frames, with the scene's edge filter), and
+/// a one-sample one at kMovingScale of the size for the frames drawn while the view moves
+/// (frame_quality.hpp).
 struct ViewRenderers {
   std::unique_ptr<gpu::OffscreenRenderer> full, moving;
 };
 
+VkExtent2D movingExtent(VkExtent2D full) {
+  const auto scaled = [](std::uint32_t n) { return std::max(1u, static_cast<std::uint32_t>(n * kMovingScale)); };
+  return {scaled(full.width), scaled(full.height)};
+}
+
 ViewRenderers makeViewRenderers(const gpu::Context& context, const SceneSetup& setup, const scene::Scene& scene,
                                 VkExtent2D extent) {
-  const auto make = [&](std::uint32_t samples) {
-    auto renderer =
-        std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, extent.width, extent.height, samples);
+  const auto make = [&](VkExtent2D size, std::uint32_t samples) {
+    auto renderer = std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, size.width, size.height, samples);
     renderer->preparePipelines(frameLightCount(scene));
     return renderer;
   };
-  ViewRenderers r{make(scene.render.samples), scene.render.samples > 1 ? make(1) : nullptr};
+  ViewRenderers r{make(extent, scene.render.samples), make(movingExtent(extent), 1)};
   r.full->setEdgeFilter(scene.render.edgeFilter);
   return r;
+}
+
+/// How the readout and --timings name a frame drawn while moving: "1 sample at 75 % size".
+std::string movingQuality() {
+  return "1 sample at " + std::to_string(static_cast<int>(kMovingScale * 100.0 + 0.5)) + " % size while moving";
 }
 
 ReadoutState readoutState(const ViewerInput& input, double frameMs, const std::string& quality) {
@@ -111,8 +127,8 @@ struct ViewTimings {
   std::string lastQuality;
 
   void print(double seconds) const {
-    std::fprintf(stderr, "orbit: %zu frames in %.2f s (%.1f frames/s), %zu of them cheap (1 sample) while moving\n",
-                 frames, seconds, seconds > 0.0 ? double(frames) / seconds : 0.0, cheapFrames);
+    std::fprintf(stderr, "orbit: %zu frames in %.2f s (%.1f frames/s), %zu of them cheap (%s)\n", frames, seconds,
+                 seconds > 0.0 ? double(frames) / seconds : 0.0, cheapFrames, movingQuality().c_str());
     std::fprintf(stderr,
                  "orbit: per frame, medians (ms): pose and draw %.1f, blit, readout and present %.1f; last frame "
                  "drawn with %s\n",
@@ -242,7 +258,7 @@ void runView(const ViewArgs& args) {
     const auto drawStart = Clock::now();
     drawing.draw(frame());
     const auto drawEnd = Clock::now();
-    timings.lastQuality = kind == FrameDraw::Cheap ? "1 sample while moving" : fullQuality;
+    timings.lastQuality = kind == FrameDraw::Cheap ? movingQuality() : fullQuality;
     overlay->build(input.readoutVisible() ? readoutLines(readoutState(input, frameMs, timings.lastQuality))
                                           : std::vector<std::string>{});
     const auto presentStart = Clock::now();
