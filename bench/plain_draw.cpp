@@ -17,8 +17,8 @@
 #include <glm/mat4x4.hpp>
 #include <vulkan/vulkan.h>
 
-#include "app/frame_setup.hpp"
-#include "app/scene_loading.hpp"
+#include "render/frame_setup.hpp"
+#include "render/scene_loading.hpp"
 #include "gpu/buffer.hpp"
 #include "gpu/commands.hpp"
 #include "gpu/context.hpp"
@@ -70,16 +70,16 @@ struct PlainMesh {
 };
 
 PlainMesh loadFramed(const Options& o) {
-  const scene::Scene scene = app::loadScene(o.model);
+  const scene::Scene scene = render::loadScene(o.model);
   // In the triangle order Orbit draws sequences with (vertex-cache order): the same work.
-  const app::LoadedMeshes loaded = app::loadMeshes(scene, app::MeshUse::ManyFrames);
+  const render::LoadedMeshes loaded = render::loadMeshes(scene, render::MeshUse::ManyFrames);
   const scene::Mesh& mesh = loaded.meshes.at(scene.meshes.front().source);
   PlainMesh plain;
   for (std::size_t i = 0; i < mesh.positions.size(); ++i)
     for (const glm::vec3& v : {mesh.positions[i], mesh.normals[i]}) plain.vertices.insert(plain.vertices.end(), {v.x, v.y, v.z});
   plain.indices = mesh.indices;
   const double aspect = double(o.width) / double(o.height);
-  plain.viewProjection = glm::mat4(app::resolveCamera(scene.camera, app::sceneExtent(scene, loaded.meshes, 0.0), aspect).viewProjection);
+  plain.viewProjection = glm::mat4(render::resolveCamera(scene.camera, render::sceneExtent(scene, loaded.meshes, 0.0), aspect).viewProjection);
   return plain;
 }
 

@@ -26,7 +26,7 @@ set(fuzz_max_len_obj -max_len=65536)  # OBJ parsing is slower per byte
 
 if(ORBIT_SANITIZE AND ORBIT_HAVE_LIBFUZZER)
   # Coverage feedback from the code the targets reach (libFuzzer's main is linked below).
-  foreach(library orbit_math orbit_camera orbit_scene orbit_app)
+  foreach(library orbit_math orbit_camera orbit_scene orbit_render orbit_viewer)
     target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
 endif()
@@ -35,7 +35,13 @@ foreach(name IN LISTS fuzz_targets)
   set(target fuzz_${name})
   add_executable(${target} ${name}_fuzz.cpp)
   target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(${target} PRIVATE orbit_app orbit_warnings)
+  # Each fuzzer links the room of the code it feeds: view scripts are the viewer's.
+  if(name STREQUAL "view_script")
+    target_link_libraries(${target} PRIVATE orbit_viewer orbit_warnings)
+  else()
+    target_link_libraries(${target} PRIVATE orbit_render orbit_warnings)
+    orbit_layer(${target} ALLOWED "render and below" FORBID_LINKS ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)
+  endif()
   orbit_link_sanitizer_support(${target})
   set(seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
   set(inputs "${seeds}")

@@ -1,6 +1,6 @@
 // Fuzz target: the OBJ path, from text to a framed camera: tinyobjloader, triangulation, the
 // vertex dedupe, smooth normals, the closed-mesh test, validation (scene/obj_loader.hpp), then
-// the scene's extent and the "auto" camera that frames it (app/frame_setup.hpp). Any text either
+// the scene's extent and the "auto" camera that frames it (render/frame_setup.hpp). Any text either
 // is refused with an InputError or gives a valid mesh and a finite camera.
 
 #include <cstddef>
@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-#include "app/frame_setup.hpp"
+#include "render/frame_setup.hpp"
 #include "base/error.hpp"
 #include "fuzz_checks.hpp"
 #include "grow_mutator.hpp"
@@ -49,9 +49,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     scene.meshes = {orbit::scene::MeshInstance{}};
     scene.meshes.front().source = "fuzz.obj";
     const std::map<std::string, orbit::scene::Mesh> meshes{{"fuzz.obj", loaded.mesh}};
-    const orbit::app::SceneExtent extent = orbit::app::sceneExtent(scene, meshes, 0.0);
+    const orbit::render::SceneExtent extent = orbit::render::sceneExtent(scene, meshes, 0.0);
     require(finite(extent.center) && std::isfinite(extent.radius) && extent.radius >= 0.0, "a non-finite extent");
-    const orbit::app::CameraView view = orbit::app::resolveCamera(scene.camera, extent, 4.0 / 3.0);
+    const orbit::render::CameraView view = orbit::render::resolveCamera(scene.camera, extent, 4.0 / 3.0);
     requireUnit(view.pose.orientation, "a non-unit camera orientation");
     require(finite(view.pose.position), "a non-finite camera position");
     require(view.depth.near > 0.0 && view.depth.far > view.depth.near && std::isfinite(view.depth.far),

@@ -1,22 +1,22 @@
-// Fuzz target: the rotation SPEC of the command line (app/rotation_spec.hpp). Any text either is
+// Fuzz target: the rotation SPEC of the command line (render/rotation_spec.hpp). Any text either is
 // refused with an InputError or names a unit quaternion.
 
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
-#include "app/rotation_spec.hpp"
+#include "render/rotation_spec.hpp"
 #include "base/error.hpp"
 #include "fuzz_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    orbit::fuzz::requireUnit(orbit::app::parseRotationSpec(text), "parseRotationSpec returned a non-unit quaternion");
+    orbit::fuzz::requireUnit(orbit::render::parseRotationSpec(text), "parseRotationSpec returned a non-unit quaternion");
   } catch (const orbit::InputError&) {
   }
   try {
-    const double value = orbit::app::parseNumber(text, "the number");
+    const double value = orbit::render::parseNumber(text, "the number");
     orbit::fuzz::require(std::isfinite(value), "parseNumber returned a non-finite number");
   } catch (const orbit::InputError&) {
   }

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string_view>
 
-#include "app/sequence_plan.hpp"
+#include "render/sequence_plan.hpp"
 #include "base/error.hpp"
 #include "fuzz_checks.hpp"
 #include "grow_mutator.hpp"
@@ -46,7 +46,7 @@ void checkScene(const orbit::scene::Scene& scene) {
 }
 
 void checkFlythrough(const orbit::scene::Scene& scene) {
-  const orbit::camera::FlythroughPath path = orbit::app::scenePath(scene, std::nullopt);
+  const orbit::camera::FlythroughPath path = orbit::render::scenePath(scene, std::nullopt);
   const double t0 = path.startTime(), t1 = path.endTime();
   require(t1 > t0, "a fly-through that does not move forward in time");
   constexpr int kSamples = 16;

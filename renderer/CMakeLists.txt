@@ -1,4 +1,5 @@
-# One library target per folder; dependencies point one way: base <- math <- camera <- scene <- gpu <- app.
+# One library target per folder; dependencies point one way:
+#   base <- math <- camera <- scene <- gpu <- render <- viewer <- cli (the `orbit` executable).
 # base (errors, the output writer, signals) is below everything and needs nothing of ours.
 # image (PNG and comparison) depends on base only; gpu reads back into it.
 add_subdirectory(base)
@@ -7,4 +8,6 @@ add_subdirectory(camera)
 add_subdirectory(scene)
 add_subdirectory(image)
 add_subdirectory(gpu)
-add_subdirectory(app)
+add_subdirectory(render)
+add_subdirectory(viewer)
+add_subdirectory(cli)

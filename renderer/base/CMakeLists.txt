@@ -8,6 +8,7 @@ add_library(orbit_base STATIC
 add_library(orbit::base ALIAS orbit_base)
 target_include_directories(orbit_base PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_base PRIVATE orbit_warnings)
-orbit_forbid_includes(orbit_base
-  "(vulkan/|GLFW/|imgui|glm/|nlohmann/|CLI/|png\\.h|stb|tiny_obj|math/|camera/|scene/|image/|gpu/|app/)"
-  "the standard library, POSIX and base/ only")
+orbit_layer(orbit_base ALLOWED "the standard library, POSIX and base/ only"
+            FORBID_INCLUDES
+  "(vulkan/|GLFW/|imgui|glm/|nlohmann/|CLI/|png\\.h|stb|tiny_obj|math/|camera/|scene/|image/|gpu/|render/|viewer/|cli/)"
+            FORBID_LINKS orbit_math orbit_scene orbit_image orbit_gpu Vulkan::Vulkan ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

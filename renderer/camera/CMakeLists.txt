@@ -10,4 +10,6 @@ add_library(orbit_camera STATIC
 add_library(orbit::camera ALIAS orbit_camera)
 target_include_directories(orbit_camera PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_camera PUBLIC orbit::math PRIVATE nlohmann_json::nlohmann_json orbit_warnings)
-orbit_forbid_gpu_includes(orbit_camera)
+orbit_layer(orbit_camera ALLOWED "no Vulkan, GLFW, ImGui or CLI11"
+            FORBID_INCLUDES "${ORBIT_NO_GPU_INCLUDES}"
+            FORBID_LINKS Vulkan::Vulkan ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

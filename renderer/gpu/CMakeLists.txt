@@ -1,6 +1,6 @@
 # orbit_gpu: Vulkan (C API behind small RAII owners): context, buffers, commands, compute
 # pipelines, the rotation pass, offscreen images and the raster pass, and for the viewer the
-# swapchain and presenter (on a surface that app/ creates: no window system here).
+# swapchain and presenter (on a surface that viewer/ creates: no window system here).
 add_library(orbit_gpu STATIC
   vulkan_error.cpp
   instance.cpp
@@ -28,3 +28,6 @@ target_include_directories(orbit_gpu PUBLIC "${PROJECT_SOURCE_DIR}/renderer" PRI
 target_link_libraries(orbit_gpu PUBLIC orbit::math orbit::scene orbit::image Vulkan::Vulkan PRIVATE orbit_warnings)
 # Vulkan structs are written {sType} with the rest zero-initialized, the API's idiom.
 target_compile_options(orbit_gpu PRIVATE -Wno-missing-field-initializers)
+orbit_layer(orbit_gpu ALLOWED "Vulkan, but no window system, ImGui or CLI11 (the viewer makes the surface)"
+            FORBID_INCLUDES "${ORBIT_NO_WINDOW_OR_CLI_INCLUDES}"
+            FORBID_LINKS ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

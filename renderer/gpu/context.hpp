@@ -1,6 +1,6 @@
 #pragma once
 // The GPU context: instance, the chosen physical device, a logical device and its queue, and
-// for the viewer the window's surface (the window system itself stays in app/). Members are declared in destruction order's reverse: the device
+// for the viewer the window's surface (the window system itself stays in viewer/). Members are declared in destruction order's reverse: the device
 // goes before the instance.
 
 #include <functional>

@@ -10,6 +10,7 @@
 
 #include "base/error.hpp"
 #include "base/interrupt.hpp"
+#include "base/stopwatch.hpp"
 #include "gpu/vulkan_error.hpp"
 #include "image/alpha.hpp"
 
@@ -17,10 +18,6 @@ namespace orbit::gpu {
 namespace {
 
 constexpr std::uint8_t kWhite[4] = {255, 255, 255, 255};
-
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 UniqueDescriptorPool makePool(const Context& context, std::uint32_t sets) {
   const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets},
@@ -157,14 +154,14 @@ image::Image OffscreenRenderer::render(const FrameParams& frame, FrameTimings* t
   });
   image::Image picture = target_.readback();
   if (frame.clear.a < 1.0f) image::unpremultiplyAlpha(picture);
-  if (timings) timings->readbackMs = millisecondsSince(start);
+  if (timings) timings->readbackMs = base::millisecondsSince(start);
   return picture;
 }
 
 void OffscreenRenderer::draw(const FrameParams& frame, FrameTimings* timings) {
   auto start = std::chrono::steady_clock::now();
   pose(frame.transforms);
-  if (timings) timings->poseMs = millisecondsSince(start);
+  if (timings) timings->poseMs = base::millisecondsSince(start);
 
   start = std::chrono::steady_clock::now();
   writeFrameUniforms(frame);
@@ -177,7 +174,7 @@ void OffscreenRenderer::draw(const FrameParams& frame, FrameTimings* timings) {
                                                  : target_.nextPartPass();
     runner_.run([&](VkCommandBuffer cmd) { recordPart(cmd, pass, parts_[p], frame); });
   }
-  if (timings) timings->drawMs = millisecondsSince(start);
+  if (timings) timings->drawMs = base::millisecondsSince(start);
 }
 
 void OffscreenRenderer::setEdgeFilter(bool on) {

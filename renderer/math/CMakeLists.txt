@@ -16,4 +16,6 @@ set_source_files_properties(vertex_transform.cpp PROPERTIES COMPILE_OPTIONS "-O3
 # No GLM_FORCE_CTOR_INIT: it makes GLM's copies user-provided, so vertex structs stop being
 # trivially copyable and matrix copies in hot loops go through the stack (measured 2.8x slower
 # compositions). Every value here is initialized explicitly instead.
-orbit_forbid_gpu_includes(orbit_math)
+orbit_layer(orbit_math ALLOWED "no Vulkan, GLFW, ImGui or CLI11"
+            FORBID_INCLUDES "${ORBIT_NO_GPU_INCLUDES}"
+            FORBID_LINKS Vulkan::Vulkan ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

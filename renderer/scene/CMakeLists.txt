@@ -27,4 +27,6 @@ if(ORBIT_SANITIZE)
 else()
   target_link_libraries(orbit_scene PRIVATE tinyobjloader::tinyobjloader)
 endif()
-orbit_forbid_gpu_includes(orbit_scene)
+orbit_layer(orbit_scene ALLOWED "no Vulkan, GLFW, ImGui or CLI11"
+            FORBID_INCLUDES "${ORBIT_NO_GPU_INCLUDES}"
+            FORBID_LINKS Vulkan::Vulkan ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

@@ -88,7 +88,7 @@ struct Flythrough {
 struct Scene {
   std::vector<MeshInstance> meshes;  ///< at least one
   CameraSettings camera;
-  /// Empty means a headlight, which the renderer adds (app/frame_setup.cpp).
+  /// Empty means a headlight, which the renderer adds (render/frame_setup.cpp).
   std::vector<Light> lights;
   glm::vec4 background{0.1f, 0.1f, 0.12f, 1.0f};  ///< sRGB colour, alpha 0..1
   RenderSettings render;

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "app/frame_setup.hpp"
-#include "app/scene_loading.hpp"
+#include "render/frame_setup.hpp"
+#include "render/scene_loading.hpp"
 #include "gpu/context.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "image/image.hpp"
@@ -20,8 +20,8 @@ inline image::Image renderScene(const gpu::Context& context, const scene::Scene&
                                 gpu::Posing posing = gpu::Posing::Gpu, bool textures = true, double time = 0.0,
                                 std::uint64_t trianglesPerSubmission = gpu::kTrianglesPerSubmission,
                                 std::size_t* submissions = nullptr) {
-  const app::LoadedMeshes loaded = app::loadMeshes(scene);
-  std::vector<gpu::GeometryObject> objects = app::geometryObjects(scene, loaded);
+  const render::LoadedMeshes loaded = render::loadMeshes(scene);
+  std::vector<gpu::GeometryObject> objects = render::geometryObjects(scene, loaded);
   if (!textures)
     for (gpu::GeometryObject& o : objects) o.textures.clear();
   const gpu::SceneGeometry geometry(context, objects);
@@ -30,8 +30,8 @@ inline image::Image renderScene(const gpu::Context& context, const scene::Scene&
   if (submissions) *submissions = renderer.submissionsPerFrame();
   renderer.setEdgeFilter(scene.render.edgeFilter);
   const double aspect = double(scene.render.width) / double(scene.render.height);
-  const app::CameraView view = app::resolveCamera(scene.camera, app::sceneExtent(scene, loaded.meshes, time), aspect);
-  return renderer.render(app::frameParams(scene, view, time));
+  const render::CameraView view = render::resolveCamera(scene.camera, render::sceneExtent(scene, loaded.meshes, time), aspect);
+  return renderer.render(render::frameParams(scene, view, time));
 }
 
 /// Pixels whose colour differs from `background` (any channel by more than 8).

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/render_command.hpp"
+#include "cli/render_command.hpp"
 #include "gpu_fixture.hpp"
 #include "image/compare.hpp"
 #include "image/golden.hpp"
@@ -144,9 +144,9 @@ TEST_F(Render, ExplicitOrientationIsTheCameraToWorldRotation) {
   };
   for (const Case& c : cases) {
     scene::Scene s = markerScene();
-    app::RenderOverrides o;
+    render::RenderOverrides o;
     o.orientation = c.q;
-    app::applyOverrides(s, o);
+    render::applyOverrides(s, o);
     expectMarkersWhereTheGeometrySays(renderScene(context(), s), c.axes, "orientation " + c.q);
   }
 }
@@ -322,13 +322,13 @@ TEST_F(Render, TwoRenderersOfOneGeometryNeverDrawTheOthersPose) {
   // which share its posed vertices: after the other one posed another time, a renderer must pose
   // again, not trust its own memory of the last transforms.
   scene::Scene s = scene::defaultScene();  // its teapot spins
-  const app::LoadedMeshes loaded = app::loadMeshes(s);
-  const gpu::SceneGeometry geometry(context(), app::geometryObjects(s, loaded));
+  const render::LoadedMeshes loaded = render::loadMeshes(s);
+  const gpu::SceneGeometry geometry(context(), render::geometryObjects(s, loaded));
   gpu::OffscreenRenderer full(context(), geometry, 96, 72, 4), moving(context(), geometry, 96, 72, 1);
-  const app::CameraView view = app::resolveCamera(s.camera, app::sceneExtent(s, loaded.meshes, 0.0), 96.0 / 72.0);
-  const image::Image atStart = full.render(app::frameParams(s, view, 0.0));
-  moving.render(app::frameParams(s, view, 2.0));  // poses the shared buffer at t = 2
-  EXPECT_EQ(full.render(app::frameParams(s, view, 0.0)), atStart);
+  const render::CameraView view = render::resolveCamera(s.camera, render::sceneExtent(s, loaded.meshes, 0.0), 96.0 / 72.0);
+  const image::Image atStart = full.render(render::frameParams(s, view, 0.0));
+  moving.render(render::frameParams(s, view, 2.0));  // poses the shared buffer at t = 2
+  EXPECT_EQ(full.render(render::frameParams(s, view, 0.0)), atStart);
 }
 
 TEST_F(Render, RenderingTwiceGivesIdenticalBytes) {

@@ -1,4 +1,4 @@
-// The error policy (base/error.hpp, app/cli.hpp): which failure gets which exit status, and
+// The error policy (base/error.hpp, cli/cli.hpp): which failure gets which exit status, and
 // what the first SIGINT does inside the process (base/interrupt.hpp): it is recorded, the work
 // asks for it, and the output writer removes its temporary file instead of renaming it.
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "app/cli.hpp"
+#include "cli/cli.hpp"
 #include "base/error.hpp"
 #include "base/interrupt.hpp"
 #include "base/output_file.hpp"
@@ -16,7 +16,7 @@
 
 namespace error_test {
 
-using orbit::app::exitStatusFor;
+using orbit::cli::exitStatusFor;
 using namespace orbit::testing::images;
 
 TEST(ExitStatus, BadInputIsTwoInterruptionIs128PlusTheSignalEverythingElseOne) {

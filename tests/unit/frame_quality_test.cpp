@@ -1,15 +1,15 @@
-// The viewer's choice of what to draw (app/frame_quality.hpp): nothing while the view stays,
+// The viewer's choice of what to draw (viewer/frame_quality.hpp): nothing while the view stays,
 // cheap frames while it changes, the full-quality frame right after it settles.
 
 #include <gtest/gtest.h>
 
-#include "app/frame_quality.hpp"
+#include "viewer/frame_quality.hpp"
 
 namespace frame_quality_test {
 
-using orbit::app::FrameDraw;
-using orbit::app::FrameQuality;
-using orbit::app::ShownState;
+using orbit::viewer::FrameDraw;
+using orbit::viewer::FrameQuality;
+using orbit::viewer::ShownState;
 
 ShownState at(double x) {
   ShownState s;

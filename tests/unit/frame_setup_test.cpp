@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "app/frame_setup.hpp"
+#include "render/frame_setup.hpp"
 #include "scene/builtin_meshes.hpp"
 
-namespace orbit::app {
+namespace orbit::render {
 namespace frame_setup_test {
 
 using math::Vec3;
@@ -78,4 +78,4 @@ TEST(FrameSetup, AutoCameraLooksAtTheCentreFromTheFitDistance) {
 }
 
 }  // namespace
-}  // namespace orbit::app
+}  // namespace orbit::render

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "app/rotation_spec.hpp"
+#include "render/rotation_spec.hpp"
 #include "base/error.hpp"
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"
@@ -13,8 +13,8 @@
 namespace rotation_spec_test {
 
 using orbit::InputError;
-using orbit::app::parseNumber;
-using orbit::app::parseRotationSpec;
+using orbit::render::parseNumber;
+using orbit::render::parseRotationSpec;
 using orbit::math::Quat;
 using orbit::testing::rotationDiff;
 

@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/rotation_commands.hpp"
+#include "cli/rotation_commands.hpp"
 #include "base/error.hpp"
 #include "math/euler.hpp"
 #include "math/quaternion.hpp"
@@ -221,7 +221,7 @@ TEST(RotationJson, LiveOrbitRotationReportsReadBack) {
   for (int i = 0; i < 40; ++i) {
     const Quat q = rnd.quat();
     const auto seq = orbit::math::allEulerSequences()[static_cast<std::size_t>(i) % 24];
-    const json report = json::parse(orbit::app::rotationReport(q, seq));
+    const json report = json::parse(orbit::cli::rotationReport(q, seq));
     EXPECT_LT(rotationDiff(parseRotation(report, "r"), q), 1e-15) << report.dump();
   }
 }

@@ -6,14 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include "app/pose_files.hpp"
-#include "app/progress.hpp"
-#include "app/sequence_plan.hpp"
+#include "render/pose_files.hpp"
+#include "cli/progress.hpp"
+#include "render/sequence_plan.hpp"
 #include "base/error.hpp"
 #include "math/quaternion.hpp"
 #include "scene/default_scene.hpp"
 
-namespace orbit::app {
+namespace orbit::render {
 namespace sequence_plan_test {
 
 using math::Vec3;
@@ -158,11 +158,11 @@ TEST(PoseFormats, NamesAndErrors) {
 }
 
 TEST(ProgressLine, BarCountsRateAndTimeLeft) {
-  EXPECT_EQ(Progress::line(0, 10, 0.0, 10), "[..........] 0/10 frames");
+  EXPECT_EQ(cli::Progress::line(0, 10, 0.0, 10), "[..........] 0/10 frames");
   // 4 of 10 in 2 s: 2 frames/s, 6 left take 3 s.
-  EXPECT_EQ(Progress::line(4, 10, 2.0, 10), "[####......] 4/10 frames  2.0 frames/s  3 s left");
-  EXPECT_EQ(Progress::line(10, 10, 4.0, 10), "[##########] 10/10 frames  2.5 frames/s  0 s left");
+  EXPECT_EQ(cli::Progress::line(4, 10, 2.0, 10), "[####......] 4/10 frames  2.0 frames/s  3 s left");
+  EXPECT_EQ(cli::Progress::line(10, 10, 4.0, 10), "[##########] 10/10 frames  2.5 frames/s  0 s left");
 }
 
 }  // namespace
-}  // namespace orbit::app
+}  // namespace orbit::render

@@ -6,14 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include "app/readout.hpp"
-#include "app/view_script.hpp"
-#include "app/viewer_input.hpp"
+#include "viewer/readout.hpp"
+#include "viewer/view_script.hpp"
+#include "viewer/viewer_input.hpp"
 #include "base/error.hpp"
 #include "camera/camera_geometry.hpp"
 #include "math/quaternion.hpp"
 
-namespace orbit::app {
+namespace orbit::viewer {
 namespace viewer_input_test {
 
 using math::Quat;
@@ -265,4 +265,4 @@ TEST(Readout, ShowsEveryFormAndWarnsOnlyNearGimbalLock) {
 }
 
 }  // namespace
-}  // namespace orbit::app
+}  // namespace orbit::viewer

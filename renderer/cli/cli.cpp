@@ -1,0 +1,317 @@
+#include "cli/cli.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <new>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/devices_command.hpp"
+#include "cli/render_command.hpp"
+#include "cli/rotate_benchmark.hpp"
+#include "cli/rotation_commands.hpp"
+#include "render/rotation_spec.hpp"
+#include "cli/sequence_command.hpp"
+#include "viewer/view_command.hpp"
+#include "base/error.hpp"
+#include "gpu/context.hpp"
+
+namespace orbit::cli {
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitRuntime = 1;
+constexpr int kExitBadInput = 2;
+
+const char* const kSpecHelp =
+    "quat:w,x,y,z | matrix:r00,r01,r02,r10,r11,r12,r20,r21,r22 (row by row) | "
+    "axis-angle:x,y,z,DEG | rotvec:x,y,z (radians) | euler:SEQ:A,B,C (degrees; SEQ as in "
+    "scipy: xyz..zyz extrinsic, XYZ..ZYZ intrinsic)";
+
+/// One readable line, whatever the message holds: a newline in user input must not split the
+/// error, other control bytes (quoted from a binary file) must not reach a terminal, and a
+/// message that quotes a huge input (a 10 MB line) is cut in the middle.
+std::string oneLine(std::string s) {
+  for (char& c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n' || c == '\r' || c == '\t') {
+      c = ' ';
+    } else if (u < 0x20 || u == 0x7f) {
+      c = '?';
+    }
+  }
+  constexpr std::size_t kHead = 600, kTail = 300;
+  if (s.size() > kHead + kTail + 100)
+    s = s.substr(0, kHead) + " [... " + std::to_string(s.size() - kHead - kTail) + " characters ...] " +
+        s.substr(s.size() - kTail);
+  return s;
+}
+
+void fail(const std::string& message) { std::fprintf(stderr, "orbit: %s\n", oneLine(message).c_str()); }
+
+/// Writes the whole text to stdout or throws: a full disk or closed pipe is a runtime failure.
+void emit(const std::string& text) {
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+    throw std::runtime_error(std::string("cannot write to standard output: ") +
+                             std::strerror(errno != 0 ? errno : EIO));
+}
+
+struct RotationArgs {
+  std::string spec;
+  std::string to;
+};
+
+struct SlerpArgs {
+  std::vector<std::string> specs;
+  std::string t;
+  bool longWay = false;
+};
+
+struct BenchRotateArgs {
+  std::string vertices = "4000000";
+  std::string repeat = "10";
+  std::string device;
+  bool json = false;
+};
+
+/// A whole number in [lo, hi] from a command-line argument.
+std::uint64_t parseCount(const std::string& text, const std::string& what, std::uint64_t lo, std::uint64_t hi) {
+  const double v = render::parseNumber(text, what);
+  if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
+    throw InputError(what + " '" + text + "' must be a whole number from " + std::to_string(lo) + " to " +
+                     std::to_string(hi));
+  return static_cast<std::uint64_t>(v);
+}
+
+void runBenchRotate(const BenchRotateArgs& args) {
+  RotateBenchmarkOptions options;
+  options.vertices = parseCount(args.vertices, "--vertices", 1, 4'000'000'000ull);
+  options.repeat = static_cast<unsigned>(parseCount(args.repeat, "--repeat", 1, 10'000));
+  const gpu::Context context(gpu::contextOptionsFromEnvironment(args.device));
+  const RotateBenchmarkResult result = runRotateBenchmark(context, options);
+  emit(args.json ? formatJson(result) : formatTable(result));
+}
+
+void runRotation(const RotationArgs& args) {
+  const math::Quat q = render::parseRotationSpec(args.spec);
+  std::optional<math::EulerSequence> seq;
+  if (!args.to.empty()) {
+    try {
+      seq = parseTarget(args.to);
+    } catch (const InputError& e) {
+      throw InputError(std::string("bad --to: ") + e.what());
+    }
+  }
+  emit(rotationReport(q, seq));
+}
+
+void runSlerp(const SlerpArgs& args) {
+  const math::Quat a = render::parseRotationSpec(args.specs.at(0));
+  const math::Quat b = render::parseRotationSpec(args.specs.at(1));
+  const double t = render::parseNumber(args.t, "--t");
+  emit(slerpReport(a, b, t, args.longWay ? math::Path::Long : math::Path::Short));
+}
+
+/// The render and camera options every rendering command shares (DESIGN.md).
+void addRenderOptions(CLI::App& cmd, render::RenderOverrides& o) {
+  cmd.add_option("--size", o.size, "Image size WxH, e.g. 1024x768");
+  cmd.add_option("--samples", o.samples, "Samples per pixel: 1 or 4 (MSAA)");
+  cmd.add_option("--aa", o.aa, "Antialiasing: none, msaa4 (the default) or edge (one sample and an edge filter)");
+  cmd.add_option("--background", o.background, "#rrggbb (sRGB) or transparent (writes RGBA)");
+  cmd.add_option("--azimuth", o.azimuth, "Camera azimuth in degrees (0: on +Z; positive toward +X)");
+  cmd.add_option("--elevation", o.elevation, "Camera elevation in degrees, -90 to 90");
+  cmd.add_option("--distance", o.distance, "Camera distance from the target (default: fit the scene)");
+  cmd.add_option("--orientation", o.orientation, "Camera-to-world rotation w,x,y,z (replaces azimuth/elevation)");
+}
+
+/// What turntable and flythrough share: SCENE, -o DIR, the render options and the sequence ones.
+void addSequenceOptions(CLI::App& cmd, SequenceArgs& a) {
+  cmd.add_option("SCENE", a.scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
+  cmd.add_option("-o,--output", a.output, "Directory for frame_0000.png onward and the poses (created when missing)")
+      ->required();
+  addRenderOptions(cmd, a.overrides);
+  cmd.add_option("--device", a.device, "Vulkan device: index or part of its name (orbit devices)");
+  cmd.add_option("--poses", a.poses,
+                 "Camera poses to write: colmap (DIR/colmap/*.txt), nerf (DIR/transforms.json), colmap,nerf "
+                 "(default) or none");
+  cmd.add_option("--frames-range", a.framesRange,
+                 "Render frames A to B-1 only (A:B, A: or :B), named and posed as in the whole run");
+  cmd.add_flag("--resume", a.resume, "Skip frames already written whole");
+  cmd.add_flag("-q,--quiet", a.quiet, "No progress bar and no summary line");
+  cmd.add_flag("--timings", a.timings, "Print where the time went, with per-frame medians, on stderr");
+}
+
+}  // namespace
+
+int runCli(int argc, char** argv) {
+  CLI::App app{"Orbit: a Vulkan renderer built around rotations done right.", "orbit"};
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  orbit render -o default.png\n"
+      "  orbit render model.obj --size 1024x1024 --azimuth 45 --elevation 30 -o model.png\n"
+      "  orbit turntable model.obj -o turn --frames 36\n"
+      "  orbit flythrough -o fly --interp squad\n"
+      "  orbit rotation axis-angle:0,0,1,90 --to euler:xyz\n"
+      "  orbit slerp quat:1,0,0,0 euler:ZYX:90,0,0 --t 0.5\n"
+      "  orbit devices\n"
+      "  orbit bench rotate --vertices 16000000\n"
+      "Run 'orbit SUBCOMMAND --help' for the options of one subcommand.");
+
+  RenderArgs render;
+  CLI::App* renderCmd = app.add_subcommand(
+      "render", "Render a scene (JSON), an OBJ mesh or the built-in default scene offscreen to a PNG");
+  renderCmd->add_option("SCENE", render.scene,
+                        "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
+  renderCmd->add_option("-o,--output", render.output,
+                        "PNG to write (default: SCENE's name with .png, in the working directory; - for stdout)");
+  addRenderOptions(*renderCmd, render.overrides);
+  renderCmd->add_option("--device", render.device, "Vulkan device: index or part of its name (orbit devices)");
+  renderCmd->add_option("--posing", render.posing,
+                        "Who poses the vertices: gpu (the compute shader, default) or cpu (the reference)");
+  renderCmd->add_flag("--timings", render.timings, "Print where the time went, on stderr");
+  renderCmd->footer(
+      "Examples:\n"
+      "  orbit render -o default.png\n"
+      "  orbit render scenes/primitives.json --size 512x512 --samples 4 -o primitives.png\n"
+      "  orbit render bunny.obj --azimuth 90 --elevation 30 --background transparent -o - > bunny.png\n"
+      "Options on the command line override the scene.");
+
+  SequenceArgs turntable;
+  CLI::App* turntableCmd = app.add_subcommand(
+      "turntable", "Render frames around the scene's up axis, with their camera poses (COLMAP, NeRF)");
+  addSequenceOptions(*turntableCmd, turntable);
+  turntableCmd->add_option("--frames", turntable.frames, "Number of frames in the full turn (default 36)");
+  turntableCmd->footer(
+      "Examples:\n"
+      "  orbit turntable bunny.obj -o bunny-turn --frames 36 --elevation 20 --size 512x512\n"
+      "  orbit turntable scene.json -o turn --frames 360 --frames-range 0:90   # one of four slices\n"
+      "The camera starts where the scene puts it and turns 360/N degrees per frame about the\n"
+      "world up axis through its target; the scene stays at time 0.");
+
+  SequenceArgs flythrough;
+  CLI::App* flythroughCmd = app.add_subcommand(
+      "flythrough", "Render the scene's keyframed camera path, with the camera poses (COLMAP, NeRF)");
+  addSequenceOptions(*flythroughCmd, flythrough);
+  flythroughCmd->add_option("--fps", flythrough.fps, "Frames per second of scene time (default 30)");
+  flythroughCmd->add_option("--interp", flythrough.interp,
+                            "Orientation interpolation: slerp, squad or euler:SEQ (default: the scene's)");
+  flythroughCmd->footer(
+      "Examples:\n"
+      "  orbit flythrough -o fly                      # the default scene's path\n"
+      "  orbit flythrough scenes/flythrough.json -o fly --fps 24 --interp squad\n"
+      "Frames are sampled at t = t0 + k/fps from the first key to the last.");
+
+  viewer::ViewArgs view;
+  CLI::App* viewCmd = app.add_subcommand("view", "Open the orbit-camera viewer: a window on Vulkan with arcball input");
+  viewCmd->add_option("SCENE", view.scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
+  addRenderOptions(*viewCmd, view.overrides);
+  viewCmd->add_option("--device", view.device, "Vulkan device: index or part of its name (orbit devices)");
+  viewCmd->add_option("--script", view.script,
+                      "Replay input from FILE: drag X0 Y0 X1 Y1 [left|right|middle] [steps N] [shift], "
+                      "scroll DY, key NAME, wait FRAMES, screenshot PATH, quit");
+  viewCmd->add_flag("--timings", view.timings, "Print the frames drawn and frames/s at the end, on stderr");
+  viewCmd->footer(
+      "Keys and mouse:\n"
+      "  left drag  arcball (Shift: about the nearest camera axis)   right/middle drag  pan\n"
+      "  scroll     zoom        T  turntable/arcball    F  frame all      R  reset\n"
+      "  Space      play/pause the fly-through          1-9  fly to a bookmark, Ctrl+1-9  save one\n"
+      "  E          next Euler sequence in the readout  H  readout on/off  P  screenshot\n"
+      "  Esc, Q     quit\n"
+      "Example:\n"
+      "  orbit view ../shared/models/stanford-bunny.obj --size 1280x720");
+
+  RotationArgs rotation;
+  CLI::App* rotationCmd = app.add_subcommand(
+      "rotation", "Convert a rotation into every form: quaternion, matrix, axis/angle, rotation "
+                  "vector and (with --to) Euler angles; prints JSON");
+  rotationCmd->add_option("SPEC", rotation.spec, kSpecHelp)->required();
+  rotationCmd->add_option("--to", rotation.to, "Also print Euler angles: euler:SEQ (all 24 sequences)");
+  rotationCmd->footer(
+      "Example:\n"
+      "  orbit rotation euler:XYZ:0,30,0 --to euler:zyx\n"
+      "prints quat_wxyz (w >= 0), matrix (row by row), axis_angle (degrees), rotvec (radians)\n"
+      "and euler (degrees, with gimbal_lock) as one JSON object.");
+
+  SlerpArgs slerp;
+  CLI::App* slerpCmd = app.add_subcommand(
+      "slerp", "Spherical linear interpolation between two rotations; prints {\"quat_wxyz\": [...]}");
+  slerpCmd->add_option("SPEC", slerp.specs, std::string("Two rotations, each ") + kSpecHelp)
+      ->expected(2)
+      ->required();
+  slerpCmd->add_option("--t", slerp.t, "Interpolation parameter: 0 gives the first, 1 the second")
+      ->required();
+  slerpCmd->add_flag("--long", slerp.longWay, "Take the long way round instead of the short way");
+  slerpCmd->footer(
+      "Example:\n"
+      "  orbit slerp quat:1,0,0,0 axis-angle:0,1,0,90 --t 0.25\n"
+      "prints the rotation a quarter of the way: 22.5 degrees about +Y.");
+
+  app.add_subcommand("devices", "List the Vulkan devices with type, driver and API version")
+      ->footer("Example:\n  orbit devices\nThe default device is marked; choose another with --device or ORBIT_DEVICE.");
+
+  BenchRotateArgs benchRotate;
+  CLI::App* benchCmd = app.add_subcommand("bench", "Benchmarks");
+  benchCmd->require_subcommand(1);
+  benchCmd->footer("Example:\n  orbit bench rotate --vertices 16000000 --repeat 10 --json");
+  CLI::App* benchRotateCmd = benchCmd->add_subcommand(
+      "rotate", "Pose vertices on the GPU (fast and baseline shaders) and the CPU (1 and all threads)");
+  benchRotateCmd->add_option("--vertices", benchRotate.vertices, "Vertex count (default 4000000)");
+  benchRotateCmd->add_option("--repeat", benchRotate.repeat, "Runs per path; medians are reported (default 10)");
+  benchRotateCmd->add_option("--device", benchRotate.device, "Vulkan device: index or part of its name (orbit devices)");
+  benchRotateCmd->add_flag("--json", benchRotate.json, "Print JSON instead of a table");
+  benchRotateCmd->footer("Example:\n  orbit bench rotate --vertices 16000000 --repeat 10");
+
+  try {
+    // CLI11 would call an unknown first word a missing subcommand; name it instead.
+    if (argc >= 2 && argv[1][0] != '-') {
+      std::string known;
+      bool found = false;
+      for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+        found = found || sub->get_name() == argv[1];
+        known += (known.empty() ? "" : ", ") + sub->get_name();
+      }
+      if (!found)
+        throw InputError(std::string("unknown subcommand '") + argv[1] + "' (expected one of " + known + ")");
+    }
+    app.parse(argc, argv);
+    if (renderCmd->parsed()) runRender(render);
+    if (turntableCmd->parsed()) runTurntable(turntable);
+    if (flythroughCmd->parsed()) runFlythrough(flythrough);
+    if (viewCmd->parsed()) viewer::runView(view);
+    if (rotationCmd->parsed()) runRotation(rotation);
+    if (slerpCmd->parsed()) runSlerp(slerp);
+    if (app.got_subcommand("devices")) emit(devicesReport());
+    if (benchRotateCmd->parsed()) runBenchRotate(benchRotate);
+    return kExitOk;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fail(std::string(e.what()) + " (see orbit --help)");
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    fail("out of memory");
+    return kExitRuntime;
+  } catch (const std::exception& e) {
+    fail(e.what());
+    return exitStatusFor(e);
+  }
+}
+
+int exitStatusFor(const std::exception& e) {
+  if (dynamic_cast<const InputError*>(&e) != nullptr) return kExitBadInput;
+  if (const auto* interrupted = dynamic_cast<const Interrupted*>(&e))
+    return 128 + interrupted->signal();  // as a shell reports a process its signal ended: 130, 143, 129
+  return kExitRuntime;  // devices, memory, I/O, and InternalError: not the user's input
+}
+
+}  // namespace orbit::cli

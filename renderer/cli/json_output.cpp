@@ -1,0 +1,48 @@
+#include "cli/json_output.hpp"
+
+namespace orbit::cli {
+namespace {
+
+void appendCompact(std::string& out, const Json& j) {
+  if (j.is_array()) {
+    out += '[';
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      if (i != 0) out += ", ";
+      appendCompact(out, j[i]);
+    }
+    out += ']';
+  } else if (j.is_object()) {
+    out += '{';
+    bool first = true;
+    for (const auto& [key, value] : j.items()) {
+      if (!first) out += ", ";
+      first = false;
+      out += Json(key).dump() + ": ";
+      appendCompact(out, value);
+    }
+    out += '}';
+  } else {
+    out += j.dump();
+  }
+}
+
+}  // namespace
+
+std::string formatJson(const Json& j) {
+  if (!j.is_object() || j.empty()) {
+    std::string out;
+    appendCompact(out, j);
+    return out + "\n";
+  }
+  std::string out = "{";
+  bool first = true;
+  for (const auto& [key, value] : j.items()) {
+    if (!first) out += ",\n ";
+    first = false;
+    out += Json(key).dump() + ": ";
+    appendCompact(out, value);
+  }
+  return out + "}\n";
+}
+
+}  // namespace orbit::cli

@@ -1,0 +1,17 @@
+#pragma once
+// JSON as the CLI prints it: one top-level key a line, values compact with ", " between items,
+// numbers in the shortest form that reads back as the same double (so no digit is lost; this
+// is what DESIGN.md's "%.17g" asks for, without the noise digits).
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace orbit::cli {
+
+using Json = nlohmann::ordered_json;
+
+/// The text of j followed by a newline, laid out as above.
+std::string formatJson(const Json& j);
+
+}  // namespace orbit::cli

@@ -1,0 +1,91 @@
+#include "cli/render_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "render/frame_setup.hpp"
+#include "render/heap_tuning.hpp"
+#include "render/rotation_spec.hpp"
+#include "render/scene_loading.hpp"
+#include "render/scene_setup.hpp"
+#include "base/stopwatch.hpp"
+#include "base/error.hpp"
+#include "base/interrupt.hpp"
+#include "base/output_file.hpp"
+#include "gpu/context.hpp"
+#include "gpu/offscreen_renderer.hpp"
+#include "gpu/scene_geometry.hpp"
+#include "image/png.hpp"
+#include "scene/scene_json.hpp"
+
+namespace orbit::cli {
+namespace {
+
+using base::Clock;
+
+
+}  // namespace
+
+std::string defaultOutputPath(const std::string& sceneArgument) {
+  if (sceneArgument.empty()) return "orbit-default.png";
+  return std::filesystem::path(sceneArgument).stem().string() + ".png";
+}
+
+void runRender(const RenderArgs& args) {
+  if (args.posing != "gpu" && args.posing != "cpu")
+    throw InputError("--posing '" + args.posing + "': expected gpu or cpu");
+  render::backHeapWithHugePages();  // one picture: fewer first-touch faults (heap_tuning.hpp)
+  render::StageTimings timings;
+  auto start = Clock::now();
+  scene::Scene scene = render::loadScene(args.scene);
+  render::applyOverrides(scene, args.overrides);
+
+  // The output is resolved and checked before any GPU work (base/output_file.hpp): a folder
+  // that does not exist, a directory or an input named by -o should not cost a render.
+  const std::string output = args.output.empty() ? defaultOutputPath(args.scene) : args.output;
+  base::resolveOutput(output);
+
+  timings.emplace_back("scene parsing", base::millisecondsSince(start));
+  const render::SceneSetup setup = render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &timings);
+  base::resolveOutput(output);  // again: textures and .mtl files are inputs now known too
+  const double aspect = double(scene.render.width) / double(scene.render.height);
+  const render::CameraView view = render::resolveCamera(scene.camera, setup.extent, aspect);
+
+  start = Clock::now();
+  gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, scene.render.width, scene.render.height, scene.render.samples,
+                                  args.posing == "cpu" ? gpu::Posing::Cpu : gpu::Posing::Gpu);
+  renderer.preparePipelines(render::frameLightCount(scene));
+  renderer.setEdgeFilter(scene.render.edgeFilter);
+  timings.emplace_back("target, pipelines, shader compile", base::millisecondsSince(start));
+
+  gpu::FrameTimings frame;
+  const image::Image picture = renderer.render(render::frameParams(scene, view, 0.0), &frame);
+  timings.emplace_back(std::string("posing (") + args.posing + ")", frame.poseMs);
+  timings.emplace_back("draw", frame.drawMs);
+  timings.emplace_back("readback", frame.readbackMs);
+
+  start = Clock::now();
+  image::PngOptions png;
+  png.alpha = scene.background.a < 1.0f;
+  const std::vector<std::uint8_t> bytes = image::encodePng(picture, png);
+  timings.emplace_back("PNG encoding", base::millisecondsSince(start));
+
+  start = Clock::now();
+  base::throwIfInterrupted("; nothing was written");  // the one frame boundary of a render
+  base::writeOutput(output, bytes);
+  timings.emplace_back("writing", base::millisecondsSince(start));
+  // Warnings (a missing .mtl or texture) once the picture is written: a failed render says
+  // one line, its error.
+  for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+  if (args.timings) {
+    render::printTimings(timings);
+    std::fprintf(stderr, "%s\n", render::describeMemory(setup.memory, true).c_str());
+  }
+}
+
+}  // namespace orbit::cli

@@ -1,0 +1,29 @@
+#pragma once
+// `orbit render [SCENE]`: one picture of a scene, offscreen, to a PNG file (or stdout with -o -).
+// Options given on the command line override the scene (DESIGN.md, "The orbit command").
+
+#include <optional>
+#include <string>
+
+#include "render/overrides.hpp"
+
+namespace orbit::cli {
+
+
+struct RenderArgs {
+  std::string scene;   ///< empty: the built-in default scene
+  std::string output;  ///< empty: <scene name>.png in the working directory; "-": stdout
+  render::RenderOverrides overrides;
+  std::string device;
+  std::string posing = "gpu";  ///< "gpu" (the compute shader) or "cpu" (the float reference)
+  bool timings = false;        ///< where the time went, on stderr
+};
+
+/// The file `orbit render` writes when -o is not given.
+std::string defaultOutputPath(const std::string& sceneArgument);
+
+/// Renders and writes the PNG atomically. Warnings (a missing .mtl, an unreadable texture)
+/// go to stderr, once each. Throws InputError (bad input) or runtime errors.
+void runRender(const RenderArgs& args);
+
+}  // namespace orbit::cli

@@ -1,0 +1,255 @@
+#include "cli/sequence_command.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <system_error>
+#include <vector>
+
+#include "render/frame_writer.hpp"
+#include "render/median.hpp"
+#include "render/pose_files.hpp"
+#include "cli/progress.hpp"
+#include "render/resident_memory.hpp"
+#include "render/rotation_spec.hpp"
+#include "render/scene_loading.hpp"
+#include "render/scene_setup.hpp"
+#include "render/sequence_plan.hpp"
+#include "base/stopwatch.hpp"
+#include "base/error.hpp"
+#include "base/interrupt.hpp"
+#include "base/output_file.hpp"
+#include "gpu/offscreen_renderer.hpp"
+#include "image/png.hpp"
+
+namespace orbit::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Checks, before any GPU work, that the output directory exists or can be made: the nearest
+/// folder that exists on its path must be a writable folder. Nothing is created yet, so that a
+/// run that fails before its first frame (a bad mesh, no device, a target too large) leaves no
+/// empty folder.
+void checkOutputDirectory(const std::string& dir) {
+  if (dir.empty()) throw InputError("-o DIR: an output directory is required");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw std::runtime_error("cannot write frames to " + dir + ": it is not a directory");
+  fs::path existing = fs::absolute(dir, ec);
+  while (!existing.empty() && !fs::exists(existing, ec) && existing.has_parent_path() && existing.parent_path() != existing)
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec))
+    throw std::runtime_error("cannot create " + dir + ": " + existing.string() + " is not a directory");
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    const int error = errno;  // before anything else can change it
+    throw std::runtime_error((fs::exists(dir, ec) ? "cannot write frames to " : "cannot create ") + dir + ": " +
+                             std::strerror(error));
+  }
+}
+
+/// Makes the output directory (and its parents) when missing, once the first frame can be drawn.
+void makeOutputDirectory(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
+}
+
+/// True when `path` holds a complete PNG of the given size.
+bool isWholeFrame(const fs::path& path, std::uint32_t width, std::uint32_t height) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  try {
+    const image::Image picture = image::readPng(path.string());
+    return picture.width == width && picture.height == height;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+/// Removes temporary files that a killed run left for frames in [range.begin, range.end):
+/// ".frame_0007.png.tmp-<pid>-<n>" (base/output_file.hpp). Nobody else writes those frames.
+void removeStaleTemporaries(const fs::path& dir, const render::FrameRange& range) {
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t tmp = name.find(".tmp-");
+    if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos) continue;
+    const std::string target = name.substr(1, tmp - 1);
+    for (std::size_t k = range.begin; k < range.end; ++k)
+      if (target == render::frameFileName(k)) {
+        fs::remove(entry.path(), ec);
+        break;
+      }
+  }
+}
+
+std::size_t parseFrameCount(const std::string& text) {
+  const double v = render::parseNumber(text, "--frames");
+  if (v != std::floor(v) || v < 1 || v > 1'000'000)
+    throw InputError("--frames '" + text + "' must be a whole number from 1 to 1000000");
+  return static_cast<std::size_t>(v);
+}
+
+/// The set-up stages, the first frame (it pays the shaders' first use) and the others, then
+/// the per-frame medians that the sequence benchmark compares: a frame's wall time against its
+/// draw plus readback, with PNG encoding on the second thread.
+void printSequenceTimings(render::StageTimings stages, const std::vector<gpu::FrameTimings>& frames,
+                          const std::vector<double>& wallMs, const std::vector<double>& encodeMs, double lastWriteMs) {
+  if (!frames.empty()) {
+    stages.emplace_back("first frame (pose, draw, readback)", wallMs.front());
+    double rest = 0.0;
+    for (std::size_t i = 1; i < wallMs.size(); ++i) rest += wallMs[i];
+    stages.emplace_back("other " + std::to_string(frames.size() - 1) + " frames", rest);
+    stages.emplace_back("last frame's PNG encoding and writing", lastWriteMs);
+  }
+  render::printTimings(stages);
+  if (frames.size() < 2) return;
+  std::vector<double> pose, draw, readback;
+  for (std::size_t i = 1; i < frames.size(); ++i) {
+    pose.push_back(frames[i].poseMs);
+    draw.push_back(frames[i].drawMs);
+    readback.push_back(frames[i].readbackMs);
+  }
+  const double wall = render::median(std::vector<double>(wallMs.begin() + 1, wallMs.end()));
+  const double drawAndReadback = render::median(draw) + render::median(readback);
+  std::fprintf(stderr,
+               "per frame after the first, medians (ms): pose %.1f, draw %.1f, readback %.1f, PNG encoding and "
+               "writing %.1f (second thread); wall %.1f = %.2f x (draw + readback)\n",
+               render::median(pose), render::median(draw), render::median(readback), render::median(encodeMs), wall,
+               drawAndReadback > 0.0 ? wall / drawAndReadback : 0.0);
+}
+
+/// What the frame loop measured, for --timings.
+struct FrameRun {
+  // Kept only for --timings, so that a long sequence's memory stays flat without it.
+  std::vector<gpu::FrameTimings> timings;
+  std::vector<double> wallMs;  // each frame's whole turn of the loop
+  double lastWriteMs = 0.0;
+  render::ResidentSamples resident;
+};
+
+/// Renders the frames `todo` of `plan` into `dir`, each written by `writer` while the next one
+/// renders. SIGINT and SIGTERM (base/interrupt.hpp) stop it before the next frame (or between
+/// a large frame's draw parts), with orbit::Interrupted.
+FrameRun renderFrames(const SequenceArgs& args, const scene::Scene& scene, const render::SceneSetup& setup,
+                      const render::SequencePlan& plan, gpu::OffscreenRenderer& renderer, const std::vector<std::size_t>& todo,
+                      render::FrameWriter& writer, Progress& progress) {
+  const fs::path dir(args.output);
+  const double aspect = double(scene.render.width) / double(scene.render.height);
+  FrameRun run;
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    base::throwIfInterrupted();
+    const auto start = std::chrono::steady_clock::now();
+    const render::SequenceFrame& frame = plan.frames[todo[i]];
+    const render::CameraView view = render::cameraView(frame.pose, plan.fovY, aspect, setup.swept);
+    gpu::FrameTimings timing;
+    writer.write(renderer.render(render::frameParams(scene, view, frame.time), &timing), (dir / render::frameFileName(todo[i])).string());
+    if (args.timings) {
+      run.timings.push_back(timing);
+      run.wallMs.push_back(base::millisecondsSince(start));
+      run.resident.frameDone(i + 1, todo.size());
+    }
+    progress.frameDone();
+  }
+  const auto start = std::chrono::steady_clock::now();
+  writer.finish();
+  run.lastWriteMs = base::millisecondsSince(start);
+  return run;
+}
+
+/// renderFrames, with an interruption told as how far it got: the frame in flight is either
+/// renamed into place whole or removed, and the pose files (written first, for the whole
+/// sequence) stay right.
+FrameRun renderFramesOrSayHowFar(const SequenceArgs& args, const scene::Scene& scene, const render::SceneSetup& setup,
+                                 const render::SequencePlan& plan, gpu::OffscreenRenderer& renderer,
+                                 const std::vector<std::size_t>& todo, render::FrameWriter& writer, Progress& progress) {
+  try {
+    return renderFrames(args, scene, setup, plan, renderer, todo, writer, progress);
+  } catch (const Interrupted& e) {
+    writer.settle();
+    throw Interrupted(e.signal(), std::string("interrupted by ") + base::signalName(e.signal()) + "; " +
+                                      std::to_string(writer.written()) + " of the " + std::to_string(todo.size()) +
+                                      " frames of this run are written, each whole (--resume renders the rest)");
+  }
+}
+
+using Planner = std::function<render::SequencePlan(const scene::Scene&, const render::SceneExtent&)>;
+
+/// `count` frames, planned by `planner` once the scene's extent is known. Everything that can
+/// be checked without the device (options, the output directory) is checked first.
+void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_t count, const Planner& planner) {
+  const render::PoseFormats formats = render::parsePoseFormats(args.poses);
+  const render::FrameRange range = args.framesRange ? render::parseFrameRange(*args.framesRange, count) : render::FrameRange{0, count};
+  checkOutputDirectory(args.output);
+  render::StageTimings stages;
+  const render::SceneSetup setup =
+      render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages, render::MeshUse::ManyFrames);
+  const render::SequencePlan plan = planner(scene, setup.extent);
+  const std::uint32_t width = scene.render.width, height = scene.render.height;
+  // The targets before the folder: a size the device cannot hold leaves nothing behind.
+  auto start = std::chrono::steady_clock::now();
+  gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,
+                                  gpu::Posing::Gpu);
+  renderer.preparePipelines(render::frameLightCount(scene));
+  renderer.setEdgeFilter(scene.render.edgeFilter);
+  stages.emplace_back("target, pipelines, shader compile", base::millisecondsSince(start));
+  base::throwIfInterrupted("; nothing was written");
+  makeOutputDirectory(args.output);
+  const fs::path dir(args.output);
+
+  std::vector<std::size_t> todo;
+  if (args.resume) removeStaleTemporaries(dir, range);
+  for (std::size_t k = range.begin; k < range.end; ++k)
+    if (!args.resume || !isWholeFrame(dir / render::frameFileName(k), width, height)) todo.push_back(k);
+  // Every frame's path before the first is drawn (a folder, a block device or an input where a
+  // frame should go fails now, not after hours of frames; base/output_file.hpp).
+  for (const std::size_t k : todo) base::resolveOutput((dir / render::frameFileName(k)).string());
+
+  std::vector<camera::PosedImage> images;
+  for (std::size_t k = 0; k < plan.frames.size(); ++k) images.push_back({render::frameFileName(k), plan.frames[k].pose});
+  render::writePoseFiles(args.output, formats, camera::pinholeIntrinsics(width, height, plan.fovY), images);
+
+  image::PngOptions png;
+  png.alpha = scene.background.a < 1.0f;
+  render::FrameWriter writer(png);
+  Progress progress(Progress::styleFor(args.quiet), todo.size(), (range.end - range.begin) - todo.size(), args.output);
+  const FrameRun run = renderFramesOrSayHowFar(args, scene, setup, plan, renderer, todo, writer, progress);
+  progress.finish();
+  if (args.timings) {
+    printSequenceTimings(stages, run.timings, run.wallMs, writer.frameMs(), run.lastWriteMs);
+    run.resident.print();
+    std::fprintf(stderr, "%s\n", render::describeMemory(setup.memory, true).c_str());
+  }
+  for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+}
+
+}  // namespace
+
+void runTurntable(const SequenceArgs& args) {
+  scene::Scene scene = render::loadScene(args.scene);
+  render::applyOverrides(scene, args.overrides);
+  const std::size_t frames = parseFrameCount(args.frames);
+  runSequence(args, scene, frames, [frames](const scene::Scene& s, const render::SceneExtent& extent) {
+    return render::turntablePlan(s, extent, frames);
+  });
+}
+
+void runFlythrough(const SequenceArgs& args) {
+  scene::Scene scene = render::loadScene(args.scene);
+  render::applyOverrides(scene, args.overrides);
+  const double fps = render::parseNumber(args.fps, "--fps");
+  // The fly-through does not depend on the meshes: planned before any GPU work.
+  const render::SequencePlan plan = render::flythroughPlan(scene, fps, args.interp);
+  runSequence(args, scene, plan.frames.size(), [&plan](const scene::Scene&, const render::SceneExtent&) { return plan; });
+}
+
+}  // namespace orbit::cli

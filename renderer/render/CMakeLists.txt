@@ -1,0 +1,22 @@
+# orbit_render: the headless frame pipeline that every command shares: load a scene and its
+# meshes, prepare the GPU side (and the memory policy), frame the camera, apply the command
+# line's overrides, plan sequences, write frames and poses. No window, no ImGui, no CLI11.
+add_library(orbit_render STATIC
+  rotation_spec.cpp
+  overrides.cpp
+  scene_loading.cpp
+  frame_setup.cpp
+  resident_memory.cpp
+  scene_setup.cpp
+  sequence_plan.cpp
+  pose_files.cpp
+  frame_writer.cpp
+  heap_tuning.cpp)
+add_library(orbit::render ALIAS orbit_render)
+target_include_directories(orbit_render PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
+target_link_libraries(orbit_render
+  PUBLIC orbit::base orbit::math orbit::camera orbit::scene orbit::image orbit::gpu
+  PRIVATE orbit_warnings)
+orbit_layer(orbit_render ALLOWED "every library below it, but no window system, ImGui or CLI11"
+            FORBID_INCLUDES "${ORBIT_NO_WINDOW_OR_CLI_INCLUDES}"
+            FORBID_LINKS ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

@@ -1,0 +1,27 @@
+#pragma once
+// The render and camera options every rendering command (render, turntable, flythrough, view)
+// takes on the command line, and how they override the scene (DESIGN.md, "The orbit command").
+
+#include <optional>
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace orbit::render {
+
+/// The render and camera options every rendering command shares, as typed; empty when not given.
+struct RenderOverrides {
+  std::optional<std::string> size;         ///< WxH
+  std::optional<std::string> samples;      ///< 1 or 4
+  std::optional<std::string> aa;           ///< none, msaa4 or edge
+  std::optional<std::string> background;   ///< #rrggbb or "transparent"
+  std::optional<std::string> azimuth;      ///< degrees
+  std::optional<std::string> elevation;    ///< degrees, -90..90
+  std::optional<std::string> distance;     ///< > 0
+  std::optional<std::string> orientation;  ///< w,x,y,z: the camera-to-world rotation C
+};
+
+/// Applies the overrides to the scene. Throws InputError naming the option and the value.
+void applyOverrides(scene::Scene& scene, const RenderOverrides& overrides);
+
+}  // namespace orbit::render

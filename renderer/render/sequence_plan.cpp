@@ -1,0 +1,103 @@
+#include "render/sequence_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+
+#include "base/error.hpp"
+#include "camera/flythrough_path.hpp"
+#include "math/axis_angle.hpp"
+#include "math/frame.hpp"
+#include "math/quaternion.hpp"
+
+namespace orbit::render {
+
+SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent, std::size_t frames) {
+  if (frames == 0) throw InputError("a turntable needs at least 1 frame");
+  const double aspect = double(scene.render.width) / double(scene.render.height);
+  const camera::Bookmark start = orbitView(scene.camera, extent, aspect);
+  SequencePlan plan;
+  plan.fovY = math::radians(scene.camera.fovDeg);
+  const math::Vec3 up = glm::normalize(scene.camera.up);
+  for (std::size_t k = 0; k < frames; ++k) {
+    const double angle = 2.0 * std::numbers::pi * double(k) / double(frames);
+    const math::Quat turn = math::toQuat(math::AxisAngle{up, angle});
+    plan.frames.push_back(
+        {0.0, camera::orbitPose(start.target, start.distance, math::normalize(math::multiply(turn, start.orientation)))});
+  }
+  return plan;
+}
+
+camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<std::string>& interp) {
+  if (!scene.flythrough) throw InputError("the scene has no \"flythrough\" section to follow");
+  const scene::Flythrough& f = *scene.flythrough;
+  std::vector<camera::Keyframe> keys;
+  for (std::size_t i = 0; i < f.keys.size(); ++i) {
+    const scene::FlythroughKey& k = f.keys[i];
+    camera::Keyframe key;
+    key.time = k.t;
+    key.position = k.position;
+    key.longWay = k.longWay;
+    if (const auto* q = std::get_if<math::Quat>(&k.orientation)) {
+      key.orientation = *q;
+    } else {
+      const math::Vec3 point = std::get<scene::LookAtPoint>(k.orientation).point;
+      if (glm::length(point - k.position) == 0.0)
+        throw InputError("flythrough.keys[" + std::to_string(i) + "].orientation.look_at: the point is the key's own position");
+      key.orientation = math::lookAt(k.position, point, scene.camera.up);
+    }
+    keys.push_back(key);
+  }
+  return camera::FlythroughPath(std::move(keys), camera::OrientationMethod::parse(interp.value_or(f.interp)),
+                                camera::parsePositionInterp(f.positionInterp));
+}
+
+SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::optional<std::string>& interp) {
+  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("--fps must be a positive number");
+  const camera::FlythroughPath path = scenePath(scene, interp);
+  SequencePlan plan;
+  plan.fovY = math::radians(scene.camera.fovDeg);
+  const double duration = path.endTime() - path.startTime();
+  const double intervals = std::floor(duration * fps + 1e-9);
+  if (!(intervals < 1e6))
+    throw InputError("--fps " + std::to_string(fps) + " over the fly-through's " + std::to_string(duration) +
+                     " s makes more than 1000000 frames");
+  const auto count = static_cast<std::size_t>(intervals) + 1;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double t = path.startTime() + double(k) / fps;
+    plan.frames.push_back({t, path.at(t)});
+  }
+  return plan;
+}
+
+FrameRange parseFrameRange(const std::string& text, std::size_t count) {
+  const std::size_t colon = text.find(':');
+  const auto bad = [&](const std::string& why) {
+    return InputError("--frames-range '" + text + "': " + why);
+  };
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
+    throw bad("expected A:B (frames A to B-1), A: or :B");
+  const auto whole = [&](const std::string& part, std::size_t fallback) -> std::size_t {
+    if (part.empty()) return fallback;
+    if (part.find_first_not_of("0123456789") != std::string::npos) throw bad("'" + part + "' is not a whole number");
+    // More digits than any sequence has frames (at most 1000000): past the end, whatever it is.
+    if (part.size() > 12) return std::numeric_limits<std::size_t>::max();
+    return static_cast<std::size_t>(std::stoull(part));
+  };
+  FrameRange r;
+  r.begin = whole(text.substr(0, colon), 0);
+  r.end = std::min(whole(text.substr(colon + 1), count), count);
+  if (r.begin >= count) throw bad("starts at or past the end of the sequence's " + std::to_string(count) + " frames");
+  if (r.begin >= r.end) throw bad("is empty");
+  return r;
+}
+
+std::string frameFileName(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04zu.png", index);
+  return name;
+}
+
+}  // namespace orbit::render

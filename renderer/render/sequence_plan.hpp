@@ -1,0 +1,62 @@
+#pragma once
+// Which frames a sequence command renders and where its camera is for each: pure functions of
+// the scene and the options, so that every slice of a split run (--frames-range) computes the
+// same poses and file names as the whole run.
+//   - Turntable: the camera of the scene (azimuth, elevation or orientation; "auto" target and
+//     distance from the scene at time 0) turned about the world up axis through the target by
+//     360°·k/N for frame k of N: C_k = R_up(360°·k/N) · C_0. The scene stays at time 0.
+//   - Fly-through: the scene's "flythrough" keys (look_at resolved with the camera's up axis)
+//     sampled at t_k = t_first + k / fps, from the first key's time up to and including the
+//     last frame time not past the last key; the scene is animated at t_k (spins turn).
+// Frame k is written to frame_%04d.png (more digits past 9999).
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/frame_setup.hpp"
+#include "camera/camera_geometry.hpp"
+#include "camera/flythrough_path.hpp"
+#include "scene/scene.hpp"
+
+namespace orbit::render {
+
+struct SequenceFrame {
+  double time = 0.0;  ///< scene time, seconds
+  camera::Pose pose;
+};
+
+struct SequencePlan {
+  std::vector<SequenceFrame> frames;
+  double fovY = 0.0;  ///< radians, vertical
+};
+
+/// `frames` views around the scene (frames >= 1).
+SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent, std::size_t frames);
+
+/// The scene's fly-through sampled at `fps` (> 0), with the orientation interpolation `interp`
+/// ("slerp", "squad", "euler:SEQ") when given instead of the scene's. Throws InputError when the
+/// scene has no flythrough section or a look_at key looks at its own position.
+SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::optional<std::string>& interp);
+
+/// The scene's fly-through as a camera path (look_at keys resolved with the camera's up axis),
+/// with `interp` instead of the scene's orientation interpolation when given. Throws
+/// InputError when the scene has none or a look_at key looks at its own position.
+camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<std::string>& interp);
+
+/// A half-open slice [begin, end) of a sequence's frames.
+struct FrameRange {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+};
+
+/// "A:B" (frames A to B - 1), "A:" (A to the end) or ":B"; B past the end is cut to `count`,
+/// so that a job array can give every task the same slice length. Throws InputError for other
+/// text, A >= B, or A at or past the end.
+FrameRange parseFrameRange(const std::string& text, std::size_t count);
+
+/// "frame_0000.png" for frame 0.
+std::string frameFileName(std::size_t index);
+
+}  // namespace orbit::render

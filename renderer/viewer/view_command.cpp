@@ -1,0 +1,281 @@
+#include "viewer/view_command.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "viewer/frame_quality.hpp"
+#include "render/frame_setup.hpp"
+#include "render/median.hpp"
+#include "viewer/overlay.hpp"
+#include "viewer/readout.hpp"
+#include "render/scene_loading.hpp"
+#include "render/scene_setup.hpp"
+#include "render/sequence_plan.hpp"
+#include "viewer/view_script.hpp"
+#include "viewer/viewer_input.hpp"
+#include "viewer/window.hpp"
+#include "base/stopwatch.hpp"
+#include "base/interrupt.hpp"
+#include "base/output_file.hpp"
+#include "gpu/offscreen_renderer.hpp"
+#include "gpu/presenter.hpp"
+#include "image/png.hpp"
+
+namespace orbit::viewer {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// orbit-view-0001.png, or the first number not taken when P is pressed.
+std::string nextScreenshotName() {
+  for (int i = 1;; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "orbit-view-%04d.png", i);
+    if (!std::filesystem::exists(name)) return name;
+  }
+}
+
+ShownState shownState(const ViewerInput& input, VkExtent2D extent) {
+  return {input.pose(),    input.sceneTime(), input.readoutVisible(), input.controller().mode() == camera::OrbitMode::Turntable,
+          input.playing(), input.eulerSequence(), extent};
+}
+
+/// Where the viewer starts and the limits of its camera: framed as `orbit render` frames it.
+ViewerSettings viewerSettings(const scene::Scene& scene, const render::SceneSetup& setup, VkExtent2D extent,
+                              std::optional<camera::FlythroughPath> flythrough) {
+  ViewerSettings settings;
+  settings.home = render::orbitView(scene.camera, setup.extent, double(extent.width) / double(extent.height));
+  settings.orbit.fovY = math::radians(scene.camera.fovDeg);
+  settings.orbit.up = glm::normalize(scene.camera.up);
+  settings.orbit.minDistance = setup.extent.radius > 0.0 ? setup.extent.radius * 1e-4 : 1e-6;
+  settings.orbit.maxDistance = setup.extent.radius > 0.0 ? setup.extent.radius * 1e4 : 1e6;
+  settings.center = setup.extent.center;
+  settings.radius = setup.extent.radius > 0.0 ? setup.extent.radius : 1.0;
+  settings.flythrough = std::move(flythrough);
+  return settings;
+}
+
+/// Waits, when destroyed, for the presenter's frames in flight (gpu/presenter.hpp).
+struct FramesInFlightDrained {
+  const gpu::Presenter& presenter;
+  explicit FramesInFlightDrained(const gpu::Presenter& p) : presenter(p) {}
+  FramesInFlightDrained(const FramesInFlightDrained&) = delete;
+  FramesInFlightDrained& operator=(const FramesInFlightDrained&) = delete;
+  ~FramesInFlightDrained() {
+    try {
+      presenter.waitIdle();
+    } catch (const std::exception&) {  // a lost device: nothing is running any more
+    }
+  }
+};
+
+// While the view moves, frames are drawn with one sample at this fraction of the window's width
+// and height (56 % of its pixels), and the presenter's blit scales them up with linear
+// filtering: the bunny at 1280x720 drew in 26 ms at full size on lavapipe, too slow for 30
+// frames/s once presenting is added (bench/viewer_fps.py). The settled frame is full size.
+constexpr double kMovingScale = 0.75;
+
+/// The full-quality renderer (screenshots and settled frames, with the scene's edge filter), and
+/// a one-sample one at kMovingScale of the size for the frames drawn while the view moves
+/// (frame_quality.hpp).
+struct ViewRenderers {
+  std::unique_ptr<gpu::OffscreenRenderer> full, moving;
+};
+
+VkExtent2D movingExtent(VkExtent2D full) {
+  const auto scaled = [](std::uint32_t n) { return std::max(1u, static_cast<std::uint32_t>(n * kMovingScale)); };
+  return {scaled(full.width), scaled(full.height)};
+}
+
+ViewRenderers makeViewRenderers(const gpu::Context& context, const render::SceneSetup& setup, const scene::Scene& scene,
+                                VkExtent2D extent) {
+  const auto make = [&](VkExtent2D size, std::uint32_t samples) {
+    auto renderer = std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, size.width, size.height, samples);
+    renderer->preparePipelines(render::frameLightCount(scene));
+    return renderer;
+  };
+  ViewRenderers r{make(extent, scene.render.samples), make(movingExtent(extent), 1)};
+  r.full->setEdgeFilter(scene.render.edgeFilter);
+  return r;
+}
+
+/// How the readout and --timings name a frame drawn while moving: "1 sample at 75 % size".
+std::string movingQuality() {
+  return "1 sample at " + std::to_string(static_cast<int>(kMovingScale * 100.0 + 0.5)) + " % size while moving";
+}
+
+ReadoutState readoutState(const ViewerInput& input, double frameMs, const std::string& quality) {
+  ReadoutState readout;
+  readout.orientation = input.pose().orientation;
+  readout.sequence = input.eulerSequence();
+  readout.turntable = input.controller().mode() == camera::OrbitMode::Turntable;
+  readout.playing = input.playing();
+  readout.frameMs = frameMs;
+  readout.quality = quality;
+  return readout;
+}
+
+/// What --timings reports at the end: frames drawn (and how many cheaply), the per-frame
+/// medians of the two halves of a frame, and the quality of the last one.
+struct ViewTimings {
+  std::size_t frames = 0, cheapFrames = 0;
+  std::vector<double> drawMs, presentMs;
+  std::string lastQuality;
+
+  void print(double seconds) const {
+    std::fprintf(stderr, "orbit: %zu frames in %.2f s (%.1f frames/s), %zu of them cheap (%s)\n", frames, seconds,
+                 seconds > 0.0 ? double(frames) / seconds : 0.0, cheapFrames, movingQuality().c_str());
+    std::fprintf(stderr,
+                 "orbit: per frame, medians (ms): pose and draw %.1f, blit, readout and present %.1f; last frame "
+                 "drawn with %s\n",
+                 render::median(drawMs), render::median(presentMs), lastQuality.empty() ? "nothing" : lastQuality.c_str());
+  }
+};
+
+/// Waits until the window has a size to draw at; false when it was closed (or a signal came)
+/// before it was ever shown.
+bool waitUntilShown(const Window& window) {
+  VkExtent2D size = window.framebufferSize();
+  while ((size.width == 0 || size.height == 0) && !window.closeRequested() && base::interruptSignal() == 0) {
+    window.waitEvents();
+    size = window.framebufferSize();
+  }
+  return !window.closeRequested() && base::interruptSignal() == 0;
+}
+
+}  // namespace
+
+void runView(const ViewArgs& args) {
+  scene::Scene scene = render::loadScene(args.scene);
+  render::applyOverrides(scene, args.overrides);
+  std::optional<ScriptPlayer> player;
+  if (args.script) player.emplace(loadScript(*args.script));
+  std::optional<camera::FlythroughPath> flythrough;
+  if (scene.flythrough) flythrough = render::scenePath(scene, std::nullopt);
+
+  gpu::ContextOptions options = gpu::contextOptionsFromEnvironment(args.device);
+  // The window opens while the meshes load (scene_setup.hpp): a bad mesh is still bad input,
+  // exit status 2, when no display can be opened.
+  std::optional<GlfwLibrary> glfwLibrary;
+  std::optional<Window> windowSlot;
+  const render::SceneSetup setup = render::setUpScene(scene, [&] {
+    const GlfwLibrary& glfw = glfwLibrary.emplace();
+    const std::string title = "orbit view - " + (args.scene.empty() ? std::string("default scene") : args.scene);
+    Window& window = windowSlot.emplace(glfw, static_cast<int>(scene.render.width), static_cast<int>(scene.render.height), title);
+    options.instanceExtensions = glfw.requiredInstanceExtensions();
+    options.createSurface = [&window](VkInstance instance) { return window.createSurface(instance); };
+    return std::make_unique<gpu::Context>(options);
+  }, nullptr, render::MeshUse::ManyFrames);
+  Window& window = *windowSlot;
+  const gpu::Context& context = *setup.context;
+
+  const bool shown = waitUntilShown(window);
+  base::throwIfInterrupted("; the viewer closed");
+  if (!shown) return;  // closed before it was ever shown
+  VkExtent2D requested = window.framebufferSize();  // what the swapchain was last made for
+  gpu::Presenter presenter(context, requested);
+  ViewRenderers renderers = makeViewRenderers(context, setup, scene, presenter.extent());
+  auto overlay = std::make_unique<Overlay>(window, context, presenter);
+  VkRenderPass overlayPass = presenter.overlayPass();
+  // Declared after what the frames in flight read (the renderers' pictures, the overlay's
+  // buffers), so destroyed before them: however the loop ends, they finish first.
+  const FramesInFlightDrained drained{presenter};
+
+  const double fovY = math::radians(scene.camera.fovDeg);
+  const auto aspectOf = [](VkExtent2D e) { return double(e.width) / double(e.height); };
+  const auto viewportOf = [](VkExtent2D e) { return camera::Viewport{double(e.width), double(e.height)}; };
+  ViewerInput input(viewportOf(presenter.extent()), viewerSettings(scene, setup, presenter.extent(), flythrough));
+  if (!player) window.connect(&input);  // a script's input alone, so that its runs repeat exactly
+
+  const auto frame = [&] {
+    const render::CameraView view = render::cameraView(input.pose(), fovY, aspectOf(renderers.full->extent()), setup.swept);
+    return render::frameParams(scene, view, input.sceneTime());
+  };
+  const auto screenshot = [&](const std::string& path) {
+    image::PngOptions png;
+    png.alpha = scene.background.a < 1.0f;
+    base::writeOutput(path, image::encodePng(renderers.full->render(frame()), png));
+  };
+
+  bool stale = false;  // the swapchain no longer matches the window
+  FrameQuality quality(renderers.moving != nullptr);
+  bool recreated = false;
+  const std::string fullQuality = std::to_string(scene.render.samples) + (scene.render.samples == 1 ? " sample" : " samples");
+  ViewTimings timings;
+  const auto start = Clock::now();
+  auto last = start;
+  double frameMs = 0.0;
+  // A signal ends the loop like Esc, then exits 128 + signal (base/interrupt.hpp).
+  while (!input.quitRequested() && !window.closeRequested() && base::interruptSignal() == 0) {
+    window.pollEvents();
+    const VkExtent2D now = window.framebufferSize();
+    if (now.width == 0 || now.height == 0) {  // minimized: nothing to draw until restored
+      window.waitEvents();
+      continue;
+    }
+    if (stale || now.width != requested.width || now.height != requested.height) {
+      if (!presenter.resize(now)) {  // minimized meanwhile: wait for the restore
+        window.waitEvents();
+        continue;
+      }
+      requested = now;
+      recreated = true;  // a new swapchain shows nothing yet, even at the same size
+      renderers = makeViewRenderers(context, setup, scene, presenter.extent());
+      input.setViewport(viewportOf(presenter.extent()));
+      if (presenter.overlayPass() != overlayPass) {  // a new format: the readout's pipeline too
+        overlay.reset();
+        overlay = std::make_unique<Overlay>(window, context, presenter);
+        overlayPass = presenter.overlayPass();
+      }
+      stale = false;
+    }
+    const auto t = Clock::now();
+    const double seconds = std::chrono::duration<double>(t - last).count();
+    last = t;
+    if (player) {
+      player->step(input, screenshot);
+      if (input.quitRequested()) break;
+      input.advance(kScriptFrameSeconds);
+    } else {
+      input.advance(seconds);
+    }
+    if (input.takeScreenshotRequest()) screenshot(nextScreenshotName());
+    // Scripts draw every frame (their waits count frames); real input only what changed.
+    const bool refresh = window.takeRefreshRequest();
+    const FrameDraw kind =
+        quality.next(shownState(input, renderers.full->extent()), player.has_value() || refresh || recreated);
+    recreated = false;
+    if (kind == FrameDraw::Nothing) {
+      window.waitEvents();
+      continue;
+    }
+    gpu::OffscreenRenderer& drawing = kind == FrameDraw::Cheap ? *renderers.moving : *renderers.full;
+    timings.cheapFrames += kind == FrameDraw::Cheap;
+    const auto drawStart = Clock::now();
+    drawing.draw(frame());
+    const auto drawEnd = Clock::now();
+    timings.lastQuality = kind == FrameDraw::Cheap ? movingQuality() : fullQuality;
+    overlay->build(input.readoutVisible() ? readoutLines(readoutState(input, frameMs, timings.lastQuality))
+                                          : std::vector<std::string>{});
+    const auto presentStart = Clock::now();
+    stale = !presenter.present(drawing.colorImage(), drawing.extent(),
+                               [&overlay](VkCommandBuffer cmd) { overlay->record(cmd); });
+    const auto end = Clock::now();
+    frameMs = base::millisecondsBetween(drawStart, end);
+    if (args.timings) {
+      timings.drawMs.push_back(base::millisecondsBetween(drawStart, drawEnd));
+      timings.presentMs.push_back(base::millisecondsBetween(presentStart, end));
+    }
+    ++timings.frames;
+  }
+  if (args.timings) timings.print(std::chrono::duration<double>(Clock::now() - start).count());
+  for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+  base::throwIfInterrupted("; the viewer closed");
+}
+
+}  // namespace orbit::viewer
