@@ -1,4 +1,4 @@
-# Fuzz targets (README, "Fuzzing"): the rotation SPEC parser, scene files, the OBJ path and the
+# Fuzz targets (docs/testing.md, "Fuzzing"): the rotation SPEC parser, scene files, the OBJ path and the
 # viewer's scripts. Each NAME_fuzz.cpp defines LLVMFuzzerTestOneInput; its seed corpus of real
 # files is fuzz/corpus/NAME, and every input that ever broke it is kept in fuzz/regressions/NAME.
 #

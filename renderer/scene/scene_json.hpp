@@ -45,7 +45,7 @@ namespace orbit::scene {
 /// far from the stack's end whatever the file holds.
 inline constexpr std::size_t kMaxJsonDepth = 256;
 
-/// Antialiasing by name (README, "Antialiasing by measured quality"): none (one sample), msaa4
+/// Antialiasing by name (docs/performance.md, "Antialiasing by measured quality"): none (one sample), msaa4
 /// (4x MSAA, the default) or edge (one sample and the post-process edge filter). Throws
 /// InputError "WHERE 'METHOD': expected none, msaa4 or edge".
 void applyAntialiasing(RenderSettings& render, const std::string& method, const std::string& where);

@@ -239,7 +239,7 @@ TEST_F(Render, AFrameDrawnInManySubmissionsIsTheSameBitForBit) {
   }
 }
 
-// The SSIM of each antialiasing method against the many-sample reference, as the README's
+// The SSIM of each antialiasing method against the many-sample reference, as docs/performance.md's
 // table states them (measured with Mesa 22.3.6 lavapipe). The margin is small because most of
 // each picture is flat: losing MSAA altogether costs the default scene only 0.005.
 constexpr double kAaDefaultNone = 0.9941, kAaDefaultMsaa4 = 0.9992, kAaDefaultEdge = 0.9951;
@@ -249,7 +249,7 @@ constexpr double kAaMargin = 0.001;
 
 /// Issue 13: each antialiasing method against a many-sample reference, 4x MSAA at 4x the size
 /// box-filtered down in linear light (64 samples a pixel). Prints SSIM and PSNR; fails when SSIM
-/// falls below the README's table less kAaMargin.
+/// falls below docs/performance.md's table less kAaMargin.
 struct AaFloor {
   double none, msaa4, edge;
 };

@@ -300,7 +300,7 @@ TEST_F(SequenceCli, GnuParallelSplitsTheSequenceOverTwoJobs) {
   if (!fs::exists("/usr/bin/parallel")) GTEST_SKIP() << "GNU parallel is not installed (scripts/setup.sh installs it)";
   const fs::path whole = dir_ / "whole", parallel = dir_ / "parallel";
   ASSERT_EQ(orbit({"flythrough", scene().string(), "-o", whole.string(), "--fps", "3", "-q"}).exitStatus, 0);
-  // The README's command, with two local jobs.
+  // docs/poses-and-sequences.md's command, with two local jobs.
   const ProcessResult r = runProcess({"/usr/bin/parallel", "--will-cite", "--halt", "now,fail=1", "-j2",
                                       ORBIT_EXECUTABLE, "flythrough", scene().string(), "-o", parallel.string(), "--fps",
                                       "3", "-q", "--frames-range", "{}", ":::", "0:4", "4:"},
