@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <new>
 #include <optional>
 #include <string>
@@ -148,6 +149,143 @@ void addSequenceOptions(CLI::App& cmd, SequenceArgs& a) {
   cmd.add_flag("--timings", a.timings, "Print where the time went, with per-frame medians, on stderr");
 }
 
+/// Each subcommand registers itself: its options, bound to arguments it owns, and what runs
+/// once the command line has been parsed (CLI11 calls the callback of the subcommand given).
+template <typename Args>
+std::shared_ptr<Args> withCallback(CLI::App* cmd, void (*run)(const Args&)) {
+  auto args = std::make_shared<Args>();
+  cmd->callback([args, run] { run(*args); });
+  return args;
+}
+
+void addRenderCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a scene (JSON), an OBJ mesh or the built-in default scene offscreen to a PNG");
+  auto a = withCallback<RenderArgs>(cmd, runRender);
+  cmd->add_option("SCENE", a->scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
+  cmd->add_option("-o,--output", a->output,
+                  "PNG to write (default: SCENE's name with .png, in the working directory; - for stdout)");
+  addRenderOptions(*cmd, a->overrides);
+  cmd->add_option("--device", a->device, "Vulkan device: index or part of its name (orbit devices)");
+  cmd->add_option("--posing", a->posing,
+                  "Who poses the vertices: gpu (the compute shader, default) or cpu (the reference)");
+  cmd->add_flag("--timings", a->timings, "Print where the time went, on stderr");
+  cmd->footer(
+      "Examples:\n"
+      "  orbit render -o default.png\n"
+      "  orbit render scenes/primitives.json --size 512x512 --samples 4 -o primitives.png\n"
+      "  orbit render bunny.obj --azimuth 90 --elevation 30 --background transparent -o - > bunny.png\n"
+      "Options on the command line override the scene.");
+}
+
+void addTurntableCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "turntable", "Render frames around the scene's up axis, with their camera poses (COLMAP, NeRF)");
+  auto a = withCallback<SequenceArgs>(cmd, runTurntable);
+  addSequenceOptions(*cmd, *a);
+  cmd->add_option("--frames", a->frames, "Number of frames in the full turn (default 36)");
+  cmd->footer(
+      "Examples:\n"
+      "  orbit turntable bunny.obj -o bunny-turn --frames 36 --elevation 20 --size 512x512\n"
+      "  orbit turntable scene.json -o turn --frames 360 --frames-range 0:90   # one of four slices\n"
+      "The camera starts where the scene puts it and turns 360/N degrees per frame about the\n"
+      "world up axis through its target; the scene stays at time 0.");
+}
+
+void addFlythroughCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "flythrough", "Render the scene's keyframed camera path, with the camera poses (COLMAP, NeRF)");
+  auto a = withCallback<SequenceArgs>(cmd, runFlythrough);
+  addSequenceOptions(*cmd, *a);
+  cmd->add_option("--fps", a->fps, "Frames per second of scene time (default 30)");
+  cmd->add_option("--interp", a->interp, "Orientation interpolation: slerp, squad or euler:SEQ (default: the scene's)");
+  cmd->footer(
+      "Examples:\n"
+      "  orbit flythrough -o fly                      # the default scene's path\n"
+      "  orbit flythrough scenes/flythrough.json -o fly --fps 24 --interp squad\n"
+      "Frames are sampled at t = t0 + k/fps from the first key to the last.");
+}
+
+void addViewCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("view", "Open the orbit-camera viewer: a window on Vulkan with arcball input");
+  auto a = withCallback<viewer::ViewArgs>(cmd, viewer::runView);
+  cmd->add_option("SCENE", a->scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
+  addRenderOptions(*cmd, a->overrides);
+  cmd->add_option("--device", a->device, "Vulkan device: index or part of its name (orbit devices)");
+  cmd->add_option("--script", a->script,
+                  "Replay input from FILE: drag X0 Y0 X1 Y1 [left|right|middle] [steps N] [shift], "
+                  "scroll DY, key NAME, wait FRAMES, screenshot PATH, quit");
+  cmd->add_flag("--timings", a->timings, "Print the frames drawn and frames/s at the end, on stderr");
+  cmd->footer(
+      "Keys and mouse:\n"
+      "  left drag  arcball (Shift: about the nearest camera axis)   right/middle drag  pan\n"
+      "  scroll     zoom        T  turntable/arcball    F  frame all      R  reset\n"
+      "  Space      play/pause the fly-through          1-9  fly to a bookmark, Ctrl+1-9  save one\n"
+      "  E          next Euler sequence in the readout  H  readout on/off  P  screenshot\n"
+      "  Esc, Q     quit\n"
+      "Example:\n"
+      "  orbit view ../shared/models/stanford-bunny.obj --size 1280x720");
+}
+
+void addRotationCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "rotation", "Convert a rotation into every form: quaternion, matrix, axis/angle, rotation "
+                  "vector and (with --to) Euler angles; prints JSON");
+  auto a = withCallback<RotationArgs>(cmd, runRotation);
+  cmd->add_option("SPEC", a->spec, kSpecHelp)->required();
+  cmd->add_option("--to", a->to, "Also print Euler angles: euler:SEQ (all 24 sequences)");
+  cmd->footer(
+      "Example:\n"
+      "  orbit rotation euler:XYZ:0,30,0 --to euler:zyx\n"
+      "prints quat_wxyz (w >= 0), matrix (row by row), axis_angle (degrees), rotvec (radians)\n"
+      "and euler (degrees, with gimbal_lock) as one JSON object.");
+}
+
+void addSlerpCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "slerp", "Spherical linear interpolation between two rotations; prints {\"quat_wxyz\": [...]}");
+  auto a = withCallback<SlerpArgs>(cmd, runSlerp);
+  cmd->add_option("SPEC", a->specs, std::string("Two rotations, each ") + kSpecHelp)->expected(2)->required();
+  cmd->add_option("--t", a->t, "Interpolation parameter: 0 gives the first, 1 the second")->required();
+  cmd->add_flag("--long", a->longWay, "Take the long way round instead of the short way");
+  cmd->footer(
+      "Example:\n"
+      "  orbit slerp quat:1,0,0,0 axis-angle:0,1,0,90 --t 0.25\n"
+      "prints the rotation a quarter of the way: 22.5 degrees about +Y.");
+}
+
+void addDevicesCommand(CLI::App& app) {
+  app.add_subcommand("devices", "List the Vulkan devices with type, driver and API version")
+      ->footer("Example:\n  orbit devices\nThe default device is marked; choose another with --device or ORBIT_DEVICE.")
+      ->callback([] { emit(devicesReport()); });
+}
+
+void addBenchCommand(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks");
+  bench->require_subcommand(1);
+  bench->footer("Example:\n  orbit bench rotate --vertices 16000000 --repeat 10 --json");
+  CLI::App* cmd = bench->add_subcommand(
+      "rotate", "Pose vertices on the GPU (fast and baseline shaders) and the CPU (1 and all threads)");
+  auto a = withCallback<BenchRotateArgs>(cmd, runBenchRotate);
+  cmd->add_option("--vertices", a->vertices, "Vertex count (default 4000000)");
+  cmd->add_option("--repeat", a->repeat, "Runs per path; medians are reported (default 10)");
+  cmd->add_option("--device", a->device, "Vulkan device: index or part of its name (orbit devices)");
+  cmd->add_flag("--json", a->json, "Print JSON instead of a table");
+  cmd->footer("Example:\n  orbit bench rotate --vertices 16000000 --repeat 10");
+}
+
+/// CLI11 would call an unknown first word a missing subcommand; name it instead.
+void refuseUnknownSubcommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return;
+  std::string known;
+  bool found = false;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    found = found || sub->get_name() == argv[1];
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+  }
+  if (!found) throw InputError(std::string("unknown subcommand '") + argv[1] + "' (expected one of " + known + ")");
+}
+
 }  // namespace
 
 int runCli(int argc, char** argv) {
@@ -164,132 +302,13 @@ int runCli(int argc, char** argv) {
       "  orbit devices\n"
       "  orbit bench rotate --vertices 16000000\n"
       "Run 'orbit SUBCOMMAND --help' for the options of one subcommand.");
-
-  RenderArgs render;
-  CLI::App* renderCmd = app.add_subcommand(
-      "render", "Render a scene (JSON), an OBJ mesh or the built-in default scene offscreen to a PNG");
-  renderCmd->add_option("SCENE", render.scene,
-                        "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
-  renderCmd->add_option("-o,--output", render.output,
-                        "PNG to write (default: SCENE's name with .png, in the working directory; - for stdout)");
-  addRenderOptions(*renderCmd, render.overrides);
-  renderCmd->add_option("--device", render.device, "Vulkan device: index or part of its name (orbit devices)");
-  renderCmd->add_option("--posing", render.posing,
-                        "Who poses the vertices: gpu (the compute shader, default) or cpu (the reference)");
-  renderCmd->add_flag("--timings", render.timings, "Print where the time went, on stderr");
-  renderCmd->footer(
-      "Examples:\n"
-      "  orbit render -o default.png\n"
-      "  orbit render scenes/primitives.json --size 512x512 --samples 4 -o primitives.png\n"
-      "  orbit render bunny.obj --azimuth 90 --elevation 30 --background transparent -o - > bunny.png\n"
-      "Options on the command line override the scene.");
-
-  SequenceArgs turntable;
-  CLI::App* turntableCmd = app.add_subcommand(
-      "turntable", "Render frames around the scene's up axis, with their camera poses (COLMAP, NeRF)");
-  addSequenceOptions(*turntableCmd, turntable);
-  turntableCmd->add_option("--frames", turntable.frames, "Number of frames in the full turn (default 36)");
-  turntableCmd->footer(
-      "Examples:\n"
-      "  orbit turntable bunny.obj -o bunny-turn --frames 36 --elevation 20 --size 512x512\n"
-      "  orbit turntable scene.json -o turn --frames 360 --frames-range 0:90   # one of four slices\n"
-      "The camera starts where the scene puts it and turns 360/N degrees per frame about the\n"
-      "world up axis through its target; the scene stays at time 0.");
-
-  SequenceArgs flythrough;
-  CLI::App* flythroughCmd = app.add_subcommand(
-      "flythrough", "Render the scene's keyframed camera path, with the camera poses (COLMAP, NeRF)");
-  addSequenceOptions(*flythroughCmd, flythrough);
-  flythroughCmd->add_option("--fps", flythrough.fps, "Frames per second of scene time (default 30)");
-  flythroughCmd->add_option("--interp", flythrough.interp,
-                            "Orientation interpolation: slerp, squad or euler:SEQ (default: the scene's)");
-  flythroughCmd->footer(
-      "Examples:\n"
-      "  orbit flythrough -o fly                      # the default scene's path\n"
-      "  orbit flythrough scenes/flythrough.json -o fly --fps 24 --interp squad\n"
-      "Frames are sampled at t = t0 + k/fps from the first key to the last.");
-
-  viewer::ViewArgs view;
-  CLI::App* viewCmd = app.add_subcommand("view", "Open the orbit-camera viewer: a window on Vulkan with arcball input");
-  viewCmd->add_option("SCENE", view.scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
-  addRenderOptions(*viewCmd, view.overrides);
-  viewCmd->add_option("--device", view.device, "Vulkan device: index or part of its name (orbit devices)");
-  viewCmd->add_option("--script", view.script,
-                      "Replay input from FILE: drag X0 Y0 X1 Y1 [left|right|middle] [steps N] [shift], "
-                      "scroll DY, key NAME, wait FRAMES, screenshot PATH, quit");
-  viewCmd->add_flag("--timings", view.timings, "Print the frames drawn and frames/s at the end, on stderr");
-  viewCmd->footer(
-      "Keys and mouse:\n"
-      "  left drag  arcball (Shift: about the nearest camera axis)   right/middle drag  pan\n"
-      "  scroll     zoom        T  turntable/arcball    F  frame all      R  reset\n"
-      "  Space      play/pause the fly-through          1-9  fly to a bookmark, Ctrl+1-9  save one\n"
-      "  E          next Euler sequence in the readout  H  readout on/off  P  screenshot\n"
-      "  Esc, Q     quit\n"
-      "Example:\n"
-      "  orbit view ../shared/models/stanford-bunny.obj --size 1280x720");
-
-  RotationArgs rotation;
-  CLI::App* rotationCmd = app.add_subcommand(
-      "rotation", "Convert a rotation into every form: quaternion, matrix, axis/angle, rotation "
-                  "vector and (with --to) Euler angles; prints JSON");
-  rotationCmd->add_option("SPEC", rotation.spec, kSpecHelp)->required();
-  rotationCmd->add_option("--to", rotation.to, "Also print Euler angles: euler:SEQ (all 24 sequences)");
-  rotationCmd->footer(
-      "Example:\n"
-      "  orbit rotation euler:XYZ:0,30,0 --to euler:zyx\n"
-      "prints quat_wxyz (w >= 0), matrix (row by row), axis_angle (degrees), rotvec (radians)\n"
-      "and euler (degrees, with gimbal_lock) as one JSON object.");
-
-  SlerpArgs slerp;
-  CLI::App* slerpCmd = app.add_subcommand(
-      "slerp", "Spherical linear interpolation between two rotations; prints {\"quat_wxyz\": [...]}");
-  slerpCmd->add_option("SPEC", slerp.specs, std::string("Two rotations, each ") + kSpecHelp)
-      ->expected(2)
-      ->required();
-  slerpCmd->add_option("--t", slerp.t, "Interpolation parameter: 0 gives the first, 1 the second")
-      ->required();
-  slerpCmd->add_flag("--long", slerp.longWay, "Take the long way round instead of the short way");
-  slerpCmd->footer(
-      "Example:\n"
-      "  orbit slerp quat:1,0,0,0 axis-angle:0,1,0,90 --t 0.25\n"
-      "prints the rotation a quarter of the way: 22.5 degrees about +Y.");
-
-  app.add_subcommand("devices", "List the Vulkan devices with type, driver and API version")
-      ->footer("Example:\n  orbit devices\nThe default device is marked; choose another with --device or ORBIT_DEVICE.");
-
-  BenchRotateArgs benchRotate;
-  CLI::App* benchCmd = app.add_subcommand("bench", "Benchmarks");
-  benchCmd->require_subcommand(1);
-  benchCmd->footer("Example:\n  orbit bench rotate --vertices 16000000 --repeat 10 --json");
-  CLI::App* benchRotateCmd = benchCmd->add_subcommand(
-      "rotate", "Pose vertices on the GPU (fast and baseline shaders) and the CPU (1 and all threads)");
-  benchRotateCmd->add_option("--vertices", benchRotate.vertices, "Vertex count (default 4000000)");
-  benchRotateCmd->add_option("--repeat", benchRotate.repeat, "Runs per path; medians are reported (default 10)");
-  benchRotateCmd->add_option("--device", benchRotate.device, "Vulkan device: index or part of its name (orbit devices)");
-  benchRotateCmd->add_flag("--json", benchRotate.json, "Print JSON instead of a table");
-  benchRotateCmd->footer("Example:\n  orbit bench rotate --vertices 16000000 --repeat 10");
+  for (auto add : {addRenderCommand, addTurntableCommand, addFlythroughCommand, addViewCommand, addRotationCommand,
+                   addSlerpCommand, addDevicesCommand, addBenchCommand})
+    add(app);
 
   try {
-    // CLI11 would call an unknown first word a missing subcommand; name it instead.
-    if (argc >= 2 && argv[1][0] != '-') {
-      std::string known;
-      bool found = false;
-      for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
-        found = found || sub->get_name() == argv[1];
-        known += (known.empty() ? "" : ", ") + sub->get_name();
-      }
-      if (!found)
-        throw InputError(std::string("unknown subcommand '") + argv[1] + "' (expected one of " + known + ")");
-    }
-    app.parse(argc, argv);
-    if (renderCmd->parsed()) runRender(render);
-    if (turntableCmd->parsed()) runTurntable(turntable);
-    if (flythroughCmd->parsed()) runFlythrough(flythrough);
-    if (viewCmd->parsed()) viewer::runView(view);
-    if (rotationCmd->parsed()) runRotation(rotation);
-    if (slerpCmd->parsed()) runSlerp(slerp);
-    if (app.got_subcommand("devices")) emit(devicesReport());
-    if (benchRotateCmd->parsed()) runBenchRotate(benchRotate);
+    refuseUnknownSubcommand(app, argc, argv);
+    app.parse(argc, argv);  // runs the given subcommand's callback
     return kExitOk;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -81,7 +81,7 @@ void runRender(const RenderArgs& args) {
   timings.emplace_back("writing", base::millisecondsSince(start));
   // Warnings (a missing .mtl or texture) once the picture is written: a failed render says
   // one line, its error.
-  for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+  render::printWarnings(setup);
   if (args.timings) {
     render::printTimings(timings);
     std::fprintf(stderr, "%s\n", render::describeMemory(setup.memory, true).c_str());

@@ -229,7 +229,7 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
     run.resident.print();
     std::fprintf(stderr, "%s\n", render::describeMemory(setup.memory, true).c_str());
   }
-  for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+  render::printWarnings(setup);
 }
 
 }  // namespace

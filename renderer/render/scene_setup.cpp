@@ -119,4 +119,8 @@ SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeConte
   return setup;  // `loaded` goes here, before the caller's renderer allocates its targets
 }
 
+void printWarnings(const SceneSetup& setup) {
+  for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+}
+
 }  // namespace orbit::render

@@ -64,4 +64,8 @@ using ContextFactory = std::function<std::unique_ptr<gpu::Context>()>;
 SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings = nullptr,
                       MeshUse use = MeshUse::OneFrame);
 
+/// Prints each of the set-up's warnings (a missing .mtl, an unreadable texture) once, as an
+/// "orbit: warning: ..." line on stderr: what every command does when it is done.
+void printWarnings(const SceneSetup& setup);
+
 }  // namespace orbit::render

@@ -274,7 +274,7 @@ void runView(const ViewArgs& args) {
     ++timings.frames;
   }
   if (args.timings) timings.print(std::chrono::duration<double>(Clock::now() - start).count());
-  for (const std::string& warning : setup.warnings) std::fprintf(stderr, "orbit: warning: %s\n", warning.c_str());
+  render::printWarnings(setup);
   base::throwIfInterrupted("; the viewer closed");
 }
 
