@@ -21,6 +21,7 @@ option(ORBIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(ORBIT_BUILD_TESTS "Build the test suite" ON)
 option(ORBIT_BUILD_BENCH "Build the benchmarks" ON)
 
+include(GNUInstallDirs)
 include(cmake/warnings.cmake)
 include(cmake/layering.cmake)
 include(cmake/dependencies.cmake)
@@ -42,3 +43,5 @@ endif()
 if(ORBIT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+include(cmake/install.cmake)

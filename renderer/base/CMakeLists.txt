@@ -6,8 +6,11 @@ add_library(orbit_base STATIC
   interrupt.cpp
   output_file.cpp)
 add_library(orbit::base ALIAS orbit_base)
-target_include_directories(orbit_base PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
-target_link_libraries(orbit_base PRIVATE orbit_warnings)
+# Installed (cmake/install.cmake): its headers under include/orbit/base/, so that "base/..." includes
+# work the same in the build tree and for a project that uses find_package(Orbit).
+target_include_directories(orbit_base PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/renderer>"
+                                           "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/orbit>")
+target_link_libraries(orbit_base PRIVATE $<BUILD_INTERFACE:orbit_warnings>)
 orbit_layer(orbit_base ALLOWED "the standard library, POSIX and base/ only"
             FORBID_INCLUDES
   "(vulkan/|GLFW/|imgui|glm/|nlohmann/|CLI/|png\\.h|stb|tiny_obj|math/|camera/|scene/|image/|gpu/|render/|viewer/|cli/)"

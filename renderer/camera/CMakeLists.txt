@@ -8,8 +8,11 @@ add_library(orbit_camera STATIC
   flythrough_path.cpp
   pose_export.cpp)
 add_library(orbit::camera ALIAS orbit_camera)
-target_include_directories(orbit_camera PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
-target_link_libraries(orbit_camera PUBLIC orbit::math PRIVATE nlohmann_json::nlohmann_json orbit_warnings)
+# Installed (cmake/install.cmake): its headers under include/orbit/camera/, so that "camera/..." includes
+# work the same in the build tree and for a project that uses find_package(Orbit).
+target_include_directories(orbit_camera PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/renderer>"
+                                           "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/orbit>")
+target_link_libraries(orbit_camera PUBLIC orbit::math PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:orbit_warnings>)
 orbit_layer(orbit_camera ALLOWED "no Vulkan, GLFW, ImGui or CLI11"
             FORBID_INCLUDES "${ORBIT_NO_GPU_INCLUDES}"
             FORBID_LINKS Vulkan::Vulkan ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

@@ -9,8 +9,11 @@ add_library(orbit_math STATIC
   interpolation.cpp
   vertex_transform.cpp)
 add_library(orbit::math ALIAS orbit_math)
-target_include_directories(orbit_math PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
-target_link_libraries(orbit_math PUBLIC glm::glm orbit::base PRIVATE orbit_warnings Threads::Threads)
+# Installed (cmake/install.cmake): its headers under include/orbit/math/, so that "math/..." includes
+# work the same in the build tree and for a project that uses find_package(Orbit).
+target_include_directories(orbit_math PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/renderer>"
+                                           "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/orbit>")
+target_link_libraries(orbit_math PUBLIC glm::glm orbit::base PRIVATE $<BUILD_INTERFACE:orbit_warnings> Threads::Threads)
 # The float posing loop is meant to vectorize: -O3 for that file whatever the build type.
 set_source_files_properties(vertex_transform.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 # No GLM_FORCE_CTOR_INIT: it makes GLM's copies user-provided, so vertex structs stop being
