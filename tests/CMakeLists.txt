@@ -44,6 +44,11 @@ function(orbit_gtest name label)
   endif()
 endfunction()
 
+# Test support that needs compiling: the golden-image check with its ORBIT_UPDATE_GOLDENS switch.
+add_library(orbit_golden STATIC support/golden.cpp)
+target_include_directories(orbit_golden PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
+target_link_libraries(orbit_golden PUBLIC orbit_image PRIVATE orbit_warnings)
+
 add_subdirectory(unit)
 add_subdirectory(cli)
 add_subdirectory(gpu)

@@ -1,12 +1,11 @@
-# orbit_image: PNG writing and reading (libpng), image comparison and
-# golden-image checks.
+# orbit_image: PNG writing and reading (libpng), image comparison, image quality (SSIM, PSNR).
+# The golden-image harness is test support (tests/support/golden.hpp).
 # No Vulkan, no GLFW (checked at build).
 add_library(orbit_image STATIC
   png.cpp
   compare.cpp
   alpha.cpp
-  quality.cpp
-  golden.cpp)
+  quality.cpp)
 add_library(orbit::image ALIAS orbit_image)
 target_include_directories(orbit_image PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_image PUBLIC orbit::base PRIVATE PNG::PNG orbit_warnings)

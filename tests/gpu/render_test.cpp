@@ -14,7 +14,7 @@
 #include "cli/render_command.hpp"
 #include "gpu_fixture.hpp"
 #include "image/compare.hpp"
-#include "image/golden.hpp"
+#include "golden.hpp"
 #include "image/png.hpp"
 #include "image/quality.hpp"
 #include "render_support.hpp"
@@ -174,8 +174,8 @@ TEST_F(Render, GoldenImages) {
   const auto scenes = goldenScenes();
   EXPECT_GE(scenes.size(), 4u) << "the default scene and at least three example scenes";
   for (const auto& [name, s] : scenes) {
-    const image::GoldenResult r =
-        image::checkAgainstGolden(renderScene(context(), s), ORBIT_SOURCE_DIR "/tests/golden/" + name + ".png",
+    const testing::GoldenResult r =
+        testing::checkAgainstGolden(renderScene(context(), s), ORBIT_SOURCE_DIR "/tests/golden/" + name + ".png",
                                   kGoldenTolerance, kGoldenFraction, ORBIT_TEST_OUTPUT_DIR);
     EXPECT_TRUE(r.passed) << name << ": " << r.message;
   }
@@ -289,7 +289,7 @@ TEST_F(Render, EachAntialiasingMethodHasAGolden) {
     scene::Scene s = scene::defaultScene();
     s.render = {128, 128};
     scene::applyAntialiasing(s.render, method, "method");
-    const image::GoldenResult r = image::checkAgainstGolden(
+    const testing::GoldenResult r = testing::checkAgainstGolden(
         renderScene(context(), s), std::string(ORBIT_SOURCE_DIR "/tests/golden/default-aa-") + method + ".png",
         kGoldenTolerance, kGoldenFraction, ORBIT_TEST_OUTPUT_DIR);
     EXPECT_TRUE(r.passed) << method << ": " << r.message;

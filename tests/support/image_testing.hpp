@@ -37,15 +37,17 @@
 #include "base/input_files.hpp"
 #include "base/output_file.hpp"
 #include "image/compare.hpp"
-#include "image/golden.hpp"
 #include "image/image.hpp"
 #include "image/png.hpp"
+#include "golden.hpp"
 #include "temp_dir.hpp"
 
 
 namespace orbit::testing::images {
 
 using namespace orbit::image;
+using orbit::testing::checkAgainstGolden;
+using orbit::testing::GoldenResult;
 namespace fs = std::filesystem;
 using Bytes = std::vector<std::uint8_t>;
 using orbit::testing::TempDir;

@@ -26,7 +26,8 @@ orbit_gtest(orbit_unit_tests unit
   frame_setup_test.cpp
   sequence_plan_test.cpp
   viewer_input_test.cpp)
-target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_camera orbit_scene orbit_image orbit_render orbit_viewer orbit_cli)
+target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_camera orbit_scene orbit_image orbit_render orbit_viewer orbit_cli
+                                               orbit_golden)
 # Real meshes, when ../shared is beside the checkout; the tests that need them skip otherwise.
 target_compile_definitions(orbit_unit_tests PRIVATE ORBIT_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
 target_compile_definitions(orbit_unit_tests PRIVATE ORBIT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

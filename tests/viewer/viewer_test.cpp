@@ -23,7 +23,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "image/compare.hpp"
-#include "image/golden.hpp"
+#include "golden.hpp"
 #include "image/png.hpp"
 #include "orbit_process.hpp"
 #include "temp_dir.hpp"
@@ -66,7 +66,7 @@ class Viewer : public ::testing::Test {
   }
 
   void expectSame(const orbit::image::Image& actual, const fs::path& expectedPath, const std::string& what) const {
-    const auto result = orbit::image::checkAgainstGolden(actual, expectedPath.string(), 8, 0.005,
+    const auto result = orbit::testing::checkAgainstGolden(actual, expectedPath.string(), 8, 0.005,
                                                          (fs::path(ORBIT_TEST_OUTPUT_DIR) / "viewer").string());
     EXPECT_TRUE(result.passed) << what << ": " << result.message;
   }

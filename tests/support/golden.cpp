@@ -1,4 +1,4 @@
-#include "image/golden.hpp"
+#include "golden.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -10,7 +10,9 @@
 #include "image/compare.hpp"
 #include "image/png.hpp"
 
-namespace orbit::image {
+namespace orbit::testing {
+
+using namespace orbit::image;
 namespace {
 
 namespace fs = std::filesystem;
@@ -92,4 +94,4 @@ GoldenResult checkAgainstGolden(const Image& actual, const std::string& goldenPa
   return failWith("differs from golden " + goldenPath + ": " + counts, &expected, &d.diff);
 }
 
-}  // namespace orbit::image
+}  // namespace orbit::testing

@@ -14,7 +14,9 @@
 
 #include "image/image.hpp"
 
-namespace orbit::image {
+namespace orbit::testing {
+
+using image::Image;
 
 struct GoldenResult {
   bool passed = false;
@@ -29,4 +31,4 @@ struct GoldenResult {
 GoldenResult checkAgainstGolden(const Image& actual, const std::string& goldenPath, int tolerance,
                                 double allowedFraction, const std::string& failureDir);
 
-}  // namespace orbit::image
+}  // namespace orbit::testing
