@@ -200,17 +200,28 @@ LoadedMesh loadObj(const std::string& path) {
   return parseObj(std::move(text), fs::path(path).parent_path(), what);
 }
 
-LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const std::string& what) {
+namespace {
+
+/// What tinyobjloader read, with the folder of each material's .mtl (for its textures).
+struct ObjData {
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::vector<fs::path> materialFolders;
+};
+
+/// Parses `text` (screened first) with tinyobjloader, triangulating; its warnings are appended
+/// to `warnings`. Throws InputError for what it cannot read and for faces of one or two vertices.
+ObjData readObj(std::string& text, const fs::path& folder, const std::string& what,
+                std::vector<std::string>& warnings) {
   screenObjText(text, what);
   TextBuffer buffer(text);
   std::istream in(&buffer);
   MtlReader mtlReader(folder);
-  tinyobj::attrib_t attrib;
-  std::vector<tinyobj::shape_t> shapes;
-  std::vector<tinyobj::material_t> materials;
+  ObjData obj;
   std::string warning, error;
-  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, &mtlReader, /*triangulate=*/true,
-                        /*default_vcols_fallback=*/false)) {
+  if (!tinyobj::LoadObj(&obj.attrib, &obj.shapes, &obj.materials, &warning, &error, &in, &mtlReader,
+                        /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
     const std::vector<std::string> errors = lines(error);
     throw InputError(what + ": " + (errors.empty() ? std::string("cannot be read") : errors.front()));
   }
@@ -218,62 +229,100 @@ LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const
   // a warning by tinyobjloader; here the file is refused.
   if (warning.find("Degenerated face found") != std::string::npos)
     throw InputError(what + ": a face has fewer than three vertices (a truncated or damaged file?)");
-  LoadedMesh out;
   for (const std::string& w : lines(warning))
     // Our material reader has already named the missing .mtl; tinyobjloader adds a vaguer line.
-    if (w.rfind("Failed to load material file(s)", 0) != 0) out.warnings.push_back(what + ": " + w);
+    if (w.rfind("Failed to load material file(s)", 0) != 0) warnings.push_back(what + ": " + w);
+  obj.materialFolders = std::move(mtlReader.folderOf);
+  return obj;
+}
 
-  const std::size_t positionCount = attrib.vertices.size() / 3;
-  const std::size_t normalCount = attrib.normals.size() / 3;
-  const std::size_t uvCount = attrib.texcoords.size() / 2;
-
-  Mesh& mesh = out.mesh;
-  // A texture file that is missing is a warning, as a missing .mtl is: the material keeps its
-  // Kd colour and an empty diffuseTexture, so a non-empty one names a file that exists.
-  for (std::size_t i = 0; i < materials.size(); ++i) {
-    const tinyobj::material_t& m = materials[i];
+/// The file's materials, then a default one for faces without: returns the default's index. A
+/// texture file that is missing is a warning, as a missing .mtl is: the material keeps its Kd
+/// colour and an empty diffuseTexture, so a non-empty one names a file that exists.
+std::uint32_t addMaterials(const ObjData& obj, const fs::path& folder, const std::string& what, LoadedMesh& out) {
+  for (std::size_t i = 0; i < obj.materials.size(); ++i) {
+    const tinyobj::material_t& m = obj.materials[i];
     Material mat{m.name, glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]), ""};
     if (!m.diffuse_texname.empty()) {
-      const fs::path mtlFolder = i < mtlReader.folderOf.size() ? mtlReader.folderOf[i] : folder;
+      const fs::path mtlFolder = i < obj.materialFolders.size() ? obj.materialFolders[i] : folder;
       if (const std::optional<fs::path> texture = findTexture(mtlFolder, m.diffuse_texname))
         mat.diffuseTexture = texture->string();
       else
         out.warnings.push_back(what + ": material '" + m.name + "': texture '" + (mtlFolder / m.diffuse_texname).string() +
                                "' not found; drawn with its Kd colour");
     }
-    mesh.materials.push_back(mat);
+    out.mesh.materials.push_back(mat);
   }
-  const auto fallbackMaterial = static_cast<std::uint32_t>(mesh.materials.size());
-  mesh.materials.push_back(Material{"default", glm::vec3(0.8f), ""});
+  out.mesh.materials.push_back(Material{"default", glm::vec3(0.8f), ""});
+  return static_cast<std::uint32_t>(out.mesh.materials.size() - 1);
+}
 
-  // One output vertex per distinct (position, normal, uv) triple; position indices are kept
-  // alongside so that computed normals are shared by every vertex at one position. The output
-  // vertices at one position form a chain (firstAt, nextAt): a file rarely gives one position
-  // more than a few normal/uv pairs, so a lookup walks one or two links (a std::map of triples
-  // took most of the load time of a million-triangle file).
-  constexpr std::uint32_t kNone = 0xffffffffu;
-  std::vector<std::uint32_t> firstAt(positionCount, kNone), nextAt;
-  std::vector<std::pair<int, int>> attributesOf;  // (normal, uv) index of each output vertex
-  // The output vertex of `i`, and whether it is new.
-  const auto findOrAdd = [&](const tinyobj::index_t& i) -> std::pair<std::uint32_t, bool> {
-    std::uint32_t& first = firstAt[static_cast<std::size_t>(i.vertex_index)];
+/// One output vertex per distinct (position, normal, uv) triple of a file's face corners. The
+/// output vertices at one position form a chain (firstAt, nextAt): a file rarely gives one
+/// position more than a few normal/uv pairs, so a lookup walks one or two links (a std::map of
+/// triples took most of the load time of a million-triangle file).
+class VertexWelder {
+ public:
+  explicit VertexWelder(std::size_t positionCount) : firstAt_(positionCount, kNone) {}
+
+  /// The output vertex of corner `i`, and whether it is new.
+  std::pair<std::uint32_t, bool> findOrAdd(const tinyobj::index_t& i) {
+    std::uint32_t& first = firstAt_[static_cast<std::size_t>(i.vertex_index)];
     const std::pair<int, int> attributes{i.normal_index, i.texcoord_index};
-    for (std::uint32_t v = first; v != kNone; v = nextAt[v])
-      if (attributesOf[v] == attributes) return {v, false};
-    const auto v = static_cast<std::uint32_t>(attributesOf.size());
-    attributesOf.push_back(attributes);
-    nextAt.push_back(first);
+    for (std::uint32_t v = first; v != kNone; v = nextAt_[v])
+      if (attributesOf_[v] == attributes) return {v, false};
+    const auto v = static_cast<std::uint32_t>(attributesOf_.size());
+    attributesOf_.push_back(attributes);
+    nextAt_.push_back(first);
     first = v;
     return {v, true};
-  };
-  std::vector<std::uint32_t> positionIndex;  // of each output vertex
-  std::vector<std::uint32_t> trianglePositions;
-  std::size_t cornerCount = 0;
-  for (const tinyobj::shape_t& shape : shapes) cornerCount += shape.mesh.indices.size();
-  mesh.indices.reserve(cornerCount);
-  trianglePositions.reserve(cornerCount);
+  }
+
+ private:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  std::vector<std::uint32_t> firstAt_, nextAt_;
+  std::vector<std::pair<int, int>> attributesOf_;  // (normal, uv) index of each output vertex
+};
+
+/// The triangles as the file welds them: position indices of the file, kept alongside the
+/// output so that computed normals are shared by every vertex at one position.
+struct Welding {
+  std::vector<std::uint32_t> positionIndex;      ///< of each output vertex
+  std::vector<std::uint32_t> trianglePositions;  ///< of each triangle corner
   bool allHaveNormals = true;
-  for (const tinyobj::shape_t& shape : shapes) {
+};
+
+/// Appends the output vertex of corner `i` (position, normal or zero, uv or zero).
+void appendVertex(const tinyobj::attrib_t& attrib, const tinyobj::index_t& i, Mesh& mesh) {
+  const float* p = &attrib.vertices[3 * static_cast<std::size_t>(i.vertex_index)];
+  mesh.positions.emplace_back(p[0], p[1], p[2]);
+  if (i.normal_index >= 0) {
+    const float* n = &attrib.normals[3 * static_cast<std::size_t>(i.normal_index)];
+    mesh.normals.emplace_back(n[0], n[1], n[2]);
+  } else {
+    mesh.normals.emplace_back(0.0f);
+  }
+  if (i.texcoord_index >= 0) {
+    const float* t = &attrib.texcoords[2 * static_cast<std::size_t>(i.texcoord_index)];
+    mesh.uvs.emplace_back(t[0], t[1]);
+  } else {
+    mesh.uvs.emplace_back(0.0f);
+  }
+}
+
+/// Every triangle of every shape into `mesh` (indices, welded vertices, materials). Throws
+/// InputError for an index out of range or a face that was not triangulated.
+Welding addTriangles(const ObjData& obj, std::uint32_t fallbackMaterial, const std::string& what, Mesh& mesh) {
+  const std::size_t positionCount = obj.attrib.vertices.size() / 3;
+  const std::size_t normalCount = obj.attrib.normals.size() / 3;
+  const std::size_t uvCount = obj.attrib.texcoords.size() / 2;
+  VertexWelder welder(positionCount);
+  Welding w;
+  std::size_t cornerCount = 0;
+  for (const tinyobj::shape_t& shape : obj.shapes) cornerCount += shape.mesh.indices.size();
+  mesh.indices.reserve(cornerCount);
+  w.trianglePositions.reserve(cornerCount);
+  for (const tinyobj::shape_t& shape : obj.shapes) {
     const std::vector<tinyobj::index_t>& idx = shape.mesh.indices;
     for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
       if (shape.mesh.num_face_vertices[f] != 3) throw InputError(what + ": a face could not be triangulated");
@@ -282,27 +331,14 @@ LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const
         if (i.vertex_index < 0 || static_cast<std::size_t>(i.vertex_index) >= positionCount ||
             i.normal_index >= static_cast<int>(normalCount) || i.texcoord_index >= static_cast<int>(uvCount))
           throw InputError(what + ": face " + std::to_string(f + 1) + " of '" + shape.name + "' has an index out of range");
-        allHaveNormals = allHaveNormals && i.normal_index >= 0;
-        const auto [vertex, inserted] = findOrAdd(i);
+        w.allHaveNormals = w.allHaveNormals && i.normal_index >= 0;
+        const auto [vertex, inserted] = welder.findOrAdd(i);
         if (inserted) {
-          const float* p = &attrib.vertices[3 * static_cast<std::size_t>(i.vertex_index)];
-          mesh.positions.emplace_back(p[0], p[1], p[2]);
-          if (i.normal_index >= 0) {
-            const float* n = &attrib.normals[3 * static_cast<std::size_t>(i.normal_index)];
-            mesh.normals.emplace_back(n[0], n[1], n[2]);
-          } else {
-            mesh.normals.emplace_back(0.0f);
-          }
-          if (i.texcoord_index >= 0) {
-            const float* t = &attrib.texcoords[2 * static_cast<std::size_t>(i.texcoord_index)];
-            mesh.uvs.emplace_back(t[0], t[1]);
-          } else {
-            mesh.uvs.emplace_back(0.0f);
-          }
-          positionIndex.push_back(static_cast<std::uint32_t>(i.vertex_index));
+          appendVertex(obj.attrib, i, mesh);
+          w.positionIndex.push_back(static_cast<std::uint32_t>(i.vertex_index));
         }
         mesh.indices.push_back(vertex);
-        trianglePositions.push_back(static_cast<std::uint32_t>(i.vertex_index));
+        w.trianglePositions.push_back(static_cast<std::uint32_t>(i.vertex_index));
       }
       const int m = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f];
       mesh.triangleMaterial.push_back(m >= 0 && static_cast<std::uint32_t>(m) < fallbackMaterial
@@ -310,25 +346,41 @@ LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const
                                           : fallbackMaterial);
     }
   }
-  if (mesh.indices.empty()) throw InputError(what + " has no faces (empty, or not an OBJ file)");
+  return w;
+}
 
-  if (!allHaveNormals) {
+/// Smooth normals where the file gives none (shared at each of its positions), else the file's
+/// normals made unit.
+void finishNormals(const tinyobj::attrib_t& attrib, const Welding& w, Mesh& mesh) {
+  if (!w.allHaveNormals) {
+    const std::size_t positionCount = attrib.vertices.size() / 3;
     std::vector<glm::vec3> filePositions(positionCount);
     for (std::size_t i = 0; i < positionCount; ++i)
       filePositions[i] = glm::vec3(attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]);
-    const std::vector<glm::vec3> smooth = smoothNormals(filePositions, trianglePositions);
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) mesh.normals[v] = smooth[positionIndex[v]];
-  } else {
-    // In double: the square of a large float component (1e30) would overflow. A normal that is
-    // not finite stays so, for validate() to refuse.
-    for (glm::vec3& n : mesh.normals) {
-      const glm::dvec3 d(n);
-      const double len = glm::length(d);
-      if (std::isfinite(len)) n = len > 0.0 ? glm::vec3(d / len) : glm::vec3(0.0f, 0.0f, 1.0f);
-    }
+    const std::vector<glm::vec3> smooth = smoothNormals(filePositions, w.trianglePositions);
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) mesh.normals[v] = smooth[w.positionIndex[v]];
+    return;
   }
-  mesh.closed = isClosed(trianglePositions, positionCount);  // welded by the file's own v indices
-  validate(mesh, what);
+  // In double: the square of a large float component (1e30) would overflow. A normal that is
+  // not finite stays so, for validate() to refuse.
+  for (glm::vec3& n : mesh.normals) {
+    const glm::dvec3 d(n);
+    const double len = glm::length(d);
+    if (std::isfinite(len)) n = len > 0.0 ? glm::vec3(d / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+}
+
+}  // namespace
+
+LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const std::string& what) {
+  LoadedMesh out;
+  const ObjData obj = readObj(text, folder, what, out.warnings);
+  const std::uint32_t fallbackMaterial = addMaterials(obj, folder, what, out);
+  const Welding welding = addTriangles(obj, fallbackMaterial, what, out.mesh);
+  if (out.mesh.indices.empty()) throw InputError(what + " has no faces (empty, or not an OBJ file)");
+  finishNormals(obj.attrib, welding, out.mesh);
+  out.mesh.closed = isClosed(welding.trianglePositions, obj.attrib.vertices.size() / 3);  // welded by the file's v indices
+  validate(out.mesh, what);
   return out;
 }
 
