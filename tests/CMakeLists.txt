@@ -1,13 +1,13 @@
 # CTest labels (DESIGN.md, "Tests"): unit, gpu, cli, viewer.
 include(GoogleTest)
 
-# A GoogleTest binary whose cases become CTest tests carrying `label`; with SERIAL first among
-# the sources, CTest runs each of them with no other test beside it.
+# orbit_gtest(<name> <label> [SERIAL] <sources>...): a GoogleTest binary whose cases become
+# CTest tests carrying `label`; with SERIAL, CTest runs each of them with no other test beside it.
 function(orbit_gtest name label)
-  set(sources ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 2 arg "SERIAL" "" "")
+  set(sources ${arg_UNPARSED_ARGUMENTS})
   set(serial "")
-  if(sources AND "${ARGV2}" STREQUAL "SERIAL")
-    list(REMOVE_AT sources 0)
+  if(arg_SERIAL)
     set(serial RUN_SERIAL TRUE)
   endif()
   add_executable(${name} ${sources})
