@@ -148,6 +148,157 @@ bool waitUntilShown(const Window& window) {
   return !window.closeRequested() && base::interruptSignal() == 0;
 }
 
+/// The window's frames from the first to the last: set-up in the constructor, one step a frame in
+/// run(), teardown by the destructors. The members are made in the order they are declared and
+/// destroyed in reverse: the presenter (the swapchain) first, then what its frames in flight
+/// read (the renderers' pictures, the overlay's buffers), then `drained_`, which waits for those
+/// frames, so that however the loop ends they finish before anything they read goes.
+class ViewLoop {
+ public:
+  ViewLoop(const ViewArgs& args, const scene::Scene& scene, const render::SceneSetup& setup, Window& window,
+           std::optional<ScriptPlayer>& player, std::optional<camera::FlythroughPath> flythrough)
+      : args_(args),
+        scene_(scene),
+        setup_(setup),
+        window_(window),
+        player_(player),
+        requested_(window.framebufferSize()),
+        presenter_(*setup.context, requested_),
+        renderers_(makeViewRenderers(*setup.context, setup, scene, presenter_.extent())),
+        overlay_(std::make_unique<Overlay>(window, *setup.context, presenter_)),
+        overlayPass_(presenter_.overlayPass()),
+        drained_(presenter_),
+        input_(viewportOf(presenter_.extent()), viewerSettings(scene, setup, presenter_.extent(), std::move(flythrough))),
+        quality_(renderers_.moving != nullptr),
+        fullQuality_(std::to_string(scene.render.samples) + (scene.render.samples == 1 ? " sample" : " samples")) {
+    if (!player_) window_.connect(&input_);  // a script's input alone, so that its runs repeat exactly
+  }
+  ~ViewLoop() { window_.connect(nullptr); }  // the window outlives the input it fed
+  ViewLoop(const ViewLoop&) = delete;
+  ViewLoop& operator=(const ViewLoop&) = delete;
+
+  /// Until Esc or Q, the window's close, or a signal (which then exits 128 + signal,
+  /// base/interrupt.hpp); --timings reports at the end.
+  void run() {
+    const auto start = Clock::now();
+    last_ = start;
+    while (!input_.quitRequested() && !window_.closeRequested() && base::interruptSignal() == 0) {
+      window_.pollEvents();
+      if (!swapchainMatchesWindow()) {
+        window_.waitEvents();
+        continue;
+      }
+      advance();
+      if (input_.quitRequested()) break;
+      if (input_.takeScreenshotRequest()) screenshot(nextScreenshotName());
+      // Scripts draw every frame (their waits count frames); real input only what changed.
+      const bool refresh = window_.takeRefreshRequest();
+      const FrameDraw kind =
+          quality_.next(shownState(input_, renderers_.full->extent()), player_.has_value() || refresh || recreated_);
+      recreated_ = false;
+      if (kind == FrameDraw::Nothing) {
+        window_.waitEvents();
+        continue;
+      }
+      draw(kind);
+    }
+    if (args_.timings) timings_.print(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+
+ private:
+  static camera::Viewport viewportOf(VkExtent2D e) { return {double(e.width), double(e.height)}; }
+
+  /// False while the window has no area (minimized); otherwise remakes the swapchain, the
+  /// renderers and (for a new format) the overlay when the window's size changed or the
+  /// swapchain went stale.
+  bool swapchainMatchesWindow() {
+    const VkExtent2D now = window_.framebufferSize();
+    if (now.width == 0 || now.height == 0) return false;
+    if (!stale_ && now.width == requested_.width && now.height == requested_.height) return true;
+    if (!presenter_.resize(now)) return false;  // minimized meanwhile: wait for the restore
+    requested_ = now;
+    recreated_ = true;  // a new swapchain shows nothing yet, even at the same size
+    renderers_ = makeViewRenderers(*setup_.context, setup_, scene_, presenter_.extent());
+    input_.setViewport(viewportOf(presenter_.extent()));
+    if (presenter_.overlayPass() != overlayPass_) {  // a new format: the readout's pipeline too
+      overlay_.reset();
+      overlay_ = std::make_unique<Overlay>(window_, *setup_.context, presenter_);
+      overlayPass_ = presenter_.overlayPass();
+    }
+    stale_ = false;
+    return true;
+  }
+
+  /// Moves input and the scene's time on: a script by one command and exactly 1/30 s, real
+  /// input by the time since the last frame.
+  void advance() {
+    const auto t = Clock::now();
+    const double seconds = std::chrono::duration<double>(t - last_).count();
+    last_ = t;
+    if (!player_) {
+      input_.advance(seconds);
+      return;
+    }
+    player_->step(input_, [this](const std::string& path) { screenshot(path); });
+    if (!input_.quitRequested()) input_.advance(kScriptFrameSeconds);
+  }
+
+  gpu::FrameParams frame() const {
+    const double aspect = double(renderers_.full->extent().width) / double(renderers_.full->extent().height);
+    const render::CameraView view =
+        render::cameraView(input_.pose(), math::radians(scene_.camera.fovDeg), aspect, setup_.swept);
+    return render::frameParams(scene_, view, input_.sceneTime());
+  }
+
+  /// The full-quality picture at the framebuffer's size, without the readout.
+  void screenshot(const std::string& path) {
+    image::PngOptions png;
+    png.alpha = scene_.background.a < 1.0f;
+    base::writeOutput(path, image::encodePng(renderers_.full->render(frame()), png));
+  }
+
+  void draw(FrameDraw kind) {
+    gpu::OffscreenRenderer& drawing = kind == FrameDraw::Cheap ? *renderers_.moving : *renderers_.full;
+    timings_.cheapFrames += kind == FrameDraw::Cheap;
+    const auto drawStart = Clock::now();
+    drawing.draw(frame());
+    const auto drawEnd = Clock::now();
+    timings_.lastQuality = kind == FrameDraw::Cheap ? movingQuality() : fullQuality_;
+    overlay_->build(input_.readoutVisible() ? readoutLines(readoutState(input_, frameMs_, timings_.lastQuality))
+                                            : std::vector<std::string>{});
+    const auto presentStart = Clock::now();
+    stale_ = !presenter_.present(drawing.colorImage(), drawing.extent(),
+                                 [this](VkCommandBuffer cmd) { overlay_->record(cmd); });
+    const auto end = Clock::now();
+    frameMs_ = base::millisecondsBetween(drawStart, end);
+    if (args_.timings) {
+      timings_.drawMs.push_back(base::millisecondsBetween(drawStart, drawEnd));
+      timings_.presentMs.push_back(base::millisecondsBetween(presentStart, end));
+    }
+    ++timings_.frames;
+  }
+
+  const ViewArgs& args_;
+  const scene::Scene& scene_;
+  const render::SceneSetup& setup_;
+  Window& window_;
+  std::optional<ScriptPlayer>& player_;
+  VkExtent2D requested_;  // what the swapchain was last made for
+  gpu::Presenter presenter_;
+  ViewRenderers renderers_;
+  std::unique_ptr<Overlay> overlay_;
+  VkRenderPass overlayPass_;
+  FramesInFlightDrained drained_;  // after what the frames in flight read: destroyed before it
+  ViewerInput input_;
+  FrameQuality quality_;
+  const std::string fullQuality_;
+  ViewTimings timings_;
+  Clock::time_point last_;
+  double frameMs_ = 0.0;
+  bool stale_ = false;      // the swapchain no longer matches the window
+  bool recreated_ = false;  // a new swapchain: the next frame is drawn whatever changed
+};
+
 }  // namespace
 
 void runView(const ViewArgs& args) {
@@ -172,108 +323,12 @@ void runView(const ViewArgs& args) {
     return std::make_unique<gpu::Context>(options);
   }, nullptr, render::MeshUse::ManyFrames);
   Window& window = *windowSlot;
-  const gpu::Context& context = *setup.context;
 
   const bool shown = waitUntilShown(window);
   base::throwIfInterrupted("; the viewer closed");
   if (!shown) return;  // closed before it was ever shown
-  VkExtent2D requested = window.framebufferSize();  // what the swapchain was last made for
-  gpu::Presenter presenter(context, requested);
-  ViewRenderers renderers = makeViewRenderers(context, setup, scene, presenter.extent());
-  auto overlay = std::make_unique<Overlay>(window, context, presenter);
-  VkRenderPass overlayPass = presenter.overlayPass();
-  // Declared after what the frames in flight read (the renderers' pictures, the overlay's
-  // buffers), so destroyed before them: however the loop ends, they finish first.
-  const FramesInFlightDrained drained{presenter};
-
-  const double fovY = math::radians(scene.camera.fovDeg);
-  const auto aspectOf = [](VkExtent2D e) { return double(e.width) / double(e.height); };
-  const auto viewportOf = [](VkExtent2D e) { return camera::Viewport{double(e.width), double(e.height)}; };
-  ViewerInput input(viewportOf(presenter.extent()), viewerSettings(scene, setup, presenter.extent(), flythrough));
-  if (!player) window.connect(&input);  // a script's input alone, so that its runs repeat exactly
-
-  const auto frame = [&] {
-    const render::CameraView view = render::cameraView(input.pose(), fovY, aspectOf(renderers.full->extent()), setup.swept);
-    return render::frameParams(scene, view, input.sceneTime());
-  };
-  const auto screenshot = [&](const std::string& path) {
-    image::PngOptions png;
-    png.alpha = scene.background.a < 1.0f;
-    base::writeOutput(path, image::encodePng(renderers.full->render(frame()), png));
-  };
-
-  bool stale = false;  // the swapchain no longer matches the window
-  FrameQuality quality(renderers.moving != nullptr);
-  bool recreated = false;
-  const std::string fullQuality = std::to_string(scene.render.samples) + (scene.render.samples == 1 ? " sample" : " samples");
-  ViewTimings timings;
-  const auto start = Clock::now();
-  auto last = start;
-  double frameMs = 0.0;
-  // A signal ends the loop like Esc, then exits 128 + signal (base/interrupt.hpp).
-  while (!input.quitRequested() && !window.closeRequested() && base::interruptSignal() == 0) {
-    window.pollEvents();
-    const VkExtent2D now = window.framebufferSize();
-    if (now.width == 0 || now.height == 0) {  // minimized: nothing to draw until restored
-      window.waitEvents();
-      continue;
-    }
-    if (stale || now.width != requested.width || now.height != requested.height) {
-      if (!presenter.resize(now)) {  // minimized meanwhile: wait for the restore
-        window.waitEvents();
-        continue;
-      }
-      requested = now;
-      recreated = true;  // a new swapchain shows nothing yet, even at the same size
-      renderers = makeViewRenderers(context, setup, scene, presenter.extent());
-      input.setViewport(viewportOf(presenter.extent()));
-      if (presenter.overlayPass() != overlayPass) {  // a new format: the readout's pipeline too
-        overlay.reset();
-        overlay = std::make_unique<Overlay>(window, context, presenter);
-        overlayPass = presenter.overlayPass();
-      }
-      stale = false;
-    }
-    const auto t = Clock::now();
-    const double seconds = std::chrono::duration<double>(t - last).count();
-    last = t;
-    if (player) {
-      player->step(input, screenshot);
-      if (input.quitRequested()) break;
-      input.advance(kScriptFrameSeconds);
-    } else {
-      input.advance(seconds);
-    }
-    if (input.takeScreenshotRequest()) screenshot(nextScreenshotName());
-    // Scripts draw every frame (their waits count frames); real input only what changed.
-    const bool refresh = window.takeRefreshRequest();
-    const FrameDraw kind =
-        quality.next(shownState(input, renderers.full->extent()), player.has_value() || refresh || recreated);
-    recreated = false;
-    if (kind == FrameDraw::Nothing) {
-      window.waitEvents();
-      continue;
-    }
-    gpu::OffscreenRenderer& drawing = kind == FrameDraw::Cheap ? *renderers.moving : *renderers.full;
-    timings.cheapFrames += kind == FrameDraw::Cheap;
-    const auto drawStart = Clock::now();
-    drawing.draw(frame());
-    const auto drawEnd = Clock::now();
-    timings.lastQuality = kind == FrameDraw::Cheap ? movingQuality() : fullQuality;
-    overlay->build(input.readoutVisible() ? readoutLines(readoutState(input, frameMs, timings.lastQuality))
-                                          : std::vector<std::string>{});
-    const auto presentStart = Clock::now();
-    stale = !presenter.present(drawing.colorImage(), drawing.extent(),
-                               [&overlay](VkCommandBuffer cmd) { overlay->record(cmd); });
-    const auto end = Clock::now();
-    frameMs = base::millisecondsBetween(drawStart, end);
-    if (args.timings) {
-      timings.drawMs.push_back(base::millisecondsBetween(drawStart, drawEnd));
-      timings.presentMs.push_back(base::millisecondsBetween(presentStart, end));
-    }
-    ++timings.frames;
-  }
-  if (args.timings) timings.print(std::chrono::duration<double>(Clock::now() - start).count());
+  ViewLoop loop(args, scene, setup, window, player, std::move(flythrough));
+  loop.run();
   render::printWarnings(setup);
   base::throwIfInterrupted("; the viewer closed");
 }
