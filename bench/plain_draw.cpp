@@ -17,8 +17,6 @@
 #include <glm/mat4x4.hpp>
 #include <vulkan/vulkan.h>
 
-#include "render/frame_setup.hpp"
-#include "render/scene_loading.hpp"
 #include "gpu/buffer.hpp"
 #include "gpu/commands.hpp"
 #include "gpu/context.hpp"
@@ -26,6 +24,8 @@
 #include "gpu/vulkan_error.hpp"
 #include "plain_frag.h"
 #include "plain_vert.h"
+#include "render/frame_setup.hpp"
+#include "render/scene_loading.hpp"
 #include "scene/scene_json.hpp"
 
 namespace {

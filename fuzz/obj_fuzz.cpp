@@ -9,10 +9,10 @@
 #include <string>
 #include <utility>
 
-#include "render/frame_setup.hpp"
 #include "base/error.hpp"
 #include "fuzz_checks.hpp"
 #include "grow_mutator.hpp"
+#include "render/frame_setup.hpp"
 #include "scene/obj_loader.hpp"
 
 namespace {

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string_view>
 
-#include "render/rotation_spec.hpp"
 #include "base/error.hpp"
 #include "fuzz_checks.hpp"
+#include "render/rotation_spec.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

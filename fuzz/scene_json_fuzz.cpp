@@ -8,10 +8,10 @@
 #include <optional>
 #include <string_view>
 
-#include "render/sequence_plan.hpp"
 #include "base/error.hpp"
 #include "fuzz_checks.hpp"
 #include "grow_mutator.hpp"
+#include "render/sequence_plan.hpp"
 #include "scene/scene_json.hpp"
 
 namespace {

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
-#include "viewer/view_script.hpp"
 #include "base/error.hpp"
 #include "fuzz_checks.hpp"
+#include "viewer/view_script.hpp"
 
 namespace {
 

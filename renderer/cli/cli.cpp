@@ -13,15 +13,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "base/error.hpp"
 #include "cli/devices_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/rotate_benchmark.hpp"
 #include "cli/rotation_commands.hpp"
-#include "render/rotation_spec.hpp"
 #include "cli/sequence_command.hpp"
-#include "viewer/view_command.hpp"
-#include "base/error.hpp"
 #include "gpu/context.hpp"
+#include "render/rotation_spec.hpp"
+#include "viewer/view_command.hpp"
 
 namespace orbit::cli {
 namespace {

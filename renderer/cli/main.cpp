@@ -1,8 +1,8 @@
 #include <csignal>
 
+#include "base/interrupt.hpp"
 #include "cli/cli.hpp"
 #include "render/heap_tuning.hpp"
-#include "base/interrupt.hpp"
 
 int main(int argc, char** argv) {
   // Before anything fills the heap (see heap_tuning.hpp): costs a few system calls, touches no

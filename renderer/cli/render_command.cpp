@@ -8,19 +8,19 @@
 #include <sstream>
 #include <vector>
 
+#include "base/error.hpp"
+#include "base/interrupt.hpp"
+#include "base/output_file.hpp"
+#include "base/stopwatch.hpp"
+#include "gpu/context.hpp"
+#include "gpu/offscreen_renderer.hpp"
+#include "gpu/scene_geometry.hpp"
+#include "image/png.hpp"
 #include "render/frame_setup.hpp"
 #include "render/heap_tuning.hpp"
 #include "render/rotation_spec.hpp"
 #include "render/scene_loading.hpp"
 #include "render/scene_setup.hpp"
-#include "base/stopwatch.hpp"
-#include "base/error.hpp"
-#include "base/interrupt.hpp"
-#include "base/output_file.hpp"
-#include "gpu/context.hpp"
-#include "gpu/offscreen_renderer.hpp"
-#include "gpu/scene_geometry.hpp"
-#include "image/png.hpp"
 #include "scene/scene_json.hpp"
 
 namespace orbit::cli {

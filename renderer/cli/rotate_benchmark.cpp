@@ -8,11 +8,11 @@
 #include <thread>
 
 #include "cli/json_output.hpp"
-#include "render/median.hpp"
 #include "gpu/buffer.hpp"
 #include "gpu/commands.hpp"
 #include "gpu/rotate_pass.hpp"
 #include "math/vertex_transform.hpp"
+#include "render/median.hpp"
 
 namespace orbit::cli {
 namespace {

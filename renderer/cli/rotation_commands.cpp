@@ -1,7 +1,7 @@
 #include "cli/rotation_commands.hpp"
 
-#include "cli/json_output.hpp"
 #include "base/error.hpp"
+#include "cli/json_output.hpp"
 #include "math/axis_angle.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"

@@ -14,21 +14,21 @@
 #include <system_error>
 #include <vector>
 
+#include "base/error.hpp"
+#include "base/interrupt.hpp"
+#include "base/output_file.hpp"
+#include "base/stopwatch.hpp"
+#include "cli/progress.hpp"
+#include "gpu/offscreen_renderer.hpp"
+#include "image/png.hpp"
 #include "render/frame_writer.hpp"
 #include "render/median.hpp"
 #include "render/pose_files.hpp"
-#include "cli/progress.hpp"
 #include "render/resident_memory.hpp"
 #include "render/rotation_spec.hpp"
 #include "render/scene_loading.hpp"
 #include "render/scene_setup.hpp"
 #include "render/sequence_plan.hpp"
-#include "base/stopwatch.hpp"
-#include "base/error.hpp"
-#include "base/interrupt.hpp"
-#include "base/output_file.hpp"
-#include "gpu/offscreen_renderer.hpp"
-#include "image/png.hpp"
 
 namespace orbit::cli {
 namespace {

@@ -3,8 +3,8 @@
 #include <chrono>
 #include <exception>
 
-#include "base/stopwatch.hpp"
 #include "base/output_file.hpp"
+#include "base/stopwatch.hpp"
 
 namespace orbit::render {
 

@@ -9,11 +9,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/resident_memory.hpp"
-#include "render/scene_loading.hpp"
 #include "base/stopwatch.hpp"
 #include "gpu/memory.hpp"
 #include "gpu/offscreen_target.hpp"
+#include "render/resident_memory.hpp"
+#include "render/scene_loading.hpp"
 
 namespace orbit::render {
 namespace {

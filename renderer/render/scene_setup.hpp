@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "render/frame_setup.hpp"
-#include "render/scene_loading.hpp"
 #include "gpu/context.hpp"
 #include "gpu/scene_geometry.hpp"
+#include "render/frame_setup.hpp"
+#include "render/scene_loading.hpp"
 #include "scene/scene.hpp"
 
 namespace orbit::render {

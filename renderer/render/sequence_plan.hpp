@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "render/frame_setup.hpp"
 #include "camera/camera_geometry.hpp"
 #include "camera/flythrough_path.hpp"
+#include "render/frame_setup.hpp"
 #include "scene/scene.hpp"
 
 namespace orbit::render {

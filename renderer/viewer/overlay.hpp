@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "viewer/window.hpp"
 #include "gpu/context.hpp"
 #include "gpu/presenter.hpp"
 #include "gpu/unique_handle.hpp"
+#include "viewer/window.hpp"
 
 namespace orbit::viewer {
 

@@ -8,23 +8,23 @@
 #include <optional>
 #include <vector>
 
-#include "viewer/frame_quality.hpp"
-#include "render/frame_setup.hpp"
-#include "render/median.hpp"
-#include "viewer/overlay.hpp"
-#include "viewer/readout.hpp"
-#include "render/scene_loading.hpp"
-#include "render/scene_setup.hpp"
-#include "render/sequence_plan.hpp"
-#include "viewer/view_script.hpp"
-#include "viewer/viewer_input.hpp"
-#include "viewer/window.hpp"
-#include "base/stopwatch.hpp"
 #include "base/interrupt.hpp"
 #include "base/output_file.hpp"
+#include "base/stopwatch.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "gpu/presenter.hpp"
 #include "image/png.hpp"
+#include "render/frame_setup.hpp"
+#include "render/median.hpp"
+#include "render/scene_loading.hpp"
+#include "render/scene_setup.hpp"
+#include "render/sequence_plan.hpp"
+#include "viewer/frame_quality.hpp"
+#include "viewer/overlay.hpp"
+#include "viewer/readout.hpp"
+#include "viewer/view_script.hpp"
+#include "viewer/viewer_input.hpp"
+#include "viewer/window.hpp"
 
 namespace orbit::viewer {
 namespace {

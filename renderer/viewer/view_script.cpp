@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "render/rotation_spec.hpp"
 #include "base/error.hpp"
+#include "render/rotation_spec.hpp"
 #include "scene/text_file.hpp"
 
 namespace orbit::viewer {

@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <string>
 
-#include "render/frame_setup.hpp"
-#include "render/scene_loading.hpp"
 #include "gpu/context.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "image/image.hpp"
+#include "render/frame_setup.hpp"
+#include "render/scene_loading.hpp"
 #include "scene/scene.hpp"
 
 namespace orbit::testing {

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "cli/render_command.hpp"
+#include "golden.hpp"
 #include "gpu_fixture.hpp"
 #include "image/compare.hpp"
-#include "golden.hpp"
 #include "image/png.hpp"
 #include "image/quality.hpp"
 #include "render_support.hpp"

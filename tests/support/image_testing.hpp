@@ -36,10 +36,10 @@
 #include "base/error.hpp"
 #include "base/input_files.hpp"
 #include "base/output_file.hpp"
+#include "golden.hpp"
 #include "image/compare.hpp"
 #include "image/image.hpp"
 #include "image/png.hpp"
-#include "golden.hpp"
 #include "temp_dir.hpp"
 
 

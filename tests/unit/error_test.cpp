@@ -8,10 +8,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "cli/cli.hpp"
 #include "base/error.hpp"
 #include "base/interrupt.hpp"
 #include "base/output_file.hpp"
+#include "cli/cli.hpp"
 #include "image_testing.hpp"
 
 namespace error_test {

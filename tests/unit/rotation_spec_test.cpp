@@ -5,9 +5,9 @@
 #include <cmath>
 #include <string>
 
-#include "render/rotation_spec.hpp"
 #include "base/error.hpp"
 #include "math/quaternion.hpp"
+#include "render/rotation_spec.hpp"
 #include "rotation_testing.hpp"
 
 namespace rotation_spec_test {

@@ -18,8 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/rotation_commands.hpp"
 #include "base/error.hpp"
+#include "cli/rotation_commands.hpp"
 #include "math/euler.hpp"
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"

@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include "render/pose_files.hpp"
-#include "cli/progress.hpp"
-#include "render/sequence_plan.hpp"
 #include "base/error.hpp"
+#include "cli/progress.hpp"
 #include "math/quaternion.hpp"
+#include "render/pose_files.hpp"
+#include "render/sequence_plan.hpp"
 #include "scene/default_scene.hpp"
 
 namespace orbit::render {

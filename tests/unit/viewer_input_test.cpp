@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "viewer/readout.hpp"
-#include "viewer/view_script.hpp"
-#include "viewer/viewer_input.hpp"
 #include "base/error.hpp"
 #include "camera/camera_geometry.hpp"
 #include "math/quaternion.hpp"
+#include "viewer/readout.hpp"
+#include "viewer/view_script.hpp"
+#include "viewer/viewer_input.hpp"
 
 namespace orbit::viewer {
 namespace viewer_input_test {

@@ -22,8 +22,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "image/compare.hpp"
 #include "golden.hpp"
+#include "image/compare.hpp"
 #include "image/png.hpp"
 #include "orbit_process.hpp"
 #include "temp_dir.hpp"
