@@ -136,6 +136,8 @@ struct Pipeline {
   gpu::UniquePipeline pipeline;
 };
 
+// About 70 lines, as the renderer's own pipeline is (renderer/gpu/mesh_pipeline.cpp): one
+// create-info a fixed-function stage, read top to bottom.
 Pipeline makePipeline(const gpu::Context& context, VkRenderPass pass, const Options& o) {
   const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};

@@ -51,6 +51,9 @@ VkPipelineVertexInputStateCreateInfo vertexInputState() {
 
 }  // namespace
 
+// About 70 lines, on purpose: one create-info a fixed-function stage, each filled where it is
+// declared, so that the whole pipeline reads top to bottom as Vulkan describes it; split into
+// helpers, the same structs would only be passed around (they point at one another).
 MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
                            VkSampleCountFlagBits samples, const MeshVariant& variant) {
   VkDevice device = context.device();

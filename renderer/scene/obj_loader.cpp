@@ -96,6 +96,62 @@ bool isObjNumber(std::string_view f) {
   return i == f.size();
 }
 
+/// The most corners one OBJ face may have (real files: a few, a CAD cap now and then dozens).
+constexpr std::size_t kMaxFaceCorners = 1024;
+
+namespace screen {
+
+bool blank(char c) { return c == ' ' || c == '\t'; }
+bool lineEnd(char c) { return c == '\n' || c == '\r'; }
+
+/// Refuses a face line at `i` (its 'f') of more than kMaxFaceCorners corners: tinyobjloader
+/// triangulates a polygon in time growing with the square of its corners (a fuzzed face of
+/// 12,298 took more than 10 s).
+void checkFaceCorners(std::string_view text, std::size_t i, std::size_t line, const std::string& what) {
+  const std::size_t n = text.size();
+  std::size_t corners = 0;
+  for (std::size_t j = i + 1; j < n && !lineEnd(text[j]) && text[j] != '#';) {
+    while (j < n && blank(text[j])) ++j;
+    if (j >= n || lineEnd(text[j]) || text[j] == '#') break;
+    ++corners;
+    while (j < n && !blank(text[j]) && !lineEnd(text[j])) ++j;
+  }
+  if (corners > kMaxFaceCorners)
+    throw InputError(what + ": line " + std::to_string(line) + ": a face of " + std::to_string(corners) +
+                     " corners; at most " + std::to_string(kMaxFaceCorners) + " are read");
+}
+
+/// Checks the fields of the v, vn or vt line whose keyword (`keyword` characters) starts at `i`:
+/// numbers up to a comment, at least `needed`. Returns where the line's fields end.
+std::size_t checkNumbers(std::string_view text, std::size_t i, std::size_t keyword, std::size_t needed,
+                         std::size_t line, const std::string& what) {
+  const std::size_t n = text.size();
+  const std::string name(text.substr(i, keyword));
+  std::size_t numbers = 0;
+  for (i += keyword; i < n && !lineEnd(text[i]);) {
+    if (blank(text[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end < n && !blank(text[end]) && !lineEnd(text[end])) ++end;
+    const std::string_view field = text.substr(i, end - i);
+    if (field.front() == '#') break;
+    if (!isObjNumber(field))
+      throw InputError(what + ": line " + std::to_string(line) + ": '" + std::string(field.substr(0, 40)) +
+                       "' is not a number");
+    ++numbers;
+    i = end;
+  }
+  if (numbers < needed)
+    throw InputError(what + ": line " + std::to_string(line) + ": a '" + name + "' line needs " +
+                     std::to_string(needed) + (needed == 1 ? " number" : " numbers") + ", it has " +
+                     std::to_string(numbers));
+  return i;
+}
+
+}  // namespace screen
+
 /// Prepares OBJ text for tinyobjloader, in one pass over its lines (split at \n or \r, as
 /// tinyobjloader splits them; the keyword may follow blanks):
 ///   - skin-weight lines ("vw ...") become comments: nothing here uses them, and tinyobjloader
@@ -104,12 +160,8 @@ bool isObjNumber(std::string_view f) {
 ///   - the fields of a v, vn or vt line, up to a field that starts a comment (#), must be
 ///     numbers (isObjNumber), at least three of them (one for vt): otherwise an InputError names
 ///     the line, where tinyobjloader would read 0 without a word.
-/// The most corners one OBJ face may have (real files: a few, a CAD cap now and then dozens).
-constexpr std::size_t kMaxFaceCorners = 1024;
-
 void screenObjText(std::string& text, const std::string& what) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
-  const auto lineEnd = [](char c) { return c == '\n' || c == '\r'; };
+  using screen::blank;
   const std::size_t n = text.size();
   const char* const data = text.data();
   std::size_t line = 1;
@@ -125,43 +177,8 @@ void screenObjText(std::string& text, const std::string& what) {
       keyword = 2;
       needed = text[i + 1] == 'n' ? 3 : 1;
     }
-    if (i + 1 < n && text[i] == 'f' && blank(text[i + 1])) {
-      // tinyobjloader triangulates a polygon in time growing with the square of its corners (a
-      // fuzzed face of 12,298 took more than 10 s): refused before that, with the limit named.
-      std::size_t corners = 0;
-      for (std::size_t j = i + 1; j < n && !lineEnd(text[j]) && text[j] != '#';) {
-        while (j < n && blank(text[j])) ++j;
-        if (j >= n || lineEnd(text[j]) || text[j] == '#') break;
-        ++corners;
-        while (j < n && !blank(text[j]) && !lineEnd(text[j])) ++j;
-      }
-      if (corners > kMaxFaceCorners)
-        throw InputError(what + ": line " + std::to_string(line) + ": a face of " + std::to_string(corners) +
-                         " corners; at most " + std::to_string(kMaxFaceCorners) + " are read");
-    }
-    if (keyword > 0) {
-      const std::string name = text.substr(i, keyword);
-      std::size_t numbers = 0;
-      for (i += keyword; i < n && !lineEnd(text[i]);) {
-        if (blank(text[i])) {
-          ++i;
-          continue;
-        }
-        std::size_t end = i;
-        while (end < n && !blank(text[end]) && !lineEnd(text[end])) ++end;
-        const std::string_view field(data + i, end - i);
-        if (field.front() == '#') break;
-        if (!isObjNumber(field))
-          throw InputError(what + ": line " + std::to_string(line) + ": '" +
-                           std::string(field.substr(0, 40)) + "' is not a number");
-        ++numbers;
-        i = end;
-      }
-      if (numbers < needed)
-        throw InputError(what + ": line " + std::to_string(line) + ": a '" + name + "' line needs " +
-                         std::to_string(needed) + (needed == 1 ? " number" : " numbers") + ", it has " +
-                         std::to_string(numbers));
-    }
+    if (i + 1 < n && text[i] == 'f' && blank(text[i + 1])) screen::checkFaceCorners(text, i, line, what);
+    if (keyword > 0) i = screen::checkNumbers(text, i, keyword, needed, line, what);
     // On to the next line: memchr finds a \n fast; a \r before it that is not part of \r\n
     // ends a line too (old Mac files).
     if (nextNewline < i || nextNewline == 0) {

@@ -27,72 +27,86 @@ std::size_t wholeNumber(const std::string& text, const std::string& what, std::s
   return static_cast<std::size_t>(v);
 }
 
-ScriptCommand parseLine(const std::vector<std::string>& w) {
+void expectCount(const std::vector<std::string>& w, std::size_t lo, std::size_t hi, const char* usage) {
+  if (w.size() < lo || w.size() > hi) throw InputError(std::string("expected '") + usage + "'");
+}
+
+double pixel(const std::string& text, const char* what) {
+  const double v = render::parseNumber(text, what);
+  if (std::abs(v) > 1e6) throw InputError(std::string(what) + " '" + text + "' is not a pixel position (|v| <= 1000000)");
+  return v;
+}
+
+/// drag X0 Y0 X1 Y1 [left|right|middle] [steps N] [shift]
+ScriptCommand parseDrag(const std::vector<std::string>& w) {
+  const char* usage = "drag X0 Y0 X1 Y1 [left|right|middle] [steps N] [shift]";
+  expectCount(w, 5, 9, usage);
   ScriptCommand c;
-  const std::string& verb = w[0];
-  const auto expectCount = [&](std::size_t lo, std::size_t hi, const char* usage) {
-    if (w.size() < lo || w.size() > hi) throw InputError(std::string("expected '") + usage + "'");
-  };
-  if (verb == "drag") {
-    const char* usage = "drag X0 Y0 X1 Y1 [left|right|middle] [steps N] [shift]";
-    expectCount(5, 9, usage);
-    c.kind = ScriptCommand::Kind::Drag;
-    const auto pixel = [](const std::string& text, const char* what) {
-      const double v = render::parseNumber(text, what);
-      if (std::abs(v) > 1e6) throw InputError(std::string(what) + " '" + text + "' is not a pixel position (|v| <= 1000000)");
-      return v;
-    };
-    c.x0 = pixel(w[1], "X0");
-    c.y0 = pixel(w[2], "Y0");
-    c.x1 = pixel(w[3], "X1");
-    c.y1 = pixel(w[4], "Y1");
-    for (std::size_t i = 5; i < w.size(); ++i) {
-      if (w[i] == "left") {
-        c.button = MouseButton::Left;
-      } else if (w[i] == "right") {
-        c.button = MouseButton::Right;
-      } else if (w[i] == "middle") {
-        c.button = MouseButton::Middle;
-      } else if (w[i] == "shift") {
-        c.modifiers.shift = true;
-      } else if (w[i] == "steps" && i + 1 < w.size()) {
-        c.steps = wholeNumber(w[++i], "steps", 1);
-      } else {
-        throw InputError("unexpected '" + w[i] + "' in a drag (expected '" + usage + "')");
-      }
+  c.kind = ScriptCommand::Kind::Drag;
+  c.x0 = pixel(w[1], "X0");
+  c.y0 = pixel(w[2], "Y0");
+  c.x1 = pixel(w[3], "X1");
+  c.y1 = pixel(w[4], "Y1");
+  for (std::size_t i = 5; i < w.size(); ++i) {
+    if (w[i] == "left") {
+      c.button = MouseButton::Left;
+    } else if (w[i] == "right") {
+      c.button = MouseButton::Right;
+    } else if (w[i] == "middle") {
+      c.button = MouseButton::Middle;
+    } else if (w[i] == "shift") {
+      c.modifiers.shift = true;
+    } else if (w[i] == "steps" && i + 1 < w.size()) {
+      c.steps = wholeNumber(w[++i], "steps", 1);
+    } else {
+      throw InputError("unexpected '" + w[i] + "' in a drag (expected '" + usage + "')");
     }
-  } else if (verb == "scroll") {
-    expectCount(2, 2, "scroll DY");
+  }
+  return c;
+}
+
+/// key NAME, with any ctrl+ and shift+ prefixes
+ScriptCommand parseKey(const std::vector<std::string>& w) {
+  expectCount(w, 2, 2, "key NAME");
+  ScriptCommand c;
+  c.kind = ScriptCommand::Kind::Key;
+  std::string name = w[1];
+  for (;;) {
+    if (name.rfind("ctrl+", 0) == 0) {
+      c.modifiers.control = true;
+      name = name.substr(5);
+    } else if (name.rfind("shift+", 0) == 0) {
+      c.modifiers.shift = true;
+      name = name.substr(6);
+    } else {
+      break;
+    }
+  }
+  const auto key = keyFromName(name);
+  if (!key) throw InputError("unknown key '" + w[1] + "' (known: t f r space e h p escape q 1-9, with ctrl+ or shift+)");
+  c.key = *key;
+  return c;
+}
+
+ScriptCommand parseLine(const std::vector<std::string>& w) {
+  const std::string& verb = w[0];
+  if (verb == "drag") return parseDrag(w);
+  if (verb == "key") return parseKey(w);
+  ScriptCommand c;
+  if (verb == "scroll") {
+    expectCount(w, 2, 2, "scroll DY");
     c.kind = ScriptCommand::Kind::Scroll;
     c.amount = render::parseNumber(w[1], "DY");
-  } else if (verb == "key") {
-    expectCount(2, 2, "key NAME");
-    c.kind = ScriptCommand::Kind::Key;
-    std::string name = w[1];
-    for (;;) {
-      if (name.rfind("ctrl+", 0) == 0) {
-        c.modifiers.control = true;
-        name = name.substr(5);
-      } else if (name.rfind("shift+", 0) == 0) {
-        c.modifiers.shift = true;
-        name = name.substr(6);
-      } else {
-        break;
-      }
-    }
-    const auto key = keyFromName(name);
-    if (!key) throw InputError("unknown key '" + w[1] + "' (known: t f r space e h p escape q 1-9, with ctrl+ or shift+)");
-    c.key = *key;
   } else if (verb == "wait") {
-    expectCount(2, 2, "wait FRAMES");
+    expectCount(w, 2, 2, "wait FRAMES");
     c.kind = ScriptCommand::Kind::Wait;
     c.frames = wholeNumber(w[1], "FRAMES", 0);
   } else if (verb == "screenshot") {
-    expectCount(2, 2, "screenshot PATH");
+    expectCount(w, 2, 2, "screenshot PATH");
     c.kind = ScriptCommand::Kind::Screenshot;
     c.path = w[1];
   } else if (verb == "quit") {
-    expectCount(1, 1, "quit");
+    expectCount(w, 1, 1, "quit");
     c.kind = ScriptCommand::Kind::Quit;
   } else {
     throw InputError("unknown command '" + verb + "' (expected drag, scroll, key, wait, screenshot or quit)");

@@ -300,6 +300,8 @@ std::vector<Row> wrongTypeRows() {
 
 // ---- The table ----
 
+// The table itself, some 450 lines: one row an entry, data rather than logic, kept in one
+// function so that it reads (and is searched) as a table.
 std::vector<Row> table() {
   std::vector<Row> r = {
       // orbit rotation and orbit slerp: bad SPECs and values, and a full disk.
