@@ -73,10 +73,8 @@ inline V3<T> cross3(const V3<T>& a, const V3<T>& b) {
 /// Hamilton product: 16 multiplications, 12 additions.
 template <class T>
 inline Q<T> mul(const Q<T>& a, const Q<T>& b) {
-  return Q<T>(a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-              a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-              a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-              a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w);
+  return Q<T>(a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+              a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w);
 }
 
 // Matrices are built and copied column by column. With GLM_FORCE_CTOR_INIT (which the project
@@ -109,8 +107,7 @@ inline void copyInto(Q<T>& dst, const Q<T>& src) {
 /// Matrix times column vector: 9 multiplications, 6 additions.
 template <class T>
 inline V3<T> mul(const M3<T>& m, const V3<T>& v) {
-  return V3<T>(m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z,
-               m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
+  return V3<T>(m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z, m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,
                m[0][2] * v.x + m[1][2] * v.y + m[2][2] * v.z);
 }
 
@@ -146,8 +143,7 @@ inline M3<T> toMatrix(const Q<T>& q) {
   const T xx = q.x * x2, yy = q.y * y2, zz = q.z * z2;
   const T xy = q.x * y2, xz = q.x * z2, yz = q.y * z2;
   const T wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;
-  return fromColumns(V3<T>(T(1) - (yy + zz), xy + wz, xz - wy),
-                     V3<T>(xy - wz, T(1) - (xx + zz), yz + wx),
+  return fromColumns(V3<T>(T(1) - (yy + zz), xy + wz, xz - wy), V3<T>(xy - wz, T(1) - (xx + zz), yz + wx),
                      V3<T>(xz + wy, yz - wx, T(1) - (xx + yy)));
 }
 

@@ -82,10 +82,8 @@ struct LQuat {
 using LMat = LD[3][3];  // row-major here: a[r][c]
 
 LQuat lmul(const LQuat& a, const LQuat& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
 /// The rotation by `angle` about the unit `axis`.
@@ -118,8 +116,7 @@ DriftStep driftStep(std::uint64_t seed) {
   std::uniform_real_distribution<double> a(0.005, 0.02);
   DriftStep s{};
   const double x = g(rng), y = g(rng), z = g(rng);
-  const LD len =
-      std::sqrt(static_cast<LD>(x) * x + static_cast<LD>(y) * y + static_cast<LD>(z) * z);
+  const LD len = std::sqrt(static_cast<LD>(x) * x + static_cast<LD>(y) * y + static_cast<LD>(z) * z);
   s.axis[0] = x / len;
   s.axis[1] = y / len;
   s.axis[2] = z / len;
@@ -208,8 +205,8 @@ LMat& toLong(const M3<T>& m, LMat& a) {
 /// with no rounding in the products, so the difference is the composition's own error.
 template <class T>
 LQuat exactPower(const Q<T>& step, LD k) {
-  const LD sine = std::sqrt(static_cast<LD>(step.x) * step.x + static_cast<LD>(step.y) * step.y +
-                            static_cast<LD>(step.z) * step.z);
+  const LD sine =
+      std::sqrt(static_cast<LD>(step.x) * step.x + static_cast<LD>(step.y) * step.y + static_cast<LD>(step.z) * step.z);
   const LD axis[3] = {step.x / sine, step.y / sine, step.z / sine};
   return lAxisAngle(axis, k * 2 * std::atan2(sine, static_cast<LD>(step.w)));
 }

@@ -42,8 +42,12 @@ void RotateSandwich(benchmark::State& s) {
 void RotateCrossProductForm(benchmark::State& s) {
   overQuats(s, [](const Quat& a, const Quat&) { return rotateFast(a, Vec3(0.3, 0.4, 0.5)); });
 }
-void Multiply(benchmark::State& s) { overQuats(s, [](const Quat& a, const Quat& b) { return multiply(a, b); }); }
-void QuatToMatrix(benchmark::State& s) { overQuats(s, [](const Quat& a, const Quat&) { return toMat3(a); }); }
+void Multiply(benchmark::State& s) {
+  overQuats(s, [](const Quat& a, const Quat& b) { return multiply(a, b); });
+}
+void QuatToMatrix(benchmark::State& s) {
+  overQuats(s, [](const Quat& a, const Quat&) { return toMat3(a); });
+}
 void MatrixToQuatChecked(benchmark::State& s) {
   const auto& q = quats();
   std::vector<Mat3> m;
@@ -56,8 +60,12 @@ void QuatToEulerZYX(benchmark::State& s) {
   const EulerSequence seq = EulerSequence::parse("ZYX");
   overQuats(s, [&](const Quat& a, const Quat&) { return toEuler(a, seq).angles[0]; });
 }
-void Slerp(benchmark::State& s) { overQuats(s, [](const Quat& a, const Quat& b) { return slerp(a, b, 0.3); }); }
-void Nlerp(benchmark::State& s) { overQuats(s, [](const Quat& a, const Quat& b) { return nlerp(a, b, 0.3); }); }
+void Slerp(benchmark::State& s) {
+  overQuats(s, [](const Quat& a, const Quat& b) { return slerp(a, b, 0.3); });
+}
+void Nlerp(benchmark::State& s) {
+  overQuats(s, [](const Quat& a, const Quat& b) { return nlerp(a, b, 0.3); });
+}
 
 BENCHMARK(RotateSandwich);
 BENCHMARK(RotateCrossProductForm);

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include <glm/mat4x4.hpp>
 #include <vulkan/vulkan.h>
+#include <glm/mat4x4.hpp>
 
 #include "gpu/buffer.hpp"
 #include "gpu/commands.hpp"
@@ -42,7 +42,9 @@ Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const auto value = [&] { return i + 1 < argc ? std::string(argv[++i]) : throw std::runtime_error(a + " needs a value"); };
+    const auto value = [&] {
+      return i + 1 < argc ? std::string(argv[++i]) : throw std::runtime_error(a + " needs a value");
+    };
     if (a == "--size") {
       const std::string v = value();
       if (std::sscanf(v.c_str(), "%ux%u", &o.width, &o.height) != 2) throw std::runtime_error("--size WxH");
@@ -58,7 +60,8 @@ Options parse(int argc, char** argv) {
   }
   if (o.samples != 1 && o.samples != 4) throw std::runtime_error("--samples must be 1 or 4");
   if (o.frames == 0) throw std::runtime_error("--frames must be at least 1");
-  if (o.model.empty()) throw std::runtime_error("usage: orbit_plain_draw MODEL.obj [--size WxH] [--cull back|none] [--samples 1|4]");
+  if (o.model.empty())
+    throw std::runtime_error("usage: orbit_plain_draw MODEL.obj [--size WxH] [--cull back|none] [--samples 1|4]");
   return o;
 }
 
@@ -76,10 +79,12 @@ PlainMesh loadFramed(const Options& o) {
   const scene::Mesh& mesh = loaded.meshes.at(scene.meshes.front().source);
   PlainMesh plain;
   for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-    for (const glm::vec3& v : {mesh.positions[i], mesh.normals[i]}) plain.vertices.insert(plain.vertices.end(), {v.x, v.y, v.z});
+    for (const glm::vec3& v : {mesh.positions[i], mesh.normals[i]})
+      plain.vertices.insert(plain.vertices.end(), {v.x, v.y, v.z});
   plain.indices = mesh.indices;
   const double aspect = double(o.width) / double(o.height);
-  plain.viewProjection = glm::mat4(render::resolveCamera(scene.camera, render::sceneExtent(scene, loaded.meshes, 0.0), aspect).viewProjection);
+  plain.viewProjection = glm::mat4(
+      render::resolveCamera(scene.camera, render::sceneExtent(scene, loaded.meshes, 0.0), aspect).viewProjection);
   return plain;
 }
 
@@ -238,8 +243,8 @@ int run(const Options& o) {
   const Pipeline pipeline = makePipeline(context, pass.get(), o);
   const gpu::Buffer vertices =
       filled(context, mesh.vertices.data(), mesh.vertices.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-  const gpu::Buffer indices =
-      filled(context, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  const gpu::Buffer indices = filled(context, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t),
+                                     VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 
   gpu::CommandRunner runner(context);
   runner.record([&](VkCommandBuffer cmd) {
@@ -254,7 +259,8 @@ int run(const Options& o) {
     begin.pClearValues = clears;
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline.get());
-    vkCmdPushConstants(cmd, pipeline.layout.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4), &mesh.viewProjection);
+    vkCmdPushConstants(cmd, pipeline.layout.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4),
+                       &mesh.viewProjection);
     const VkBuffer buffer = vertices.get();
     const VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
@@ -266,12 +272,14 @@ int run(const Options& o) {
   for (std::uint32_t f = 0; f <= o.frames; ++f) {  // frame 0 pays first use, and is not counted
     const auto start = std::chrono::steady_clock::now();
     runner.submitAndWait();
-    if (f > 0) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (f > 0)
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(ms.begin(), ms.end());
-  std::printf("plain draw: %s, %ux%u, %u sample%s, cull %s, %zu triangles: median %.2f ms, min %.2f ms over %u frames\n",
-              o.model.c_str(), o.width, o.height, o.samples, o.samples == 1 ? "" : "s", o.cull ? "back" : "none",
-              mesh.indices.size() / 3, ms[ms.size() / 2], ms.front(), o.frames);
+  std::printf(
+      "plain draw: %s, %ux%u, %u sample%s, cull %s, %zu triangles: median %.2f ms, min %.2f ms over %u frames\n",
+      o.model.c_str(), o.width, o.height, o.samples, o.samples == 1 ? "" : "s", o.cull ? "back" : "none",
+      mesh.indices.size() / 3, ms[ms.size() / 2], ms.front(), o.frames);
   return 0;
 }
 

@@ -79,8 +79,7 @@ bool agreesWithLibrary(const Data<typename Method::Scalar>& d) {
   const auto& r = rotations<typename Method::Rotation>(d);
   for (std::size_t i = 0; i < std::min<std::size_t>(d.v.size(), 256); ++i) {
     const V3<T> got = Method::apply(Method::prepare(r[i]), d.v[i]);
-    const orbit::math::Vec3 want =
-        orbit::math::rotate(orbit::math::Quat(d.q[i]), orbit::math::Vec3(d.v[i]));
+    const orbit::math::Vec3 want = orbit::math::rotate(orbit::math::Quat(d.q[i]), orbit::math::Vec3(d.v[i]));
     const double scale = std::max(1.0, glm::length(want));
     for (int k = 0; k < 3; ++k) {
       if (std::abs(static_cast<double>(got[k]) - want[k]) > tolerance * scale) return false;

@@ -3,8 +3,8 @@
 // empty nest of arrays up to tens of thousands of levels deep dropped at a random place (a
 // scene file must be refused past its depth limit, never recursed into), and a random span of
 // the input repeated up to thousands of times (mesh entries, keys, faces: counts far past what
-// any test writes). One mutation in eight; the rest are libFuzzer's own. Used as LLVMFuzzerCustomMutator where libFuzzer is
-// linked (ORBIT_LIBFUZZER); the replay builds never mutate.
+// any test writes). One mutation in eight; the rest are libFuzzer's own. Used as LLVMFuzzerCustomMutator where
+// libFuzzer is linked (ORBIT_LIBFUZZER); the replay builds never mutate.
 
 #include <algorithm>
 #include <cstddef>
@@ -47,7 +47,7 @@ inline std::size_t growStructure(std::uint8_t* data, std::size_t size, std::size
 
 #ifdef ORBIT_LIBFUZZER
 extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t size, std::size_t maxSize,
-                                              unsigned int seed) {
+                                               unsigned int seed) {
   return orbit::fuzz::growStructure(data, size, maxSize, seed);
 }
 #endif

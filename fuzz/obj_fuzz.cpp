@@ -42,7 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string text(reinterpret_cast<const char*>(data), size);
   try {
     // mtllib names resolve in a folder that does not exist: a missing .mtl is a warning.
-    const orbit::scene::LoadedMesh loaded = orbit::scene::parseObj(std::move(text), "/nonexistent/orbit-fuzz", "fuzz.obj");
+    const orbit::scene::LoadedMesh loaded =
+        orbit::scene::parseObj(std::move(text), "/nonexistent/orbit-fuzz", "fuzz.obj");
     checkMesh(loaded.mesh);
 
     orbit::scene::Scene scene;

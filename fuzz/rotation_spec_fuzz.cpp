@@ -12,7 +12,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    orbit::fuzz::requireUnit(orbit::render::parseRotationSpec(text), "parseRotationSpec returned a non-unit quaternion");
+    orbit::fuzz::requireUnit(orbit::render::parseRotationSpec(text),
+                             "parseRotationSpec returned a non-unit quaternion");
   } catch (const orbit::InputError&) {
   }
   try {

@@ -5,9 +5,9 @@
 // the OBJ. Loaders note every file they open; the output writer (output_file.hpp) refuses a
 // target that is one of them. Thread-safe: meshes load on a thread of their own.
 
+#include <sys/types.h>
 #include <optional>
 #include <string>
-#include <sys/types.h>
 
 namespace orbit::base {
 

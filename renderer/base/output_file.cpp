@@ -247,7 +247,7 @@ OutputTarget resolveOutput(const std::string& path) {
   }
   if (!S_ISLNK(st.st_mode)) return classify(path, st, false);
   if (::stat(path.c_str(), &st) == 0) return classify(path, st, true);
-  if (errno != ENOENT) fail(path, errno);  // ELOOP: "Too many levels of symbolic links"
+  if (errno != ENOENT) fail(path, errno);          // ELOOP: "Too many levels of symbolic links"
   const std::string resolved = followLinks(path);  // dangling: its target is created
   checkFolder(path, resolved);
   return {OutputKind::NewFile, resolved};
@@ -256,10 +256,13 @@ OutputTarget resolveOutput(const std::string& path) {
 void writeOutput(const std::string& path, std::span<const std::uint8_t> bytes) {
   const OutputTarget target = resolveOutput(path);
   switch (target.kind) {
-    case OutputKind::Stream: return writeStream(target.path, bytes);
-    case OutputKind::Descriptor: return writeDescriptor(path, ownDescriptor(path), bytes);
+    case OutputKind::Stream:
+      return writeStream(target.path, bytes);
+    case OutputKind::Descriptor:
+      return writeDescriptor(path, ownDescriptor(path), bytes);
     case OutputKind::NewFile:
-    case OutputKind::RegularFile: return writeReplacing(path, target.path, bytes);
+    case OutputKind::RegularFile:
+      return writeReplacing(path, target.path, bytes);
   }
 }
 

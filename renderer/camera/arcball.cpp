@@ -8,9 +8,9 @@ namespace orbit::camera {
 math::Vec3 ballPoint(const Viewport& viewport, double x, double y) {
   const double radius = std::min(viewport.width, viewport.height) / 2.0;
   const double bx = (x - viewport.width / 2.0) / radius;
-  const double by = (viewport.height / 2.0 - y) / radius;  // screen y grows down, ball y up
+  const double by = (viewport.height / 2.0 - y) / radius;                // screen y grows down, ball y up
   if (!std::isfinite(bx) || !std::isfinite(by)) return {0.0, 0.0, 1.0};  // no position: the centre
-  const double r = std::hypot(bx, by);  // no overflow for far-away points
+  const double r = std::hypot(bx, by);                                   // no overflow for far-away points
   if (r >= 1.0) return {bx / r, by / r, 0.0};
   return {bx, by, std::sqrt((1.0 - r) * (1.0 + r))};
 }
@@ -45,9 +45,7 @@ std::size_t nearestAxis(const math::Vec3& p, const std::vector<math::Vec3>& axes
   return best;
 }
 
-math::Vec3 Arcball::constrained(const math::Vec3& p) const {
-  return active_ ? constrainToAxis(p, axes_[*active_]) : p;
-}
+math::Vec3 Arcball::constrained(const math::Vec3& p) const { return active_ ? constrainToAxis(p, axes_[*active_]) : p; }
 
 void Arcball::begin(double x, double y) {
   const math::Vec3 p = ballPoint(viewport_, x, y);

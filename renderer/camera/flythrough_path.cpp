@@ -88,8 +88,8 @@ FlythroughPath::FlythroughPath(std::vector<Keyframe> keys, OrientationMethod ori
 
 std::size_t FlythroughPath::segmentAt(double t) const {
   // The last key that starts at or before t, but never the final key itself.
-  const auto it = std::upper_bound(keys_.begin(), keys_.end(), t,
-                                   [](double value, const Keyframe& k) { return value < k.time; });
+  const auto it =
+      std::upper_bound(keys_.begin(), keys_.end(), t, [](double value, const Keyframe& k) { return value < k.time; });
   const std::size_t after = static_cast<std::size_t>(it - keys_.begin());
   return std::clamp<std::size_t>(after, 1, keys_.size() - 1) - 1;
 }

@@ -50,7 +50,7 @@ struct Keyframe {
   double time = 0.0;  ///< seconds, strictly increasing along the path
   math::Vec3 position{0.0, 0.0, 0.0};
   math::Quat orientation{1.0, 0.0, 0.0, 0.0};  ///< C; normalized by the path
-  bool longWay = false;  ///< the segment ending at this key turns the long way
+  bool longWay = false;                        ///< the segment ending at this key turns the long way
 };
 
 class FlythroughPath {

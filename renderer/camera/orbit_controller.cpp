@@ -118,7 +118,8 @@ void OrbitController::pan(double dx, double dy) {
 
 void OrbitController::scroll(double amount) {
   const double d = view_.distance * std::exp(-settings_.zoomRate * amount);
-  view_.distance = std::clamp(std::isfinite(d) ? d : settings_.maxDistance, settings_.minDistance, settings_.maxDistance);
+  view_.distance =
+      std::clamp(std::isfinite(d) ? d : settings_.maxDistance, settings_.minDistance, settings_.maxDistance);
 }
 
 void OrbitController::frameAll(const math::Vec3& center, double radius) {

@@ -53,8 +53,8 @@ enum class ConstraintAxes {
 };
 
 struct OrbitSettings {
-  double fovY = 0.7853981633974483;  ///< vertical field of view, radians (for pan and frame-all)
-  math::Vec3 up{0.0, 1.0, 0.0};       ///< world up, unit (turntable yaw axis)
+  double fovY = 0.7853981633974483;      ///< vertical field of view, radians (for pan and frame-all)
+  math::Vec3 up{0.0, 1.0, 0.0};          ///< world up, unit (turntable yaw axis)
   double maxPitch = 1.5533430342749532;  ///< turntable pitch limit, radians (89°), < π/2
   double zoomRate = 0.1;                 ///< distance factor exp(-zoomRate) per scroll unit
   /// Zoom stops here (> 0): a viewer sets these from the scene's size, so that zooming back out

@@ -70,8 +70,8 @@ std::string colmapImagesText(std::span<const PosedImage> images) {
   for (std::size_t i = 0; i < images.size(); ++i) {
     const ColmapPose p = colmapPose(images[i].pose);
     text += std::to_string(i + 1);
-    for (double v : {p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z, p.translation.x, p.translation.y,
-                     p.translation.z})
+    for (double v :
+         {p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z, p.translation.x, p.translation.y, p.translation.z})
       text += " " + number(v);
     text += " 1 " + images[i].fileName + "\n\n";
   }

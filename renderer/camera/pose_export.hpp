@@ -37,7 +37,7 @@ Intrinsics pinholeIntrinsics(std::uint32_t width, std::uint32_t height, double f
 /// World-to-camera in COLMAP's camera axes.
 struct ColmapPose {
   math::Quat rotation{1.0, 0.0, 0.0, 0.0};  ///< R as a unit quaternion, w >= 0
-  math::Vec3 translation{0.0, 0.0, 0.0};     ///< t
+  math::Vec3 translation{0.0, 0.0, 0.0};    ///< t
 };
 ColmapPose colmapPose(const Pose& pose);
 

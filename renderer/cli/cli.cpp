@@ -193,8 +193,8 @@ void addTurntableCommand(CLI::App& app) {
 }
 
 void addFlythroughCommand(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand(
-      "flythrough", "Render the scene's keyframed camera path, with the camera poses (COLMAP, NeRF)");
+  CLI::App* cmd = app.add_subcommand("flythrough",
+                                     "Render the scene's keyframed camera path, with the camera poses (COLMAP, NeRF)");
   auto a = withCallback<SequenceArgs>(cmd, runFlythrough);
   addSequenceOptions(*cmd, *a);
   cmd->add_option("--fps", a->fps, "Frames per second of scene time (default 30)");
@@ -228,9 +228,9 @@ void addViewCommand(CLI::App& app) {
 }
 
 void addRotationCommand(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand(
-      "rotation", "Convert a rotation into every form: quaternion, matrix, axis/angle, rotation "
-                  "vector and (with --to) Euler angles; prints JSON");
+  CLI::App* cmd = app.add_subcommand("rotation",
+                                     "Convert a rotation into every form: quaternion, matrix, axis/angle, rotation "
+                                     "vector and (with --to) Euler angles; prints JSON");
   auto a = withCallback<RotationArgs>(cmd, runRotation);
   cmd->add_option("SPEC", a->spec, kSpecHelp)->required();
   cmd->add_option("--to", a->to, "Also print Euler angles: euler:SEQ (all 24 sequences)");
@@ -330,7 +330,7 @@ int exitStatusFor(const std::exception& e) {
   if (dynamic_cast<const InputError*>(&e) != nullptr) return kExitBadInput;
   if (const auto* interrupted = dynamic_cast<const Interrupted*>(&e))
     return 128 + interrupted->signal();  // as a shell reports a process its signal ended: 130, 143, 129
-  return kExitRuntime;  // devices, memory, I/O, and InternalError: not the user's input
+  return kExitRuntime;                   // devices, memory, I/O, and InternalError: not the user's input
 }
 
 }  // namespace orbit::cli

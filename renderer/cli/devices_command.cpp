@@ -24,11 +24,13 @@ std::string devicesReport() {
   for (const gpu::DeviceInfo& d : devices) {
     std::snprintf(line, sizeof line, "%-5u %-40s %-15s %-9s %s%s%s\n", d.index, d.name.c_str(),
                   gpu::deviceTypeName(d.type).c_str(), gpu::versionString(d.apiVersion).c_str(), d.driver.c_str(),
-                  &d == chosen ? "  (default)" : "", d.unusable.empty() ? "" : ("  (unusable: " + d.unusable + ")").c_str());
+                  &d == chosen ? "  (default)" : "",
+                  d.unusable.empty() ? "" : ("  (unusable: " + d.unusable + ")").c_str());
     out += line;
   }
-  out += "Pick one with --device INDEX|NAME or ORBIT_DEVICE; the default prefers a discrete GPU, then an "
-         "integrated one, then a virtual one, then a CPU implementation.\n";
+  out +=
+      "Pick one with --device INDEX|NAME or ORBIT_DEVICE; the default prefers a discrete GPU, then an "
+      "integrated one, then a virtual one, then a CPU implementation.\n";
   return out;
 }
 

@@ -28,7 +28,6 @@ namespace {
 
 using base::Clock;
 
-
 }  // namespace
 
 std::string defaultOutputPath(const std::string& sceneArgument) {
@@ -57,8 +56,8 @@ void runRender(const RenderArgs& args) {
   const render::CameraView view = render::resolveCamera(scene.camera, setup.extent, aspect);
 
   start = Clock::now();
-  gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, scene.render.width, scene.render.height, scene.render.samples,
-                                  args.posing == "cpu" ? gpu::Posing::Cpu : gpu::Posing::Gpu);
+  gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, scene.render.width, scene.render.height,
+                                  scene.render.samples, args.posing == "cpu" ? gpu::Posing::Cpu : gpu::Posing::Gpu);
   renderer.preparePipelines(render::frameLightCount(scene));
   renderer.setEdgeFilter(scene.render.edgeFilter);
   timings.emplace_back("target, pipelines, shader compile", base::millisecondsSince(start));

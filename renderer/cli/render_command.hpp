@@ -9,7 +9,6 @@
 
 namespace orbit::cli {
 
-
 struct RenderArgs {
   std::string scene;   ///< empty: the built-in default scene
   std::string output;  ///< empty: <scene name>.png in the working directory; "-": stdout

@@ -53,15 +53,15 @@ double sampledError(const math::RigidTransform& t, const std::vector<math::Packe
 /// non-temporal stores, which on some machines is slower than ordinary stores, so it is timed
 /// as written too and the copy bandwidth is the better of the two.
 __attribute__((optimize("no-tree-loop-distribute-patterns"))) void copyLoop(const math::PackedVertex* __restrict in,
-                                                                             math::PackedVertex* __restrict out,
-                                                                             std::size_t n) {
+                                                                            math::PackedVertex* __restrict out,
+                                                                            std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out[i] = in[i];
 }
 
 /// The machine's copy bandwidth on all threads, in bytes read + written per second: the best
 /// of memcpy and the plain loop, medians of `repeat` runs each.
-double copyBandwidth(const std::vector<math::PackedVertex>& src, std::vector<math::PackedVertex>& dst,
-                     unsigned threads, unsigned repeat) {
+double copyBandwidth(const std::vector<math::PackedVertex>& src, std::vector<math::PackedVertex>& dst, unsigned threads,
+                     unsigned repeat) {
   const std::size_t n = src.size();
   const auto parallel = [&](bool useMemcpy) {
     std::vector<std::jthread> workers;
@@ -145,7 +145,8 @@ RotateBenchmarkResult runRotateBenchmark(const gpu::Context& context, const Rota
   for (unsigned threads : {1u, r.threads}) {
     std::vector<double> times;
     math::poseVertices(in, out, transform, threads);  // warm-up: pages touched, caches primed
-    for (unsigned k = 0; k < r.repeat; ++k) times.push_back(seconds([&] { math::poseVertices(in, out, transform, threads); }));
+    for (unsigned k = 0; k < r.repeat; ++k)
+      times.push_back(seconds([&] { math::poseVertices(in, out, transform, threads); }));
     r.paths.push_back(finish(threads == 1 ? "cpu-1-thread" : "cpu-all-threads", render::median(times), r.vertices, copy,
                              sampledError(transform, in, out.data())));
   }
@@ -155,12 +156,13 @@ RotateBenchmarkResult runRotateBenchmark(const gpu::Context& context, const Rota
 std::string formatTable(const RotateBenchmarkResult& r) {
   std::string s;
   char line[256];
-  std::snprintf(line, sizeof line, "orbit bench rotate: %llu vertices (32-byte position + normal, read and written), "
-                "%u runs each, medians; device %s\n", static_cast<unsigned long long>(r.vertices), r.repeat,
-                r.device.c_str());
+  std::snprintf(line, sizeof line,
+                "orbit bench rotate: %llu vertices (32-byte position + normal, read and written), "
+                "%u runs each, medians; device %s\n",
+                static_cast<unsigned long long>(r.vertices), r.repeat, r.device.c_str());
   s += line;
-  std::snprintf(line, sizeof line, "copy bandwidth (best of memcpy and a copy loop, %u threads): %.1f GB/s\n\n", r.threads,
-                r.copyGigabytesPerSecond);
+  std::snprintf(line, sizeof line, "copy bandwidth (best of memcpy and a copy loop, %u threads): %.1f GB/s\n\n",
+                r.threads, r.copyGigabytesPerSecond);
   s += line;
   std::snprintf(line, sizeof line, "%-16s %10s %12s %10s %9s %11s %10s\n", "path", "time ms", "Mvertices/s", "GB/s",
                 "of copy", "submit ms", "max ULPs");
@@ -181,14 +183,22 @@ std::string formatTable(const RotateBenchmarkResult& r) {
 std::string formatJson(const RotateBenchmarkResult& r) {
   Json paths = Json::array();
   for (const BenchmarkPath& p : r.paths) {
-    Json j{{"name", p.name}, {"median_s", p.medianSeconds}, {"vertices_per_s", p.verticesPerSecond},
-           {"gb_per_s", p.gigabytesPerSecond}, {"fraction_of_copy", p.fractionOfCopy},
+    Json j{{"name", p.name},
+           {"median_s", p.medianSeconds},
+           {"vertices_per_s", p.verticesPerSecond},
+           {"gb_per_s", p.gigabytesPerSecond},
+           {"fraction_of_copy", p.fractionOfCopy},
            {"max_error_ulps", p.maxErrorUlps}};
     if (p.submitSeconds > 0) j["submit_to_fence_s"] = p.submitSeconds;
     paths.push_back(j);
   }
-  Json out{{"device", r.device}, {"vertices", r.vertices}, {"repeat", r.repeat}, {"threads", r.threads},
-           {"copy_gb_per_s", r.copyGigabytesPerSecond}, {"gpu_to_baseline", r.gpuToBaseline}, {"paths", paths}};
+  Json out{{"device", r.device},
+           {"vertices", r.vertices},
+           {"repeat", r.repeat},
+           {"threads", r.threads},
+           {"copy_gb_per_s", r.copyGigabytesPerSecond},
+           {"gpu_to_baseline", r.gpuToBaseline},
+           {"paths", paths}};
   return formatJson(out);
 }
 

@@ -20,8 +20,8 @@ struct RotateBenchmarkOptions {
 
 struct BenchmarkPath {
   std::string name;
-  double medianSeconds = 0.0;     ///< GPU: from timestamp queries; CPU: wall time
-  double submitSeconds = 0.0;     ///< GPU only: submit to fence, median
+  double medianSeconds = 0.0;  ///< GPU: from timestamp queries; CPU: wall time
+  double submitSeconds = 0.0;  ///< GPU only: submit to fence, median
   double verticesPerSecond = 0.0;
   double gigabytesPerSecond = 0.0;
   double fractionOfCopy = 0.0;

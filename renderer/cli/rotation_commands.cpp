@@ -31,10 +31,11 @@ std::string rotationReport(const math::Quat& quat, const std::optional<math::Eul
   out["rotvec"] = vec3(toRotationVector(q).v);
   if (euler) {
     const EulerAngles e = toEuler(q, *euler);
-    out["euler"] = Json{{"seq", e.seq.name()},
-                        {"angles_deg", Json::array({degrees(e.angles[0]) + 0.0, degrees(e.angles[1]) + 0.0,
-                                                    degrees(e.angles[2]) + 0.0})},
-                        {"gimbal_lock", e.gimbalLock}};
+    out["euler"] =
+        Json{{"seq", e.seq.name()},
+             {"angles_deg",
+              Json::array({degrees(e.angles[0]) + 0.0, degrees(e.angles[1]) + 0.0, degrees(e.angles[2]) + 0.0})},
+             {"gimbal_lock", e.gimbalLock}};
   }
   return formatJson(out);
 }
@@ -47,8 +48,7 @@ std::string slerpReport(const math::Quat& a, const math::Quat& b, double t, math
 
 math::EulerSequence parseTarget(const std::string& to) {
   const std::string prefix = "euler:";
-  if (to.rfind(prefix, 0) != 0)
-    throw InputError("--to '" + to + "': expected euler:SEQ, e.g. euler:xyz or euler:ZYX");
+  if (to.rfind(prefix, 0) != 0) throw InputError("--to '" + to + "': expected euler:SEQ, e.g. euler:xyz or euler:ZYX");
   return math::EulerSequence::parse(to.substr(prefix.size()));
 }
 

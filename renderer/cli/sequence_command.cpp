@@ -45,7 +45,8 @@ void checkOutputDirectory(const std::string& dir) {
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw std::runtime_error("cannot write frames to " + dir + ": it is not a directory");
   fs::path existing = fs::absolute(dir, ec);
-  while (!existing.empty() && !fs::exists(existing, ec) && existing.has_parent_path() && existing.parent_path() != existing)
+  while (!existing.empty() && !fs::exists(existing, ec) && existing.has_parent_path() &&
+         existing.parent_path() != existing)
     existing = existing.parent_path();
   if (!fs::is_directory(existing, ec))
     throw std::runtime_error("cannot create " + dir + ": " + existing.string() + " is not a directory");
@@ -141,8 +142,8 @@ struct FrameRun {
 /// renders. SIGINT and SIGTERM (base/interrupt.hpp) stop it before the next frame (or between
 /// a large frame's draw parts), with orbit::Interrupted.
 FrameRun renderFrames(const SequenceArgs& args, const scene::Scene& scene, const render::SceneSetup& setup,
-                      const render::SequencePlan& plan, gpu::OffscreenRenderer& renderer, const std::vector<std::size_t>& todo,
-                      render::FrameWriter& writer, Progress& progress) {
+                      const render::SequencePlan& plan, gpu::OffscreenRenderer& renderer,
+                      const std::vector<std::size_t>& todo, render::FrameWriter& writer, Progress& progress) {
   const fs::path dir(args.output);
   const double aspect = double(scene.render.width) / double(scene.render.height);
   FrameRun run;
@@ -152,7 +153,8 @@ FrameRun renderFrames(const SequenceArgs& args, const scene::Scene& scene, const
     const render::SequenceFrame& frame = plan.frames[todo[i]];
     const render::CameraView view = render::cameraView(frame.pose, plan.fovY, aspect, setup.swept);
     gpu::FrameTimings timing;
-    writer.write(renderer.render(render::frameParams(scene, view, frame.time), &timing), (dir / render::frameFileName(todo[i])).string());
+    writer.write(renderer.render(render::frameParams(scene, view, frame.time), &timing),
+                 (dir / render::frameFileName(todo[i])).string());
     if (args.timings) {
       run.timings.push_back(timing);
       run.wallMs.push_back(base::millisecondsSince(start));
@@ -171,7 +173,8 @@ FrameRun renderFrames(const SequenceArgs& args, const scene::Scene& scene, const
 /// sequence) stay right.
 FrameRun renderFramesOrSayHowFar(const SequenceArgs& args, const scene::Scene& scene, const render::SceneSetup& setup,
                                  const render::SequencePlan& plan, gpu::OffscreenRenderer& renderer,
-                                 const std::vector<std::size_t>& todo, render::FrameWriter& writer, Progress& progress) {
+                                 const std::vector<std::size_t>& todo, render::FrameWriter& writer,
+                                 Progress& progress) {
   try {
     return renderFrames(args, scene, setup, plan, renderer, todo, writer, progress);
   } catch (const Interrupted& e) {
@@ -188,7 +191,8 @@ using Planner = std::function<render::SequencePlan(const scene::Scene&, const re
 /// be checked without the device (options, the output directory) is checked first.
 void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_t count, const Planner& planner) {
   const render::PoseFormats formats = render::parsePoseFormats(args.poses);
-  const render::FrameRange range = args.framesRange ? render::parseFrameRange(*args.framesRange, count) : render::FrameRange{0, count};
+  const render::FrameRange range =
+      args.framesRange ? render::parseFrameRange(*args.framesRange, count) : render::FrameRange{0, count};
   checkOutputDirectory(args.output);
   render::StageTimings stages;
   const render::SceneSetup setup =
@@ -215,7 +219,8 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   for (const std::size_t k : todo) base::resolveOutput((dir / render::frameFileName(k)).string());
 
   std::vector<camera::PosedImage> images;
-  for (std::size_t k = 0; k < plan.frames.size(); ++k) images.push_back({render::frameFileName(k), plan.frames[k].pose});
+  for (std::size_t k = 0; k < plan.frames.size(); ++k)
+    images.push_back({render::frameFileName(k), plan.frames[k].pose});
   render::writePoseFiles(args.output, formats, camera::pinholeIntrinsics(width, height, plan.fovY), images);
 
   image::PngOptions png;
@@ -249,7 +254,8 @@ void runFlythrough(const SequenceArgs& args) {
   const double fps = render::parseNumber(args.fps, "--fps");
   // The fly-through does not depend on the meshes: planned before any GPU work.
   const render::SequencePlan plan = render::flythroughPlan(scene, fps, args.interp);
-  runSequence(args, scene, plan.frames.size(), [&plan](const scene::Scene&, const render::SceneExtent&) { return plan; });
+  runSequence(args, scene, plan.frames.size(),
+              [&plan](const scene::Scene&, const render::SceneExtent&) { return plan; });
 }
 
 }  // namespace orbit::cli

@@ -25,10 +25,10 @@ struct SequenceArgs {
   std::optional<std::string> framesRange;
   bool resume = false;
   bool quiet = false;
-  bool timings = false;  ///< where the time went, on stderr
-  std::string frames = "36";            ///< turntable: frame count
-  std::string fps = "30";               ///< fly-through: frames per second
-  std::optional<std::string> interp;    ///< fly-through: overrides the scene's interpolation
+  bool timings = false;               ///< where the time went, on stderr
+  std::string frames = "36";          ///< turntable: frame count
+  std::string fps = "30";             ///< fly-through: frames per second
+  std::optional<std::string> interp;  ///< fly-through: overrides the scene's interpolation
 };
 
 void runTurntable(const SequenceArgs& args);

@@ -24,10 +24,10 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
   vkGetBufferMemoryRequirements(device, raw, &req);
   // Device: device-local and mappable where there is such a type (lavapipe, integrated GPUs,
   // ReBAR), else device-local alone. Staging: mappable.
-  Allocation allocation =
-      use == MemoryUse::Device
-          ? allocateMemory(context, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | kMappable, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "a buffer")
-          : allocateMemory(context, req, kMappable, kMappable, "a buffer");
+  Allocation allocation = use == MemoryUse::Device
+                              ? allocateMemory(context, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | kMappable,
+                                               VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "a buffer")
+                              : allocateMemory(context, req, kMappable, kMappable, "a buffer");
   memory_ = std::move(allocation.memory);
   VkDeviceMemory memory = memory_.get();
   check(vkBindBufferMemory(device, raw, memory, 0), "vkBindBufferMemory");
@@ -51,9 +51,9 @@ void upload(const Context& context, const Buffer& dst, const void* data, VkDevic
     // as vertices, indices, uniforms or storage, so make the write available to all of them.
     VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    barrier.dstAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_INDEX_READ_BIT | VK_ACCESS_UNIFORM_READ_BIT |
-                            VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT |
-                            VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_INDEX_READ_BIT |
+                            VK_ACCESS_UNIFORM_READ_BIT | VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
+                            VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &barrier, 0,
                          nullptr, 0, nullptr);
   });
@@ -72,8 +72,8 @@ void download(const Context& context, const Buffer& src, void* data, VkDeviceSiz
     VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0,
-                         nullptr, 0, nullptr);
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0,
+                         nullptr);
   });
   std::memcpy(data, staging.mapped(), bytes);
 }

@@ -13,8 +13,8 @@
 namespace orbit::gpu {
 
 enum class MemoryUse {
-  Device,    ///< device-local; mapped as well when the device-local type is host-visible
-  Staging,   ///< host-visible and coherent, for transfers
+  Device,   ///< device-local; mapped as well when the device-local type is host-visible
+  Staging,  ///< host-visible and coherent, for transfers
 };
 
 class Buffer {
@@ -37,11 +37,9 @@ class Buffer {
 
 /// Copies host data into dst at offset: directly when dst is mapped, else through a staging
 /// buffer and a transfer on the context's queue (waited for).
-void upload(const Context& context, const Buffer& dst, const void* data, VkDeviceSize bytes,
-            VkDeviceSize offset = 0);
+void upload(const Context& context, const Buffer& dst, const void* data, VkDeviceSize bytes, VkDeviceSize offset = 0);
 
 /// Copies bytes from src at offset to host memory, directly or through a staging buffer.
-void download(const Context& context, const Buffer& src, void* data, VkDeviceSize bytes,
-              VkDeviceSize offset = 0);
+void download(const Context& context, const Buffer& src, void* data, VkDeviceSize bytes, VkDeviceSize offset = 0);
 
 }  // namespace orbit::gpu

@@ -95,8 +95,8 @@ void TimestampPair::end(VkCommandBuffer cmd) const {
 
 double TimestampPair::elapsedNs() const {
   std::array<std::uint64_t, 2> ticks{};
-  check(vkGetQueryPoolResults(context_->device(), pool_.get(), 0, 2, sizeof ticks, ticks.data(),
-                              sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+  check(vkGetQueryPoolResults(context_->device(), pool_.get(), 0, 2, sizeof ticks, ticks.data(), sizeof(std::uint64_t),
+                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
         "vkGetQueryPoolResults");
   return static_cast<double>(ticks[1] - ticks[0]) * static_cast<double>(context_->properties().limits.timestampPeriod);
 }

@@ -18,7 +18,8 @@ namespace {
 /// "1048576", "64K", "64M", "2G": bytes, binary multiples.
 std::uint64_t parseMemoryLimit(const std::string& text) {
   const auto bad = [&] {
-    return InputError("ORBIT_DEVICE_MEMORY_LIMIT '" + text + "' is not a size: bytes, or a whole number with K, M or G");
+    return InputError("ORBIT_DEVICE_MEMORY_LIMIT '" + text +
+                      "' is not a size: bytes, or a whole number with K, M or G");
   };
   std::size_t digits = 0;
   while (digits < text.size() && std::isdigit(static_cast<unsigned char>(text[digits]))) ++digits;
@@ -26,10 +27,14 @@ std::uint64_t parseMemoryLimit(const std::string& text) {
   int shift = 0;
   if (text.size() == digits + 1) {
     const char unit = static_cast<char>(std::toupper(static_cast<unsigned char>(text.back())));
-    if (unit == 'K') shift = 10;
-    else if (unit == 'M') shift = 20;
-    else if (unit == 'G') shift = 30;
-    else throw bad();
+    if (unit == 'K')
+      shift = 10;
+    else if (unit == 'M')
+      shift = 20;
+    else if (unit == 'G')
+      shift = 30;
+    else
+      throw bad();
   }
   const std::uint64_t count = std::stoull(text.substr(0, digits));
   if (count == 0 || count > (std::numeric_limits<std::uint64_t>::max() >> shift)) throw bad();

@@ -1,7 +1,7 @@
 #pragma once
 // The GPU context: instance, the chosen physical device, a logical device and its queue, and
-// for the viewer the window's surface (the window system itself stays in viewer/). Members are declared in destruction order's reverse: the device
-// goes before the instance.
+// for the viewer the window's surface (the window system itself stays in viewer/). Members are declared in destruction
+// order's reverse: the device goes before the instance.
 
 #include <functional>
 #include <memory>

@@ -27,8 +27,7 @@ VkDebugUtilsMessengerCreateInfoEXT messengerInfo() {
   VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
   info.messageSeverity =
       VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                     VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+  info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
   return info;
 }
@@ -42,8 +41,7 @@ bool validationRequestedByEnvironment() {
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Instance::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                    VkDebugUtilsMessageTypeFlagsEXT,
-                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                   void* self) {
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
   static_cast<Instance*>(self)->messages_.fetch_add(1);
   const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
   std::fprintf(stderr, "orbit: validation %s: %s\n", level, data->pMessage ? data->pMessage : "");
@@ -62,8 +60,9 @@ Instance::Instance(bool validation, const std::vector<std::string>& windowExtens
   debug.pUserData = this;
   if (validation) {
     if (!layerAvailable(kValidationLayer))
-      throw GpuError("validation was requested but VK_LAYER_KHRONOS_validation is not installed "
-                     "(Debian package vulkan-validationlayers)");
+      throw GpuError(
+          "validation was requested but VK_LAYER_KHRONOS_validation is not installed "
+          "(Debian package vulkan-validationlayers)");
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);  // the layer's own
@@ -87,8 +86,9 @@ Instance::Instance(bool validation, const std::vector<std::string>& windowExtens
 
   const VkResult result = vkCreateInstance(&info, nullptr, &instance_);
   if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
-    throw GpuError("no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER); install "
-                   "one, e.g. Mesa's lavapipe from the Debian package mesa-vulkan-drivers");
+    throw GpuError(
+        "no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER); install "
+        "one, e.g. Mesa's lavapipe from the Debian package mesa-vulkan-drivers");
   check(result, "vkCreateInstance");
 
   if (validation) {

@@ -8,9 +8,9 @@
 #include <compare>
 #include <cstdint>
 
+#include <vulkan/vulkan.h>
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
-#include <vulkan/vulkan.h>
 
 #include "gpu/context.hpp"
 #include "gpu/unique_handle.hpp"
@@ -62,8 +62,8 @@ class MeshLayout {
 
 class MeshPipeline {
  public:
-  MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
-               VkSampleCountFlagBits samples, const MeshVariant& variant);
+  MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass, VkSampleCountFlagBits samples,
+               const MeshVariant& variant);
 
   VkPipeline get() const { return pipeline_.get(); }
 

@@ -102,13 +102,12 @@ void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms
   const auto objects = geometry_->objects();
   if (transforms.size() != objects.size())
     throw InternalError("a frame needs " + std::to_string(objects.size()) + " object transforms, got " +
-                     std::to_string(transforms.size()));
+                        std::to_string(transforms.size()));
   const auto same = [](const math::RigidTransform& a, const math::RigidTransform& b) {
     return a.rotation == b.rotation && a.translation == b.translation && a.scale == b.scale;
   };
   const auto& posedWith = geometry_->posedWith();
-  if (posedWith && std::equal(transforms.begin(), transforms.end(), posedWith->begin(), posedWith->end(), same))
-    return;
+  if (posedWith && std::equal(transforms.begin(), transforms.end(), posedWith->begin(), posedWith->end(), same)) return;
   geometry_->setPosedWith(std::nullopt);  // until the new posing has completed
   if (posing_ == Posing::Gpu) {
     // Transforms in the posing order: each distinct mesh's objects consecutive (scene_geometry.hpp).

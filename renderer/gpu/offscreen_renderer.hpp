@@ -100,7 +100,8 @@ class OffscreenRenderer {
  private:
   void pose(const std::vector<math::RigidTransform>& transforms);
   void writeFrameUniforms(const FrameParams& frame);
-  void recordPart(VkCommandBuffer cmd, VkRenderPass pass, const std::vector<DrawPiece>& pieces, const FrameParams& frame);
+  void recordPart(VkCommandBuffer cmd, VkRenderPass pass, const std::vector<DrawPiece>& pieces,
+                  const FrameParams& frame);
   void recordDraw(VkCommandBuffer cmd, const DrawPiece& piece, std::optional<std::uint32_t>& boundObject);
   VkPipeline pipeline(const MeshVariant& variant);
 
@@ -115,10 +116,10 @@ class OffscreenRenderer {
   std::unique_ptr<RotatePass> rotate_;  // Posing::Gpu only
   Buffer frameUniforms_;
   std::vector<math::PackedVertex> cpuPosed_;  // Posing::Cpu only
-  Texture white_;                        // bound where a draw has no texture
+  Texture white_;                             // bound where a draw has no texture
   UniqueSampler sampler_;
-  UniqueDescriptorPool pool_;            // frees sets_ with it
-  std::vector<VkDescriptorSet> sets_;    // [0]: white; [1 + i]: geometry texture i
+  UniqueDescriptorPool pool_;                   // frees sets_ with it
+  std::vector<VkDescriptorSet> sets_;           // [0]: white; [1 + i]: geometry texture i
   std::unique_ptr<EdgeFilterPass> edgeFilter_;  // render() only, when set
   CommandRunner runner_;
   std::vector<std::vector<DrawPiece>> parts_;  // one submission each

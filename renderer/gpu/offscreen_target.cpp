@@ -17,9 +17,11 @@ VkExtent2D checkedExtent(const Context& context, std::uint32_t width, std::uint3
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (width == 0 || height == 0) throw InputError("render size " + size + ": width and height must be at least 1");
   const VkPhysicalDeviceLimits& limits = context.properties().limits;
-  const std::uint32_t max = std::min({limits.maxImageDimension2D, limits.maxFramebufferWidth, limits.maxFramebufferHeight});
+  const std::uint32_t max =
+      std::min({limits.maxImageDimension2D, limits.maxFramebufferWidth, limits.maxFramebufferHeight});
   if (width > max || height > max)
-    throw InputError("render size " + size + " is larger than this device allows (" + std::to_string(max) + " per side)");
+    throw InputError("render size " + size + " is larger than this device allows (" + std::to_string(max) +
+                     " per side)");
   return {width, height};
 }
 
@@ -97,8 +99,8 @@ UniqueRenderPass makeRenderPass(VkDevice device, VkSampleCountFlagBits samples, 
   deps[0].srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT |
                          VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
                          VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;  // the edge filter's read of the last frame
-  deps[0].srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-                          VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  deps[0].srcAccessMask =
+      VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
   deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
                          VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
   deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
@@ -137,9 +139,9 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
       // Not transient: a frame drawn in parts stores and loads them (firstPartPass()).
       multisampled_(samples_ == VK_SAMPLE_COUNT_1_BIT
                         ? nullptr
-                        : std::make_unique<Image>(context, ImageDesc{width, height, kColorFormat,
-                                                                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, samples_,
-                                                                     VK_IMAGE_ASPECT_COLOR_BIT})),
+                        : std::make_unique<Image>(
+                              context, ImageDesc{width, height, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                                                 samples_, VK_IMAGE_ASPECT_COLOR_BIT})),
       depth_(context, ImageDesc{width, height, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples_,
                                 VK_IMAGE_ASPECT_DEPTH_BIT}),
       readback_(context, VkDeviceSize(width) * height * 4,
@@ -165,9 +167,9 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
 
 std::uint64_t OffscreenTarget::bytesFor(std::uint32_t width, std::uint32_t height, std::uint32_t samples) {
   const std::uint64_t pixels = std::uint64_t{width} * height;
-  const std::uint64_t perSample = 4 + 4;                     // colour (RGBA8) and depth (32-bit)
-  const std::uint64_t resolved = samples > 1 ? 4 : 0;        // the single-sample image MSAA resolves into
-  return pixels * (samples * perSample + resolved + 4);      // + the readback buffer
+  const std::uint64_t perSample = 4 + 4;                 // colour (RGBA8) and depth (32-bit)
+  const std::uint64_t resolved = samples > 1 ? 4 : 0;    // the single-sample image MSAA resolves into
+  return pixels * (samples * perSample + resolved + 4);  // + the readback buffer
 }
 
 void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {

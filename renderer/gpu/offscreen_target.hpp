@@ -55,7 +55,7 @@ class OffscreenTarget {
   VkSampleCountFlagBits samples_;
   VkFormat depthFormat_;
   // Destruction runs bottom-up: the framebuffer before the render pass and the images it names.
-  Image color_;                       // single-sample: drawn into, or resolved into with MSAA
+  Image color_;                          // single-sample: drawn into, or resolved into with MSAA
   std::unique_ptr<Image> multisampled_;  // MSAA colour, when samples > 1
   Image depth_;
   Buffer readback_;

@@ -10,11 +10,16 @@ namespace {
 
 int typeRank(VkPhysicalDeviceType type) {
   switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
-    default: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return 3;
+    default:
+      return 4;
   }
 }
 
@@ -66,11 +71,16 @@ DeviceInfo describe(VkPhysicalDevice handle, std::uint32_t index) {
 
 std::string deviceTypeName(VkPhysicalDeviceType type) {
   switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
-    default: return "other";
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return "CPU";
+    default:
+      return "other";
   }
 }
 
@@ -95,8 +105,8 @@ const DeviceInfo& selectDevice(const std::vector<DeviceInfo>& devices, std::stri
     const bool isIndex = std::all_of(request.begin(), request.end(),
                                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
     for (const DeviceInfo& d : devices) {
-      const bool match = isIndex ? std::to_string(d.index) == request
-                                 : lower(d.name).find(lower(request)) != std::string::npos;
+      const bool match =
+          isIndex ? std::to_string(d.index) == request : lower(d.name).find(lower(request)) != std::string::npos;
       if (!match) continue;
       if (!d.unusable.empty())
         throw GpuError("device " + std::to_string(d.index) + " (" + d.name + ") cannot be used: " + d.unusable);
@@ -107,7 +117,8 @@ const DeviceInfo& selectDevice(const std::vector<DeviceInfo>& devices, std::stri
   const DeviceInfo* best = nullptr;
   for (const DeviceInfo& d : devices)
     if (d.unusable.empty() && (best == nullptr || typeRank(d.type) < typeRank(best->type))) best = &d;
-  if (best == nullptr) throw GpuError("no usable Vulkan device: " + devices.front().name + ": " + devices.front().unusable);
+  if (best == nullptr)
+    throw GpuError("no usable Vulkan device: " + devices.front().name + ": " + devices.front().unusable);
   return *best;
 }
 

@@ -17,10 +17,10 @@ struct DeviceInfo {
   VkPhysicalDevice handle = VK_NULL_HANDLE;
   std::string name;
   VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
-  std::string driver;       ///< driver name and info, e.g. "llvmpipe (Mesa 22.3.6 (LLVM 15.0.6))"
+  std::string driver;  ///< driver name and info, e.g. "llvmpipe (Mesa 22.3.6 (LLVM 15.0.6))"
   std::uint32_t apiVersion = 0;
   std::uint32_t computeQueueFamily = 0;
-  std::string unusable;     ///< empty when Orbit can use it; else why not
+  std::string unusable;  ///< empty when Orbit can use it; else why not
 };
 
 /// "discrete GPU", "integrated GPU", "virtual GPU", "CPU" or "other".

@@ -72,7 +72,7 @@ class Presenter {
   UniqueRenderPass overlayPass_;
   VkFormat overlayFormat_ = VK_FORMAT_UNDEFINED;
   std::vector<UniqueFramebuffer> framebuffers_;
-  std::vector<UniqueSemaphore> rendered_;  // one per swapchain image: present waits on it
+  std::vector<UniqueSemaphore> rendered_;     // one per swapchain image: present waits on it
   std::vector<std::unique_ptr<Slot>> slots_;  // kFramesInFlight of them
   std::size_t next_ = 0;                      // the slot the next present() uses
 };

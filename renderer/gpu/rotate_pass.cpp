@@ -17,8 +17,8 @@ constexpr VkDeviceSize kVertexBytes = sizeof(math::PackedVertex);
 constexpr VkFormat kInputTexelFormat = VK_FORMAT_R32G32B32A32_UINT;
 constexpr std::uint64_t kTexelsPerVertex = kVertexBytes / (4 * sizeof(std::uint32_t));
 
-void barrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
-             VkPipelineStageFlags dstStage, VkAccessFlags dstAccess) {
+void barrier(VkCommandBuffer cmd, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess, VkPipelineStageFlags dstStage,
+             VkAccessFlags dstAccess) {
   VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
   b.srcAccessMask = srcAccess;
   b.dstAccessMask = dstAccess;
@@ -65,7 +65,8 @@ RotatePass::RotatePass(const Context& context, RotateKernel kernel, RotateTuning
     perRange_ = std::min(perRange_, std::max<std::uint64_t>(4096, tuning_.rangeVertices / 4096 * 4096));
   maxGroups_ = limits.maxComputeWorkGroupCount[0];
 
-  module_ = makeShaderModule(context, kernel_ == RotateKernel::Baseline ? shaders::rotateBaseline() : shaders::rotate());
+  module_ =
+      makeShaderModule(context, kernel_ == RotateKernel::Baseline ? shaders::rotateBaseline() : shaders::rotate());
   if (kernel_ == RotateKernel::Baseline)
     pipelines_[0][0] = makeComputePipeline(context, layout_, module_.get(), {});  // single, bounds-checked
 }
@@ -122,11 +123,13 @@ void RotatePass::recordRanges(VkCommandBuffer cmd, const Buffer& in, const Buffe
         VkDescriptorBufferInfo{objects.get(), 0, VK_WHOLE_SIZE}};
     VkBufferView inputView = VK_NULL_HANDLE;
     if (kernel_ == RotateKernel::Fast) {
-      inputViews_.push_back(makeBufferView(*context_, in.get(), kInputTexelFormat, buffers[0].offset, buffers[0].range));
+      inputViews_.push_back(
+          makeBufferView(*context_, in.get(), kInputTexelFormat, buffers[0].offset, buffers[0].range));
       inputView = inputViews_.back().get();
     }
     const VkDescriptorSet set = descriptors_.allocate();
-    for (std::uint32_t b = 0; b < buffers.size(); ++b) descriptors_.write(set, b, buffers[b], b == 0 ? inputView : VK_NULL_HANDLE);
+    for (std::uint32_t b = 0; b < buffers.size(); ++b)
+      descriptors_.write(set, b, buffers[b], b == 0 ? inputView : VK_NULL_HANDLE);
 
     // Fast kernel: whole workgroups, then the remainder one vertex per invocation with a bounds
     // check. The baseline checks bounds itself and takes everything in the first piece.
@@ -134,8 +137,9 @@ void RotatePass::recordRanges(VkCommandBuffer cmd, const Buffer& in, const Buffe
     const std::array<std::uint64_t, 2> pieces{whole, n - whole};
     for (int tail = 0; tail < 2; ++tail) {
       if (pieces[tail] == 0) continue;
-      const VkPipeline pipeline = kernel_ == RotateKernel::Baseline ? pipelines_[0][0].get()
-                                                                    : this->pipeline(batched ? kBatched : kSingle, tail);
+      const VkPipeline pipeline = kernel_ == RotateKernel::Baseline
+                                      ? pipelines_[0][0].get()
+                                      : this->pipeline(batched ? kBatched : kSingle, tail);
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.pipeline(), 0, 1, &set, 0, nullptr);
       dispatch(cmd, push, tail ? pieces[0] : 0, pieces[tail], tail == 1);

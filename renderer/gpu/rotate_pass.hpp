@@ -40,11 +40,9 @@ enum class RotateKernel {
 };
 
 /// Usage flags for buffers the pass reads and writes (uniform texel: the fast kernel's input).
-constexpr VkBufferUsageFlags kVertexStreamUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                                  VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
-                                                  VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
-                                                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+constexpr VkBufferUsageFlags kVertexStreamUsage =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
+    VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
 /// The fast kernel's shape. The defaults are the fastest measured on lavapipe (2 cores, AVX2):
 /// bench/rotate_shader_notes.md. Vertex counts that are no multiple of localSize x
@@ -70,8 +68,7 @@ struct InstanceBlock {
 
 class RotatePass {
  public:
-  explicit RotatePass(const Context& context, RotateKernel kernel = RotateKernel::Fast,
-                      RotateTuning tuning = {});
+  explicit RotatePass(const Context& context, RotateKernel kernel = RotateKernel::Fast, RotateTuning tuning = {});
   RotatePass(const RotatePass&) = delete;  // descriptors_ points into layout_
   RotatePass& operator=(const RotatePass&) = delete;
 
@@ -134,7 +131,7 @@ class RotatePass {
   UniquePipeline pipelines_[3][2];
   DescriptorSets descriptors_;                // one set per bound range, reset at each recording
   std::vector<UniqueBufferView> inputViews_;  // the fast kernel's, one per range of the last recording
-  Buffer dummyObjects_;  // bound at binding 2 by the single-transform form
+  Buffer dummyObjects_;                       // bound at binding 2 by the single-transform form
 };
 
 }  // namespace orbit::gpu

@@ -43,7 +43,8 @@ Buffer makeFilled(const Context& context, const std::vector<T>& data, VkBufferUs
 }
 
 /// Each distinct mesh once, in first-use order, and which one every object uses.
-std::vector<const scene::Mesh*> distinctMeshes(std::span<const GeometryObject> objects, std::vector<std::uint32_t>* use) {
+std::vector<const scene::Mesh*> distinctMeshes(std::span<const GeometryObject> objects,
+                                               std::vector<std::uint32_t>* use) {
   std::vector<const scene::Mesh*> meshes;
   std::map<const scene::Mesh*, std::uint32_t> index;
   for (const GeometryObject& o : objects) {
@@ -56,11 +57,11 @@ std::vector<const scene::Mesh*> distinctMeshes(std::span<const GeometryObject> o
 
 constexpr std::uint64_t kMaxCount = std::numeric_limits<std::uint32_t>::max() - 1;
 
-
 /// Appends one mesh's vertices, coordinates and material-sorted triangles (stable within a
 /// material), indices numbered from the mesh's first vertex.
 void appendMesh(SceneGeometry::Gathered& g, const scene::Mesh& mesh) {
-  g.meshes.push_back({static_cast<std::uint32_t>(g.vertices.size()), static_cast<std::uint32_t>(mesh.positions.size())});
+  g.meshes.push_back(
+      {static_cast<std::uint32_t>(g.vertices.size()), static_cast<std::uint32_t>(mesh.positions.size())});
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     math::PackedVertex v;
     v.position = glm::vec4(mesh.positions[i], 0.0f);
@@ -149,7 +150,8 @@ SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> ob
       draw.cullBackFaces = mesh.closed;
       const glm::vec3 srgb = object.color.value_or(mesh.materials[range.material].diffuse);
       draw.linearColor = glm::vec4(image::linearFromSrgb(srgb), 1.0f);
-      const scene::Texture* texture = range.material < object.textures.size() ? object.textures[range.material] : nullptr;
+      const scene::Texture* texture =
+          range.material < object.textures.size() ? object.textures[range.material] : nullptr;
       if (texture != nullptr) {
         auto [it, added] = textureSlot.emplace(texture, static_cast<int>(g.textures.size()));
         if (added) g.textures.push_back(texture);

@@ -42,7 +42,7 @@ struct Draw {
   std::uint32_t firstIndex = 0;  ///< into indices(), numbered from the mesh's first vertex
   std::uint32_t indexCount = 0;
   glm::vec4 linearColor{1.0f};
-  int texture = -1;  ///< index into SceneGeometry::textures(), -1 for none
+  int texture = -1;            ///< index into SceneGeometry::textures(), -1 for none
   bool cullBackFaces = false;  ///< the mesh is closed (scene::Mesh::closed)
 };
 
@@ -56,15 +56,15 @@ struct MeshRange {
 struct ObjectRange {
   std::uint32_t firstVertex = 0;  ///< in posed()
   std::uint32_t vertexCount = 0;
-  std::uint32_t mesh = 0;         ///< index into meshes()
-  std::uint32_t slot = 0;         ///< its transform's place in the posing order (posingBlocks())
+  std::uint32_t mesh = 0;  ///< index into meshes()
+  std::uint32_t slot = 0;  ///< its transform's place in the posing order (posingBlocks())
 };
 
 /// Bytes of GPU memory the geometry of a scene takes, by what they hold (estimateGeometry).
 struct GeometryBytes {
-  std::uint64_t meshVertices = 0;  ///< source() and uvs(): each distinct mesh once
-  std::uint64_t indices = 0;       ///< indices(): each distinct mesh once
-  std::uint64_t posedVertices = 0; ///< posed(): every object's own
+  std::uint64_t meshVertices = 0;   ///< source() and uvs(): each distinct mesh once
+  std::uint64_t indices = 0;        ///< indices(): each distinct mesh once
+  std::uint64_t posedVertices = 0;  ///< posed(): every object's own
   std::uint64_t textures = 0;
   std::uint64_t total() const { return meshVertices + indices + posedVertices + textures; }
 };

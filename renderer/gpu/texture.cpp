@@ -21,8 +21,12 @@ ImageDesc textureDesc(const Context& context, std::uint32_t width, std::uint32_t
   if (rgba.size() != std::size_t(width) * height * 4)
     throw InputError("texture of " + size + " pixels: expected " + std::to_string(std::size_t(width) * height * 4) +
                      " bytes, got " + std::to_string(rgba.size()));
-  return ImageDesc{width, height, VK_FORMAT_R8G8B8A8_SRGB, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                   VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT};
+  return ImageDesc{width,
+                   height,
+                   VK_FORMAT_R8G8B8A8_SRGB,
+                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                   VK_SAMPLE_COUNT_1_BIT,
+                   VK_IMAGE_ASPECT_COLOR_BIT};
 }
 
 }  // namespace

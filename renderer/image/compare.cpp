@@ -53,7 +53,8 @@ ImageDifference compareImages(const Image& actual, const Image& expected, int to
     }
     d[3] = 255;
   }
-  result.differingFraction = pixels == 0 ? 0.0 : static_cast<double>(result.differingPixels) / static_cast<double>(pixels);
+  result.differingFraction =
+      pixels == 0 ? 0.0 : static_cast<double>(result.differingPixels) / static_cast<double>(pixels);
   return result;
 }
 

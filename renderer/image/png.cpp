@@ -96,11 +96,11 @@ struct ReadStructs {
 
 // ---- setjmp frames: trivially destructible locals only -------------------------------------
 
-bool writeAll(png_structp png, png_infop info, const std::uint8_t* rgba, png_uint_32 width,
-              png_uint_32 height, bool alpha, int zlibLevel) {
+bool writeAll(png_structp png, png_infop info, const std::uint8_t* rgba, png_uint_32 width, png_uint_32 height,
+              bool alpha, int zlibLevel) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, width, height, 8, alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, width, height, 8, alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, kRowFilter);
   png_set_compression_level(png, zlibLevel);
@@ -138,7 +138,8 @@ bool readRows(png_structp png, png_infop info, png_bytepp rows) {
 
 [[noreturn]] void throwDecodeError(const std::string& name, const Context& ctx) {
   if (ctx.outOfMemory) throw std::bad_alloc();
-  if (ctx.truncated) throw InputError(name + ": truncated PNG data (ends after " + std::to_string(ctx.size) + " bytes)");
+  if (ctx.truncated)
+    throw InputError(name + ": truncated PNG data (ends after " + std::to_string(ctx.size) + " bytes)");
   throw InputError(name + ": bad PNG data: " + ctx.message);
 }
 
@@ -146,18 +147,18 @@ bool readRows(png_structp png, png_infop info, png_bytepp rows) {
 
 std::vector<std::uint8_t> encodePng(const Image& image, const PngOptions& options) {
   if (image.width == 0 || image.height == 0)
-    throw InputError("cannot encode a PNG of " + std::to_string(image.width) + "x" +
-                     std::to_string(image.height) + " pixels: PNG needs at least 1x1");
+    throw InputError("cannot encode a PNG of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                     " pixels: PNG needs at least 1x1");
   if (image.width > PNG_UINT_31_MAX || image.height > PNG_UINT_31_MAX)
-    throw InputError("cannot encode a PNG of " + std::to_string(image.width) + "x" +
-                     std::to_string(image.height) + " pixels: too large for PNG");
+    throw InputError("cannot encode a PNG of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                     " pixels: too large for PNG");
   if (options.zlibLevel < 0 || options.zlibLevel > 9)
     throw InputError("PNG zlib level " + std::to_string(options.zlibLevel) + " is outside 0..9");
   const std::size_t expected = std::size_t{image.width} * image.height * 4;
   if (image.rgba.size() != expected)
     throw std::invalid_argument("encodePng: image of " + std::to_string(image.width) + "x" +
-                                std::to_string(image.height) + " pixels holds " +
-                                std::to_string(image.rgba.size()) + " bytes, not " + std::to_string(expected));
+                                std::to_string(image.height) + " pixels holds " + std::to_string(image.rgba.size()) +
+                                " bytes, not " + std::to_string(expected));
 
   std::vector<std::uint8_t> out;
   // Uncompressed size plus a little: one reservation for typical outputs, none at level 0.
@@ -182,7 +183,8 @@ Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
   if (bytes.empty()) throw InputError(name + ": empty, not a PNG file");
   const std::size_t head = bytes.size() < kSignatureSize ? bytes.size() : kSignatureSize;
   if (png_sig_cmp(bytes.data(), 0, head) != 0) throw InputError(name + ": not a PNG file");
-  if (bytes.size() < kSignatureSize) throw InputError(name + ": truncated PNG data (ends after " + std::to_string(bytes.size()) + " bytes)");
+  if (bytes.size() < kSignatureSize)
+    throw InputError(name + ": truncated PNG data (ends after " + std::to_string(bytes.size()) + " bytes)");
 
   Context ctx;
   ctx.data = bytes.data();

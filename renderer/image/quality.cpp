@@ -16,8 +16,8 @@ void requireSameSize(const Image& a, const Image& b, std::uint32_t minimum) {
     throw InputError("images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " and " +
                      std::to_string(b.width) + "x" + std::to_string(b.height));
   if (a.width < minimum || a.height < minimum)
-    throw InputError("images of " + std::to_string(a.width) + "x" + std::to_string(a.height) + " are too small (at least " +
-                     std::to_string(minimum) + "x" + std::to_string(minimum) + ")");
+    throw InputError("images of " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                     " are too small (at least " + std::to_string(minimum) + "x" + std::to_string(minimum) + ")");
 }
 
 std::vector<double> luma(const Image& image) {
@@ -83,7 +83,8 @@ Image downsampleBox(const Image& image, std::uint32_t factor) {
           sum[3] += p[3];
         }
       std::uint8_t* q = out.pixel(x, y);
-      for (int c = 0; c < 3; ++c) q[c] = static_cast<std::uint8_t>(std::lround(255.0 * srgbFromLinear(float(sum[c] / n))));
+      for (int c = 0; c < 3; ++c)
+        q[c] = static_cast<std::uint8_t>(std::lround(255.0 * srgbFromLinear(float(sum[c] / n))));
       q[3] = static_cast<std::uint8_t>(std::lround(sum[3] / n));
     }
   return out;

@@ -9,9 +9,7 @@
 namespace orbit::image {
 
 /// sRGB-encoded value in 0..1 to linear light.
-inline float linearFromSrgb(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
+inline float linearFromSrgb(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 
 /// Linear light in 0..1 to the sRGB-encoded value.
 inline float srgbFromLinear(float c) {

@@ -16,8 +16,7 @@ bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && 
 
 /// The unit axis of aa (zero for the identity), after enforcing the input rules.
 Vec3 unitAxis(const AxisAngle& aa, const char* what) {
-  if (!finite(aa.axis) || !std::isfinite(aa.angle))
-    throw InputError(std::string(what) + ": axis/angle is not finite");
+  if (!finite(aa.axis) || !std::isfinite(aa.angle)) throw InputError(std::string(what) + ": axis/angle is not finite");
   const double n = length(aa.axis);
   if (n == 0.0) {
     if (aa.angle != 0.0) throw InputError(std::string(what) + ": axis is zero but the angle is not");

@@ -12,9 +12,18 @@ namespace {
 
 constexpr std::array<EulerSequence, 24> makeAllSequences() {
   constexpr Axis X = Axis::X, Y = Axis::Y, Z = Axis::Z;
-  constexpr std::array<std::array<Axis, 3>, 12> orders{{{X, Y, Z}, {X, Z, Y}, {Y, X, Z}, {Y, Z, X},
-                                                        {Z, X, Y}, {Z, Y, X}, {X, Y, X}, {X, Z, X},
-                                                        {Y, X, Y}, {Y, Z, Y}, {Z, X, Z}, {Z, Y, Z}}};
+  constexpr std::array<std::array<Axis, 3>, 12> orders{{{X, Y, Z},
+                                                        {X, Z, Y},
+                                                        {Y, X, Z},
+                                                        {Y, Z, X},
+                                                        {Z, X, Y},
+                                                        {Z, Y, X},
+                                                        {X, Y, X},
+                                                        {X, Z, X},
+                                                        {Y, X, Y},
+                                                        {Y, Z, Y},
+                                                        {Z, X, Z},
+                                                        {Z, Y, Z}}};
   std::array<EulerSequence, 24> all{};
   for (std::size_t i = 0; i < 12; ++i) {
     all[i] = EulerSequence{orders[i], false};
@@ -31,8 +40,7 @@ double component(const Quat& q, int axis) { return axis == 0 ? q.x : (axis == 1 
 
 Quat axisQuat(Axis axis, double angle) {
   const double s = std::sin(0.5 * angle);
-  return Quat(std::cos(0.5 * angle), axis == Axis::X ? s : 0.0, axis == Axis::Y ? s : 0.0,
-              axis == Axis::Z ? s : 0.0);
+  return Quat(std::cos(0.5 * angle), axis == Axis::X ? s : 0.0, axis == Axis::Y ? s : 0.0, axis == Axis::Z ? s : 0.0);
 }
 
 /// Wraps an angle into [-π, π].
@@ -70,9 +78,12 @@ std::span<const EulerSequence> allEulerSequences() { return kAllSequences; }
 
 Mat3 axisRotation(Axis axis, double angle) {
   switch (axis) {
-    case Axis::X: return rotationX(angle);
-    case Axis::Y: return rotationY(angle);
-    case Axis::Z: break;
+    case Axis::X:
+      return rotationX(angle);
+    case Axis::Y:
+      return rotationY(angle);
+    case Axis::Z:
+      break;
   }
   return rotationZ(angle);
 }
@@ -91,8 +102,7 @@ Quat toQuat(const EulerAngles& e) {
   const Quat first = axisQuat(e.seq.axes[0], e.angles[0]);
   const Quat second = axisQuat(e.seq.axes[1], e.angles[1]);
   const Quat third = axisQuat(e.seq.axes[2], e.angles[2]);
-  return e.seq.intrinsic ? multiply(multiply(first, second), third)
-                         : multiply(multiply(third, second), first);
+  return e.seq.intrinsic ? multiply(multiply(first, second), third) : multiply(multiply(third, second), first);
 }
 
 EulerAngles toEuler(const Quat& quat, EulerSequence seq) {
@@ -101,7 +111,7 @@ EulerAngles toEuler(const Quat& quat, EulerSequence seq) {
   // (a, b, c) is the extrinsic sequence KJI with (α, β, γ) = (c, b, a).
   const int i = index(seq.intrinsic ? seq.axes[2] : seq.axes[0]);
   const int j = index(seq.axes[1]);
-  const int m = 3 - i - j;                      // the axis that is neither i nor j
+  const int m = 3 - i - j;                               // the axis that is neither i nor j
   const double eps = (j - i + 3) % 3 == 1 ? 1.0 : -1.0;  // +1 when (i, j, m) is cyclic
   const bool proper = seq.isProperEuler();
   const double w = q.w, qi = component(q, i), qj = component(q, j), qm = component(q, m);
@@ -119,8 +129,8 @@ EulerAngles toEuler(const Quat& quat, EulerSequence seq) {
     a = w - qj, b = qi + eps * qm, c = qj + w, d = qi - eps * qm;
   }
   const double beta = 2.0 * std::atan2(std::hypot(c, d), std::hypot(a, b));  // in [0, π]
-  const double sum = std::atan2(b, a);    // Σ, defined unless cos(β/2) = 0
-  const double diff = std::atan2(d, c);   // Δ, defined unless sin(β/2) = 0
+  const double sum = std::atan2(b, a);                                       // Σ, defined unless cos(β/2) = 0
+  const double diff = std::atan2(d, c);                                      // Δ, defined unless sin(β/2) = 0
 
   EulerAngles out{seq, {0.0, 0.0, 0.0}, false};
   double alpha, gamma;
@@ -149,8 +159,8 @@ EulerAngles toEuler(const Quat& quat, EulerSequence seq) {
   alpha = wrap(alpha);
   gamma = wrap(gamma);
   middle += 0.0;
-  out.angles = seq.intrinsic ? std::array<double, 3>{gamma, middle, alpha}
-                             : std::array<double, 3>{alpha, middle, gamma};
+  out.angles =
+      seq.intrinsic ? std::array<double, 3>{gamma, middle, alpha} : std::array<double, 3>{alpha, middle, gamma};
   return out;
 }
 

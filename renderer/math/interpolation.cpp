@@ -10,9 +10,7 @@ namespace {
 
 Quat scaled(const Quat& q, double s) { return Quat(s * q.w, s * q.x, s * q.y, s * q.z); }
 Quat sum(const Quat& a, const Quat& b) { return Quat(a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z); }
-Quat difference(const Quat& a, const Quat& b) {
-  return Quat(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z);
-}
+Quat difference(const Quat& a, const Quat& b) { return Quat(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z); }
 
 /// b or -b as the path asks: on a's hemisphere for the short way, opposite it for the long way.
 Quat endFor(const Quat& a, const Quat& b, Path path) {

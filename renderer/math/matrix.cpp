@@ -40,8 +40,7 @@ void requireProperLinearMap(const Mat3& m) {
   const double scale = frobenius(m) / std::sqrt(3.0);  // 1 for a rotation
   if (!(std::abs(det) > 1e-12 * scale * scale * scale))
     throw InputError("matrix is degenerate (determinant " + formatNumber(det) + "), not a rotation");
-  if (det < 0.0)
-    throw InputError("matrix is a reflection (determinant " + formatNumber(det) + "), not a rotation");
+  if (det < 0.0) throw InputError("matrix is a reflection (determinant " + formatNumber(det) + "), not a rotation");
 }
 
 /// The unit quaternion of an exact rotation matrix (Shepperd): solve for the largest component
@@ -65,8 +64,8 @@ Quat shepperd(const Mat3& r) {
              (at(r, 1, 2) + at(r, 2, 1)) / y4);
   } else {
     const double z4 = 2.0 * std::sqrt(1.0 - r00 - r11 + r22);
-    q = Quat((at(r, 1, 0) - at(r, 0, 1)) / z4, (at(r, 0, 2) + at(r, 2, 0)) / z4,
-             (at(r, 1, 2) + at(r, 2, 1)) / z4, 0.25 * z4);
+    q = Quat((at(r, 1, 0) - at(r, 0, 1)) / z4, (at(r, 0, 2) + at(r, 2, 0)) / z4, (at(r, 1, 2) + at(r, 2, 1)) / z4,
+             0.25 * z4);
   }
   return canonical(normalize(q));
 }

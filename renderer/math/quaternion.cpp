@@ -65,13 +65,10 @@ Quat canonical(const Quat& q) {
     flip = first < 0.0;
   }
   // Adding 0.0 turns a -0.0 into +0.0, so printed components never read "-0".
-  return flip ? Quat(-q.w + 0.0, -q.x + 0.0, -q.y + 0.0, -q.z + 0.0)
-              : Quat(q.w + 0.0, q.x + 0.0, q.y + 0.0, q.z + 0.0);
+  return flip ? Quat(-q.w + 0.0, -q.x + 0.0, -q.y + 0.0, -q.z + 0.0) : Quat(q.w + 0.0, q.x + 0.0, q.y + 0.0, q.z + 0.0);
 }
 
-Vec3 rotate(const Quat& q, const Vec3& v) {
-  return vectorPart(multiply(multiply(q, fromParts(0.0, v)), conjugate(q)));
-}
+Vec3 rotate(const Quat& q, const Vec3& v) { return vectorPart(multiply(multiply(q, fromParts(0.0, v)), conjugate(q))); }
 
 Vec3 rotateFast(const Quat& q, const Vec3& v) {
   const Vec3 u = vectorPart(q);

@@ -33,9 +33,7 @@ constexpr double degrees(double radians) { return radians * (180.0 / kPi); }
 
 /// The quaternion (w, x, y, z), scalar first.
 inline Quat quatFromWxyz(double w, double x, double y, double z) { return Quat(w, x, y, z); }
-inline Quat quatFromWxyz(const std::array<double, 4>& wxyz) {
-  return Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
-}
+inline Quat quatFromWxyz(const std::array<double, 4>& wxyz) { return Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]); }
 /// The components of q in the user-facing order [w, x, y, z].
 inline std::array<double, 4> wxyz(const Quat& q) { return {q.w, q.x, q.y, q.z}; }
 

@@ -27,9 +27,9 @@ void poseRange(const PackedVertex* __restrict in, PackedVertex* __restrict out, 
     out[i].position = glm::vec4(p[0][0] * a.x + (p[0][1] * a.y + (p[0][2] * a.z + p[0][3])),
                                 p[1][0] * a.x + (p[1][1] * a.y + (p[1][2] * a.z + p[1][3])),
                                 p[2][0] * a.x + (p[2][1] * a.y + (p[2][2] * a.z + p[2][3])), 1.0f);
-    out[i].normal = glm::vec4(n[0][0] * b.x + (n[0][1] * b.y + n[0][2] * b.z),
-                              n[1][0] * b.x + (n[1][1] * b.y + n[1][2] * b.z),
-                              n[2][0] * b.x + (n[2][1] * b.y + n[2][2] * b.z), 0.0f);
+    out[i].normal =
+        glm::vec4(n[0][0] * b.x + (n[0][1] * b.y + n[0][2] * b.z), n[1][0] * b.x + (n[1][1] * b.y + n[1][2] * b.z),
+                  n[2][0] * b.x + (n[2][1] * b.y + n[2][2] * b.z), 0.0f);
   }
 }
 
@@ -75,8 +75,8 @@ PoseError poseError(const RigidTransform& t, const PackedVertex& in, const Packe
   // Float arithmetic rounds at the size of what it handles: the input, the scaled and rotated
   // input and the translation before they add up, and the result. When s·R·p and t nearly
   // cancel, the result is small but its rounding is the size of the terms.
-  const double pu = floatUlp(std::max({glm::length(pin), t.scale * glm::length(pin), glm::length(t.translation),
-                                       glm::length(ref.position)}));
+  const double pu = floatUlp(
+      std::max({glm::length(pin), t.scale * glm::length(pin), glm::length(t.translation), glm::length(ref.position)}));
   const double nu = floatUlp(std::max(glm::length(nin), glm::length(ref.normal)));
   PoseError e;
   for (int k = 0; k < 3; ++k) {

@@ -43,17 +43,18 @@ SceneExtent sceneExtent(const scene::Scene& scene, const std::map<std::string, s
   if (extent.box.empty()) return extent;
   extent.center = math::Vec3(extent.box.center());
   double farthest2 = 0.0;
-  forEachVertex([&](const math::Vec3& p) { farthest2 = std::max(farthest2, glm::dot(p - extent.center, p - extent.center)); });
+  forEachVertex(
+      [&](const math::Vec3& p) { farthest2 = std::max(farthest2, glm::dot(p - extent.center, p - extent.center)); });
   extent.radius = std::sqrt(farthest2);
   return extent;
 }
 
 camera::Bookmark orbitView(const scene::CameraSettings& settings, const SceneExtent& extent, double aspect) {
   const double fovY = math::radians(settings.fovDeg);
-  const math::Quat orientation =
-      settings.orientation ? glm::normalize(*settings.orientation)
-                           : camera::orbitOrientation(math::radians(settings.azimuthDeg),
-                                                      math::radians(settings.elevationDeg), settings.up);
+  const math::Quat orientation = settings.orientation
+                                     ? glm::normalize(*settings.orientation)
+                                     : camera::orbitOrientation(math::radians(settings.azimuthDeg),
+                                                                math::radians(settings.elevationDeg), settings.up);
   const math::Vec3 center = extent.center;
   const double radius = extent.radius > 0.0 ? extent.radius : 1.0;
   const math::Vec3 target = settings.target.value_or(center);
@@ -108,12 +109,14 @@ gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, 
     frame.lights.push_back({glm::vec3(glm::normalize(view.pose.orientation * kHeadlightInView)), glm::vec3(1.0f)});
   } else {
     for (const scene::Light& light : scene.lights)
-      frame.lights.push_back({glm::vec3(glm::normalize(light.direction)), image::linearFromSrgb(light.color) * light.intensity});
+      frame.lights.push_back(
+          {glm::vec3(glm::normalize(light.direction)), image::linearFromSrgb(light.color) * light.intensity});
   }
   frame.ambient = glm::vec3(kAmbient);
   // Premultiplied, as the renderer expects for a see-through background.
   frame.clear = glm::vec4(image::linearFromSrgb(glm::vec3(scene.background)) * scene.background.a, scene.background.a);
-  for (const scene::MeshInstance& instance : scene.meshes) frame.transforms.push_back(instanceTransform(instance, time));
+  for (const scene::MeshInstance& instance : scene.meshes)
+    frame.transforms.push_back(instanceTransform(instance, time));
   return frame;
 }
 

@@ -21,8 +21,8 @@ std::uint32_t parseSide(const std::string& text, const std::string& whole) {
 }
 
 glm::vec3 parseHexColor(const std::string& text) {
-  const bool ok = text.size() == 7 && text[0] == '#' &&
-                  text.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos;
+  const bool ok =
+      text.size() == 7 && text[0] == '#' && text.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos;
   if (!ok) throw InputError("--background '" + text + "': expected #rrggbb or transparent");
   const unsigned long v = std::stoul(text.substr(1), nullptr, 16);
   return glm::vec3(float((v >> 16) & 255), float((v >> 8) & 255), float(v & 255)) / 255.0f;
@@ -81,7 +81,8 @@ void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
   if (o.orientation) {
     const std::vector<double> q = parseList(*o.orientation, "--orientation", 4);
     const math::Quat c(q[0], q[1], q[2], q[3]);
-    if (!(glm::length(c) > 1e-12)) throw InputError("--orientation '" + *o.orientation + "': a zero quaternion is no rotation");
+    if (!(glm::length(c) > 1e-12))
+      throw InputError("--orientation '" + *o.orientation + "': a zero quaternion is no rotation");
     scene.camera.orientation = glm::normalize(c);
   }
 }

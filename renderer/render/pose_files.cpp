@@ -33,7 +33,8 @@ PoseFormats parsePoseFormats(const std::string& text) {
       throw InputError("--poses '" + text + "': expected colmap, nerf, colmap,nerf or none");
     }
   }
-  if (!any || text.back() == ',') throw InputError("--poses '" + text + "': expected colmap, nerf, colmap,nerf or none");
+  if (!any || text.back() == ',')
+    throw InputError("--poses '" + text + "': expected colmap, nerf, colmap,nerf or none");
   return f;
 }
 

@@ -40,8 +40,8 @@ std::vector<double> parseList(std::string_view text, std::size_t expected, std::
     start = comma + 1;
   }
   if (values.size() != expected)
-    throw InputError(std::string(form) + " needs " + std::to_string(expected) + " numbers (" +
-                     std::string(layout) + "), got " + std::to_string(values.size()));
+    throw InputError(std::string(form) + " needs " + std::to_string(expected) + " numbers (" + std::string(layout) +
+                     "), got " + std::to_string(values.size()));
   return values;
 }
 
@@ -73,8 +73,7 @@ math::Quat parseBody(std::string_view kind, std::string_view body) {
     const auto v = parseList(body.substr(colon + 1), 3, "euler", "A,B,C in degrees");
     return normalize(toQuat(EulerAngles{seq, {radians(v[0]), radians(v[1]), radians(v[2])}, false}));
   }
-  throw InputError("unknown form '" + std::string(kind) +
-                   "': expected quat:, matrix:, axis-angle:, rotvec: or euler:");
+  throw InputError("unknown form '" + std::string(kind) + "': expected quat:, matrix:, axis-angle:, rotvec: or euler:");
 }
 
 }  // namespace

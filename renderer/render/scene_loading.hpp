@@ -20,9 +20,9 @@ namespace orbit::render {
 scene::Scene loadScene(const std::string& sceneArgument);
 
 struct LoadedMeshes {
-  std::map<std::string, scene::Mesh> meshes;            ///< by MeshInstance::source
-  std::map<std::string, scene::Texture> textures;       ///< by resolved path; unreadable ones left out
-  std::vector<std::string> warnings;                    ///< each once, for the caller to print
+  std::map<std::string, scene::Mesh> meshes;       ///< by MeshInstance::source
+  std::map<std::string, scene::Texture> textures;  ///< by resolved path; unreadable ones left out
+  std::vector<std::string> warnings;               ///< each once, for the caller to print
 };
 
 /// Loads what the scene's instances name. A texture that cannot be read is a warning (the

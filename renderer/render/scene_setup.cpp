@@ -20,7 +20,6 @@ namespace {
 
 using base::Clock;
 
-
 std::string mib(std::uint64_t bytes) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f", double(bytes) / double(1 << 20));
@@ -50,8 +49,8 @@ MemoryNeed checkMemory(const gpu::Context& context, std::span<const gpu::Geometr
 }  // namespace
 
 std::string describeMemory(const MemoryNeed& need, bool resident) {
-  std::string text = "GPU memory (MiB): " + mib(need.total()) + " needed of " + mib(need.heap) + " (" +
-                     breakdown(need) + ")";
+  std::string text =
+      "GPU memory (MiB): " + mib(need.total()) + " needed of " + mib(need.heap) + " (" + breakdown(need) + ")";
   if (resident) {
     if (const std::optional<std::size_t> now = residentBytes()) text += "; resident now " + mib(*now);
     if (const std::optional<std::size_t> peak = peakResidentBytes()) text += ", peak " + mib(*peak);
@@ -69,7 +68,8 @@ void printTimings(const StageTimings& rows) {
 
 SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings,
                       MeshUse use) {
-  return setUpScene(scene, [&options] { return std::make_unique<gpu::Context>(options); }, timings, use);
+  return setUpScene(
+      scene, [&options] { return std::make_unique<gpu::Context>(options); }, timings, use);
 }
 
 SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings,

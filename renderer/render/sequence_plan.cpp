@@ -24,8 +24,8 @@ SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent,
   for (std::size_t k = 0; k < frames; ++k) {
     const double angle = 2.0 * std::numbers::pi * double(k) / double(frames);
     const math::Quat turn = math::toQuat(math::AxisAngle{up, angle});
-    plan.frames.push_back(
-        {0.0, camera::orbitPose(start.target, start.distance, math::normalize(math::multiply(turn, start.orientation)))});
+    plan.frames.push_back({0.0, camera::orbitPose(start.target, start.distance,
+                                                  math::normalize(math::multiply(turn, start.orientation)))});
   }
   return plan;
 }
@@ -45,7 +45,8 @@ camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<
     } else {
       const math::Vec3 point = std::get<scene::LookAtPoint>(k.orientation).point;
       if (glm::length(point - k.position) == 0.0)
-        throw InputError("flythrough.keys[" + std::to_string(i) + "].orientation.look_at: the point is the key's own position");
+        throw InputError("flythrough.keys[" + std::to_string(i) +
+                         "].orientation.look_at: the point is the key's own position");
       key.orientation = math::lookAt(k.position, point, scene.camera.up);
     }
     keys.push_back(key);
@@ -74,9 +75,7 @@ SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::op
 
 FrameRange parseFrameRange(const std::string& text, std::size_t count) {
   const std::size_t colon = text.find(':');
-  const auto bad = [&](const std::string& why) {
-    return InputError("--frames-range '" + text + "': " + why);
-  };
+  const auto bad = [&](const std::string& why) { return InputError("--frames-range '" + text + "': " + why); };
   if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
     throw bad("expected A:B (frames A to B-1), A: or :B");
   const auto whole = [&](const std::string& part, std::size_t fallback) -> std::size_t {

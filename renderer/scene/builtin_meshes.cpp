@@ -84,7 +84,8 @@ Mesh makeSphere(unsigned rings, unsigned segments) {
                         static_cast<float>(-std::sin(theta) * std::cos(phi)));
       m.positions.push_back(p);
       m.normals.push_back(p);
-      m.uvs.emplace_back(static_cast<float>(s) / static_cast<float>(segments), static_cast<float>(r) / static_cast<float>(rings));
+      m.uvs.emplace_back(static_cast<float>(s) / static_cast<float>(segments),
+                         static_cast<float>(r) / static_cast<float>(rings));
     }
   }
   gridTriangles(m, rings, segments);
@@ -101,10 +102,12 @@ Mesh makeTorus(float major, float minor, unsigned rings, unsigned sides) {
     for (unsigned s = 0; s <= rings; ++s) {
       const double b = 2.0 * math::kPi * s / rings;  // around the axis
       const glm::vec3 dir(static_cast<float>(std::cos(b)), 0.0f, static_cast<float>(-std::sin(b)));
-      const glm::vec3 n = static_cast<float>(std::cos(a)) * dir + glm::vec3(0.0f, static_cast<float>(std::sin(a)), 0.0f);
+      const glm::vec3 n =
+          static_cast<float>(std::cos(a)) * dir + glm::vec3(0.0f, static_cast<float>(std::sin(a)), 0.0f);
       m.positions.push_back(scale * (major * dir + minor * n));
       m.normals.push_back(n);
-      m.uvs.emplace_back(static_cast<float>(s) / static_cast<float>(rings), static_cast<float>(r) / static_cast<float>(sides));
+      m.uvs.emplace_back(static_cast<float>(s) / static_cast<float>(rings),
+                         static_cast<float>(r) / static_cast<float>(sides));
     }
   }
   gridTriangles(m, sides, rings);

@@ -38,9 +38,7 @@ std::string jsonChild(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + "." + std::string(key);
 }
 
-std::string jsonIndex(const std::string& path, std::size_t index) {
-  return path + "[" + std::to_string(index) + "]";
-}
+std::string jsonIndex(const std::string& path, std::size_t index) { return path + "[" + std::to_string(index) + "]"; }
 
 std::string describeJson(const json& j) {
   if (j.is_number_float() && !std::isfinite(j.get<double>())) {
@@ -61,8 +59,8 @@ void requireObject(const json& j, const std::string& path, std::initializer_list
     if (known) continue;
     std::string list;
     for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    failAt(jsonChild(path, key), "unknown key (allowed in " + (path.empty() ? std::string("the top level") : path) +
-                                   ": " + list + ")");
+    failAt(jsonChild(path, key),
+           "unknown key (allowed in " + (path.empty() ? std::string("the top level") : path) + ": " + list + ")");
   }
 }
 

@@ -41,5 +41,4 @@ math::Vec3 readDirection(const nlohmann::json& j, const std::string& path);
 /// A string.
 std::string readString(const nlohmann::json& j, const std::string& path);
 
-
 }  // namespace orbit::scene

@@ -7,9 +7,9 @@
 #include <tuple>
 #include <vector>
 
+#include <meshoptimizer.h>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
-#include <meshoptimizer.h>
 
 #include "base/error.hpp"
 
@@ -36,7 +36,8 @@ Bounds Mesh::bounds() const {
   return b;
 }
 
-std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices) {
+std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
+                                     const std::vector<std::uint32_t>& indices) {
   // Accumulate in double: a vertex shared by thousands of thin triangles keeps its digits.
   std::vector<glm::dvec3> sum(positions.size(), glm::dvec3(0.0));
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
@@ -106,8 +107,7 @@ bool isClosed(const Mesh& mesh) {
 
 void validate(const Mesh& mesh, const std::string& what) {
   const std::size_t n = mesh.positions.size();
-  if (mesh.normals.size() != n || mesh.uvs.size() != n)
-    throw InputError(what + ": attribute arrays differ in length");
+  if (mesh.normals.size() != n || mesh.uvs.size() != n) throw InputError(what + ": attribute arrays differ in length");
   if (mesh.indices.size() % 3 != 0) throw InputError(what + ": index count is not a multiple of 3");
   for (std::uint32_t i : mesh.indices)
     if (i >= n) throw InputError(what + ": vertex index " + std::to_string(i) + " is out of range");
@@ -133,8 +133,9 @@ void optimizeTriangleOrder(Mesh& mesh) {
   const std::size_t triangles = mesh.triangleCount();
   std::vector<std::uint32_t> order(triangles);
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return mesh.triangleMaterial[a] < mesh.triangleMaterial[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return mesh.triangleMaterial[a] < mesh.triangleMaterial[b];
+  });
   std::vector<std::uint32_t> indices(mesh.indices.size()), materials(triangles);
   for (std::size_t t = 0; t < triangles; ++t) {
     std::copy_n(mesh.indices.begin() + 3 * order[t], 3, indices.begin() + 3 * t);

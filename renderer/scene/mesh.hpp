@@ -34,11 +34,11 @@ struct Bounds {
 
 struct Mesh {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;   ///< unit length, one per position
-  std::vector<glm::vec2> uvs;       ///< one per position (zero where the source has none)
-  std::vector<std::uint32_t> indices;  ///< three per triangle
+  std::vector<glm::vec3> normals;               ///< unit length, one per position
+  std::vector<glm::vec2> uvs;                   ///< one per position (zero where the source has none)
+  std::vector<std::uint32_t> indices;           ///< three per triangle
   std::vector<std::uint32_t> triangleMaterial;  ///< index into materials, one per triangle
-  std::vector<Material> materials;  ///< at least one
+  std::vector<Material> materials;              ///< at least one
   /// Closed and consistently wound (see isClosed()): from outside, no back face can be seen,
   /// so the renderer may cull them. Open meshes (the bunny has holes) are drawn two-sided.
   bool closed = false;
@@ -50,7 +50,8 @@ struct Mesh {
 /// Area-weighted smooth normals: each vertex gets the normalized sum of the (unnormalized,
 /// hence area-weighted) face normals of the triangles that use it. Vertices no non-degenerate
 /// triangle uses get (0, 0, 1).
-std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices);
+std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
+                                     const std::vector<std::uint32_t>& indices);
 
 /// Reorders the triangles (never the vertices, nor what any triangle is) for the rasterizer:
 /// grouped by material, and within each material in meshoptimizer's vertex-cache order, so that

@@ -14,8 +14,8 @@
 #include <string_view>
 #include <utility>
 
-#include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
+#include <glm/geometric.hpp>
 
 #include "base/error.hpp"
 #include "base/input_files.hpp"
@@ -212,7 +212,8 @@ LoadedMesh loadObj(const std::string& path) {
   std::string text;
   if (const std::uintmax_t size = fs::file_size(path, ec); !ec) text.reserve(static_cast<std::size_t>(size));
   std::array<char, 1 << 16> chunk;
-  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0)
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
   if (in.bad()) throw InputError(what + ": error while reading the file");
   return parseObj(std::move(text), fs::path(path).parent_path(), what);
 }
@@ -265,8 +266,8 @@ std::uint32_t addMaterials(const ObjData& obj, const fs::path& folder, const std
       if (const std::optional<fs::path> texture = findTexture(mtlFolder, m.diffuse_texname))
         mat.diffuseTexture = texture->string();
       else
-        out.warnings.push_back(what + ": material '" + m.name + "': texture '" + (mtlFolder / m.diffuse_texname).string() +
-                               "' not found; drawn with its Kd colour");
+        out.warnings.push_back(what + ": material '" + m.name + "': texture '" +
+                               (mtlFolder / m.diffuse_texname).string() + "' not found; drawn with its Kd colour");
     }
     out.mesh.materials.push_back(mat);
   }
@@ -347,7 +348,8 @@ Welding addTriangles(const ObjData& obj, std::uint32_t fallbackMaterial, const s
         const tinyobj::index_t& i = idx[3 * f + k];
         if (i.vertex_index < 0 || static_cast<std::size_t>(i.vertex_index) >= positionCount ||
             i.normal_index >= static_cast<int>(normalCount) || i.texcoord_index >= static_cast<int>(uvCount))
-          throw InputError(what + ": face " + std::to_string(f + 1) + " of '" + shape.name + "' has an index out of range");
+          throw InputError(what + ": face " + std::to_string(f + 1) + " of '" + shape.name +
+                           "' has an index out of range");
         w.allHaveNormals = w.allHaveNormals && i.normal_index >= 0;
         const auto [vertex, inserted] = welder.findOrAdd(i);
         if (inserted) {
@@ -396,7 +398,8 @@ LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const
   const Welding welding = addTriangles(obj, fallbackMaterial, what, out.mesh);
   if (out.mesh.indices.empty()) throw InputError(what + " has no faces (empty, or not an OBJ file)");
   finishNormals(obj.attrib, welding, out.mesh);
-  out.mesh.closed = isClosed(welding.trianglePositions, obj.attrib.vertices.size() / 3);  // welded by the file's v indices
+  out.mesh.closed =
+      isClosed(welding.trianglePositions, obj.attrib.vertices.size() / 3);  // welded by the file's v indices
   validate(out.mesh, what);
   return out;
 }

@@ -55,8 +55,8 @@ math::Quat axisAngleForm(const json& j, const std::string& path) {
   const math::Vec3 axis = readVec3(j.at("axis"), jsonChild(path, "axis"));
   const double angle = readNumber(j.at("angle_deg"), jsonChild(path, "angle_deg"));
   if (axis == math::Vec3(0.0) && angle != 0.0)
-    failAt(jsonChild(path, "axis"), "is zero but angle_deg is " + describeJson(j.at("angle_deg")) +
-                                      ": a rotation needs an axis");
+    failAt(jsonChild(path, "axis"),
+           "is zero but angle_deg is " + describeJson(j.at("angle_deg")) + ": a rotation needs an axis");
   return atPath(path, [&] { return math::toQuat(math::AxisAngle{axis, math::radians(angle)}); });
 }
 
@@ -118,9 +118,8 @@ math::Quat parseForms(const json& j, const std::string& path) {
     }
     const double apart = math::angleBetween(*first, q);
     if (!(apart <= kFormAgreementTolerance))
-      failAt(jsonChild(path, form.key),
-           "names a different rotation than " + std::string(firstKey) + " (" + degreesText(apart) +
-               " degrees apart); forms given together must agree");
+      failAt(jsonChild(path, form.key), "names a different rotation than " + std::string(firstKey) + " (" +
+                                            degreesText(apart) + " degrees apart); forms given together must agree");
   }
   return *first;
 }
@@ -151,8 +150,7 @@ math::Quat parseRotation(const json& j, const std::string& jsonPath) {
 KeyOrientation parseKeyOrientation(const json& j, const std::string& jsonPath) {
   requireObject(j, jsonPath, {"quat_wxyz", "matrix", "axis_angle", "rotvec", "euler", "look_at"});
   if (j.contains("look_at")) {
-    if (hasAnyForm(j))
-      failAt(jsonPath, "look_at cannot be combined with a rotation form; give one or the other");
+    if (hasAnyForm(j)) failAt(jsonPath, "look_at cannot be combined with a rotation form; give one or the other");
     return LookAtPoint{readVec3(j.at("look_at"), jsonChild(jsonPath, "look_at"))};
   }
   if (!hasAnyForm(j)) failAt(jsonPath, "empty orientation: give look_at or one of " + formList());

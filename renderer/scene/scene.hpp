@@ -29,7 +29,7 @@ struct MeshInstance {
   std::string source;
   math::Vec3 position{0.0, 0.0, 0.0};
   math::Quat orientation{1.0, 0.0, 0.0, 0.0};  ///< unit
-  double scale = 1.0;                           ///< > 0
+  double scale = 1.0;                          ///< > 0
   /// Overrides the mesh's own material colours when given (sRGB, 0..1).
   std::optional<glm::vec3> color;
   std::optional<Spin> spin;
@@ -40,8 +40,8 @@ struct CameraSettings {
   std::optional<double> distance;    ///< empty: "auto", fit the bounding sphere in the view
   double azimuthDeg = 30.0;
   double elevationDeg = 20.0;
-  double fovDeg = 45.0;               ///< vertical, in (0, 180)
-  math::Vec3 up{0.0, 1.0, 0.0};       ///< unit length
+  double fovDeg = 45.0;          ///< vertical, in (0, 180)
+  math::Vec3 up{0.0, 1.0, 0.0};  ///< unit length
   /// The camera-to-world rotation C given directly ("orientation" in the file, or
   /// --orientation); when set it replaces azimuth and elevation.
   std::optional<math::Quat> orientation;
@@ -54,7 +54,7 @@ inline constexpr std::size_t kMaxLights = 4;
 struct Light {
   math::Vec3 direction{-1.0, -1.0, -1.0};
   glm::vec3 color{1.0f, 1.0f, 1.0f};  ///< sRGB, 0..1
-  float intensity = 1.0f;              ///< >= 0
+  float intensity = 1.0f;             ///< >= 0
 };
 
 struct RenderSettings {

@@ -43,7 +43,7 @@ std::uint32_t readWhole(const json& j, const std::string& path, std::uint32_t lo
   const double v = readNumber(j, path);
   if (v != std::floor(v) || v < lo || v > hi)
     failAt(path, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
-                   describeJson(j));
+                     describeJson(j));
   return static_cast<std::uint32_t>(v);
 }
 
@@ -58,7 +58,7 @@ std::vector<float> readColor(const json& j, const std::string& path, bool alphaA
   const bool sizeOk = j.is_array() && (j.size() == 3 || (alphaAllowed && j.size() == 4));
   if (!sizeOk)
     failAt(path, std::string("must be an array [r, g, b]") + (alphaAllowed ? " or [r, g, b, a]" : "") +
-                   " of numbers in 0..1, got " + describeJson(j));
+                     " of numbers in 0..1, got " + describeJson(j));
   std::vector<float> c;
   for (std::size_t i = 0; i < j.size(); ++i)
     c.push_back(static_cast<float>(readUnitInterval(j[i], jsonIndex(path, i))));
@@ -108,7 +108,8 @@ MeshInstance parseMesh(const json& j, const std::string& path, const std::string
     requireObject(*v, sp, {"axis", "deg_per_s"});
     Spin spin;
     if (const json* a = find(*v, "axis")) spin.axis = readDirection(*a, jsonChild(sp, "axis"));
-    spin.degPerSecond = readNumber(required(*v, sp, "deg_per_s", "a number, degrees per second"), jsonChild(sp, "deg_per_s"));
+    spin.degPerSecond =
+        readNumber(required(*v, sp, "deg_per_s", "a number, degrees per second"), jsonChild(sp, "deg_per_s"));
     m.spin = spin;
   }
   return m;
@@ -137,12 +138,14 @@ CameraSettings parseCamera(const json& j, const std::string& path) {
   if (const json* v = find(j, "elevation_deg")) {
     const std::string p = jsonChild(path, "elevation_deg");
     c.elevationDeg = readNumber(*v, p);
-    if (!(c.elevationDeg >= -90.0 && c.elevationDeg <= 90.0)) failAt(p, "must be in [-90, 90], got " + describeJson(*v));
+    if (!(c.elevationDeg >= -90.0 && c.elevationDeg <= 90.0))
+      failAt(p, "must be in [-90, 90], got " + describeJson(*v));
   }
   if (const json* v = find(j, "fov_deg")) {
     const std::string p = jsonChild(path, "fov_deg");
     c.fovDeg = readNumber(*v, p);
-    if (!(c.fovDeg > 0.0 && c.fovDeg < 180.0)) failAt(p, "must be between 0 and 180 (exclusive), got " + describeJson(*v));
+    if (!(c.fovDeg > 0.0 && c.fovDeg < 180.0))
+      failAt(p, "must be between 0 and 180 (exclusive), got " + describeJson(*v));
   }
   if (const json* v = find(j, "up")) c.up = readDirection(*v, jsonChild(path, "up"));
   if (const json* v = find(j, "orientation")) {
@@ -240,7 +243,7 @@ Flythrough parseFlythrough(const json& j, const std::string& path) {
     key.t = readNumber(required(k, p, "t", "a time in seconds"), jsonChild(p, "t"));
     if (i > 0 && !(key.t > f.keys.back().t))
       failAt(jsonChild(p, "t"), "must be greater than the previous key's t (" + describeJson(keys[i - 1].at("t")) +
-                                  "), got " + describeJson(k.at("t")));
+                                    "), got " + describeJson(k.at("t")));
     key.position = readVec3(required(k, p, "position", "[x, y, z]"), jsonChild(p, "position"));
     key.orientation = parseKeyOrientation(required(k, p, "orientation", "a rotation or {\"look_at\": [x, y, z]}"),
                                           jsonChild(p, "orientation"));
@@ -360,12 +363,14 @@ Scene parseScene(const json& doc, const std::string& baseDir) {
   if (meshes == nullptr) failAt("meshes", "missing (a scene needs at least one mesh)");
   if (!meshes->is_array()) failAt("meshes", "must be an array of meshes, got " + describeJson(*meshes));
   if (meshes->empty()) failAt("meshes", "is empty: a scene needs at least one mesh");
-  for (std::size_t i = 0; i < meshes->size(); ++i) s.meshes.push_back(parseMesh((*meshes)[i], jsonIndex("meshes", i), baseDir));
+  for (std::size_t i = 0; i < meshes->size(); ++i)
+    s.meshes.push_back(parseMesh((*meshes)[i], jsonIndex("meshes", i), baseDir));
   if (const json* v = find(doc, "camera")) s.camera = parseCamera(*v, "camera");
   if (const json* v = find(doc, "lights")) {
     if (!v->is_array()) failAt("lights", "must be an array of lights, got " + describeJson(*v));
     if (v->size() > kMaxLights)
-      failAt("lights", "has " + std::to_string(v->size()) + " lights; at most " + std::to_string(kMaxLights) + " are drawn");
+      failAt("lights",
+             "has " + std::to_string(v->size()) + " lights; at most " + std::to_string(kMaxLights) + " are drawn");
     for (std::size_t i = 0; i < v->size(); ++i) s.lights.push_back(parseLight((*v)[i], jsonIndex("lights", i)));
   }
   if (const json* v = find(doc, "background")) {

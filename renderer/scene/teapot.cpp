@@ -45,14 +45,14 @@ Cubic<V> line(const V& a, const V& b) {
 // Joins are smooth (tangents parallel) except at the rim bead and the lid's groove, which are
 // creases: each segment gets its own vertices, so the normals stay exact on both sides.
 const std::array<Cubic<dvec2>, 8> kProfile{{
-    line(dvec2(0.0, 0.0), dvec2(1.05, 0.0)),                                  // flat bottom
-    {{1.05, 0.0}, {1.30, 0.0}, {1.50, 0.45}, {1.50, 0.95}},                   // rounded foot to the belly
-    {{1.50, 0.95}, {1.50, 1.50}, {1.30, 1.95}, {1.05, 2.10}},                 // shoulder
-    {{1.05, 2.10}, {1.13, 2.14}, {1.14, 2.24}, {1.02, 2.26}},                 // rim bead (crease below)
-    line(dvec2(1.02, 2.26), dvec2(0.90, 2.24)),                               // groove into the lid
-    {{0.90, 2.24}, {0.80, 2.46}, {0.41, 2.54}, {0.17, 2.60}},                 // lid dome (crease before)
-    {{0.17, 2.60}, {0.09, 2.62}, {0.09, 2.70}, {0.20, 2.78}},                 // knob neck
-    {{0.20, 2.78}, {0.31, 2.86}, {0.24, 3.00}, {0.00, 3.00}},                 // knob top, flat at the pole
+    line(dvec2(0.0, 0.0), dvec2(1.05, 0.0)),                   // flat bottom
+    {{1.05, 0.0}, {1.30, 0.0}, {1.50, 0.45}, {1.50, 0.95}},    // rounded foot to the belly
+    {{1.50, 0.95}, {1.50, 1.50}, {1.30, 1.95}, {1.05, 2.10}},  // shoulder
+    {{1.05, 2.10}, {1.13, 2.14}, {1.14, 2.24}, {1.02, 2.26}},  // rim bead (crease below)
+    line(dvec2(1.02, 2.26), dvec2(0.90, 2.24)),                // groove into the lid
+    {{0.90, 2.24}, {0.80, 2.46}, {0.41, 2.54}, {0.17, 2.60}},  // lid dome (crease before)
+    {{0.17, 2.60}, {0.09, 2.62}, {0.09, 2.70}, {0.20, 2.78}},  // knob neck
+    {{0.20, 2.78}, {0.31, 2.86}, {0.24, 3.00}, {0.00, 3.00}},  // knob top, flat at the pole
 }};
 
 // Centre lines in the z = 0 plane (design units), and their cross-section radii as functions

@@ -46,7 +46,8 @@ std::optional<Texture> tryLoadTexture(const std::string& path, std::vector<std::
 }
 
 std::array<std::uint8_t, 4> sampleNearest(const Texture& texture, glm::vec2 uv) {
-  if (texture.width == 0 || texture.height == 0 || texture.rgba.size() != std::size_t{texture.width} * texture.height * 4)
+  if (texture.width == 0 || texture.height == 0 ||
+      texture.rgba.size() != std::size_t{texture.width} * texture.height * 4)
     throw std::invalid_argument("sampleNearest: the texture is empty or its size does not match its pixels");
   auto wrapped = [](double coordinate, std::uint32_t size) {
     const double texel = std::floor(coordinate * size);

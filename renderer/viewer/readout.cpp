@@ -32,10 +32,11 @@ std::vector<std::string> readoutLines(const ReadoutState& s) {
   std::vector<std::string> lines;
   lines.push_back("camera orientation C (camera to world)");
   lines.push_back(format("quat w x y z   %+.4f %+.4f %+.4f %+.4f", q.w, q.x, q.y, q.z));
-  lines.push_back(format("axis/angle     [%+.3f %+.3f %+.3f] %.2f deg", aa.axis.x, aa.axis.y, aa.axis.z,
-                         degrees(aa.angle)));
-  lines.push_back("euler " + s.sequence.name() +
-                  format("      %+.2f %+.2f %+.2f deg", degrees(e.angles[0]), degrees(e.angles[1]), degrees(e.angles[2])));
+  lines.push_back(
+      format("axis/angle     [%+.3f %+.3f %+.3f] %.2f deg", aa.axis.x, aa.axis.y, aa.axis.z, degrees(aa.angle)));
+  lines.push_back(
+      "euler " + s.sequence.name() +
+      format("      %+.2f %+.2f %+.2f deg", degrees(e.angles[0]), degrees(e.angles[1]), degrees(e.angles[2])));
   if (nearGimbalLock(q, s.sequence, kGimbalWarningDeg))
     lines.push_back("gimbal lock near: in " + s.sequence.name() +
                     " the first and third axes almost line up, so those two angles are ill-defined");

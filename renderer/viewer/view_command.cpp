@@ -41,8 +41,13 @@ std::string nextScreenshotName() {
 }
 
 ShownState shownState(const ViewerInput& input, VkExtent2D extent) {
-  return {input.pose(),    input.sceneTime(), input.readoutVisible(), input.controller().mode() == camera::OrbitMode::Turntable,
-          input.playing(), input.eulerSequence(), extent};
+  return {input.pose(),
+          input.sceneTime(),
+          input.readoutVisible(),
+          input.controller().mode() == camera::OrbitMode::Turntable,
+          input.playing(),
+          input.eulerSequence(),
+          extent};
 }
 
 /// Where the viewer starts and the limits of its camera: framed as `orbit render` frames it.
@@ -95,7 +100,8 @@ VkExtent2D movingExtent(VkExtent2D full) {
 ViewRenderers makeViewRenderers(const gpu::Context& context, const render::SceneSetup& setup, const scene::Scene& scene,
                                 VkExtent2D extent) {
   const auto make = [&](VkExtent2D size, std::uint32_t samples) {
-    auto renderer = std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, size.width, size.height, samples);
+    auto renderer =
+        std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, size.width, size.height, samples);
     renderer->preparePipelines(render::frameLightCount(scene));
     return renderer;
   };
@@ -133,7 +139,8 @@ struct ViewTimings {
     std::fprintf(stderr,
                  "orbit: per frame, medians (ms): pose and draw %.1f, blit, readout and present %.1f; last frame "
                  "drawn with %s\n",
-                 render::median(drawMs), render::median(presentMs), lastQuality.empty() ? "nothing" : lastQuality.c_str());
+                 render::median(drawMs), render::median(presentMs),
+                 lastQuality.empty() ? "nothing" : lastQuality.c_str());
   }
 };
 
@@ -168,7 +175,8 @@ class ViewLoop {
         overlay_(std::make_unique<Overlay>(window, *setup.context, presenter_)),
         overlayPass_(presenter_.overlayPass()),
         drained_(presenter_),
-        input_(viewportOf(presenter_.extent()), viewerSettings(scene, setup, presenter_.extent(), std::move(flythrough))),
+        input_(viewportOf(presenter_.extent()),
+               viewerSettings(scene, setup, presenter_.extent(), std::move(flythrough))),
         quality_(renderers_.moving != nullptr),
         fullQuality_(std::to_string(scene.render.samples) + (scene.render.samples == 1 ? " sample" : " samples")) {
     if (!player_) window_.connect(&input_);  // a script's input alone, so that its runs repeat exactly
@@ -314,14 +322,18 @@ void runView(const ViewArgs& args) {
   // exit status 2, when no display can be opened.
   std::optional<GlfwLibrary> glfwLibrary;
   std::optional<Window> windowSlot;
-  const render::SceneSetup setup = render::setUpScene(scene, [&] {
-    const GlfwLibrary& glfw = glfwLibrary.emplace();
-    const std::string title = "orbit view - " + (args.scene.empty() ? std::string("default scene") : args.scene);
-    Window& window = windowSlot.emplace(glfw, static_cast<int>(scene.render.width), static_cast<int>(scene.render.height), title);
-    options.instanceExtensions = glfw.requiredInstanceExtensions();
-    options.createSurface = [&window](VkInstance instance) { return window.createSurface(instance); };
-    return std::make_unique<gpu::Context>(options);
-  }, nullptr, render::MeshUse::ManyFrames);
+  const render::SceneSetup setup = render::setUpScene(
+      scene,
+      [&] {
+        const GlfwLibrary& glfw = glfwLibrary.emplace();
+        const std::string title = "orbit view - " + (args.scene.empty() ? std::string("default scene") : args.scene);
+        Window& window = windowSlot.emplace(glfw, static_cast<int>(scene.render.width),
+                                            static_cast<int>(scene.render.height), title);
+        options.instanceExtensions = glfw.requiredInstanceExtensions();
+        options.createSurface = [&window](VkInstance instance) { return window.createSurface(instance); };
+        return std::make_unique<gpu::Context>(options);
+      },
+      nullptr, render::MeshUse::ManyFrames);
   Window& window = *windowSlot;
 
   const bool shown = waitUntilShown(window);

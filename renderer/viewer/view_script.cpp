@@ -33,7 +33,8 @@ void expectCount(const std::vector<std::string>& w, std::size_t lo, std::size_t 
 
 double pixel(const std::string& text, const char* what) {
   const double v = render::parseNumber(text, what);
-  if (std::abs(v) > 1e6) throw InputError(std::string(what) + " '" + text + "' is not a pixel position (|v| <= 1000000)");
+  if (std::abs(v) > 1e6)
+    throw InputError(std::string(what) + " '" + text + "' is not a pixel position (|v| <= 1000000)");
   return v;
 }
 
@@ -83,7 +84,8 @@ ScriptCommand parseKey(const std::vector<std::string>& w) {
     }
   }
   const auto key = keyFromName(name);
-  if (!key) throw InputError("unknown key '" + w[1] + "' (known: t f r space e h p escape q 1-9, with ctrl+ or shift+)");
+  if (!key)
+    throw InputError("unknown key '" + w[1] + "' (known: t f r space e h p escape q 1-9, with ctrl+ or shift+)");
   c.key = *key;
   return c;
 }

@@ -34,10 +34,10 @@ struct ScriptCommand {
   MouseButton button = MouseButton::Left;
   std::size_t steps = 10;
   Modifiers modifiers;
-  double amount = 0.0;      ///< scroll
-  Key key = Key::Escape;    ///< key
-  std::size_t frames = 0;   ///< wait
-  std::string path;         ///< screenshot
+  double amount = 0.0;     ///< scroll
+  Key key = Key::Escape;   ///< key
+  std::size_t frames = 0;  ///< wait
+  std::string path;        ///< screenshot
 };
 
 /// Parses a script; `name` goes in front of every error: "NAME:LINE: what is wrong" (InputError).

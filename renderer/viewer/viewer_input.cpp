@@ -35,7 +35,8 @@ std::optional<Key> keyFromName(const std::string& name) {
   if (n == "p") return Key::P;
   if (n == "escape" || n == "esc") return Key::Escape;
   if (n == "q") return Key::Q;
-  if (n.size() == 1 && n[0] >= '1' && n[0] <= '9') return static_cast<Key>(static_cast<int>(Key::Digit1) + (n[0] - '1'));
+  if (n.size() == 1 && n[0] >= '1' && n[0] <= '9')
+    return static_cast<Key>(static_cast<int>(Key::Digit1) + (n[0] - '1'));
   return std::nullopt;
 }
 
@@ -97,7 +98,7 @@ void ViewerInput::key(Key key, Modifiers modifiers) {
   switch (key) {
     case Key::T:
       controller_.setMode(controller_.mode() == camera::OrbitMode::Free ? camera::OrbitMode::Turntable
-                                                                         : camera::OrbitMode::Free);
+                                                                        : camera::OrbitMode::Free);
       break;
     case Key::F: {
       leavePlayback();

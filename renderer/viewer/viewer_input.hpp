@@ -24,7 +24,26 @@ namespace orbit::viewer {
 
 enum class MouseButton { Left, Right, Middle };
 
-enum class Key { T, F, R, Space, E, H, P, Escape, Q, Digit1, Digit2, Digit3, Digit4, Digit5, Digit6, Digit7, Digit8, Digit9 };
+enum class Key {
+  T,
+  F,
+  R,
+  Space,
+  E,
+  H,
+  P,
+  Escape,
+  Q,
+  Digit1,
+  Digit2,
+  Digit3,
+  Digit4,
+  Digit5,
+  Digit6,
+  Digit7,
+  Digit8,
+  Digit9
+};
 
 /// "t", "space", "escape", "1" ... (any case); std::nullopt for a name that is not bound.
 std::optional<Key> keyFromName(const std::string& name);
@@ -35,12 +54,12 @@ struct Modifiers {
 };
 
 struct ViewerSettings {
-  camera::Bookmark home;           ///< the scene's camera: start and R
+  camera::Bookmark home;  ///< the scene's camera: start and R
   camera::OrbitSettings orbit;
-  math::Vec3 center{0.0};           ///< the scene's bounding sphere, for F
+  math::Vec3 center{0.0};  ///< the scene's bounding sphere, for F
   double radius = 1.0;
   std::optional<camera::FlythroughPath> flythrough;  ///< the scene's, for Space
-  double flyToSeconds = 0.5;        ///< how long a fly-to-bookmark takes
+  double flyToSeconds = 0.5;                         ///< how long a fly-to-bookmark takes
 };
 
 class ViewerInput {

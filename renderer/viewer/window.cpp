@@ -23,18 +23,29 @@ Modifiers modifiers(int mods) { return Modifiers{(mods & GLFW_MOD_SHIFT) != 0, (
 
 std::optional<Key> keyFromGlfw(int key) {
   switch (key) {
-    case GLFW_KEY_T: return Key::T;
-    case GLFW_KEY_F: return Key::F;
-    case GLFW_KEY_R: return Key::R;
-    case GLFW_KEY_SPACE: return Key::Space;
-    case GLFW_KEY_E: return Key::E;
-    case GLFW_KEY_H: return Key::H;
-    case GLFW_KEY_P: return Key::P;
-    case GLFW_KEY_ESCAPE: return Key::Escape;
-    case GLFW_KEY_Q: return Key::Q;
-    default: break;
+    case GLFW_KEY_T:
+      return Key::T;
+    case GLFW_KEY_F:
+      return Key::F;
+    case GLFW_KEY_R:
+      return Key::R;
+    case GLFW_KEY_SPACE:
+      return Key::Space;
+    case GLFW_KEY_E:
+      return Key::E;
+    case GLFW_KEY_H:
+      return Key::H;
+    case GLFW_KEY_P:
+      return Key::P;
+    case GLFW_KEY_ESCAPE:
+      return Key::Escape;
+    case GLFW_KEY_Q:
+      return Key::Q;
+    default:
+      break;
   }
-  if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) return static_cast<Key>(static_cast<int>(Key::Digit1) + (key - GLFW_KEY_1));
+  if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9)
+    return static_cast<Key>(static_cast<int>(Key::Digit1) + (key - GLFW_KEY_1));
   return std::nullopt;
 }
 

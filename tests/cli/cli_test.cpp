@@ -42,11 +42,17 @@ const double kHalf = std::sqrt(0.5);
 
 TEST(CliRotation, EverySpecFormNamesTheSameQuarterTurnAboutZ) {
   // 90° about +z, written in each SPEC form; the expected output is worked out by hand.
-  const std::vector<std::string> specs = {
-      "quat:0.7071067811865476,0,0,0.7071067811865476", "quat:-2,0,0,-2",  // scale and sign are free
-      "matrix:0,-1,0,1,0,0,0,0,1",  "axis-angle:0,0,1,90",  "axis-angle:0,0,5,90",
-      "axis-angle:0,0,-1,-90",      "rotvec:0,0,1.5707963267948966",   "euler:xyz:0,0,90",
-      "euler:ZYX:90,0,0",           "euler:zxz:90,0,0",                "euler:YXY:-90,90,90"};
+  const std::vector<std::string> specs = {"quat:0.7071067811865476,0,0,0.7071067811865476",
+                                          "quat:-2,0,0,-2",  // scale and sign are free
+                                          "matrix:0,-1,0,1,0,0,0,0,1",
+                                          "axis-angle:0,0,1,90",
+                                          "axis-angle:0,0,5,90",
+                                          "axis-angle:0,0,-1,-90",
+                                          "rotvec:0,0,1.5707963267948966",
+                                          "euler:xyz:0,0,90",
+                                          "euler:ZYX:90,0,0",
+                                          "euler:zxz:90,0,0",
+                                          "euler:YXY:-90,90,90"};
   for (const std::string& spec : specs) {
     const json j = okJson({"rotation", spec});
     std::vector<std::string> keys;
@@ -82,8 +88,7 @@ TEST(CliRotation, NumbersRoundTripToTheLastBit) {
   // normalizes the parsed rotation and takes the w >= 0 representative).
   const std::string spec = "axis-angle:0.3,-0.8,0.52,123.456";
   const json j = okJson({"rotation", spec});
-  const m::Quat q =
-      m::canonical(m::normalize(m::toQuat(m::AxisAngle{m::Vec3(0.3, -0.8, 0.52), m::radians(123.456)})));
+  const m::Quat q = m::canonical(m::normalize(m::toQuat(m::AxisAngle{m::Vec3(0.3, -0.8, 0.52), m::radians(123.456)})));
   EXPECT_EQ(j["quat_wxyz"].get<std::vector<double>>(), (std::vector<double>{q.w, q.x, q.y, q.z}));
   const m::Mat3 mat = m::toMat3(q);
   EXPECT_EQ(j["matrix"][1][2].get<double>(), m::at(mat, 1, 2));
@@ -133,16 +138,20 @@ TEST(CliSlerp, KnownValuesShortAndLong) {
   const m::Quat l = quatOf(okJson({"slerp", "quat:1,0,0,0", "axis-angle:0,1,0,90", "--t", "0.25", "--long"}));
   EXPECT_LT(rotationDiff(l, m::Quat(std::cos(m::radians(33.75)), 0, -std::sin(m::radians(33.75)), 0)), 1e-15);
   // Negative t extrapolates; the sign of a quaternion input does not change the short way.
-  const m::Quat e = quatOf(okJson({"slerp", "quat:1,0,0,0", "quat:-0.7071067811865476,0,-0.7071067811865476,0", "--t", "-0.5"}));
+  const m::Quat e =
+      quatOf(okJson({"slerp", "quat:1,0,0,0", "quat:-0.7071067811865476,0,-0.7071067811865476,0", "--t", "-0.5"}));
   EXPECT_LT(rotationDiff(e, m::Quat(std::cos(m::radians(-22.5)), 0, std::sin(m::radians(-22.5)), 0)), 1e-15);
   const ProcessResult raw = orbit({"slerp", "quat:1,0,0,0", "axis-angle:0,1,0,90", "--t=1"});
   EXPECT_EQ(raw.out.rfind("{\"quat_wxyz\": [", 0), 0u) << raw.out;
 }
 
 TEST(CliHelp, TopLevelAndSubcommandsShowUsageWithAnExample) {
-  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"--help"}, {"rotation", "--help"}, {"slerp", "--help"}, {"devices", "--help"}, {"bench", "--help"},
-           {"bench", "rotate", "--help"}}) {
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{{"--help"},
+                                                                                    {"rotation", "--help"},
+                                                                                    {"slerp", "--help"},
+                                                                                    {"devices", "--help"},
+                                                                                    {"bench", "--help"},
+                                                                                    {"bench", "rotate", "--help"}}) {
     const ProcessResult r = orbit(args);
     EXPECT_EQ(r.exitStatus, 0);
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
@@ -212,4 +221,4 @@ TEST(CliErrors, AFailedWriteIsARuntimeFailure) {
   EXPECT_NE(r.err.find("standard output"), std::string::npos) << r.err;
 }
 
-}  // namespace
+}  // namespace cli_test

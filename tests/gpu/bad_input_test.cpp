@@ -52,8 +52,8 @@ const char* const kPrlimit = "/usr/bin/prlimit";
 constexpr int kFileSizeLimit = 512;
 // How the refusal of GPU memory under the file size limit reads (gpu/memory_file.hpp).
 const char* const kMemoryInAFile = "this driver keeps GPU memory in one file";
-const std::vector<std::string> kMemoryFileMentions = {
-    "under the file size limit (ulimit -f) of " + std::to_string(kFileSizeLimit) + " bytes"};
+const std::vector<std::string> kMemoryFileMentions = {"under the file size limit (ulimit -f) of " +
+                                                      std::to_string(kFileSizeLimit) + " bytes"};
 // Longer than any message a person should have to read; a message that echoes a 10 MB input
 // whole would be far longer.
 constexpr std::size_t kLongestLine = 1024;
@@ -77,7 +77,7 @@ struct Row {
   Runner runner = Runner::Plain;
   std::vector<std::string> unreadable = {};  ///< files made mode 000 (read as nobody when root)
   std::vector<std::string> unwritable = {};  ///< folders made mode 0555 (written as nobody when root)
-  bool needsRoot = false;  ///< makes device nodes: skipped, with a message, for other users
+  bool needsRoot = false;                    ///< makes device nodes: skipped, with a message, for other users
 };
 
 void PrintTo(const Row& row, std::ostream* os) {
@@ -278,6 +278,7 @@ std::string nameOf(const std::string& pointer) {
 
 /// One row for each key: kFullScene with that key's value replaced by one of the wrong type, given
 /// in turn to each command that reads scenes.
+// clang-format off
 std::vector<Row> wrongTypeRows() {
   std::vector<Row> rows;
   const std::vector<std::vector<std::string>> commands = {
@@ -297,9 +298,12 @@ std::vector<Row> wrongTypeRows() {
   }
   return rows;
 }
+// clang-format on
 
 // ---- The table ----
 
+// (Not reformatted: the rows are laid out as a table, one row a line or two.)
+// clang-format off
 // The table itself, some 450 lines: one row an entry, data rather than logic, kept in one
 // function so that it reads (and is searched) as a table.
 std::vector<Row> table() {
@@ -545,6 +549,7 @@ std::vector<Row> table() {
   r.insert(r.end(), types.begin(), types.end());
   return r;
 }
+// clang-format on
 
 /// The rows this build runs. Under the sanitizers every process starts several times slower (as
 /// in tests/cli/CMakeLists.txt, the sanitizer run checks a share): every row with a file of its
@@ -613,8 +618,10 @@ std::string differences(const Snapshot& before, const Snapshot& after) {
   std::string out;
   for (const auto& [name, what] : after) {
     const auto it = before.find(name);
-    if (it == before.end()) out += "  added: " + name + " (" + what + ")\n";
-    else if (it->second != what) out += "  changed: " + name + " (" + it->second + " -> " + what + ")\n";
+    if (it == before.end())
+      out += "  added: " + name + " (" + what + ")\n";
+    else if (it->second != what)
+      out += "  changed: " + name + " (" + it->second + " -> " + what + ")\n";
   }
   for (const auto& [name, what] : before)
     if (!after.count(name)) out += "  removed: " + name + "\n";
@@ -673,7 +680,8 @@ class BadInput : public ::testing::TestWithParam<Row> {
     std::error_code ec;
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(temp_.path(), ec))
       if (!e.is_symlink(ec))
-        fs::permissions(e.path(), e.is_directory(ec) ? fs::perms::owner_all : kOwnerReadWrite, fs::perm_options::add, ec);
+        fs::permissions(e.path(), e.is_directory(ec) ? fs::perms::owner_all : kOwnerReadWrite, fs::perm_options::add,
+                        ec);
   }
 
   TempDir temp_{"orbit-bad-input"};
@@ -701,7 +709,8 @@ TEST_P(BadInput, IsRefused) {
     // output's folder is checked before any input is read)
     fs::permissions(dir, fs::perms::all);
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir))
-      if (!e.is_symlink()) fs::permissions(e.path(), (e.is_directory() ? kTraversable : kReadable) | fs::perms::owner_write);
+      if (!e.is_symlink())
+        fs::permissions(e.path(), (e.is_directory() ? kTraversable : kReadable) | fs::perms::owner_write);
   }
   for (const std::string& name : row.unreadable) fs::permissions(dir / name, fs::perms::none);
   for (const std::string& name : row.unwritable) fs::permissions(dir / name, kTraversable);

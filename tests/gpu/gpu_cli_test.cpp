@@ -72,7 +72,8 @@ TEST(GpuCli, DeviceChosenByIndexOrNameOrRefused) {
   std::string upper = word;
   for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   for (const std::string& pick : {index, word, upper}) {
-    const ProcessResult r = orbit({"bench", "rotate", "--vertices", "1000", "--repeat", "1", "--device", pick}, kValidation);
+    const ProcessResult r =
+        orbit({"bench", "rotate", "--vertices", "1000", "--repeat", "1", "--device", pick}, kValidation);
     EXPECT_EQ(r.exitStatus, 0) << pick << ": " << r.err;
     EXPECT_EQ(r.err, "") << pick;
   }
@@ -96,4 +97,4 @@ TEST(GpuCli, BadBenchOptionsAreBadInput) {
   expectOneLineError(orbit({"bench"}, {}), 2, "subcommand");
 }
 
-}  // namespace
+}  // namespace gpu_cli_test

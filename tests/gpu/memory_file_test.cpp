@@ -72,7 +72,8 @@ TEST(MemoryFile, AFileNamedAsMesasIsFoundAndBoundsTheNextAllocation) {
     EXPECT_EQ(messageOfCheck(files, 1000), "");
     const std::string message = messageOfCheck(files, 1001);
     EXPECT_NE(message.find("file size limit (ulimit -f) of " + std::to_string(4 * page + 1000) + " bytes"),
-              std::string::npos) << message;
+              std::string::npos)
+        << message;
     EXPECT_NE(message.find("would grow to " + std::to_string(4 * page + 1001)), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }

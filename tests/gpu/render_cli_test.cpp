@@ -5,9 +5,9 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -41,7 +41,6 @@ void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p, st
 
 class RenderCli : public ::testing::Test {
  protected:
-
   // The directory holds exactly the given names (no output, no temporary file left behind).
   void expectOnly(std::vector<std::string> names) const {
     std::vector<std::string> found;
@@ -79,8 +78,8 @@ TEST_F(RenderCli, StdoutAndDeterminism) {
 TEST_F(RenderCli, TimingsNameEveryStage) {
   const ProcessResult r = orbit({"render", "--size", "32x32", "-o", (dir_ / "t.png").string(), "--timings"});
   ASSERT_EQ(r.exitStatus, 0) << r.err;
-  for (const char* stage : {"instance and device", "mesh loading", "shader compile", "posing", "draw", "readback",
-                            "PNG encoding", "total"})
+  for (const char* stage :
+       {"instance and device", "mesh loading", "shader compile", "posing", "draw", "readback", "PNG encoding", "total"})
     EXPECT_NE(r.err.find(stage), std::string::npos) << stage << " missing from:\n" << r.err;
   EXPECT_EQ(r.err.find("Validation"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.rfind("timings (ms):", 0), 0u) << "stderr holds more than the timings:\n" << r.err;
@@ -91,7 +90,8 @@ TEST_F(RenderCli, AMissingMaterialIsOneWarningAndTheRenderGoesOn) {
   // group; orbit says it once per distinct message, after the picture is written.
   writeFile(dir_ / "tri.obj",
             "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nusemtl a\nf 1 2 3\nusemtl a\nf 2 4 3\n");
-  const ProcessResult r = orbit({"render", (dir_ / "tri.obj").string(), "--size", "16x16", "-o", (dir_ / "t.png").string()});
+  const ProcessResult r =
+      orbit({"render", (dir_ / "tri.obj").string(), "--size", "16x16", "-o", (dir_ / "t.png").string()});
   EXPECT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_NE(r.err.find("missing.mtl"), std::string::npos) << r.err;
   std::vector<std::string> lines;
@@ -107,14 +107,16 @@ TEST_F(RenderCli, AClosedPipeOrAFullDiskIsAWriteErrorNotASignal) {
   // A reader that goes away after one byte (the PNG of 1024x1024 is larger than a pipe holds):
   // the write fails with EPIPE, reported in one line, exit status 1, no SIGPIPE death.
   const std::string orbitPath = ORBIT_EXECUTABLE;
-  const ProcessResult pipe = runProcess(
-      {"/bin/bash", "-c", "'" + orbitPath + "' render --size 1024x1024 -o - | head -c 1 >/dev/null; exit ${PIPESTATUS[0]}"},
-      std::nullopt, orbit::testing::kOrbitEnvironment);
+  const ProcessResult pipe =
+      runProcess({"/bin/bash", "-c",
+                  "'" + orbitPath + "' render --size 1024x1024 -o - | head -c 1 >/dev/null; exit ${PIPESTATUS[0]}"},
+                 std::nullopt, orbit::testing::kOrbitEnvironment);
   EXPECT_EQ(pipe.exitStatus, 1) << pipe.err;
   EXPECT_NE(pipe.err.find("cannot write to standard output"), std::string::npos) << pipe.err;
   EXPECT_EQ(pipe.err.find('\n'), pipe.err.size() - 1) << pipe.err;
   const ProcessResult full =
-      runProcess({"/bin/sh", "-c", "exec '" + orbitPath + "' render --size 16x16 -o - >/dev/full"}, std::nullopt, orbit::testing::kOrbitEnvironment);
+      runProcess({"/bin/sh", "-c", "exec '" + orbitPath + "' render --size 16x16 -o - >/dev/full"}, std::nullopt,
+                 orbit::testing::kOrbitEnvironment);
   EXPECT_EQ(full.exitStatus, 1) << full.err;
   EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
 }
@@ -140,7 +142,8 @@ TEST_F(RenderCli, AnAllocationTheDeviceCannotMakeIsOneLineAndExitStatus1) {
   }
   std::vector<std::string> env = orbit::testing::kOrbitEnvironment;
   env.push_back("ORBIT_DEVICE_MEMORY_LIMIT=lots");
-  const ProcessResult bad = runProcess({ORBIT_EXECUTABLE, "render", "-o", (dir_ / "x.png").string()}, std::nullopt, env);
+  const ProcessResult bad =
+      runProcess({ORBIT_EXECUTABLE, "render", "-o", (dir_ / "x.png").string()}, std::nullopt, env);
   EXPECT_EQ(bad.exitStatus, 2) << bad.err;
   EXPECT_NE(bad.err.find("ORBIT_DEVICE_MEMORY_LIMIT 'lots' is not a size"), std::string::npos) << bad.err;
   expectOnly({});
@@ -197,15 +200,16 @@ TEST_F(RenderCli, ASymbolicLinkSurvivesAndItsTargetHoldsThePng) {
 TEST_F(RenderCli, DeviceNodesAreWrittenInPlaceAndStayDevices) {
   // Nodes made here, never the machine's own /dev/null (which a rename would destroy).
   const fs::path null = dir_ / "null", full = dir_ / "full";
-  if (::mknod(null.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0 || ::mknod(full.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0)
+  if (::mknod(null.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0 ||
+      ::mknod(full.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0)
     GTEST_SKIP() << "making device nodes needs root (mknod: " << std::strerror(errno) << ")";
   const ProcessResult ok = orbit({"render", "--size", "32x32", "-o", null.string()});
   EXPECT_EQ(ok.exitStatus, 0) << ok.err;
   const ProcessResult failed = orbit({"render", "--size", "32x32", "-o", full.string()});
   EXPECT_EQ(failed.exitStatus, 1) << failed.err;
   EXPECT_EQ(failed.err, "orbit: cannot write " + full.string() + ": " + std::strerror(ENOSPC) + "\n");
-  const ProcessResult frames = orbit({"turntable", "--frames", "2", "--size", "16x16", "-o", dir_.string(), "-q",
-                                      "--poses", "none"});
+  const ProcessResult frames =
+      orbit({"turntable", "--frames", "2", "--size", "16x16", "-o", dir_.string(), "-q", "--poses", "none"});
   EXPECT_EQ(frames.exitStatus, 0) << frames.err;
   for (const fs::path& node : {null, full}) EXPECT_EQ(typeOf(node), S_IFCHR) << node << " is no longer a device";
   expectOnly({"frame_0000.png", "frame_0001.png", "full", "null"});
@@ -220,8 +224,8 @@ TEST_F(RenderCli, HostileStructureFailsFastInBoundedMemory) {
   writeFile(dir_ / "deep.json", deep);
   std::string many = R"({"meshes": [)";
   for (int i = 0; i < 20'000; ++i)
-    many += std::string(i ? ", " : "") + R"({"mesh": "builtin:teapot", "position": [)" + std::to_string(i % 100 * 2) + ", " +
-            std::to_string(i / 100 * 2) + ", 0]}";
+    many += std::string(i ? ", " : "") + R"({"mesh": "builtin:teapot", "position": [)" + std::to_string(i % 100 * 2) +
+            ", " + std::to_string(i / 100 * 2) + ", 0]}";
   writeFile(dir_ / "many.json", many + "]}");
   std::vector<std::string> env = orbit::testing::kOrbitEnvironment;
   env.push_back("ORBIT_DEVICE_MEMORY_LIMIT=1G");
@@ -232,13 +236,14 @@ TEST_F(RenderCli, HostileStructureFailsFastInBoundedMemory) {
   };
   for (const Case& c : {Case{"deep.json", 2, "deep.json: JSON nested deeper than 256 levels"},
                         Case{"many.json", 1, "GPU memory for 20000 objects (posed vertices 7470.1, "}}) {
-    const ProcessResult r =
-        runProcess({ORBIT_EXECUTABLE, "render", (dir_ / c.scene).string(), "-o", (dir_ / "out.png").string()}, std::nullopt, env);
+    const ProcessResult r = runProcess(
+        {ORBIT_EXECUTABLE, "render", (dir_ / c.scene).string(), "-o", (dir_ / "out.png").string()}, std::nullopt, env);
     EXPECT_EQ(r.exitStatus, c.status) << r.err;
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
     EXPECT_LT(r.maxResidentKiB, 400 * 1024) << c.scene << ": peak resident memory " << r.maxResidentKiB << " KiB";
-    std::printf("%s: exit %d, peak resident memory %.1f MiB\n", c.scene.c_str(), r.exitStatus, static_cast<double>(r.maxResidentKiB) / 1024.0);
+    std::printf("%s: exit %d, peak resident memory %.1f MiB\n", c.scene.c_str(), r.exitStatus,
+                static_cast<double>(r.maxResidentKiB) / 1024.0);
   }
   expectOnly({"deep.json", "many.json"});
 }
@@ -254,10 +259,10 @@ TEST_F(RenderCli, SigintOrSigtermStopsARenderAndWritesNothing) {
   writeFile(dir_ / "teapots.json", scene + "]}");
   for (const int sig : {SIGINT, SIGTERM}) {
     const fs::path err = dir_ / "stderr.txt";
-    const pid_t pid = orbit::testing::spawnInBackground(
-        {ORBIT_EXECUTABLE, "render", (dir_ / "teapots.json").string(), "--size", "256x256", "--samples", "1", "-o",
-         (dir_ / "out.png").string()},
-        orbit::testing::kOrbitEnvironment, err.string());
+    const pid_t pid =
+        orbit::testing::spawnInBackground({ORBIT_EXECUTABLE, "render", (dir_ / "teapots.json").string(), "--size",
+                                           "256x256", "--samples", "1", "-o", (dir_ / "out.png").string()},
+                                          orbit::testing::kOrbitEnvironment, err.string());
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     int status = 0;
     // A device that draws it all in half a second leaves nothing to stop (lavapipe here: 3 s).
@@ -267,11 +272,12 @@ TEST_F(RenderCli, SigintOrSigtermStopsARenderAndWritesNothing) {
     ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
     EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << readFile(err);
     const std::string text = readFile(err);
-    EXPECT_EQ(text.rfind(std::string("orbit: interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"), 0), 0u) << text;
+    EXPECT_EQ(text.rfind(std::string("orbit: interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"), 0), 0u)
+        << text;
     EXPECT_EQ(text.find('\n'), text.size() - 1) << "not one line: " << text;
     fs::remove(err);
     expectOnly({"teapots.json"});
   }
 }
 
-}  // namespace
+}  // namespace render_cli_test

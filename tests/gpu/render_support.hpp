@@ -30,7 +30,8 @@ inline image::Image renderScene(const gpu::Context& context, const scene::Scene&
   if (submissions) *submissions = renderer.submissionsPerFrame();
   renderer.setEdgeFilter(scene.render.edgeFilter);
   const double aspect = double(scene.render.width) / double(scene.render.height);
-  const render::CameraView view = render::resolveCamera(scene.camera, render::sceneExtent(scene, loaded.meshes, time), aspect);
+  const render::CameraView view =
+      render::resolveCamera(scene.camera, render::sceneExtent(scene, loaded.meshes, time), aspect);
   return renderer.render(render::frameParams(scene, view, time));
 }
 

@@ -176,7 +176,7 @@ TEST_F(Render, GoldenImages) {
   for (const auto& [name, s] : scenes) {
     const testing::GoldenResult r =
         testing::checkAgainstGolden(renderScene(context(), s), ORBIT_SOURCE_DIR "/tests/golden/" + name + ".png",
-                                  kGoldenTolerance, kGoldenFraction, ORBIT_TEST_OUTPUT_DIR);
+                                    kGoldenTolerance, kGoldenFraction, ORBIT_TEST_OUTPUT_DIR);
     EXPECT_TRUE(r.passed) << name << ": " << r.message;
   }
 }
@@ -229,7 +229,8 @@ TEST_F(Render, AFrameDrawnInManySubmissionsIsTheSameBitForBit) {
     for (const std::uint32_t samples : {1u, 4u}) {
       s.render.samples = samples;
       std::size_t whole = 0, parts = 0;
-      const image::Image one = renderScene(context(), s, gpu::Posing::Gpu, true, 0.0, gpu::kTrianglesPerSubmission, &whole);
+      const image::Image one =
+          renderScene(context(), s, gpu::Posing::Gpu, true, 0.0, gpu::kTrianglesPerSubmission, &whole);
       const image::Image many = renderScene(context(), s, gpu::Posing::Gpu, true, 0.0, 97, &parts);
       EXPECT_EQ(whole, 1u) << name;
       EXPECT_GT(parts, 10u) << name;
@@ -300,16 +301,18 @@ TEST_F(Render, AntialiasingQualityAgainstAManySampleReference) {
   scene::Scene s = scene::defaultScene();
   s.render.width = 256;
   s.render.height = 192;
-  expectEdgeFilterHelps(expectAntialiasing(context(), "default scene", s, {kAaDefaultNone, kAaDefaultMsaa4, kAaDefaultEdge}),
-                        "default scene");
+  expectEdgeFilterHelps(
+      expectAntialiasing(context(), "default scene", s, {kAaDefaultNone, kAaDefaultMsaa4, kAaDefaultEdge}),
+      "default scene");
 }
 
 TEST_F(Render, AntialiasingQualityOfSharedModels) {
   const fs::path bunny = fs::path(ORBIT_SHARED_MODELS) / "stanford-bunny.obj";
   const fs::path spot = fs::path(ORBIT_SHARED_MODELS) / "spot_textured" / "spot.obj";
   if (!fs::exists(bunny) || !fs::exists(spot)) GTEST_SKIP() << ORBIT_SHARED_MODELS << " lacks the bunny or spot";
-  for (const auto& [name, path, floor] : {std::tuple{"bunny", bunny, AaFloor{kAaBunnyNone, kAaBunnyMsaa4, kAaBunnyEdge}},
-                                          std::tuple{"textured spot", spot, AaFloor{kAaSpotNone, kAaSpotMsaa4, kAaSpotEdge}}}) {
+  for (const auto& [name, path, floor] :
+       {std::tuple{"bunny", bunny, AaFloor{kAaBunnyNone, kAaBunnyMsaa4, kAaBunnyEdge}},
+        std::tuple{"textured spot", spot, AaFloor{kAaSpotNone, kAaSpotMsaa4, kAaSpotEdge}}}) {
     scene::Scene s = scene::sceneForObj(path.string());
     s.render.width = s.render.height = 256;
     const std::map<std::string, double> psnrs = expectAntialiasing(context(), name, s, floor);
@@ -325,7 +328,8 @@ TEST_F(Render, TwoRenderersOfOneGeometryNeverDrawTheOthersPose) {
   const render::LoadedMeshes loaded = render::loadMeshes(s);
   const gpu::SceneGeometry geometry(context(), render::geometryObjects(s, loaded));
   gpu::OffscreenRenderer full(context(), geometry, 96, 72, 4), moving(context(), geometry, 96, 72, 1);
-  const render::CameraView view = render::resolveCamera(s.camera, render::sceneExtent(s, loaded.meshes, 0.0), 96.0 / 72.0);
+  const render::CameraView view =
+      render::resolveCamera(s.camera, render::sceneExtent(s, loaded.meshes, 0.0), 96.0 / 72.0);
   const image::Image atStart = full.render(render::frameParams(s, view, 0.0));
   moving.render(render::frameParams(s, view, 2.0));  // poses the shared buffer at t = 2
   EXPECT_EQ(full.render(render::frameParams(s, view, 0.0)), atStart);
@@ -428,5 +432,5 @@ TEST_F(Render, TexturedSpotShowsItsTexture) {
   EXPECT_LT(share, 0.6);
 }
 
-}  // namespace
+}  // namespace render_test
 }  // namespace orbit::testing

@@ -50,11 +50,11 @@ std::vector<PackedVertex> randomVertices(std::size_t n, unsigned seed, std::uint
 std::vector<RigidTransform> awkwardTransforms() {
   std::vector<RigidTransform> t;
   t.push_back({Quat(1, 0, 0, 0), Vec3(0), 1.0});
-  t.push_back({Quat(0, 0, 1, 0), Vec3(0), 1.0});                   // 180° about y
-  t.push_back({Quat(0, 0.6, 0, -0.8), Vec3(1, 2, 3), 2.0});        // 180° about an oblique axis
-  t.push_back({Quat(1, 1e-7, 0, 0), Vec3(0), 1.0});                // 2e-7 rad
-  t.push_back({Quat(1, 3e-9, -2e-9, 1e-9), Vec3(0), 0.5});         // a few nanoradians
-  t.push_back({Quat(3, -4, 12, 0.5), Vec3(-5, 0.25, 40), 1.0});    // not normalized (|q| = 13.4)
+  t.push_back({Quat(0, 0, 1, 0), Vec3(0), 1.0});                 // 180° about y
+  t.push_back({Quat(0, 0.6, 0, -0.8), Vec3(1, 2, 3), 2.0});      // 180° about an oblique axis
+  t.push_back({Quat(1, 1e-7, 0, 0), Vec3(0), 1.0});              // 2e-7 rad
+  t.push_back({Quat(1, 3e-9, -2e-9, 1e-9), Vec3(0), 0.5});       // a few nanoradians
+  t.push_back({Quat(3, -4, 12, 0.5), Vec3(-5, 0.25, 40), 1.0});  // not normalized (|q| = 13.4)
   t.push_back({Quat(-0.01, 0.002, 0.3, -0.2), Vec3(100, -100, 7), 3.5});
   std::mt19937_64 rng(99);
   std::normal_distribution<double> g;
@@ -108,8 +108,7 @@ class Rotate : public orbit::testing::GpuTest {
   };
 
   /// Runs the pass over `in` and returns the output.
-  std::vector<PackedVertex> run(gpu::RotatePass& pass, const std::vector<PackedVertex>& in,
-                                const RigidTransform& t) {
+  std::vector<PackedVertex> run(gpu::RotatePass& pass, const std::vector<PackedVertex>& in, const RigidTransform& t) {
     const VkDeviceSize bytes = in.size() * sizeof(PackedVertex);
     gpu::Buffer src(context(), bytes, gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
     gpu::Buffer dst(context(), bytes, gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
@@ -207,8 +206,8 @@ TEST_F(Rotate, InstancedFormPosesEachMeshOnceStoredForEveryObject) {
     std::uint64_t first, count;
     std::vector<std::uint32_t> objects;
   };
-  const std::vector<Mesh> meshes = {{0, 1000, {0, 1, 2, 3, 4, 5, 6}}, {1003, 10000, {7, 8}}, {11010, 3, {9}},
-                                    {11013, 517, {10, 11}}};
+  const std::vector<Mesh> meshes = {
+      {0, 1000, {0, 1, 2, 3, 4, 5, 6}}, {1003, 10000, {7, 8}}, {11010, 3, {9}}, {11013, 517, {10, 11}}};
   const auto source = randomVertices(11530, 11);
   std::vector<gpu::InstanceBlock> blocks;
   std::vector<gpu::GpuTransform> rows;
@@ -228,9 +227,7 @@ TEST_F(Rotate, InstancedFormPosesEachMeshOnceStoredForEveryObject) {
     SCOPED_TRACE("range " + std::to_string(range));
     gpu::RotatePass pass(context(), gpu::RotateKernel::Fast, {512, 2, range});
     gpu::upload(context(), dst, sentinel.data(), dst.size());
-    gpu::CommandRunner(context()).run([&](VkCommandBuffer cmd) {
-      pass.recordInstanced(cmd, src, dst, blocks, rows);
-    });
+    gpu::CommandRunner(context()).run([&](VkCommandBuffer cmd) { pass.recordInstanced(cmd, src, dst, blocks, rows); });
     std::vector<PackedVertex> out(posed);
     gpu::download(context(), dst, out.data(), dst.size());
 
@@ -275,4 +272,4 @@ TEST_F(Rotate, RefusesBadQuaternionsBeforeTheGpu) {
   EXPECT_THROW(gpu::toGpu({Quat(1, 0, 0, 0), Vec3(NAN, 0, 0), 1.0}), InputError);
 }
 
-}  // namespace
+}  // namespace rotate_test

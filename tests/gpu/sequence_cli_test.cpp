@@ -9,9 +9,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstring>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -104,7 +104,8 @@ ColmapModel readColmap(const fs::path& dir) {
     int id = 0, camera = 0;
     ColmapImage image;
     std::string name;
-    in >> id >> image.q.w >> image.q.x >> image.q.y >> image.q.z >> image.t.x >> image.t.y >> image.t.z >> camera >> name;
+    in >> id >> image.q.w >> image.q.x >> image.q.y >> image.q.z >> image.t.x >> image.t.y >> image.t.z >> camera >>
+        name;
     m.images[name] = image;
     std::getline(images, line);  // the image's (empty) 2D points
   }
@@ -164,8 +165,8 @@ TEST_F(SequenceCli, OnATerminalAProgressLineIsRedrawnInPlace) {
   // script(1) runs the command on a pseudo-terminal and copies what it writes to our stdout.
   const std::string command = std::string("'") + ORBIT_EXECUTABLE + "' turntable '" + scene().string() + "' -o '" +
                               (dir_ / "tty").string() + "' --frames 4 --size 64x48 --poses none";
-  const ProcessResult r = runProcess({"/usr/bin/script", "-qec", command, "/dev/null"}, std::nullopt,
-                                     orbit::testing::kOrbitEnvironment);
+  const ProcessResult r =
+      runProcess({"/usr/bin/script", "-qec", command, "/dev/null"}, std::nullopt, orbit::testing::kOrbitEnvironment);
   ASSERT_EQ(r.exitStatus, 0) << r.out << r.err;
   EXPECT_EQ(r.out.rfind("\r[", 0), 0u) << r.out;  // drawn from the start, before the first frame
   EXPECT_NE(r.out.find("0/4 frames"), std::string::npos) << r.out;
@@ -177,8 +178,8 @@ TEST_F(SequenceCli, OnATerminalAProgressLineIsRedrawnInPlace) {
 }
 
 TEST_F(SequenceCli, QuietSaysNothing) {
-  const ProcessResult r = orbit({"turntable", scene().string(), "-o", (dir_ / "q").string(), "--frames", "2", "-q",
-                                 "--poses", "none"});
+  const ProcessResult r =
+      orbit({"turntable", scene().string(), "-o", (dir_ / "q").string(), "--frames", "2", "-q", "--poses", "none"});
   ASSERT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(names(tree(dir_ / "q")), (std::vector<std::string>{"frame_0000.png", "frame_0001.png"}));
@@ -189,8 +190,8 @@ TEST_F(SequenceCli, FlythroughFrameCountFollowsFpsFromFirstToLastKey) {
   // is 6; at 1.25, t = 0, 0.8, 1.6 is 3 (the next, 2.4, is past the last key).
   for (const auto& [fps, count] : {std::pair<std::string, std::size_t>{"4", 9}, {"2.5", 6}, {"1.25", 3}}) {
     const fs::path out = dir_ / ("fly-" + fps);
-    const ProcessResult r = orbit({"flythrough", scene().string(), "-o", out.string(), "--fps", fps, "-q",
-                                   "--poses", "nerf"});
+    const ProcessResult r =
+        orbit({"flythrough", scene().string(), "-o", out.string(), "--fps", fps, "-q", "--poses", "nerf"});
     ASSERT_EQ(r.exitStatus, 0) << r.err;
     const auto files = tree(out);
     EXPECT_EQ(files.size(), count + 1) << fps;  // the frames and transforms.json
@@ -207,8 +208,8 @@ TEST_F(SequenceCli, ExportedPosesProjectMarkersOntoTheirPixels) {
   for (const std::string command : {"turntable", "flythrough"}) {
     const fs::path out = dir_ / command;
     const bool turntable = command == "turntable";
-    const ProcessResult r = orbit({command, scene().string(), "-o", out.string(), turntable ? "--frames" : "--fps",
-                                   turntable ? "6" : "2", "-q"});
+    const ProcessResult r = orbit(
+        {command, scene().string(), "-o", out.string(), turntable ? "--frames" : "--fps", turntable ? "6" : "2", "-q"});
     ASSERT_EQ(r.exitStatus, 0) << r.err;
     const ColmapModel model = readColmap(out / "colmap");
     EXPECT_EQ(model.width, 200);
@@ -251,9 +252,10 @@ TEST_F(SequenceCli, ColmapReadsTheExportedModel) {
   fs::create_directories(bin);
   fs::create_directories(txt);
   const std::vector<std::string> env = {"QT_QPA_PLATFORM=offscreen"};
-  const ProcessResult toBin = runProcess({"/usr/bin/colmap", "model_converter", "--input_path", (out / "colmap").string(),
-                                          "--output_path", bin.string(), "--output_type", "BIN"},
-                                         std::nullopt, env);
+  const ProcessResult toBin =
+      runProcess({"/usr/bin/colmap", "model_converter", "--input_path", (out / "colmap").string(), "--output_path",
+                  bin.string(), "--output_type", "BIN"},
+                 std::nullopt, env);
   ASSERT_EQ(toBin.exitStatus, 0) << toBin.err;
   for (const char* f : {"cameras.bin", "images.bin", "points3D.bin"}) EXPECT_TRUE(fs::exists(bin / f)) << f;
   // And back to text: COLMAP kept every camera and image, with the same numbers.
@@ -301,10 +303,10 @@ TEST_F(SequenceCli, GnuParallelSplitsTheSequenceOverTwoJobs) {
   const fs::path whole = dir_ / "whole", parallel = dir_ / "parallel";
   ASSERT_EQ(orbit({"flythrough", scene().string(), "-o", whole.string(), "--fps", "3", "-q"}).exitStatus, 0);
   // docs/poses-and-sequences.md's command, with two local jobs.
-  const ProcessResult r = runProcess({"/usr/bin/parallel", "--will-cite", "--halt", "now,fail=1", "-j2",
-                                      ORBIT_EXECUTABLE, "flythrough", scene().string(), "-o", parallel.string(), "--fps",
-                                      "3", "-q", "--frames-range", "{}", ":::", "0:4", "4:"},
-                                     std::nullopt, orbit::testing::kOrbitEnvironment);
+  const ProcessResult r = runProcess(
+      {"/usr/bin/parallel", "--will-cite", "--halt", "now,fail=1", "-j2", ORBIT_EXECUTABLE, "flythrough",
+       scene().string(), "-o", parallel.string(), "--fps", "3", "-q", "--frames-range", "{}", ":::", "0:4", "4:"},
+      std::nullopt, orbit::testing::kOrbitEnvironment);
   ASSERT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(tree(parallel), tree(whole));
@@ -382,7 +384,8 @@ TEST_F(SequenceCli, ResumeAfterAKilledOrInterruptedRunFinishesTheSameOutput) {
 TEST_F(SequenceCli, AFrameThatCannotBeWrittenIsOneLineAndExitStatus1) {
   const fs::path out = dir_ / "out";
   fs::create_directories(out / "frame_0001.png");  // a directory where frame 1 should go
-  const ProcessResult r = orbit({"turntable", scene().string(), "-o", out.string(), "--frames", "3", "--size", "32x24"});
+  const ProcessResult r =
+      orbit({"turntable", scene().string(), "-o", out.string(), "--frames", "3", "--size", "32x24"});
   EXPECT_EQ(r.exitStatus, 1) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("frame_0001.png"), std::string::npos) << r.err;
@@ -428,4 +431,4 @@ TEST_F(SequenceCli, BadInputIsOneLineAndExitStatus2) {
   EXPECT_EQ(readFile(file), "keep me");
 }
 
-}  // namespace
+}  // namespace sequence_cli_test

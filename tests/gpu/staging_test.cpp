@@ -50,4 +50,4 @@ TEST(Staging, UploadRotateDownloadWithoutMapping) {
   EXPECT_EQ(context.instance().validationMessages(), 0u);
 }
 
-}  // namespace
+}  // namespace staging_test

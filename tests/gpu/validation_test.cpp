@@ -25,4 +25,4 @@ TEST(Validation, CountsWhatTheLayerReports) {
   EXPECT_NE(said.find("orbit: validation error"), std::string::npos) << said;
 }
 
-}  // namespace
+}  // namespace validation_test

@@ -95,9 +95,7 @@ inline Rows notesGimbalRz(double gamma) {
 inline Rows notesGimbalProduct(double alpha, double gamma) {
   const double ca = std::cos(alpha), sa = std::sin(alpha);
   const double cg = std::cos(gamma), sg = std::sin(gamma);
-  return {{{0, 0, 1},
-           {sa * cg + ca * sg, -sa * sg + ca * cg, 0},
-           {-ca * cg + sa * sg, ca * sg + sa * cg, 0}}};
+  return {{{0, 0, 1}, {sa * cg + ca * sg, -sa * sg + ca * cg, 0}, {-ca * cg + sa * sg, ca * sg + sa * cg, 0}}};
 }
 
 /// A quaternion <s, v> as the notes write it.
@@ -106,9 +104,7 @@ struct NotesQuat {
   Triple v;
 };
 
-inline double notesDot(const Triple& a, const Triple& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
+inline double notesDot(const Triple& a, const Triple& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline Triple notesCross(const Triple& a, const Triple& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
@@ -129,14 +125,12 @@ inline NotesQuat notesInverse(const Triple& a, double t) {
 inline NotesQuat notesProduct(const NotesQuat& q, const NotesQuat& p) {
   const Triple x = notesCross(q.v, p.v);
   return {q.s * p.s - notesDot(q.v, p.v),
-          {q.s * p.v[0] + p.s * q.v[0] + x[0], q.s * p.v[1] + p.s * q.v[1] + x[1],
-           q.s * p.v[2] + p.s * q.v[2] + x[2]}};
+          {q.s * p.v[0] + p.s * q.v[0] + x[0], q.s * p.v[1] + p.s * q.v[1] + x[1], q.s * p.v[2] + p.s * q.v[2] + x[2]}};
 }
 
 // "Spherical Linear Interpolation": sin((1-t)θ)/sin θ a + sin(tθ)/sin θ b, θ = acos(a·b), for
 // unit 4-vectors a and b given as (s, q1, q2, q3).
-inline std::array<double, 4> notesSlerp(double t, const std::array<double, 4>& a,
-                                        const std::array<double, 4>& b) {
+inline std::array<double, 4> notesSlerp(double t, const std::array<double, 4>& a, const std::array<double, 4>& b) {
   double d = 0.0;
   for (std::size_t i = 0; i < 4; ++i) d += a[i] * b[i];
   const double theta = std::acos(std::clamp(d, -1.0, 1.0));  // clamp: rounding may leave |d| > 1
@@ -173,27 +167,23 @@ inline double maxDiff(const Rows& notes, const Mat3& m) { return maxAbsDiff(from
 
 /// The notes' row-vector product v M.
 inline Vec3 rowTimes(const Vec3& v, const Rows& m) {
-  return {v.x * m[0][0] + v.y * m[1][0] + v.z * m[2][0],
-          v.x * m[0][1] + v.y * m[1][1] + v.z * m[2][1],
+  return {v.x * m[0][0] + v.y * m[1][0] + v.z * m[2][0], v.x * m[0][1] + v.y * m[1][1] + v.z * m[2][1],
           v.x * m[0][2] + v.y * m[1][2] + v.z * m[2][2]};
 }
 
 /// The column-vector product M v, for a matrix printed as the notes print it.
 inline Vec3 timesColumn(const Rows& m, const Vec3& v) {
-  return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
-          m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
+  return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z, m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
           m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
 }
 
 /// Component-wise difference, not up to sign: the formulas pick a definite representative.
 inline double maxDiff(const NotesQuat& n, const Quat& q) {
-  return std::max({std::abs(n.s - q.w), std::abs(n.v[0] - q.x), std::abs(n.v[1] - q.y),
-                   std::abs(n.v[2] - q.z)});
+  return std::max({std::abs(n.s - q.w), std::abs(n.v[0] - q.x), std::abs(n.v[1] - q.y), std::abs(n.v[2] - q.z)});
 }
 
 inline double maxDiff(const std::array<double, 4>& n, const Quat& q) {
-  return std::max(
-      {std::abs(n[0] - q.w), std::abs(n[1] - q.x), std::abs(n[2] - q.y), std::abs(n[3] - q.z)});
+  return std::max({std::abs(n[0] - q.w), std::abs(n[1] - q.x), std::abs(n[2] - q.y), std::abs(n[3] - q.z)});
 }
 
 inline Triple triple(const Vec3& v) { return {v.x, v.y, v.z}; }

@@ -49,7 +49,8 @@ std::string sizeOf(const Image& image) { return std::to_string(image.width) + "x
 GoldenResult checkAgainstGolden(const Image& actual, const std::string& goldenPath, int tolerance,
                                 double allowedFraction, const std::string& failureDir) {
   if (tolerance < 0 || tolerance > 255)
-    throw InputError("golden check of " + goldenPath + ": tolerance " + std::to_string(tolerance) + " is outside 0..255");
+    throw InputError("golden check of " + goldenPath + ": tolerance " + std::to_string(tolerance) +
+                     " is outside 0..255");
   if (!(allowedFraction >= 0.0 && allowedFraction <= 1.0))
     throw InputError("golden check of " + goldenPath + ": allowed fraction " + std::to_string(allowedFraction) +
                      " is outside 0..1");
@@ -85,11 +86,10 @@ GoldenResult checkAgainstGolden(const Image& actual, const std::string& goldenPa
                     nullptr);
 
   const ImageDifference d = compareImages(actual, expected, tolerance);
-  const std::string counts = std::to_string(d.differingPixels) + " of " +
-                             std::to_string(std::uint64_t{d.width} * d.height) + " pixels (" +
-                             percent(d.differingFraction) + ") differ by more than " + std::to_string(tolerance) +
-                             " (allowed " + percent(allowedFraction) + "), largest channel difference " +
-                             std::to_string(d.maxChannelDifference);
+  const std::string counts =
+      std::to_string(d.differingPixels) + " of " + std::to_string(std::uint64_t{d.width} * d.height) + " pixels (" +
+      percent(d.differingFraction) + ") differ by more than " + std::to_string(tolerance) + " (allowed " +
+      percent(allowedFraction) + "), largest channel difference " + std::to_string(d.maxChannelDifference);
   if (d.differingFraction <= allowedFraction) return {true, "matches golden " + goldenPath + ": " + counts};
   return failWith("differs from golden " + goldenPath + ": " + counts, &expected, &d.diff);
 }

@@ -3,18 +3,18 @@
 // listings, and the message of an expected exception.
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <sys/un.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <csignal>
 #include <cerrno>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -41,7 +41,6 @@
 #include "image/image.hpp"
 #include "image/png.hpp"
 #include "temp_dir.hpp"
-
 
 namespace orbit::testing::images {
 

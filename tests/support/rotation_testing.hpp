@@ -2,8 +2,8 @@
 // Helpers shared by the rotation tests: seeded random rotations, distances between them, and
 // the constants the tests keep writing.
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -77,8 +77,7 @@ inline double maxAbsDiff(const Mat3& a, const Mat3& b) {
 /// Largest absolute difference between two quaternions taken as the same rotation (q ~ -q).
 inline double rotationDiff(const Quat& a, const Quat& b) {
   const double s = math::dot(a, b) < 0.0 ? -1.0 : 1.0;
-  return std::max({std::abs(a.w - s * b.w), std::abs(a.x - s * b.x), std::abs(a.y - s * b.y),
-                   std::abs(a.z - s * b.z)});
+  return std::max({std::abs(a.w - s * b.w), std::abs(a.x - s * b.x), std::abs(a.y - s * b.y), std::abs(a.z - s * b.z)});
 }
 
 /// Largest absolute difference between two quaternions' components, sign included.

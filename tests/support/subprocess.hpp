@@ -21,8 +21,8 @@ extern char** environ;
 namespace orbit::testing {
 
 struct ProcessResult {
-  int exitStatus = -1;  ///< the exit code, or -1 when the process died of a signal
-  int signal = 0;       ///< the signal that ended it, if any
+  int exitStatus = -1;      ///< the exit code, or -1 when the process died of a signal
+  int signal = 0;           ///< the signal that ended it, if any
   long maxResidentKiB = 0;  ///< its peak resident memory (getrusage's ru_maxrss)
   std::string out, err;
 };
@@ -66,8 +66,8 @@ inline pid_t spawnInBackground(std::vector<std::string> argv, const std::vector<
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, stderrPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, pointers(argv).data(),
-                             pointers(environment).data());
+  const int rc =
+      posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, pointers(argv).data(), pointers(environment).data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start " + argv[0]);
   return pid;

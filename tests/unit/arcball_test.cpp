@@ -269,7 +269,8 @@ TEST(ArcballConstraint, ConstrainToAxisLandsOnTheGreatCircleFacingTheViewer) {
     ASSERT_GE(c.z, 0.0);
   }
   // A point already on the circle stays put.
-  expectNear(constrainToAxis(glm::normalize(Vec3(0.3, 0.0, 0.8)), {0.0, 1.0, 0.0}), glm::normalize(Vec3(0.3, 0.0, 0.8)));
+  expectNear(constrainToAxis(glm::normalize(Vec3(0.3, 0.0, 0.8)), {0.0, 1.0, 0.0}),
+             glm::normalize(Vec3(0.3, 0.0, 0.8)));
   // A point on the axis itself still gets a point of the circle, not NaN.
   const Vec3 onAxis = constrainToAxis({0.0, 0.0, 1.0}, {0.0, 0.0, 1.0});
   EXPECT_NEAR(glm::length(onAxis), 1.0, 1e-15);
@@ -345,5 +346,5 @@ TEST(Arcball, TenThousandDragsKeepTheCameraUnitLength) {
   EXPECT_EQ(controller.bookmark().distance, 4.0);
 }
 
-}  // namespace
+}  // namespace arcball_test
 }  // namespace orbit::camera

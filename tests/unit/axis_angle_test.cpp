@@ -12,8 +12,8 @@
 #include <variant>
 #include <vector>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "base/error.hpp"
 #include "math/axis_angle.hpp"
@@ -32,19 +32,16 @@ namespace axis_angle_test {
 
 /// Checks that r rotates the unit axis a onto itself and turns the unit vector p ⊥ a by
 /// `angle` counter-clockwise about a: p·Rp = cos angle and p × Rp = sin angle · a.
-::testing::AssertionResult turnsAbout(const Vec3& a, double angle, const Vec3& ra, const Vec3& p,
-                                      const Vec3& rp, double tol) {
+::testing::AssertionResult turnsAbout(const Vec3& a, double angle, const Vec3& ra, const Vec3& p, const Vec3& rp,
+                                      double tol) {
   const double fixedErr = maxAbsDiff(ra, a);
   const double cosErr = std::abs(glm::dot(p, rp) - std::cos(angle));
   const double sinErr = maxAbsDiff(glm::cross(p, rp), std::sin(angle) * a);
   const double lengthErr = std::abs(glm::length(rp) - 1.0);
-  if (fixedErr < tol && cosErr < tol && sinErr < tol && lengthErr < tol)
-    return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << "angle " << angle << ": axis moved by " << fixedErr << ", cos off by " << cosErr
-         << ", sin·axis off by " << sinErr << ", |Rp| - 1 = " << lengthErr;
+  if (fixedErr < tol && cosErr < tol && sinErr < tol && lengthErr < tol) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "angle " << angle << ": axis moved by " << fixedErr << ", cos off by "
+                                       << cosErr << ", sin·axis off by " << sinErr << ", |Rp| - 1 = " << lengthErr;
 }
-
 
 // ---- toQuat(AxisAngle) -----------------------------------------------------------------------
 
@@ -65,8 +62,7 @@ TEST(AxisAngle, NonUnitAxisGivesTheSameRotationAsTheUnitAxis) {
     // Scaling the axis keeps its direction, so even the sign of the quaternion must not change.
     for (const double k : {randomScale(rr), 1e-300, 1e300}) {
       ASSERT_LT(componentDiff(toQuat(AxisAngle{k * a, angle}), unit), 1e-15) << "scale " << k;
-      ASSERT_LT(maxAbsDiff(toMat3(AxisAngle{k * a, angle}), toMat3(AxisAngle{a, angle})), 2e-15)
-          << "scale " << k;
+      ASSERT_LT(maxAbsDiff(toMat3(AxisAngle{k * a, angle}), toMat3(AxisAngle{a, angle})), 2e-15) << "scale " << k;
     }
   }
 }
@@ -85,8 +81,11 @@ TEST(AxisAngle, ZeroAxisWithNonZeroAngleThrows) {
 }
 
 TEST(AxisAngle, NonFiniteInputThrows) {
-  const std::array<AxisAngle, 6> bad{{{Vec3(kNaN, 0, 0), 1.0}, {Vec3(0, kInf, 0), 1.0},
-                                      {Vec3(0, 0, -kInf), 0.0}, {kX, kNaN}, {kX, kInf},
+  const std::array<AxisAngle, 6> bad{{{Vec3(kNaN, 0, 0), 1.0},
+                                      {Vec3(0, kInf, 0), 1.0},
+                                      {Vec3(0, 0, -kInf), 0.0},
+                                      {kX, kNaN},
+                                      {kX, kInf},
                                       {Vec3(0.0), kNaN}}};
   for (std::size_t i = 0; i < bad.size(); ++i) {
     EXPECT_THROW(toQuat(bad[i]), orbit::InputError) << "case " << i;
@@ -152,9 +151,11 @@ TEST(AxisAngle, IdentityHasAxisXAndAngleZero) {
 
 // w = 0 exactly: the axis is the vector part with its first non-zero component made positive.
 TEST(AxisAngle, HalfTurns) {
-  const std::array<std::array<Vec3, 2>, 5> cases{
-      {{kX, kX}, {-kZ, kZ}, {Vec3(0, -0.6, 0.8), Vec3(0, 0.6, -0.8)},
-       {Vec3(-0.6, -0.8, 0), Vec3(0.6, 0.8, 0)}, {Vec3(0.48, -0.6, 0.64), Vec3(0.48, -0.6, 0.64)}}};
+  const std::array<std::array<Vec3, 2>, 5> cases{{{kX, kX},
+                                                  {-kZ, kZ},
+                                                  {Vec3(0, -0.6, 0.8), Vec3(0, 0.6, -0.8)},
+                                                  {Vec3(-0.6, -0.8, 0), Vec3(0.6, 0.8, 0)},
+                                                  {Vec3(0.48, -0.6, 0.64), Vec3(0.48, -0.6, 0.64)}}};
   for (const auto& [v, axis] : cases) {
     const AxisAngle aa = toAxisAngle(Quat(0, v.x, v.y, v.z));
     EXPECT_NEAR(aa.angle, kPi, 1e-15);
@@ -246,24 +247,22 @@ TEST(RotationVector, QAndMinusQGiveTheSameVector) {
   RandomRotations rr(2009u);
   for (int i = 0; i < 10000; ++i) {
     const Quat q = rr.quat();
-    ASSERT_LT(maxAbsDiff(toRotationVector(q).v, toRotationVector(Quat(-q.w, -q.x, -q.y, -q.z)).v),
-              1e-15);
+    ASSERT_LT(maxAbsDiff(toRotationVector(q).v, toRotationVector(Quat(-q.w, -q.x, -q.y, -q.z)).v), 1e-15);
   }
   // Half turns included: (0, a) and (0, -a) are one rotation.
   const Vec3 a = glm::normalize(Vec3(1, -2, 3)), b = -a;
-  EXPECT_LT(maxAbsDiff(toRotationVector(Quat(0, a.x, a.y, a.z)).v,
-                       toRotationVector(Quat(0, b.x, b.y, b.z)).v), 1e-15);
+  EXPECT_LT(maxAbsDiff(toRotationVector(Quat(0, a.x, a.y, a.z)).v, toRotationVector(Quat(0, b.x, b.y, b.z)).v), 1e-15);
 }
 
 // ---- convert.hpp: every pair of representations ----------------------------------------------
 
-
 using Rotation = std::variant<Quat, Mat3, Mat4, AxisAngle, RotationVector, EulerAngles>;
-constexpr std::array<const char*, 6> kRepresentations{"Quat",      "Mat3",           "Mat4",
-                                                      "AxisAngle", "RotationVector", "Euler"};
+constexpr std::array<const char*, 6> kRepresentations{"Quat", "Mat3", "Mat4", "AxisAngle", "RotationVector", "Euler"};
 
 /// Any representation to the hub.
-Quat quatOf(const Rotation& r) { return std::visit([](const auto& x) { return toQuat(x); }, r); }
+Quat quatOf(const Rotation& r) {
+  return std::visit([](const auto& x) { return toQuat(x); }, r);
+}
 
 /// r converted to representation `to` (an index into kRepresentations), by convert.hpp's
 /// overloads for r's own type; Euler angles in sequence seq.
@@ -271,12 +270,18 @@ Rotation convert(const Rotation& r, std::size_t to, EulerSequence seq) {
   return std::visit(
       [&](const auto& x) -> Rotation {
         switch (to) {
-          case 0: return toQuat(x);
-          case 1: return toMat3(x);
-          case 2: return toMat4(x);
-          case 3: return toAxisAngle(x);
-          case 4: return toRotationVector(x);
-          default: return toEuler(x, seq);
+          case 0:
+            return toQuat(x);
+          case 1:
+            return toMat3(x);
+          case 2:
+            return toMat4(x);
+          case 3:
+            return toAxisAngle(x);
+          case 4:
+            return toRotationVector(x);
+          default:
+            return toEuler(x, seq);
         }
       },
       r);
@@ -302,18 +307,15 @@ Vec3 applyDirectly(const Rotation& r, const Vec3& v) {
 std::vector<Quat> conversionSamples() {
   const double h = std::sqrt(0.5);
   std::vector<Quat> out{Quat(1, 0, 0, 0), Quat(0, 1, 0, 0), Quat(0, 0, 1, 0), Quat(0, 0, 0, 1),
-                        Quat(h, h, 0, 0), Quat(h, 0, h, 0), Quat(h, 0, 0, h),
-                        Quat(0, 0.48, -0.6, 0.64)};
+                        Quat(h, h, 0, 0), Quat(h, 0, h, 0), Quat(h, 0, 0, h), Quat(0, 0.48, -0.6, 0.64)};
   RandomRotations rr(2014u);
   while (out.size() < 2000) out.push_back(rr.quat());
   return out;
 }
 
 // Tait-Bryan and proper Euler, extrinsic and intrinsic.
-const std::array<EulerSequence, 4> kSequences{
-    EulerSequence::parse("xyz"), EulerSequence::parse("ZYX"), EulerSequence::parse("zxz"),
-    EulerSequence::parse("YXY")};
-
+const std::array<EulerSequence, 4> kSequences{EulerSequence::parse("xyz"), EulerSequence::parse("ZYX"),
+                                              EulerSequence::parse("zxz"), EulerSequence::parse("YXY")};
 
 // Converting A -> B -> Quat gives the rotation of A -> Quat, for all 30 ordered pairs.
 TEST(Convert, EveryPairOfRepresentationsAgrees) {

@@ -113,5 +113,5 @@ TEST(CameraGeometry, DepthRangeHoldsTheSphere) {
   EXPECT_GE(inside.far, 5.0);
 }
 
-}  // namespace
+}  // namespace camera_test
 }  // namespace orbit::camera

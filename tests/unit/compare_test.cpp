@@ -89,8 +89,10 @@ class Golden : public ::testing::Test {
     ::unsetenv("ORBIT_UPDATE_GOLDENS");
   }
   void TearDown() override {
-    if (saved_) ::setenv("ORBIT_UPDATE_GOLDENS", saved_->c_str(), 1);
-    else ::unsetenv("ORBIT_UPDATE_GOLDENS");
+    if (saved_)
+      ::setenv("ORBIT_UPDATE_GOLDENS", saved_->c_str(), 1);
+    else
+      ::unsetenv("ORBIT_UPDATE_GOLDENS");
   }
   TempDir dir_;
   std::string failures_ = dir_.file("failures");
@@ -98,7 +100,6 @@ class Golden : public ::testing::Test {
  private:
   std::optional<std::string> saved_;
 };
-
 
 TEST_F(Golden, MatchingImagePassesAndWritesNothing) {
   const Image image = opaque(randomImage(20, 10, 13));
@@ -114,14 +115,16 @@ TEST_F(Golden, MismatchWritesActualExpectedAndDiff) {
   writePngFile(dir_.file("teapot.png"), golden);
   Image actual = golden;
   for (std::uint32_t y = 4; y < 8; ++y)
-    for (std::uint32_t x = 4; x < 8; ++x) actual.pixel(x, y)[1] = static_cast<std::uint8_t>(actual.pixel(x, y)[1] ^ 0x80);
+    for (std::uint32_t x = 4; x < 8; ++x)
+      actual.pixel(x, y)[1] = static_cast<std::uint8_t>(actual.pixel(x, y)[1] ^ 0x80);
 
   const GoldenResult r = checkAgainstGolden(actual, dir_.file("teapot.png"), 3, 0.01, failures_);
   EXPECT_FALSE(r.passed);
   const std::string actualPng = (fs::path(failures_) / "teapot.actual.png").string();
   const std::string expectedPng = (fs::path(failures_) / "teapot.expected.png").string();
   const std::string diffPng = (fs::path(failures_) / "teapot.diff.png").string();
-  EXPECT_EQ(listDir(failures_), (std::vector<std::string>{"teapot.actual.png", "teapot.diff.png", "teapot.expected.png"}));
+  EXPECT_EQ(listDir(failures_),
+            (std::vector<std::string>{"teapot.actual.png", "teapot.diff.png", "teapot.expected.png"}));
   EXPECT_EQ(readPng(actualPng), actual);
   EXPECT_EQ(readPng(expectedPng), golden);
   const Image diff = readPng(diffPng);

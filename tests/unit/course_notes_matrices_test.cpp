@@ -14,8 +14,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/matrix.hpp>
 #include <gtest/gtest.h>
+#include <glm/matrix.hpp>
 
 #include "course_notes_formulas.hpp"
 #include "math/axis_angle.hpp"
@@ -37,12 +37,9 @@ TEST(CourseNotes, ElementaryRotationsAreTransposesOfOurs) {
   for (int i = 0; i < kSamples; ++i) {
     const double t = rr.uniform(-2 * kPi, 2 * kPi);
     const Vec3 v = rr.unitVector() * rr.uniform(0.1, 10.0);
-    ASSERT_LT(maxDiff(notesRx(t), glm::transpose(orbit::math::rotationX(t))), kTol)
-        << "angle " << t;
-    ASSERT_LT(maxDiff(notesRy(t), glm::transpose(orbit::math::rotationY(t))), kTol)
-        << "angle " << t;
-    ASSERT_LT(maxDiff(notesRz(t), glm::transpose(orbit::math::rotationZ(t))), kTol)
-        << "angle " << t;
+    ASSERT_LT(maxDiff(notesRx(t), glm::transpose(orbit::math::rotationX(t))), kTol) << "angle " << t;
+    ASSERT_LT(maxDiff(notesRy(t), glm::transpose(orbit::math::rotationY(t))), kTol) << "angle " << t;
+    ASSERT_LT(maxDiff(notesRz(t), glm::transpose(orbit::math::rotationZ(t))), kTol) << "angle " << t;
     using orbit::math::Axis;
     ASSERT_LT(maxDiff(notesRx(t), glm::transpose(orbit::math::axisRotation(Axis::X, t))), kTol);
     ASSERT_LT(maxDiff(notesRy(t), glm::transpose(orbit::math::axisRotation(Axis::Y, t))), kTol);
@@ -59,8 +56,7 @@ TEST(CourseNotes, EulerProductExpansionMatchesItsFactors) {
   RandomRotations rr(1002u);
   for (int i = 0; i < kSamples; ++i) {
     const double x = rr.uniform(-kPi, kPi), y = rr.uniform(-kPi, kPi), z = rr.uniform(-kPi, kPi);
-    ASSERT_LT(maxDiff(notesEulerIjk(x, y, z), product(product(notesRx(x), notesRy(y)), notesRz(z))),
-              kTol)
+    ASSERT_LT(maxDiff(notesEulerIjk(x, y, z), product(product(notesRx(x), notesRy(y)), notesRz(z))), kTol)
         << "angles " << x << ", " << y << ", " << z;
   }
 }
@@ -76,15 +72,13 @@ TEST(CourseNotes, EulerIjkIsTransposeOfExtrinsicXyz) {
     const Rows notes = notesEulerIjk(a, b, c);
     const EulerAngles e = euler("xyz", a, b, c);
     const Mat3 ours = orbit::math::toMat3(e);
-    ASSERT_LT(maxDiff(notes, glm::transpose(ours)), kTol)
-        << "angles " << a << ", " << b << ", " << c;
+    ASSERT_LT(maxDiff(notes, glm::transpose(ours)), kTol) << "angles " << a << ", " << b << ", " << c;
     ASSERT_LT(maxDiff(notes, glm::transpose(orbit::math::toMat3(orbit::math::toQuat(e)))), kTol)
         << "angles " << a << ", " << b << ", " << c;
     const Vec3 v = rr.unitVector();
     ASSERT_LT(maxAbsDiff(rowTimes(v, notes), ours * v), kTol);
     untransposed = std::max(untransposed, maxDiff(notes, ours));
-    intrinsic = std::max(
-        intrinsic, maxDiff(notes, glm::transpose(orbit::math::toMat3(euler("XYZ", a, b, c)))));
+    intrinsic = std::max(intrinsic, maxDiff(notes, glm::transpose(orbit::math::toMat3(euler("XYZ", a, b, c)))));
   }
   EXPECT_GT(untransposed, kClearlyDifferent) << "the notes' ijk matrix equals ours untransposed";
   EXPECT_GT(intrinsic, kClearlyDifferent) << "the notes' ijk matrix matches intrinsic XYZ too";
@@ -96,9 +90,7 @@ TEST(CourseNotes, ReversedSequenceIsTheLocalAxisForm) {
   RandomRotations rr(1004u);
   for (int i = 0; i < kSamples; ++i) {
     const double a = rr.uniform(-kPi, kPi), b = rr.uniform(-kPi, kPi), c = rr.uniform(-kPi, kPi);
-    ASSERT_LT(
-        maxDiff(notesEulerIjk(a, b, c), glm::transpose(orbit::math::toMat3(euler("ZYX", c, b, a)))),
-        kTol)
+    ASSERT_LT(maxDiff(notesEulerIjk(a, b, c), glm::transpose(orbit::math::toMat3(euler("ZYX", c, b, a)))), kTol)
         << "angles " << a << ", " << b << ", " << c;
   }
 }
@@ -114,12 +106,10 @@ TEST(CourseNotes, AxisAngleMatrixIsTransposeOfOurs) {
     const AxisAngle aa{axis, t};
     const Mat3 ours = orbit::math::toMat3(aa);
     ASSERT_LT(maxDiff(notes, glm::transpose(ours)), kTol) << "angle " << t;
-    ASSERT_LT(maxDiff(notes, glm::transpose(orbit::math::toMat3(orbit::math::toQuat(aa)))), kTol)
-        << "angle " << t;
+    ASSERT_LT(maxDiff(notes, glm::transpose(orbit::math::toMat3(orbit::math::toQuat(aa)))), kTol) << "angle " << t;
     untransposed = std::max(untransposed, maxDiff(notes, ours));
   }
-  EXPECT_GT(untransposed, kClearlyDifferent)
-      << "the notes' axis/angle matrix equals ours untransposed";
+  EXPECT_GT(untransposed, kClearlyDifferent) << "the notes' axis/angle matrix equals ours untransposed";
 }
 
 // "Axis/Angle (OpenGL) Rotation Matrix": the angle is counter-clockwise. A quarter turn about +z
@@ -127,9 +117,7 @@ TEST(CourseNotes, AxisAngleMatrixIsTransposeOfOurs) {
 TEST(CourseNotes, AxisAngleTurnsCounterClockwise) {
   const Rows notes = notesAxisAngle({0, 0, 1}, kPi / 2);
   EXPECT_LT(maxAbsDiff(rowTimes(Vec3(1, 0, 0), notes), Vec3(0, 1, 0)), kTol);
-  EXPECT_LT(maxAbsDiff(orbit::math::toMat3(AxisAngle{Vec3(0, 0, 1), kPi / 2}) * Vec3(1, 0, 0),
-                       Vec3(0, 1, 0)),
-            kTol);
+  EXPECT_LT(maxAbsDiff(orbit::math::toMat3(AxisAngle{Vec3(0, 0, 1), kPi / 2}) * Vec3(1, 0, 0), Vec3(0, 1, 0)), kTol);
 }
 
 // "Unit Quaternion to Matrix": the notes' matrix in s, q1, q2, q3 is the transpose of ours, for
@@ -141,13 +129,11 @@ TEST(CourseNotes, QuaternionMatrixIsTransposeOfOurs) {
     const Quat q = rr.quat();
     const Rows notes = notesQuatMatrix(q.w, q.x, q.y, q.z);
     const Mat3 ours = orbit::math::toMat3(q);
-    ASSERT_LT(maxDiff(notes, glm::transpose(ours)), kTol)
-        << "q " << q.w << " " << q.x << " " << q.y << " " << q.z;
+    ASSERT_LT(maxDiff(notes, glm::transpose(ours)), kTol) << "q " << q.w << " " << q.x << " " << q.y << " " << q.z;
     ASSERT_LT(maxDiff(notes, glm::transpose(orbit::math::toMat3(negated(q)))), kTol);
     untransposed = std::max(untransposed, maxDiff(notes, ours));
   }
-  EXPECT_GT(untransposed, kClearlyDifferent)
-      << "the notes' quaternion matrix equals ours untransposed";
+  EXPECT_GT(untransposed, kClearlyDifferent) << "the notes' quaternion matrix equals ours untransposed";
 }
 
 // "Direct Matrix Representation": for a right-handed orthonormal a, b, c, the matrix with rows
@@ -200,8 +186,7 @@ TEST(CourseNotes, GimbalLockExampleIsIntrinsicXyz) {
     ASSERT_LT(maxDiff(notesGimbalRyQuarterTurn(), orbit::math::rotationY(kPi / 2)), kTol);
     ASSERT_LT(maxDiff(notesGimbalRz(gamma), orbit::math::rotationZ(gamma)), kTol);
     const Rows notes = notesGimbalProduct(alpha, gamma);
-    ASSERT_LT(maxDiff(notes, product(product(notesGimbalRx(alpha), notesGimbalRyQuarterTurn()),
-                                     notesGimbalRz(gamma))),
+    ASSERT_LT(maxDiff(notes, product(product(notesGimbalRx(alpha), notesGimbalRyQuarterTurn()), notesGimbalRz(gamma))),
               kTol);
     ASSERT_LT(maxDiff(notes, orbit::math::toMat3(euler("XYZ", alpha, kPi / 2, gamma))), kTol)
         << "alpha " << alpha << " gamma " << gamma;
@@ -222,8 +207,7 @@ TEST(CourseNotes, GimbalLockDependsOnlyOnTheSum) {
     ASSERT_LT(maxAbsDiff(m, other), kTol) << "alpha " << alpha << " gamma " << gamma;
     ASSERT_LT(maxDiff(notesGimbalProduct(alpha + gamma, 0.0), m), kTol);
 
-    for (const Quat& q :
-         {orbit::math::toQuat(euler("XYZ", alpha, kPi / 2, gamma)), orbit::math::toQuat(m)}) {
+    for (const Quat& q : {orbit::math::toQuat(euler("XYZ", alpha, kPi / 2, gamma)), orbit::math::toQuat(m)}) {
       const EulerAngles e = orbit::math::toEuler(q, xyz);
       ASSERT_TRUE(e.gimbalLock) << "alpha " << alpha << " gamma " << gamma;
       ASSERT_EQ(e.angles[2], 0.0);

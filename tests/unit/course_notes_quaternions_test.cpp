@@ -52,8 +52,7 @@ TEST(CourseNotes, ConjugationPerformsRotation) {
     ASSERT_LT(maxDiff(notesInverse(triple(a), t), inv), kTol) << "angle " << t;
     ASSERT_LT(maxDiff(notesInverse(triple(a), t), orbit::math::conjugate(q)), kTol);
 
-    const Quat turned =
-        orbit::math::multiply(orbit::math::multiply(q, Quat(0.0, v.x, v.y, v.z)), inv);
+    const Quat turned = orbit::math::multiply(orbit::math::multiply(q, Quat(0.0, v.x, v.y, v.z)), inv);
     const Vec3 w(turned.x, turned.y, turned.z);
     ASSERT_LT(std::abs(turned.w), tol) << "q v q^-1 is not a pure quaternion";
     ASSERT_LT(maxAbsDiff(w, orbit::math::toMat3(q) * v), tol) << "angle " << t;
@@ -77,9 +76,7 @@ TEST(CourseNotes, InverseOfScaledQuaternionDividesByNormSquared) {
     expected.s /= k;
     for (double& c : expected.v) c /= k;
     ASSERT_LT(maxDiff(expected, orbit::math::inverse(scaled)), kTol / k) << "k " << k;
-    ASSERT_LT(maxDiff(NotesQuat{1, {0, 0, 0}},
-                      orbit::math::multiply(scaled, orbit::math::inverse(scaled))),
-              kTol);
+    ASSERT_LT(maxDiff(NotesQuat{1, {0, 0, 0}}, orbit::math::multiply(scaled, orbit::math::inverse(scaled))), kTol);
   }
 }
 
@@ -92,8 +89,7 @@ TEST(CourseNotes, ProductFormulaIsOurMultiply) {
     const Quat qa = rr.quat(), qb = rr.quat();
     const Quat a(ka * qa.w, ka * qa.x, ka * qa.y, ka * qa.z);
     const Quat b(kb * qb.w, kb * qb.x, kb * qb.y, kb * qb.z);
-    ASSERT_LT(maxDiff(notesProduct(notesQuat(a), notesQuat(b)), orbit::math::multiply(a, b)),
-              kTol * ka * kb);
+    ASSERT_LT(maxDiff(notesProduct(notesQuat(a), notesQuat(b)), orbit::math::multiply(a, b)), kTol * ka * kb);
   }
 }
 
@@ -106,15 +102,11 @@ TEST(CourseNotes, ProductAppliesRightFactorFirst) {
     const Quat a = rr.quat(), b = rr.quat();
     const Quat ab = orbit::math::multiply(a, b);
     const Vec3 v = rr.unitVector();
-    ASSERT_LT(
-        maxAbsDiff(orbit::math::rotate(ab, v), orbit::math::rotate(a, orbit::math::rotate(b, v))),
-        kTol);
-    ASSERT_LT(maxAbsDiff(orbit::math::toMat3(ab), orbit::math::toMat3(a) * orbit::math::toMat3(b)),
+    ASSERT_LT(maxAbsDiff(orbit::math::rotate(ab, v), orbit::math::rotate(a, orbit::math::rotate(b, v))), kTol);
+    ASSERT_LT(maxAbsDiff(orbit::math::toMat3(ab), orbit::math::toMat3(a) * orbit::math::toMat3(b)), kTol);
+    ASSERT_LT(maxDiff(notesQuatMatrix(ab.w, ab.x, ab.y, ab.z),
+                      product(notesQuatMatrix(b.w, b.x, b.y, b.z), notesQuatMatrix(a.w, a.x, a.y, a.z))),
               kTol);
-    ASSERT_LT(
-        maxDiff(notesQuatMatrix(ab.w, ab.x, ab.y, ab.z),
-                product(notesQuatMatrix(b.w, b.x, b.y, b.z), notesQuatMatrix(a.w, a.x, a.y, a.z))),
-        kTol);
     ASSERT_NEAR(orbit::math::norm(ab), 1.0, kTol) << "unit times unit is not unit";
   }
 }
@@ -167,9 +159,7 @@ TEST(CourseNotes, SlerpNegatesOneEndWhenTheDotIsNegative) {
     const double t = rr.uniform(0.0, 1.0);
     const Quat shortWay = orbit::math::slerp(a, b, t);
     ASSERT_LT(maxDiff(notesSlerp(t, sxyz(a), sxyz(negated(b))), shortWay), kTol) << "t " << t;
-    ASSERT_LT(maxDiff(notesSlerp(t, sxyz(a), sxyz(b)),
-                      orbit::math::slerp(a, b, t, orbit::math::Path::Long)),
-              kTol)
+    ASSERT_LT(maxDiff(notesSlerp(t, sxyz(a), sxyz(b)), orbit::math::slerp(a, b, t, orbit::math::Path::Long)), kTol)
         << "t " << t;
     const Quat sameSide = orbit::math::alignHemisphere(a, b);
     ASSERT_LE(std::acos(std::clamp(orbit::math::dot(a, sameSide), -1.0, 1.0)), kPi / 2);

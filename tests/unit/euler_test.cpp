@@ -40,9 +40,9 @@ void expectInRange(const EulerAngles& e) {
 }
 
 TEST(EulerSequence, ParsesAll24NamesAndRoundTripsThem) {
-  const std::set<std::string> expected = {
-      "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz",
-      "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
+  const std::set<std::string> expected = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx",
+                                          "yxy", "yzy", "zxz", "zyz", "XYZ", "XZY", "YXZ", "YZX",
+                                          "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
   std::set<std::string> seen;
   for (const EulerSequence& s : allEulerSequences()) {
     seen.insert(s.name());
@@ -232,4 +232,4 @@ TEST(EulerAngles, InterpolatingAnglesFollowsADifferentPathPerSequence) {
   EXPECT_THROW(eulerLerp(toEuler(a, xyz), toEuler(b, zxz), 0.5), orbit::InputError);
 }
 
-}  // namespace
+}  // namespace euler_test

@@ -256,7 +256,7 @@ TEST(FlythroughHemisphere, LongWayTurnsThroughMoreThanAHalfTurn) {
   EXPECT_NEAR(sum(stepAngles(path, 0.0, 1.0, 200)), 1.2, 1e-9);  // the segment before is untouched
   const std::vector<double> steps = stepAngles(path, 1.0, 2.0, 2000);
   EXPECT_GT(sum(steps), math::kPi);
-  EXPECT_NEAR(sum(steps), 2.0 * math::kPi - 1.2, 1e-9);  // the other way round the same axis
+  EXPECT_NEAR(sum(steps), 2.0 * math::kPi - 1.2, 1e-9);                           // the other way round the same axis
   for (double s : steps) ASSERT_NEAR(s, (2.0 * math::kPi - 1.2) / 2000.0, 1e-9);  // still at a constant rate
   EXPECT_LT(rotationDiff(path.orientationAt(2.0), about(kY, 2.4)), 1e-15);
   // The way round is the other one: half way it is 1.2 + (2π - 1.2)/2 = π + 0.6 back, not 1.8 on.
@@ -314,8 +314,9 @@ TEST(FlythroughCatmullRom, IsCentripetalWithMirroredEnds) {
     // Interior segment 1 -> 2 (t from 1 to 3), then the ends with their phantom neighbours.
     EXPECT_LT(maxAbsDiff(path.at(1.0 + 2.0 * u).position, hermiteCatmullRom(p(0), p(1), p(2), p(3), 0.5, u)), 1e-12);
     EXPECT_LT(maxAbsDiff(path.at(u).position, hermiteCatmullRom(2.0 * p(0) - p(1), p(0), p(1), p(2), 0.5, u)), 1e-12);
-    EXPECT_LT(maxAbsDiff(path.at(3.0 + 0.5 * u).position, hermiteCatmullRom(p(1), p(2), p(3), 2.0 * p(3) - p(2), 0.5, u)),
-              1e-12);
+    EXPECT_LT(
+        maxAbsDiff(path.at(3.0 + 0.5 * u).position, hermiteCatmullRom(p(1), p(2), p(3), 2.0 * p(3) - p(2), 0.5, u)),
+        1e-12);
     // Uniform knots (alpha = 0) are another curve: the check can tell alpha apart.
     EXPECT_GT(maxAbsDiff(path.at(1.0 + 2.0 * u).position, hermiteCatmullRom(p(0), p(1), p(2), p(3), 0.0, u)), 1e-3);
   }
@@ -337,7 +338,8 @@ TEST(FlythroughCatmullRom, EvenlySpacedCollinearKeysMoveAlongTheLineAtConstantSp
 TEST(FlythroughCatmullRom, UnevenlySpacedCollinearKeysStayOnTheLine) {
   const Vec3 p{1.0, -2.0, 0.5}, d = glm::normalize(Vec3(0.7, 0.2, -1.1));
   std::vector<Keyframe> keys;
-  for (double s : {0.0, 1.0, 5.0, 5.5, 9.0}) keys.push_back(key(0.8 * static_cast<double>(keys.size()), p + d * s, Quat(1, 0, 0, 0)));
+  for (double s : {0.0, 1.0, 5.0, 5.5, 9.0})
+    keys.push_back(key(0.8 * static_cast<double>(keys.size()), p + d * s, Quat(1, 0, 0, 0)));
   const FlythroughPath path(keys, {}, PositionInterp::CatmullRom);
   for (int i = 0; i <= 400; ++i) {
     const Vec3 x = path.at(path.endTime() * i / 400.0).position;
@@ -365,9 +367,9 @@ TEST(FlythroughCatmullRom, TangentDirectionIsContinuousAtTheKeys) {
 TEST(FlythroughCatmullRom, CoincidentKeysGiveNoNaN) {
   const Vec3 a{1.0, 2.0, 3.0}, b{4.0, 0.0, -1.0}, c{0.0, -3.0, 2.0};
   const Quat id(1.0, 0.0, 0.0, 0.0);
-  const FlythroughPath path({key(0.0, a, id), key(1.0, a, id), key(2.0, b, id), key(3.0, b, id), key(4.0, c, id),
-                             key(5.0, c, id)},
-                            {}, PositionInterp::CatmullRom);
+  const FlythroughPath path(
+      {key(0.0, a, id), key(1.0, a, id), key(2.0, b, id), key(3.0, b, id), key(4.0, c, id), key(5.0, c, id)}, {},
+      PositionInterp::CatmullRom);
   for (int i = 0; i <= 1000; ++i) {
     const double t = 5.0 * i / 1000.0;
     const Vec3 x = path.at(t).position;
@@ -402,8 +404,8 @@ TEST(Flythrough, RefusesBadKeys) {
   const Quat id(1.0, 0.0, 0.0, 0.0);
   EXPECT_THROW(FlythroughPath({}), InputError);
   EXPECT_THROW(FlythroughPath({key(0.0, {}, id)}), InputError);
-  EXPECT_THROW(FlythroughPath({key(0.0, {}, id), key(0.0, {}, id)}), InputError);              // equal times
-  EXPECT_THROW(FlythroughPath({key(1.0, {}, id), key(0.5, {}, id)}), InputError);              // going back
+  EXPECT_THROW(FlythroughPath({key(0.0, {}, id), key(0.0, {}, id)}), InputError);  // equal times
+  EXPECT_THROW(FlythroughPath({key(1.0, {}, id), key(0.5, {}, id)}), InputError);  // going back
   EXPECT_THROW(FlythroughPath({key(0.0, {}, id), key(2.0, {}, id), key(1.0, {}, id)}), InputError);
   EXPECT_THROW(FlythroughPath({key(0.0, {}, id), key(std::nan(""), {}, id)}), InputError);
   EXPECT_THROW(FlythroughPath({key(0.0, {}, id), key(1.0, {}, Quat(0.0, 0.0, 0.0, 0.0))}), InputError);
@@ -435,8 +437,8 @@ TEST(Flythrough, ParsesInterpolationNames) {
   EXPECT_EQ(xyx.kind, OrientationInterp::EulerLerp);
   EXPECT_FALSE(xyx.sequence.intrinsic);
   EXPECT_EQ(xyx.sequence.name(), "xyx");
-  for (const char* bad : {"", "Slerp", "SQUAD", "lerp", "euler", "euler:", "euler:xyy", "euler:abc", "euler:XYZW",
-                          " slerp", "slerp "})
+  for (const char* bad :
+       {"", "Slerp", "SQUAD", "lerp", "euler", "euler:", "euler:xyy", "euler:abc", "euler:XYZW", " slerp", "slerp "})
     EXPECT_THROW(OrientationMethod::parse(bad), InputError) << "'" << bad << "'";
 
   EXPECT_EQ(parsePositionInterp("linear"), PositionInterp::Linear);
@@ -445,5 +447,5 @@ TEST(Flythrough, ParsesInterpolationNames) {
     EXPECT_THROW(parsePositionInterp(bad), InputError) << "'" << bad << "'";
 }
 
-}  // namespace
+}  // namespace flythrough_path_test
 }  // namespace orbit::camera

@@ -23,7 +23,7 @@ scene::MeshInstance spinningInstance() {
   scene::MeshInstance i;
   i.source = "builtin:sphere";
   const double h = std::sqrt(0.5);
-  i.orientation = math::Quat(h, h, 0.0, 0.0);  // 90 degrees about +X
+  i.orientation = math::Quat(h, h, 0.0, 0.0);   // 90 degrees about +X
   i.spin = scene::Spin{{0.0, 1.0, 0.0}, 90.0};  // 90 degrees per second about +Y
   i.scale = 2.0;
   i.position = {1.0, 2.0, 3.0};
@@ -77,5 +77,5 @@ TEST(FrameSetup, AutoCameraLooksAtTheCentreFromTheFitDistance) {
   EXPECT_NEAR(glm::length(off.pose.position - Vec3(1, 2, 4)), 1.1 * 3.0 / std::sin(math::radians(20.0)), 1e-9);
 }
 
-}  // namespace
+}  // namespace frame_setup_test
 }  // namespace orbit::render

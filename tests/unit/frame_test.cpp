@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "base/error.hpp"
 #include "math/frame.hpp"
@@ -96,8 +96,7 @@ TEST(LookAt, LooksAlongForwardExactlyWhenUpIsNearlyParallel) {
       ASSERT_GT(glm::dot(rotate(c, kY), up - glm::dot(up, f) * f), 0.0) << "up turned over";
       worst = std::max(worst, maxAbsDiff(rotate(c, Vec3(0, 0, -1)), f));
     }
-    EXPECT_LT(worst, 4e-15) << "up " << sine << " rad from forward: the camera looks " << worst
-                            << " off its forward";
+    EXPECT_LT(worst, 4e-15) << "up " << sine << " rad from forward: the camera looks " << worst << " off its forward";
   }
 }
 
@@ -116,8 +115,7 @@ TEST(LookAt, OrbitGeometryIsYawThenPitch) {
     const double a = rr.uniform(-kPi, kPi), e = rr.uniform(-radians(89), radians(89));
     const double d = rr.uniform(1.0, 10.0);
     const Vec3 target(rr.uniform(-1, 1), rr.uniform(-1, 1), rr.uniform(-1, 1));
-    const Vec3 eye =
-        target + d * Vec3(std::sin(a) * std::cos(e), std::sin(e), std::cos(a) * std::cos(e));
+    const Vec3 eye = target + d * Vec3(std::sin(a) * std::cos(e), std::sin(e), std::cos(a) * std::cos(e));
     const Mat3 expected = rotationY(a) * rotationX(-e);
     ASSERT_LT(maxAbsDiff(toMat3(lookAt(eye, target, kY)), expected), 2e-15 / std::cos(e))
         << "azimuth " << a << " elevation " << e;
@@ -138,8 +136,7 @@ TEST(LookAt, ForwardParallelToUpFallsBackGracefully) {
       const Quat c = lookRotation(forward, up);
       ASSERT_TRUE(isFinite(c));
       ASSERT_NEAR(norm(c), 1.0, 1e-15);
-      ASSERT_LT(maxAbsDiff(rotate(c, Vec3(0, 0, -1)), f), 1e-15)
-          << "forward " << f.x << " " << f.y << " " << f.z;
+      ASSERT_LT(maxAbsDiff(rotate(c, Vec3(0, 0, -1)), f), 1e-15) << "forward " << f.x << " " << f.y << " " << f.z;
     }
   }
 }

@@ -194,8 +194,8 @@ TEST(Squad, IsC1AtTheKeysWherePiecewiseSlerpIsNot) {
     }
   }
   std::printf("squad velocity jump at keys: %.3g (piecewise slerp: at least %.3g)\n", worstSquad, smallestSlerpJump);
-  EXPECT_LT(worstSquad, 1e-4);          // finite-difference error is O(h) times the acceleration
-  EXPECT_GT(smallestSlerpJump, 1e-3);   // the same check does see a kink where there is one
+  EXPECT_LT(worstSquad, 1e-4);         // finite-difference error is O(h) times the acceleration
+  EXPECT_GT(smallestSlerpJump, 1e-3);  // the same check does see a kink where there is one
 }
 
-}  // namespace
+}  // namespace interpolation_test

@@ -167,4 +167,4 @@ TEST(Matrix, HomogeneousFourByFour) {
   EXPECT_THROW(toQuat(projective), orbit::InputError);
 }
 
-}  // namespace
+}  // namespace matrix_test

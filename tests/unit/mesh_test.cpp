@@ -94,8 +94,7 @@ std::vector<double> pieceVolumes(const Mesh& m) {
   std::vector<glm::dvec3> at(m.positions.size());
   for (std::size_t v = 0; v < id.size(); ++v) at[id[v]] = glm::dvec3(m.positions[v]);
   std::map<std::uint32_t, double> volume;
-  for (const auto& tri : tris)
-    volume[root(tri[0])] += glm::dot(at[tri[0]], glm::cross(at[tri[1]], at[tri[2]])) / 6.0;
+  for (const auto& tri : tris) volume[root(tri[0])] += glm::dot(at[tri[0]], glm::cross(at[tri[1]], at[tri[2]])) / 6.0;
   std::vector<double> out;
   for (const auto& [r, v] : volume) out.push_back(v);
   std::sort(out.rbegin(), out.rend());
@@ -127,10 +126,12 @@ TEST(BuiltinMeshes, ClosedOutwardFacingWithUnitNormals) {
     for (const glm::vec3& n : m.normals) ASSERT_NEAR(glm::length(n), 1.0f, 1e-5f) << name;
     // Each triangle's winding agrees with its vertices' normals.
     for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-      const glm::vec3 a = m.positions[m.indices[t]], b2 = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+      const glm::vec3 a = m.positions[m.indices[t]], b2 = m.positions[m.indices[t + 1]],
+                      c = m.positions[m.indices[t + 2]];
       const glm::vec3 g = glm::cross(b2 - a, c - a);
       if (glm::length(g) < 1e-9f) continue;  // the sphere's pole triangles are degenerate
-      for (int k = 0; k < 3; ++k) ASSERT_GT(glm::dot(g, m.normals[m.indices[t + k]]), 0.0f) << name << " triangle " << t / 3;
+      for (int k = 0; k < 3; ++k)
+        ASSERT_GT(glm::dot(g, m.normals[m.indices[t + k]]), 0.0f) << name << " triangle " << t / 3;
     }
   }
   EXPECT_THROW(builtinMesh("teacup"), orbit::InputError);
@@ -221,7 +222,8 @@ TEST(BuiltinTeapot, EveryPartIsClosedAndWoundOutwards) {
   // mean of its vertices' normals.
   std::size_t disagree = 0;
   for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-    const glm::vec3 a = m.positions[m.indices[t]], b2 = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+    const glm::vec3 a = m.positions[m.indices[t]], b2 = m.positions[m.indices[t + 1]],
+                    c = m.positions[m.indices[t + 2]];
     const glm::vec3 mean = m.normals[m.indices[t]] + m.normals[m.indices[t + 1]] + m.normals[m.indices[t + 2]];
     if (glm::dot(glm::cross(b2 - a, c - a), mean) <= 0.0f) ++disagree;
   }
@@ -303,7 +305,8 @@ TEST_F(ObjFiles, TexturesResolveAgainstTheFolderOfTheirMtl) {
   fs::create_directories(dir_ / "materials" / "maps");
   write("materials/maps/wood.png", "x");
   write("materials/maps/tile.png", "x");
-  write("materials/a.mtl", "newmtl wood\nKd 1 1 1\nmap_Kd maps/wood.png\nnewmtl tile\nKd 1 1 1\nmap_Kd maps\\tile.png\n");
+  write("materials/a.mtl",
+        "newmtl wood\nKd 1 1 1\nmap_Kd maps/wood.png\nnewmtl tile\nKd 1 1 1\nmap_Kd maps\\tile.png\n");
   const std::string path = write("two.obj",
                                  "mtllib materials/a.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
                                  "usemtl wood\nf 1 2 3\nusemtl tile\nf 2 4 3\n");
@@ -333,7 +336,9 @@ TEST_F(ObjFiles, AMissingTextureIsAWarningAndKeepsTheColour) {
 }
 
 TEST_F(ObjFiles, BadFilesNameThemselves) {
-  const std::string garbage = write("garbage.obj", std::string("\x7f" "ELF\x01\x02\x03\0\0\xff\xfe", 12));
+  const std::string garbage = write("garbage.obj", std::string("\x7f"
+                                                               "ELF\x01\x02\x03\0\0\xff\xfe",
+                                                               12));
   const std::string empty = write("empty.obj", "");
   const std::string range = write("range.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
   const std::string negative = write("neg.obj", "v 0 0 0\nf -1 -2 -3\n");
@@ -360,17 +365,18 @@ TEST(ObjText, CoordinatesThatAreNotNumbersAreRefusedWithTheirLine) {
       const char* line;
       const char* says;
     };
-    for (const Bad& bad : {Bad{"v 0 nan 0", "'nan' is not a number"}, Bad{"vn inf 0 1", "'inf' is not a number"},
-                           Bad{"  vt 0.5 abc", "'abc' is not a number"}, Bad{"v 1,5 0 0", "'1,5' is not a number"},
-                           Bad{"v 1.2.3 0 0", "'1.2.3' is not a number"}, Bad{"v . 0 0", "'.' is not a number"},
-                           Bad{"v - 0 0", "'-' is not a number"}, Bad{"v 1e 0 0", "'1e' is not a number"},
-                           Bad{"v 1e1234567890 0 0", "'1e1234567890' is not a number"},
-                           Bad{"v 1 2", "a 'v' line needs 3 numbers, it has 2"},
-                           Bad{"v 1 2 # 3", "a 'v' line needs 3 numbers, it has 2"},
-                           Bad{"vn 0 1", "a 'vn' line needs 3 numbers, it has 2"},
-                           Bad{"vt ", "a 'vt' line needs 1 number, it has 0"}}) {
+    for (const Bad& bad :
+         {Bad{"v 0 nan 0", "'nan' is not a number"}, Bad{"vn inf 0 1", "'inf' is not a number"},
+          Bad{"  vt 0.5 abc", "'abc' is not a number"}, Bad{"v 1,5 0 0", "'1,5' is not a number"},
+          Bad{"v 1.2.3 0 0", "'1.2.3' is not a number"}, Bad{"v . 0 0", "'.' is not a number"},
+          Bad{"v - 0 0", "'-' is not a number"}, Bad{"v 1e 0 0", "'1e' is not a number"},
+          Bad{"v 1e1234567890 0 0", "'1e1234567890' is not a number"},
+          Bad{"v 1 2", "a 'v' line needs 3 numbers, it has 2"},
+          Bad{"v 1 2 # 3", "a 'v' line needs 3 numbers, it has 2"},
+          Bad{"vn 0 1", "a 'vn' line needs 3 numbers, it has 2"}, Bad{"vt ", "a 'vt' line needs 1 number, it has 0"}}) {
       try {
-        parseObj(text({"# a triangle", "v 0 0 0", "v 1 0 0", "v 0 1 0", bad.line, "f 1 2 3"}), "/nonexistent", "OBJ 't'");
+        parseObj(text({"# a triangle", "v 0 0 0", "v 1 0 0", "v 0 1 0", bad.line, "f 1 2 3"}), "/nonexistent",
+                 "OBJ 't'");
         ADD_FAILURE() << bad.line << " was accepted";
       } catch (const orbit::InputError& e) {
         EXPECT_NE(std::string(e.what()).find(std::string("OBJ 't': line 5: ") + bad.says), std::string::npos)
@@ -378,9 +384,9 @@ TEST(ObjText, CoordinatesThatAreNotNumbersAreRefusedWithTheirLine) {
       }
     }
     // Numbers in every form tinyobjloader reads, a comment after them, and vertex colours.
-    const LoadedMesh ok = parseObj(
-        text({"v -1.5e+0 +0 .5 # a comment", "v 1. 0 0 0.2 0.4 0.6", "v 0 1E-3 0", "vt 0", "vn 0 0 1", "f 1/1/1 2/1/1 3/1/1"}),
-        "/nonexistent", "OBJ 't'");
+    const LoadedMesh ok = parseObj(text({"v -1.5e+0 +0 .5 # a comment", "v 1. 0 0 0.2 0.4 0.6", "v 0 1E-3 0", "vt 0",
+                                         "vn 0 0 1", "f 1/1/1 2/1/1 3/1/1"}),
+                                   "/nonexistent", "OBJ 't'");
     EXPECT_EQ(ok.mesh.positions.size(), 3u);
     EXPECT_FLOAT_EQ(ok.mesh.positions[0].x, -1.5f);
   }
@@ -389,7 +395,8 @@ TEST(ObjText, CoordinatesThatAreNotNumbersAreRefusedWithTheirLine) {
 TEST(ObjText, SkinWeightLinesAreIgnored) {
   // fuzz/regressions/obj: a joint number beyond int was undefined behaviour inside tinyobjloader
   // (the sanitizer build, which compiles its parser instrumented, aborted on it).
-  const LoadedMesh loaded = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\n\tvw 0 1e30 0.5\nvw 2 5 1\nf 1 2 3\n", "/nonexistent", "OBJ 'w'");
+  const LoadedMesh loaded =
+      parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\n\tvw 0 1e30 0.5\nvw 2 5 1\nf 1 2 3\n", "/nonexistent", "OBJ 'w'");
   EXPECT_EQ(loaded.mesh.positions.size(), 3u);
   EXPECT_EQ(loaded.mesh.indices.size(), 3u);
 }
@@ -403,7 +410,8 @@ TEST(ObjText, NormalsBeyondFloatRangeAreRefusedAndLargeOnesNormalized) {
     EXPECT_NE(std::string(e.what()).find("OBJ 'n': a vertex normal is not finite"), std::string::npos) << e.what();
   }
   // Finite, but its squared length overflows a float: normalized in double all the same.
-  const LoadedMesh big = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 3e30 0 4e30\nf 1//1 2//1 3//1\n", "/nonexistent", "OBJ 'n'");
+  const LoadedMesh big =
+      parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 3e30 0 4e30\nf 1//1 2//1 3//1\n", "/nonexistent", "OBJ 'n'");
   ASSERT_EQ(big.mesh.normals.size(), 3u);
   EXPECT_FLOAT_EQ(big.mesh.normals[0].x, 0.6f);
   EXPECT_FLOAT_EQ(big.mesh.normals[0].z, 0.8f);
@@ -414,7 +422,8 @@ TEST(ObjText, AFaceCutShortIsRefused) {
     parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2", "/nonexistent", "OBJ 'cut'");
     ADD_FAILURE() << "a two-vertex face was accepted";
   } catch (const orbit::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("OBJ 'cut': a face has fewer than three vertices"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("OBJ 'cut': a face has fewer than three vertices"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -446,12 +455,16 @@ TEST(ObjText, AFaceOfMoreThan1024CornersIsRefusedBeforeTriangulation) {
 
 TEST(SharedModels, LoadWithTheCountsOfTheirReadme) {
   const fs::path models = ORBIT_SHARED_MODELS;
-  if (!fs::exists(models)) GTEST_SKIP() << "no " << models << " (a fresh clone has no ../shared): real meshes not tested";
+  if (!fs::exists(models))
+    GTEST_SKIP() << "no " << models << " (a fresh clone has no ../shared): real meshes not tested";
   const struct {
     const char* file;
     std::size_t triangles;
-  } expected[] = {{"spot_control_mesh.obj", 372}, {"spot.obj", 5856}, {"teapot.obj", 6320},
-                  {"spot_textured/spot.obj", 5856}, {"stanford-bunny.obj", 69451}};
+  } expected[] = {{"spot_control_mesh.obj", 372},
+                  {"spot.obj", 5856},
+                  {"teapot.obj", 6320},
+                  {"spot_textured/spot.obj", 5856},
+                  {"stanford-bunny.obj", 69451}};
   for (const auto& e : expected) {
     const LoadedMesh loaded = loadObj((models / e.file).string());
     EXPECT_EQ(loaded.mesh.triangleCount(), e.triangles) << e.file;
@@ -465,7 +478,7 @@ TEST(SharedModels, LoadWithTheCountsOfTheirReadme) {
   EXPECT_TRUE(hasTexture);
 }
 
-}  // namespace
+}  // namespace mesh_test
 
 namespace orbit::scene {
 namespace mesh_test {
@@ -502,7 +515,7 @@ TEST(MeshClosed, TheSharedBunnyHasHoles) {
   EXPECT_FALSE(loadObj(bunny).mesh.closed);
 }
 
-}  // namespace
+}  // namespace mesh_test
 }  // namespace orbit::scene
 
 // ---- optimizeTriangleOrder ---------------------------------------------------------------------

@@ -81,8 +81,8 @@ TEST(OrbitFree, CameraTurnsByTheConjugateOfTheDragOnTheRight) {
     return r2 >= 1.0 ? p / std::sqrt(r2) : Vec3(p.x, p.y, std::sqrt(1.0 - r2));
   };
   for (int i = 0; i < 500; ++i) {
-    const Bookmark start{{rnd.uniform(-5, 5), rnd.uniform(-5, 5), rnd.uniform(-5, 5)}, rnd.uniform(0.5, 20.0),
-                         rnd.quat()};
+    const Bookmark start{
+        {rnd.uniform(-5, 5), rnd.uniform(-5, 5), rnd.uniform(-5, 5)}, rnd.uniform(0.5, 20.0), rnd.quat()};
     OrbitController c(kViewport, start);
     const double x0 = x(rng), y0 = y(rng), x1 = x(rng), y1 = y(rng);
     c.grabBegin(x0, y0);
@@ -120,8 +120,8 @@ TEST(OrbitFree, WorldConstraintTurnsTheCameraAboutAWorldAxis) {
   c.grabBegin(400.0, 300.0);
   c.grabUpdate(520.0, 300.0);
   const Vec3 before = pose(start).position, after = c.pose().position;
-  EXPECT_GT(glm::length(after - before), 0.5);   // it did turn
-  EXPECT_NEAR(after.y, before.y, kTol);          // about world Y: the height stays
+  EXPECT_GT(glm::length(after - before), 0.5);  // it did turn
+  EXPECT_NEAR(after.y, before.y, kTol);         // about world Y: the height stays
   EXPECT_NEAR(std::hypot(after.x, after.z), std::hypot(before.x, before.z), kTol);
   // Any drag is a turn about one of the world axes: C'·C0⁻¹ has its vector part on an axis.
   std::mt19937 rng(31u);
@@ -263,8 +263,8 @@ TEST(Turntable, AFullTurnReturnsToTheStart) {
     const Bookmark before = c.bookmark();
     c.grabBegin(100.0, 300.0);
     c.grabUpdate(700.0, 300.0);  // half way round: on the other side of the target
-    expectNear(c.pose().position - start.target, -(pose(before).position - start.target) +
-                                                     2.0 * glm::dot(pose(before).position - start.target, up) * up);
+    expectNear(c.pose().position - start.target,
+               -(pose(before).position - start.target) + 2.0 * glm::dot(pose(before).position - start.target, up) * up);
     c.grabUpdate(100.0 + 2.0 * 600.0, 300.0);
     EXPECT_LT(rotationDiff(c.bookmark().orientation, before.orientation), kTol);
     expectNear(c.pose().position, pose(before).position);
@@ -272,8 +272,8 @@ TEST(Turntable, AFullTurnReturnsToTheStart) {
 }
 
 TEST(Turntable, AnglesRoundTripOrbitOrientation) {
-  std::vector<double> pitches{-math::kPi / 2.0, -1.5, -1.0, -0.3, 0.0, 0.2, 0.9, 1.5, OrbitSettings{}.maxPitch,
-                              math::kPi / 2.0};
+  std::vector<double> pitches{-math::kPi / 2.0,         -1.5,           -1.0, -0.3, 0.0, 0.2, 0.9, 1.5,
+                              OrbitSettings{}.maxPitch, math::kPi / 2.0};
   for (const Vec3 up : {Vec3(0.0, 1.0, 0.0), Vec3(0.0, 0.0, 1.0), glm::normalize(Vec3(-1.0, 0.5, 2.0))})
     for (double yaw = -3.1; yaw < 3.14; yaw += 0.1)
       for (double pitch : pitches) {
@@ -346,8 +346,8 @@ TEST(OrbitZoom, NeverReachesOrPassesTheTarget) {
 /// Pixel (x right, y down, origin top-left) of a world point, through camera_geometry's view and
 /// Vulkan projection: NDC y is already down.
 Vec3 toPixel(const Pose& pose, const Vec3& world, double fovY) {
-  const Vec4 clip = perspective(fovY, kViewport.width / kViewport.height, 0.01, 1000.0) * viewMatrix(pose) *
-                    Vec4(world, 1.0);
+  const Vec4 clip =
+      perspective(fovY, kViewport.width / kViewport.height, 0.01, 1000.0) * viewMatrix(pose) * Vec4(world, 1.0);
   const Vec3 ndc = Vec3(clip) / clip.w;
   return {(ndc.x + 1.0) / 2.0 * kViewport.width, (ndc.y + 1.0) / 2.0 * kViewport.height, ndc.z};
 }
@@ -461,5 +461,5 @@ TEST(Bookmark, JumpToEndsTheDragAndTakesTheView) {
   EXPECT_LT(rotationDiff(c.bookmark().orientation, kB.orientation), 1e-15);
 }
 
-}  // namespace
+}  // namespace orbit_controller_test
 }  // namespace orbit::camera

@@ -134,7 +134,6 @@ void withStdoutTo(const std::string& target, int flags, F&& f) {
   ::close(saved);
 }
 
-
 TEST(AtomicFile, DashWritesToStandardOutput) {
   TempDir dir;
   const std::string captured = dir.file("stdout.bin");
@@ -147,9 +146,8 @@ TEST(AtomicFile, DashWritesToStandardOutput) {
 
 TEST(AtomicFile, DashReportsAFailingStandardOutput) {
   std::string message;
-  withStdoutTo("/dev/full", O_WRONLY, [&] {
-    message = messageOf<std::runtime_error>([] { base::writeOutput("-", Bytes(10, 'x')); });
-  });
+  withStdoutTo("/dev/full", O_WRONLY,
+               [&] { message = messageOf<std::runtime_error>([] { base::writeOutput("-", Bytes(10, 'x')); }); });
   EXPECT_EQ(message, std::string("cannot write to standard output: ") + std::strerror(ENOSPC));
 }
 
@@ -255,7 +253,8 @@ TEST(OutputFile, ADanglingLinkCreatesItsTarget) {
   EXPECT_EQ(readBytes(dir.file("made.png")), bytesOf("png"));
   // One into a folder that does not exist is the folder's error, naming the link and its target.
   fs::create_symlink("missing/x.png", dir.path() / "deep.png");
-  const std::string message = messageOf<std::runtime_error>([&] { base::writeOutput(dir.file("deep.png"), bytesOf("x")); });
+  const std::string message =
+      messageOf<std::runtime_error>([&] { base::writeOutput(dir.file("deep.png"), bytesOf("x")); });
   EXPECT_NE(message.find(dir.file("deep.png") + " (a link to "), std::string::npos) << message;
   EXPECT_NE(message.find(std::strerror(ENOENT)), std::string::npos) << message;
 }
@@ -335,7 +334,8 @@ TEST(OutputFile, CharacterDevicesAreWrittenInPlaceAndStayDevices) {
 TEST(OutputFile, ABlockDeviceIsRefused) {
   TempDir dir;
   const std::string disk = dir.file("disk");
-  if (!makeNode(disk, S_IFBLK, 7, 0)) GTEST_SKIP() << "making device nodes needs root (mknod: " << std::strerror(errno) << ")";
+  if (!makeNode(disk, S_IFBLK, 7, 0))
+    GTEST_SKIP() << "making device nodes needs root (mknod: " << std::strerror(errno) << ")";
   const std::string message = messageOf<orbit::InputError>([&] { base::writeOutput(disk, bytesOf("x")); });
   EXPECT_NE(message.find("block device"), std::string::npos) << message;
   EXPECT_EQ(listDir(dir.path()), std::vector<std::string>{"disk"});
@@ -347,10 +347,13 @@ TEST(OutputFile, AnInputIsNeverWrittenNorReplacedThroughALink) {
   fs::create_symlink("scene.json", dir.path() / "alias.png");
   base::noteInputFile(dir.file("scene.json"));
   const Finally forget{[] { base::forgetInputFiles(); }};
-  const std::string message = messageOf<orbit::InputError>([&] { base::writeOutput(dir.file("scene.json"), bytesOf("x")); });
+  const std::string message =
+      messageOf<orbit::InputError>([&] { base::writeOutput(dir.file("scene.json"), bytesOf("x")); });
   EXPECT_EQ(message, "cannot write " + dir.file("scene.json") + ": it is an input of this command");
-  const std::string viaLink = messageOf<orbit::InputError>([&] { base::writeOutput(dir.file("alias.png"), bytesOf("x")); });
-  EXPECT_NE(viaLink.find("it is an input of this command (" + dir.file("scene.json") + ")"), std::string::npos) << viaLink;
+  const std::string viaLink =
+      messageOf<orbit::InputError>([&] { base::writeOutput(dir.file("alias.png"), bytesOf("x")); });
+  EXPECT_NE(viaLink.find("it is an input of this command (" + dir.file("scene.json") + ")"), std::string::npos)
+      << viaLink;
   EXPECT_EQ(readBytes(dir.file("scene.json")), bytesOf("{}"));
   EXPECT_EQ(listDir(dir.path()), (std::vector<std::string>{"alias.png", "scene.json"}));
 }

@@ -61,7 +61,8 @@ Bytes zlibStored(const Bytes& raw) {
     z.push_back(static_cast<std::uint8_t>(n >> 8));
     z.push_back(static_cast<std::uint8_t>(~n & 0xFF));
     z.push_back(static_cast<std::uint8_t>((~n >> 8) & 0xFF));
-    z.insert(z.end(), raw.begin() + static_cast<std::ptrdiff_t>(pos), raw.begin() + static_cast<std::ptrdiff_t>(pos + n));
+    z.insert(z.end(), raw.begin() + static_cast<std::ptrdiff_t>(pos),
+             raw.begin() + static_cast<std::ptrdiff_t>(pos + n));
     pos += n;
   } while (pos < raw.size());
   putBe32(z, adler32(raw));
@@ -106,8 +107,10 @@ std::vector<Chunk> parseChunks(const Bytes& png) {
     const std::uint32_t length = be32(&png[pos]);
     EXPECT_LE(pos + 12 + length, png.size()) << "chunk at " << pos << " runs past the end";
     if (pos + 12 + length > png.size()) break;
-    Chunk c{std::string(png.begin() + static_cast<std::ptrdiff_t>(pos + 4), png.begin() + static_cast<std::ptrdiff_t>(pos + 8)),
-            Bytes(png.begin() + static_cast<std::ptrdiff_t>(pos + 8), png.begin() + static_cast<std::ptrdiff_t>(pos + 8 + length))};
+    Chunk c{std::string(png.begin() + static_cast<std::ptrdiff_t>(pos + 4),
+                        png.begin() + static_cast<std::ptrdiff_t>(pos + 8)),
+            Bytes(png.begin() + static_cast<std::ptrdiff_t>(pos + 8),
+                  png.begin() + static_cast<std::ptrdiff_t>(pos + 8 + length))};
     EXPECT_EQ(be32(&png[pos + 8 + length]), crc32(&png[pos + 4], 4 + length)) << "CRC of " << c.type;
     chunks.push_back(std::move(c));
     pos += 12 + length;
@@ -127,7 +130,8 @@ std::optional<Bytes> inflateStored(const Bytes& z) {
     const std::size_t n = z[pos + 1] | (z[pos + 2] << 8);
     const std::size_t nn = z[pos + 3] | (z[pos + 4] << 8);
     if ((n ^ nn) != 0xFFFF || pos + 5 + n > z.size()) return std::nullopt;
-    raw.insert(raw.end(), z.begin() + static_cast<std::ptrdiff_t>(pos + 5), z.begin() + static_cast<std::ptrdiff_t>(pos + 5 + n));
+    raw.insert(raw.end(), z.begin() + static_cast<std::ptrdiff_t>(pos + 5),
+               z.begin() + static_cast<std::ptrdiff_t>(pos + 5 + n));
     pos += 5 + n;
   }
   if (pos + 4 != z.size() || be32(&z[pos]) != adler32(raw)) return std::nullopt;
@@ -190,7 +194,6 @@ void expectEncodesImage(const Bytes& png, const Image& image, bool alpha) {
   EXPECT_EQ(unfilterSub(*raw, image.width * bpp, bpp, image.height), samples(image, alpha));
 }
 
-
 // ---- encodePng -----------------------------------------------------------------------------------
 
 TEST(PngEncode, RgbFileFollowsTheSpecification) {
@@ -246,7 +249,8 @@ TEST(PngRoundTrip, RgbDropsAlphaAndReadsItBackAs255) {
 
 TEST(PngRoundTrip, OnePixelAndOneRow) {
   for (const Image& image : {randomImage(1, 1, 6), randomImage(300, 1, 7), randomImage(1, 300, 8)})
-    EXPECT_EQ(decodePng(encodePng(image, {.alpha = true, .zlibLevel = 1})), image) << image.width << "x" << image.height;
+    EXPECT_EQ(decodePng(encodePng(image, {.alpha = true, .zlibLevel = 1})), image)
+        << image.width << "x" << image.height;
 }
 
 TEST(PngRoundTrip, ThroughAFile) {
@@ -338,7 +342,7 @@ TEST(PngDecode, Rgba16) {
 TEST(PngDecode, Adam7Interlaced) {
   // 2x2 interlaced RGB: pass 1 holds (0,0), pass 6 holds (1,0), pass 7 holds row 1; passes 2 to
   // 5 are empty for so small an image.
-  const Bytes scanlines = {0, 1, 1, 1,  0, 2, 2, 2,  0, 3, 3, 3, 4, 4, 4};
+  const Bytes scanlines = {0, 1, 1, 1, 0, 2, 2, 2, 0, 3, 3, 3, 4, 4, 4};
   const Image image = decodePng(makePng(2, 2, 8, 2, scanlines, {}, 1));
   EXPECT_EQ(pixelOf(image, 0, 0), (std::array<int, 4>{1, 1, 1, 255}));
   EXPECT_EQ(pixelOf(image, 1, 0), (std::array<int, 4>{2, 2, 2, 255}));

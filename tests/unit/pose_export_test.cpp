@@ -281,5 +281,5 @@ TEST(NerfText, TransformsJsonRoundTrips) {
   }
 }
 
-}  // namespace
+}  // namespace pose_export_test
 }  // namespace orbit::camera

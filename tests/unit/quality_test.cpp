@@ -23,7 +23,7 @@ TEST(Psnr, IsInfiniteForEqualImagesAndFollowsTheMeanSquaredError) {
   const Image a = filled(16, 8, 100);
   EXPECT_EQ(orbit::image::psnr(a, a), std::numeric_limits<double>::infinity());
   Image b = filled(16, 8, 105);
-  b.rgba[3] = 0;  // alpha is not compared
+  b.rgba[3] = 0;                                                                          // alpha is not compared
   EXPECT_NEAR(orbit::image::psnr(b, a), 10.0 * std::log10(255.0 * 255.0 / 25.0), 1e-12);  // every channel 5 off
   EXPECT_THROW(orbit::image::psnr(a, filled(8, 8, 100)), orbit::InputError);
 }
@@ -36,7 +36,8 @@ TEST(Ssim, IsOneForEqualImagesAndTheFormulaForFlatOnes) {
   EXPECT_NEAR(orbit::image::ssim(noisy, noisy), 1.0, 1e-12);
   // Flat grey a against flat grey b: no variance, so each window is (2ab + C1) / (a² + b² + C1).
   const double a = 80, b = 120, c1 = (0.01 * 255) * (0.01 * 255);
-  EXPECT_NEAR(orbit::image::ssim(filled(32, 24, 80), filled(32, 24, 120)), (2 * a * b + c1) / (a * a + b * b + c1), 1e-9);
+  EXPECT_NEAR(orbit::image::ssim(filled(32, 24, 80), filled(32, 24, 120)), (2 * a * b + c1) / (a * a + b * b + c1),
+              1e-9);
   // Symmetric, and below one for a real difference.
   const Image grey = filled(32, 24, 128);
   EXPECT_NEAR(orbit::image::ssim(noisy, grey), orbit::image::ssim(grey, noisy), 1e-12);

@@ -139,7 +139,8 @@ TEST(Quaternion, AngleBetweenRotations) {
   }
   // Small angles keep full relative precision, where acos(|dot|) would return 0.
   EXPECT_NEAR(angleBetween(Quat(1, 0, 0, 0), toQuat(AxisAngle{Vec3(0, 1, 0), 1e-10})), 1e-10, 1e-25);
-  EXPECT_NEAR(angleBetween(toQuat(AxisAngle{Vec3(0, 0, 1), kPi - 1e-10}), Quat(0, 0, 0, 1)), 1e-10, 1e-15);  // cos(π/2 - 5e-11) itself is rounded to 1e-16
+  EXPECT_NEAR(angleBetween(toQuat(AxisAngle{Vec3(0, 0, 1), kPi - 1e-10}), Quat(0, 0, 0, 1)), 1e-10,
+              1e-15);  // cos(π/2 - 5e-11) itself is rounded to 1e-16
 }
 
 TEST(Quaternion, RotationBetweenDirections) {
@@ -178,4 +179,4 @@ TEST(Quaternion, CanonicalFormIsUniquePerRotation) {
   EXPECT_FALSE(std::signbit(canonical(Quat(-1, 0, 0, 0)).x));  // no "-0" to print
 }
 
-}  // namespace
+}  // namespace quaternion_test

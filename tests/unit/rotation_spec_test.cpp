@@ -13,9 +13,9 @@
 namespace rotation_spec_test {
 
 using orbit::InputError;
+using orbit::math::Quat;
 using orbit::render::parseNumber;
 using orbit::render::parseRotationSpec;
-using orbit::math::Quat;
 using orbit::testing::rotationDiff;
 
 std::string messageOf(const std::string& spec) {
@@ -45,7 +45,8 @@ TEST(RotationSpec, NumbersAllowSignsExponentsAndSpaces) {
   EXPECT_EQ(parseNumber("7", "n"), 7.0);
   EXPECT_EQ(parseNumber(".5", "n"), 0.5);
   EXPECT_EQ(parseNumber("0.1000000000000000055511151231257827", "n"), 0.1);
-  for (const char* bad : {"", " ", "1..2", "1,2", "abc", "nan", "-inf", "infinity", "1e999", "0x10", "++1", "1 2", "1e"})
+  for (const char* bad :
+       {"", " ", "1..2", "1,2", "abc", "nan", "-inf", "infinity", "1e999", "0x10", "++1", "1 2", "1e"})
     EXPECT_THROW(parseNumber(bad, "n"), InputError) << "'" << bad << "'";
 }
 
@@ -67,4 +68,4 @@ TEST(RotationSpec, MessagesQuoteTheSpecAndSayWhatIsWrong) {
   EXPECT_EQ(messageOf("axis-angle:0,0,0,0"), "(accepted)");
 }
 
-}  // namespace
+}  // namespace rotation_spec_test

@@ -143,8 +143,7 @@ TEST(RotationJson, MatrixIsReadRowByRowForColumnVectors) {
   EXPECT_LT(maxAbsDiff(rotateByHand(q, Vec3(1, 0, 0)), Vec3(0, 1, 0)), 1e-15);
   EXPECT_LT(rotationDiff(q, fromAxisAngle(Vec3(0, 0, 1), kPi / 2)), 1e-15);
   // Typed with four digits: projected onto the nearest rotation, still 30° about +X.
-  const Quat r = parseRotation(
-      json::parse(R"({"matrix": [[1, 0, 0], [0, 0.8660, -0.5], [0, 0.5, 0.8660]]})"), "r");
+  const Quat r = parseRotation(json::parse(R"({"matrix": [[1, 0, 0], [0, 0.8660, -0.5], [0, 0.5, 0.8660]]})"), "r");
   EXPECT_LT(rotationDiff(r, fromAxisAngle(Vec3(1, 0, 0), 30 * kDeg)), 1e-4);
   EXPECT_NEAR(orbit::math::norm(r), 1.0, 1e-15);
 }
@@ -196,7 +195,8 @@ TEST(RotationJson, EulerAllTwentyFourSequences) {
 
 TEST(RotationJson, PastedOrbitRotationOutputIsAccepted) {
   // Printed by `orbit rotation axis-angle:1,2,3,200 --to euler:zxz`, verbatim.
-  const json pasted = json::parse(R"({"quat_wxyz": [0.1736481776669303, -0.26320094311502684, -0.5264018862300537, -0.7896028293450804],
+  const json pasted =
+      json::parse(R"({"quat_wxyz": [0.1736481776669303, -0.26320094311502684, -0.5264018862300537, -0.7896028293450804],
  "matrix": [[-0.8011431478726292, 0.5513251306194091, 0.2328309622112703], [0.0028727610337075937, -0.3854947291327917, 0.9227055657439586], [0.5984658752684047, 0.7398881092153914, 0.30725263543360404]],
  "axis_angle": {"axis": [-0.2672612419124244, -0.5345224838248488, -0.8017837257372731], "angle_deg": 160.00000000000003},
  "rotvec": [-0.7463341814945397, -1.4926683629890793, -2.239002544483619],
@@ -208,7 +208,8 @@ TEST(RotationJson, PastedOrbitRotationOutputIsAccepted) {
     EXPECT_LT(rotationDiff(parseRotation(json{{form, pasted.at(form)}}, "r"), expected), 1e-14) << form;
   // A gimbal-locked report carries gimbal_lock: true; printed by
   // `orbit rotation euler:XYZ:10,90,0 --to euler:XYZ`.
-  const json locked = json::parse(R"({"quat_wxyz": [0.7044160264027588, 0.06162841671621936, 0.7044160264027587, 0.06162841671621935],
+  const json locked =
+      json::parse(R"({"quat_wxyz": [0.7044160264027588, 0.06162841671621936, 0.7044160264027587, 0.06162841671621935],
  "matrix": [[0.0, -1.3877787807814457e-17, 1.0000000000000002], [0.17364817766693036, 0.984807753012208, -1.3877787807814457e-17], [-0.9848077530122082, 0.17364817766693036, 0.0]],
  "axis_angle": {"axis": [0.0868265938642476, 0.9924325091389671, 0.08682659386424758], "angle_deg": 90.43523000246991},
  "rotvec": [0.13704644658253384, 1.5664480523459503, 0.13704644658253384],
@@ -284,9 +285,13 @@ TEST(RotationJson, BadRotationsNameTheirPath) {
     EXPECT_TRUE(startsWith(m, c.prefix)) << c.text << "\n  gave: " << m;
   }
   // Non-finite numbers cannot be written in JSON text but can be in a document built in code.
-  EXPECT_EQ(messageOf([] { parseRotation(json{{"rotvec", {0.0, std::nan(""), 0.0}}}, "r"); }),
+  EXPECT_EQ(messageOf([] {
+              parseRotation(json{{"rotvec", {0.0, std::nan(""), 0.0}}}, "r");
+            }),
             "r.rotvec[1]: must be a finite number, got NaN");
-  EXPECT_EQ(messageOf([] { parseRotation(json{{"quat_wxyz", {1.0, 0.0, 0.0, HUGE_VAL}}}, "r"); }),
+  EXPECT_EQ(messageOf([] {
+              parseRotation(json{{"quat_wxyz", {1.0, 0.0, 0.0, HUGE_VAL}}}, "r");
+            }),
             "r.quat_wxyz[3]: must be a finite number, got inf");
 }
 
@@ -381,7 +386,8 @@ TEST(SceneJson, DefaultsAreThoseOfDesignAndSceneHpp) {
   EXPECT_TRUE(parseScene(withCube({{"lights", json::array()}}), "").lights.empty());
   const Scene f = parseScene(withCube(json::parse(R"({"flythrough": {"keys": [
       {"t": 0, "position": [0, 0, 5], "orientation": {"look_at": [0, 0, 0]}},
-      {"t": 1, "position": [0, 0, 6], "orientation": {"look_at": [0, 0, 0]}}]}})")), "");
+      {"t": 1, "position": [0, 0, 6], "orientation": {"look_at": [0, 0, 0]}}]}})")),
+                             "");
   ASSERT_TRUE(f.flythrough.has_value());
   EXPECT_EQ(f.flythrough->interp, "slerp");
   EXPECT_EQ(f.flythrough->positionInterp, "catmull-rom");
@@ -422,7 +428,8 @@ TEST(SceneJson, ValuesAreReadAndDirectionsMadeUnit) {
 
   // A spin axis is stored unit; a transparent background keeps its alpha.
   const Scene t = parseScene(json::parse(R"({"meshes": [{"mesh": "builtin:sphere", "scale": 0.25,
-      "spin": {"axis": [3, 0, 4], "deg_per_s": -10}}], "background": [1, 1, 1, 0]})"), "");
+      "spin": {"axis": [3, 0, 4], "deg_per_s": -10}}], "background": [1, 1, 1, 0]})"),
+                             "");
   EXPECT_LT(maxAbsDiff(t.meshes[0].spin->axis, Vec3(0.6, 0, 0.8)), 1e-15);
   EXPECT_EQ(t.meshes[0].spin->degPerSecond, -10.0);
   EXPECT_EQ(t.meshes[0].scale, 0.25);
@@ -437,11 +444,12 @@ TEST(SceneJson, CameraOrientationIsDirectOrALookAtTarget) {
   EXPECT_FALSE(look.camera.orientation.has_value());
   ASSERT_TRUE(look.camera.target.has_value());
   EXPECT_EQ(*look.camera.target, Vec3(4, 5, 6));
-  EXPECT_EQ(sceneMessage(withCube(json::parse(R"({"camera": {"azimuth_deg": 10, "orientation": {"rotvec": [0, 1, 0]}}})"))),
-            "camera.orientation: a rotation here replaces azimuth_deg and elevation_deg; give one or the other");
-  EXPECT_TRUE(startsWith(
-      sceneMessage(withCube(json::parse(R"({"camera": {"target": [0, 0, 0], "orientation": {"look_at": [1, 1, 1]}}})"))),
-      "camera.orientation.look_at: conflicts with camera.target"));
+  EXPECT_EQ(
+      sceneMessage(withCube(json::parse(R"({"camera": {"azimuth_deg": 10, "orientation": {"rotvec": [0, 1, 0]}}})"))),
+      "camera.orientation: a rotation here replaces azimuth_deg and elevation_deg; give one or the other");
+  EXPECT_TRUE(startsWith(sceneMessage(withCube(json::parse(
+                             R"({"camera": {"target": [0, 0, 0], "orientation": {"look_at": [1, 1, 1]}}})"))),
+                         "camera.orientation.look_at: conflicts with camera.target"));
 }
 
 TEST(SceneJson, MeshPathsResolveAgainstTheBaseFolder) {
@@ -456,7 +464,8 @@ TEST(SceneJson, MeshPathsResolveAgainstTheBaseFolder) {
   const Scene t = parseScene(json{{"meshes", {{{"mesh", abs.string()}}}}}, "/nonexistent");
   EXPECT_EQ(t.meshes[0].source, abs.string());
   // Relative to the base folder, not to the current directory.
-  EXPECT_TRUE(startsWith(sceneMessage(doc, "/nonexistent"), "meshes[0].mesh: file '/nonexistent/sub/a.obj' does not exist"));
+  EXPECT_TRUE(
+      startsWith(sceneMessage(doc, "/nonexistent"), "meshes[0].mesh: file '/nonexistent/sub/a.obj' does not exist"));
   EXPECT_TRUE(startsWith(sceneMessage(json::parse(R"({"meshes": [{"mesh": "sub"}]})"), dir.path().string()),
                          "meshes[0].mesh: '" + (dir.path() / "sub").string() + "' is a directory"));
 }
@@ -496,8 +505,10 @@ TEST(SceneJson, BadScenesNameTheJsonPath) {
     json doc;
     std::string expected;  // the message starts with this
   } cases[] = {
-      {edit("/colour", 1), "colour: unknown key (allowed in the top level: meshes, camera, lights, background, render, flythrough)"},
-      {edit("/meshes/0/rotation", json::object()), "meshes[0].rotation: unknown key (allowed in meshes[0]: mesh, position"},
+      {edit("/colour", 1),
+       "colour: unknown key (allowed in the top level: meshes, camera, lights, background, render, flythrough)"},
+      {edit("/meshes/0/rotation", json::object()),
+       "meshes[0].rotation: unknown key (allowed in meshes[0]: mesh, position"},
       {edit("/camera", {{"zoom", 2}}), "camera.zoom: unknown key"},
       {edit("/lights", {{{"dir", {0, -1, 0}}}}), "lights[0].dir: unknown key"},
       {edit("/render", {{"msaa", 4}}), "render.msaa: unknown key"},
@@ -514,7 +525,8 @@ TEST(SceneJson, BadScenesNameTheJsonPath) {
       {edit("/meshes/2/position", {0.0, HUGE_VAL, 0.0}), "meshes[2].position[1]: must be a finite number, got inf"},
       {edit("/meshes/0/scale", 0), "meshes[0].scale: must be a positive number, got 0"},
       {edit("/meshes/0/scale", -1), "meshes[0].scale: must be a positive number, got -1"},
-      {edit("/meshes/0/spin", {{"axis", {0, 0, 0}}, {"deg_per_s", 1}}), "meshes[0].spin.axis: must be a non-zero vector"},
+      {edit("/meshes/0/spin", {{"axis", {0, 0, 0}}, {"deg_per_s", 1}}),
+       "meshes[0].spin.axis: must be a non-zero vector"},
       {edit("/meshes/0/spin", {{"axis", {0, 1, 0}}}), "meshes[0].spin.deg_per_s: missing"},
       {edit("/lights", {{{"direction", {0, 0, 0}}}}), "lights[0].direction: must be a non-zero vector"},
       {edit("/lights", {{{"intensity", -1}}}), "lights[0].intensity: must be a number >= 0, got -1"},
@@ -546,9 +558,11 @@ TEST(SceneJson, BadScenesNameTheJsonPath) {
       {edit("/flythrough", longWayAt(1, 1)), "flythrough.keys[1].long_way: must be true or false, got 1"},
       {edit("/flythrough", longWayAt(0, true)), "flythrough.keys[0].long_way: the first key ends no segment"},
       {edit("/flythrough", json::object()), "flythrough.keys: missing"},
-      {edit("/flythrough/interp", "lerp"), "flythrough.interp: must be \"slerp\", \"squad\" or \"euler:SEQ\", got \"lerp\""},
+      {edit("/flythrough/interp", "lerp"),
+       "flythrough.interp: must be \"slerp\", \"squad\" or \"euler:SEQ\", got \"lerp\""},
       {edit("/flythrough/interp", "euler:xyq"), "flythrough.interp: unknown Euler sequence 'xyq'"},
-      {edit("/flythrough/position_interp", "cubic"), "flythrough.position_interp: must be \"linear\" or \"catmull-rom\""},
+      {edit("/flythrough/position_interp", "cubic"),
+       "flythrough.position_interp: must be \"linear\" or \"catmull-rom\""},
       {edit("/flythrough", {{"keys", {key0, {{"t", 1}, {"orientation", {{"look_at", {0, 0, 0}}}}}}}}),
        "flythrough.keys[1].position: missing"},
       {edit("/flythrough", {{"keys", {key0, {{"t", 1}, {"position", {0, 0, 1}}, {"orientation", json::object()}}}}}),
@@ -588,7 +602,8 @@ TEST(SceneJson, FileErrorsNameTheFile) {
   EXPECT_EQ(load(dir.write("blank.json", " \n\t\n")), d + "/blank.json: scene file is empty");
 
   // Syntax errors say where: the stray comma is on line 3.
-  const std::string bad = load(dir.write("bad.json", "{\n  \"meshes\": [\n    {\"mesh\": \"builtin:cube\",}\n  ]\n}\n"));
+  const std::string bad =
+      load(dir.write("bad.json", "{\n  \"meshes\": [\n    {\"mesh\": \"builtin:cube\",}\n  ]\n}\n"));
   EXPECT_TRUE(startsWith(bad, d + "/bad.json: invalid JSON: parse error at line 3, column ")) << bad;
   const std::string truncated = load(dir.write("truncated.json", "{\"meshes\": ["));
   EXPECT_TRUE(startsWith(truncated, d + "/truncated.json: invalid JSON: parse error at line 1")) << truncated;
@@ -641,7 +656,7 @@ TEST(SceneJson, ObjIsWrappedInTheDefaultScene) {
   EXPECT_FALSE(s.meshes[0].spin.has_value());
   EXPECT_EQ(s.camera.azimuthDeg, 30.0);
   EXPECT_EQ(s.camera.elevationDeg, 20.0);
-  EXPECT_FALSE(s.camera.target.has_value());    // fitted to the OBJ
+  EXPECT_FALSE(s.camera.target.has_value());  // fitted to the OBJ
   EXPECT_FALSE(s.camera.distance.has_value());
   EXPECT_EQ(s.lights.size(), 2u);
   EXPECT_EQ(s.render.width, 1024u);
@@ -737,4 +752,4 @@ TEST(DefaultScene, IsTheRotationsItsTextStates) {
   EXPECT_LT(rotationDiff(b.meshes[1].orientation, fromAxisAngle(Vec3(1, 0, 0), 60 * kDeg)), 1e-15);
 }
 
-}  // namespace
+}  // namespace scene_json_test

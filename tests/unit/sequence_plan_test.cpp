@@ -126,7 +126,7 @@ TEST(FrameRange, HalfOpenSlicesCutToTheSequence) {
   EXPECT_EQ(range(":3"), Range(0, 3));
   EXPECT_EQ(range("7:"), Range(7, 10));
   EXPECT_EQ(range(":"), Range(0, 10));
-  EXPECT_EQ(range("8:12"), Range(8, 10));  // a job array's last slice
+  EXPECT_EQ(range("8:12"), Range(8, 10));                    // a job array's last slice
   EXPECT_EQ(range("3:12345678901234567890"), Range(3, 10));  // more digits than any sequence: its end
   try {
     parseFrameRange("1234567890123:", 10);
@@ -154,7 +154,8 @@ TEST(PoseFormats, NamesAndErrors) {
   EXPECT_EQ(f("colmap"), std::pair(true, false));
   EXPECT_EQ(f("nerf"), std::pair(false, true));
   EXPECT_EQ(f("none"), std::pair(false, false));
-  for (const char* bad : {"", "ply", "colmap,", ",nerf", "COLMAP"}) EXPECT_THROW(parsePoseFormats(bad), InputError) << bad;
+  for (const char* bad : {"", "ply", "colmap,", ",nerf", "COLMAP"})
+    EXPECT_THROW(parsePoseFormats(bad), InputError) << bad;
 }
 
 TEST(ProgressLine, BarCountsRateAndTimeLeft) {
@@ -164,5 +165,5 @@ TEST(ProgressLine, BarCountsRateAndTimeLeft) {
   EXPECT_EQ(cli::Progress::line(10, 10, 4.0, 10), "[##########] 10/10 frames  2.5 frames/s  0 s left");
 }
 
-}  // namespace
+}  // namespace sequence_plan_test
 }  // namespace orbit::render

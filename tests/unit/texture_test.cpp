@@ -67,7 +67,8 @@ Bytes makePng(std::uint32_t width, std::uint32_t height, int channels, const Byt
     zlib.push_back(static_cast<std::uint8_t>(n >> 8));
     zlib.push_back(static_cast<std::uint8_t>(~n));
     zlib.push_back(static_cast<std::uint8_t>(~n >> 8));
-    zlib.insert(zlib.end(), raw.begin() + static_cast<std::ptrdiff_t>(at), raw.begin() + static_cast<std::ptrdiff_t>(at + n));
+    zlib.insert(zlib.end(), raw.begin() + static_cast<std::ptrdiff_t>(at),
+                raw.begin() + static_cast<std::ptrdiff_t>(at + n));
     at += n;
   } while (at < raw.size());
   std::uint32_t a = 1, b = 0;  // Adler-32 of the uncompressed data
@@ -99,7 +100,8 @@ class TextureFiles : public ::testing::Test {
 };
 
 // 3 x 2 RGBA, top row red, green, blue; bottom row white, black, half-transparent grey.
-const Bytes kPixels{255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255, 0, 0, 0, 255, 128, 128, 128, 64};
+const Bytes kPixels{255, 0,   0,   255, 0, 255, 0, 255, 0,   0,   255, 255,
+                    255, 255, 255, 255, 0, 0,   0, 255, 128, 128, 128, 64};
 
 TEST_F(TextureFiles, PngDecodesToItsPixelsWithRowZeroAtTheTop) {
   const Texture t = loadTexture(write("rgba.png", makePng(3, 2, 4, kPixels)));
@@ -120,7 +122,8 @@ TEST_F(TextureFiles, LargeImagesSpanSeveralDeflateBlocks) {
   Bytes pixels;
   for (std::uint32_t y = 0; y < 120; ++y)
     for (std::uint32_t x = 0; x < 200; ++x)
-      pixels.insert(pixels.end(), {static_cast<std::uint8_t>(x), static_cast<std::uint8_t>(y), static_cast<std::uint8_t>(x ^ y), 255});
+      pixels.insert(pixels.end(), {static_cast<std::uint8_t>(x), static_cast<std::uint8_t>(y),
+                                   static_cast<std::uint8_t>(x ^ y), 255});
   const Texture t = loadTexture(write("big.png", makePng(200, 120, 4, pixels)));
   ASSERT_EQ(t.width, 200u);
   ASSERT_EQ(t.height, 120u);
@@ -138,11 +141,12 @@ TEST_F(TextureFiles, SamplingTakesVZeroAtTheBottomAndRepeats) {
   // Pixel centres: column i, row j (from the top) at u = (i + 0.5) / 3, v = 1 - (j + 0.5) / 2.
   for (std::uint32_t j = 0; j < 2; ++j)
     for (std::uint32_t i = 0; i < 3; ++i) {
-      const Texel texel = sampleNearest(t, {(static_cast<float>(i) + 0.5f) / 3.0f, 1.0f - (static_cast<float>(j) + 0.5f) / 2.0f});
+      const Texel texel =
+          sampleNearest(t, {(static_cast<float>(i) + 0.5f) / 3.0f, 1.0f - (static_cast<float>(j) + 0.5f) / 2.0f});
       const std::size_t at = (j * 3 + i) * 4;
       EXPECT_EQ(texel, (Texel{kPixels[at], kPixels[at + 1], kPixels[at + 2], kPixels[at + 3]})) << i << ", " << j;
     }
-  EXPECT_EQ(sampleNearest(t, {1.1f, 2.9f}), red);    // repeat addressing
+  EXPECT_EQ(sampleNearest(t, {1.1f, 2.9f}), red);  // repeat addressing
   EXPECT_EQ(sampleNearest(t, {-0.1f, -0.9f}), grey);
   EXPECT_THROW(sampleNearest(Texture{}, {0.5f, 0.5f}), std::invalid_argument);
 }
@@ -153,11 +157,15 @@ TEST_F(TextureFiles, BadFilesNameThemselvesAndTheReason) {
   Bytes wrongSize = makePng(3, 2, 4, kPixels);
   wrongSize[23] = 200;  // IHDR's height (bytes 20..23) says 200 rows: the data runs out; CRC fixed below
   const std::uint32_t crc = crc32(Bytes(wrongSize.begin() + 12, wrongSize.begin() + 29), 0);
-  for (int k = 0; k < 4; ++k) wrongSize[29 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (24 - 8 * k));
+  for (int k = 0; k < 4; ++k)
+    wrongSize[29 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (24 - 8 * k));
   const std::string text = "this is not an image\n";
-  const std::vector<std::string> bad{(dir_ / "missing.png").string(), dir_.string(), write("empty.png", {}),
+  const std::vector<std::string> bad{(dir_ / "missing.png").string(),
+                                     dir_.string(),
+                                     write("empty.png", {}),
                                      write("text.png", Bytes(text.begin(), text.end())),
-                                     write("truncated.png", truncated), write("wrong_size.png", wrongSize)};
+                                     write("truncated.png", truncated),
+                                     write("wrong_size.png", wrongSize)};
   for (const std::string& path : bad) {
     try {
       loadTexture(path);
@@ -182,7 +190,8 @@ TEST_F(TextureFiles, BadFilesNameThemselvesAndTheReason) {
 
 TEST(Texture, SharedSpotModelLoadsWithItsTexture) {
   const fs::path models = ORBIT_SHARED_MODELS;
-  if (!fs::exists(models)) GTEST_SKIP() << "no " << models << " (a fresh clone has no ../shared): Spot's texture not tested";
+  if (!fs::exists(models))
+    GTEST_SKIP() << "no " << models << " (a fresh clone has no ../shared): Spot's texture not tested";
   const LoadedMesh loaded = loadObj((models / "spot_textured" / "spot.obj").string());
   EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
   const Mesh& m = loaded.mesh;
@@ -214,4 +223,4 @@ TEST(Texture, SharedSpotModelLoadsWithItsTexture) {
   EXPECT_LE(outside * 500, m.uvs.size()) << outside << " of " << m.uvs.size() << " uvs outside [0, 1]";
 }
 
-}  // namespace
+}  // namespace texture_test

@@ -43,11 +43,13 @@ TEST(PoseVertices, FloatPathWithinFourUlpsOfTheReference) {
   std::normal_distribution<double> g;
   PoseError worst;
   for (int k = 0; k < 20; ++k) {
-    const RigidTransform t = checked({Quat(g(rng), g(rng), g(rng), g(rng)), Vec3(g(rng), g(rng), g(rng)), std::exp(g(rng))});
+    const RigidTransform t =
+        checked({Quat(g(rng), g(rng), g(rng), g(rng)), Vec3(g(rng), g(rng), g(rng)), std::exp(g(rng))});
     poseVertices(in, out, t, 1);
     for (std::size_t i = 0; i < in.size(); i += 7) worst.merge(poseError(t, in[i], out[i]));
   }
-  std::printf("CPU float path, largest error: positions %.2f, normals %.2f ULPs\n", worst.positionUlps, worst.normalUlps);
+  std::printf("CPU float path, largest error: positions %.2f, normals %.2f ULPs\n", worst.positionUlps,
+              worst.normalUlps);
   EXPECT_LE(worst.positionUlps, 4.0);
   EXPECT_LE(worst.normalUlps, 4.0);
   EXPECT_LE(worst.normalLengthUlps, 4.0);
@@ -71,9 +73,10 @@ TEST(PoseVertices, EveryThreadCountGivesTheSameBits) {
 TEST(PoseVertices, RefusesBadTransformsAndMismatchedSizes) {
   std::vector<PackedVertex> a(4), b(5);
   EXPECT_THROW(poseVertices(a, b, {}), orbit::InternalError);  // a caller's bug, not bad input
-  for (const RigidTransform& bad : {RigidTransform{Quat(0, 0, 0, 0), Vec3(0), 1.0}, RigidTransform{Quat(NAN, 0, 0, 1), Vec3(0), 1.0},
-                                    RigidTransform{Quat(1, 0, 0, 0), Vec3(INFINITY, 0, 0), 1.0},
-                                    RigidTransform{Quat(1, 0, 0, 0), Vec3(0), -1.0}, RigidTransform{Quat(1, 0, 0, 0), Vec3(0), 0.0}})
+  for (const RigidTransform& bad :
+       {RigidTransform{Quat(0, 0, 0, 0), Vec3(0), 1.0}, RigidTransform{Quat(NAN, 0, 0, 1), Vec3(0), 1.0},
+        RigidTransform{Quat(1, 0, 0, 0), Vec3(INFINITY, 0, 0), 1.0}, RigidTransform{Quat(1, 0, 0, 0), Vec3(0), -1.0},
+        RigidTransform{Quat(1, 0, 0, 0), Vec3(0), 0.0}})
     EXPECT_THROW(checked(bad), orbit::InputError);
   EXPECT_NO_THROW(poseVertices(std::span<const PackedVertex>(), std::span<PackedVertex>(), {}));
 }
@@ -87,4 +90,4 @@ TEST(PoseVertices, ReferenceKnownValue) {
   EXPECT_NEAR(p.normal.y, 1.0, 1e-15);
 }
 
-}  // namespace
+}  // namespace vertex_transform_test

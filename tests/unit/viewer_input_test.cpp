@@ -264,5 +264,5 @@ TEST(Readout, ShowsEveryFormAndWarnsOnlyNearGimbalLock) {
   EXPECT_FALSE(nearGimbalLock(math::toQuat(math::EulerAngles{zxz, {0.3, 90.0 * pi / 180.0, 0.2}}), zxz, 5.0));
 }
 
-}  // namespace
+}  // namespace viewer_input_test
 }  // namespace orbit::viewer

@@ -67,7 +67,7 @@ class Viewer : public ::testing::Test {
 
   void expectSame(const orbit::image::Image& actual, const fs::path& expectedPath, const std::string& what) const {
     const auto result = orbit::testing::checkAgainstGolden(actual, expectedPath.string(), 8, 0.005,
-                                                         (fs::path(ORBIT_TEST_OUTPUT_DIR) / "viewer").string());
+                                                           (fs::path(ORBIT_TEST_OUTPUT_DIR) / "viewer").string());
     EXPECT_TRUE(result.passed) << what << ": " << result.message;
   }
 
@@ -83,8 +83,8 @@ class Viewer : public ::testing::Test {
 /// q = (p0·p1, p0×p1), and the camera turns to C0 · q*.
 glm::dquat predictedAfterQuarterDrag() {
   const double pi = 3.14159265358979323846;
-  const glm::dquat c0 = glm::angleAxis(30.0 * pi / 180.0, glm::dvec3(0, 1, 0)) *
-                        glm::angleAxis(-20.0 * pi / 180.0, glm::dvec3(1, 0, 0));
+  const glm::dquat c0 =
+      glm::angleAxis(30.0 * pi / 180.0, glm::dvec3(0, 1, 0)) * glm::angleAxis(-20.0 * pi / 180.0, glm::dvec3(1, 0, 0));
   const double r = std::min(kWidth, kHeight) / 2.0;
   const glm::dvec3 p0(0, 0, 1);
   const double x = (kWidth / 4.0) / r;
@@ -176,8 +176,8 @@ TEST_F(Viewer, RealXEventsDragTheSameWay) {
 
 TEST_F(Viewer, SurvivesAResizeStormUnmappingAndQuittingMidFlythrough) {
   if (!fs::exists("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (scripts/setup.sh installs it)";
-  const std::string command =
-      "exec '" + std::string(ORBIT_EXECUTABLE) + "' view --size " + kSize + " 2> '" + (dir_ / "stderr.txt").string() + "'";
+  const std::string command = "exec '" + std::string(ORBIT_EXECUTABLE) + "' view --size " + kSize + " 2> '" +
+                              (dir_ / "stderr.txt").string() + "'";
   const pid_t pid = orbit::testing::spawnInBackground({"/bin/sh", "-c", command}, env_);
   const std::string id = xdotool(env_, {"search", "--sync", "--onlyvisible", "--name", "orbit view"});
   const std::string window = id.substr(0, id.find('\n'));
@@ -271,8 +271,8 @@ TEST_F(Viewer, BadScriptLinesAreNamedBeforeAnyWindowOpens) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find(s.string() + expected), std::string::npos) << r.err;
   }
-  const ProcessResult missing = runProcess({ORBIT_EXECUTABLE, "view", "--script", (dir_ / "none.txt").string()},
-                                           std::nullopt, noDisplay);
+  const ProcessResult missing =
+      runProcess({ORBIT_EXECUTABLE, "view", "--script", (dir_ / "none.txt").string()}, std::nullopt, noDisplay);
   EXPECT_EQ(missing.exitStatus, 2);
 }
 
@@ -286,4 +286,4 @@ TEST_F(Viewer, NoDisplayIsAOneLineRuntimeError) {
   EXPECT_NE(r.err.find("cannot open a window"), std::string::npos) << r.err;
 }
 
-}  // namespace
+}  // namespace viewer_test
