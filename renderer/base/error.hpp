@@ -35,4 +35,12 @@ class Interrupted : public std::runtime_error {
   int signal_;
 };
 
+/// The exit status for a failure, by the policy above.
+inline int exitStatusFor(const std::exception& e) {
+  if (dynamic_cast<const InputError*>(&e) != nullptr) return 2;
+  if (const auto* interrupted = dynamic_cast<const Interrupted*>(&e))
+    return 128 + interrupted->signal();  // as a shell reports a process its signal ended: 130, 143, 129
+  return 1;                              // devices, memory, I/O, and InternalError: not the user's input
+}
+
 }  // namespace orbit

@@ -326,11 +326,5 @@ int runCli(int argc, char** argv) {
   }
 }
 
-int exitStatusFor(const std::exception& e) {
-  if (dynamic_cast<const InputError*>(&e) != nullptr) return kExitBadInput;
-  if (const auto* interrupted = dynamic_cast<const Interrupted*>(&e))
-    return 128 + interrupted->signal();  // as a shell reports a process its signal ended: 130, 143, 129
-  return kExitRuntime;                   // devices, memory, I/O, and InternalError: not the user's input
-}
 
 }  // namespace orbit::cli

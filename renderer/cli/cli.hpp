@@ -4,14 +4,9 @@
 // signal when SIGINT, SIGTERM or SIGHUP stopped the work, with a one-line message on stderr for
 // every failure.
 
-#include <exception>
-
 namespace orbit::cli {
 
+/// The exit status follows base/error.hpp's exitStatusFor.
 int runCli(int argc, char** argv);
-
-/// The exit status of a failure (base/error.hpp): 2 for InputError, 128 + signal for
-/// Interrupted, 1 for everything else (devices, memory, I/O, InternalError).
-int exitStatusFor(const std::exception& e);
 
 }  // namespace orbit::cli

@@ -1,7 +1,8 @@
 # GPU tests: lavapipe (or any Vulkan 1.2 device), validation layer on, silent.
 orbit_gtest(orbit_gpu_tests gpu rotate_test.cpp staging_test.cpp validation_test.cpp render_test.cpp
             memory_file_test.cpp)
-target_link_libraries(orbit_gpu_tests PRIVATE orbit_gpu orbit_render orbit_cli orbit_golden)
+target_link_libraries(orbit_gpu_tests PRIVATE orbit_gpu orbit_render orbit_golden)
+orbit_layer(orbit_gpu_tests ALLOWED "the libraries up to render" FORBID_LINKS ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)
 # Golden images and example scenes from the source tree; failed image comparisons write their
 # actual, expected and diff PNGs under the build tree; real meshes when ../shared is there.
 target_compile_definitions(orbit_gpu_tests PRIVATE

@@ -11,12 +11,12 @@
 #include <utility>
 #include <vector>
 
-#include "cli/render_command.hpp"
 #include "golden.hpp"
 #include "gpu_fixture.hpp"
 #include "image/compare.hpp"
 #include "image/png.hpp"
 #include "image/quality.hpp"
+#include "render/overrides.hpp"
 #include "render_support.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/scene_json.hpp"

@@ -20,14 +20,21 @@ orbit_gtest(orbit_unit_tests unit
   png_test.cpp
   output_file_test.cpp
   error_test.cpp
-  frame_quality_test.cpp
   quality_test.cpp
   compare_test.cpp
   frame_setup_test.cpp
-  sequence_plan_test.cpp
-  viewer_input_test.cpp)
-target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_camera orbit_scene orbit_image orbit_render orbit_viewer orbit_cli
-                                               orbit_golden)
+  sequence_plan_test.cpp)
+target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_camera orbit_scene orbit_image orbit_render orbit_golden)
+# The libraries' tests link the libraries, not the window system or the command line.
+orbit_layer(orbit_unit_tests ALLOWED "the libraries up to render" FORBID_LINKS ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)
+
+# The viewer's and the command line's pieces (no window, no process): their own binary, so
+# that only it links GLFW, ImGui and CLI11.
+orbit_gtest(orbit_front_unit_tests unit
+  frame_quality_test.cpp
+  viewer_input_test.cpp
+  cli_pieces_test.cpp)
+target_link_libraries(orbit_front_unit_tests PRIVATE orbit_viewer orbit_cli)
 # Real meshes, when ../shared is beside the checkout; the tests that need them skip otherwise.
 target_compile_definitions(orbit_unit_tests PRIVATE ORBIT_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
 target_compile_definitions(orbit_unit_tests PRIVATE ORBIT_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

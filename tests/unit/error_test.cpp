@@ -1,4 +1,4 @@
-// The error policy (base/error.hpp, cli/cli.hpp): which failure gets which exit status, and
+// The error policy (base/error.hpp): which failure gets which exit status, and
 // what the first SIGINT does inside the process (base/interrupt.hpp): it is recorded, the work
 // asks for it, and the output writer removes its temporary file instead of renaming it.
 
@@ -11,12 +11,11 @@
 #include "base/error.hpp"
 #include "base/interrupt.hpp"
 #include "base/output_file.hpp"
-#include "cli/cli.hpp"
 #include "image_testing.hpp"
 
 namespace error_test {
 
-using orbit::cli::exitStatusFor;
+using orbit::exitStatusFor;
 using namespace orbit::testing::images;
 
 TEST(ExitStatus, BadInputIsTwoInterruptionIs128PlusTheSignalEverythingElseOne) {

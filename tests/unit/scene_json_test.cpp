@@ -19,7 +19,6 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.hpp"
-#include "cli/rotation_commands.hpp"
 #include "math/euler.hpp"
 #include "math/quaternion.hpp"
 #include "rotation_testing.hpp"
@@ -217,15 +216,6 @@ TEST(RotationJson, PastedOrbitRotationOutputIsAccepted) {
   EXPECT_LT(rotationDiff(parseRotation(locked, "r"), eulerByHand("XYZ", {10, 90, 0})), 1e-15);
 }
 
-TEST(RotationJson, LiveOrbitRotationReportsReadBack) {
-  orbit::testing::RandomRotations rnd;
-  for (int i = 0; i < 40; ++i) {
-    const Quat q = rnd.quat();
-    const auto seq = orbit::math::allEulerSequences()[static_cast<std::size_t>(i) % 24];
-    const json report = json::parse(orbit::cli::rotationReport(q, seq));
-    EXPECT_LT(rotationDiff(parseRotation(report, "r"), q), 1e-15) << report.dump();
-  }
-}
 
 TEST(RotationJson, FormsGivenTogetherMustAgree) {
   // A pasted report whose quaternion was edited (now 90° about +Z) but whose matrix was not.

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
-#include "cli/progress.hpp"
 #include "math/quaternion.hpp"
 #include "render/pose_files.hpp"
 #include "render/sequence_plan.hpp"
@@ -158,12 +157,6 @@ TEST(PoseFormats, NamesAndErrors) {
     EXPECT_THROW(parsePoseFormats(bad), InputError) << bad;
 }
 
-TEST(ProgressLine, BarCountsRateAndTimeLeft) {
-  EXPECT_EQ(cli::Progress::line(0, 10, 0.0, 10), "[..........] 0/10 frames");
-  // 4 of 10 in 2 s: 2 frames/s, 6 left take 3 s.
-  EXPECT_EQ(cli::Progress::line(4, 10, 2.0, 10), "[####......] 4/10 frames  2.0 frames/s  3 s left");
-  EXPECT_EQ(cli::Progress::line(10, 10, 4.0, 10), "[##########] 10/10 frames  2.5 frames/s  0 s left");
-}
 
 }  // namespace sequence_plan_test
 }  // namespace orbit::render
