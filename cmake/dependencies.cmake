@@ -17,3 +17,8 @@ find_package(Threads REQUIRED)
 find_package(glfw3 3.3 REQUIRED CONFIG)            # libglfw3-dev (the viewer only)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # libimgui-dev, with its GLFW and Vulkan backends
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)      # libstb-dev (texture decoding)
+if(ORBIT_BUILD_TESTS)
+  # The system's Python, which has python3-scipy (the tests' oracle), whatever else is on PATH.
+  find_program(ORBIT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+endif()

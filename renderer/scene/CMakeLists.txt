@@ -1,8 +1,6 @@
 # orbit_scene: meshes (OBJ through tinyobjloader, built-in generators, textures through
 # stb_image) and scene files (JSON through nlohmann-json). math only: no Vulkan, no GLFW
 # (checked at build).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # libstb-dev
 add_library(orbit_scene STATIC
   mesh.cpp
   builtin_meshes.cpp

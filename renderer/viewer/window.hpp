@@ -1,6 +1,6 @@
 #pragma once
-// The viewer's window: GLFW, and only here and in view_command.cpp (DESIGN.md: GLFW appears
-// only in viewer/). The callbacks are thin adapters that turn GLFW's events into ViewerInput calls.
+// The viewer's window: GLFW (DESIGN.md: GLFW and ImGui appear only in viewer/, checked by the
+// build). The callbacks are thin adapters that turn GLFW's events into ViewerInput calls.
 
 #include <string>
 #include <vector>

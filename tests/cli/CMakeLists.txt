@@ -5,7 +5,6 @@ target_compile_definitions(orbit_cli_tests PRIVATE ORBIT_EXECUTABLE="$<TARGET_FI
 add_dependencies(orbit_cli_tests orbit)
 
 # The independent oracle: scipy.spatial.transform (Debian's python3-scipy, in /usr/bin/python3).
-find_program(ORBIT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 # Under the sanitizers each process starts ~20x slower: check a deterministic 32nd of the cases
 # (the numbers are the normal build's to check; this run is for what the sanitizers catch).
 set(oracle_subset "")
