@@ -16,6 +16,8 @@ install(TARGETS orbit RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 foreach(library base math camera)
   set_target_properties(orbit_${library} PROPERTIES EXPORT_NAME ${library})
+  # Their headers are C++20 (std::span, designated initializers): so is whoever includes them.
+  target_compile_features(orbit_${library} PUBLIC cxx_std_20)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/renderer/${library}"
           DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/orbit" FILES_MATCHING PATTERN "*.hpp")
 endforeach()

@@ -56,25 +56,40 @@ install_backports_lavapipe() {
     printf '%s\n' 'Types: deb' 'URIs: http://deb.debian.org/debian' 'Suites: bookworm-backports' \
       'Components: main' 'Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg' |
       "${sudo[@]}" tee "$sources" >/dev/null
-    "${sudo[@]}" apt-get update -q
   fi
   local work
   work=$(mktemp -d)
-  # Downloaded as the calling user (apt's _apt user cannot write a private temporary folder).
-  (cd "$work" && apt-get download -q -o APT::Sandbox::User="$(id -un)" -t bookworm-backports mesa-vulkan-drivers)
+  trap 'rm -rf "$work"' RETURN
+  # Downloaded as the calling user (apt's _apt user cannot write a private temporary folder);
+  # the package lists are refreshed first when the suite is not known yet, or was not fetched.
+  local download=(apt-get download -q -o APT::Sandbox::User="$(id -un)" -t bookworm-backports mesa-vulkan-drivers)
+  if ! (cd "$work" && "${download[@]}" 2>/dev/null); then
+    "${sudo[@]}" apt-get update -q
+    (cd "$work" && "${download[@]}")
+  fi
   local deb=("$work"/mesa-vulkan-drivers_*.deb)
   local version
   version=$(dpkg-deb -f "${deb[0]}" Version)
   "${sudo[@]}" mkdir -p "$ORBIT_MESA_PREFIX"
   "${sudo[@]}" dpkg-deb -x "${deb[0]}" "$ORBIT_MESA_PREFIX"
-  local lib="$ORBIT_MESA_PREFIX/usr/lib/x86_64-linux-gnu/libvulkan_lvp.so"
+  local lib manifest
+  lib="$ORBIT_MESA_PREFIX/usr/lib/$(dpkg-architecture -qDEB_HOST_MULTIARCH)/libvulkan_lvp.so"
+  manifest=$(ls "$ORBIT_MESA_PREFIX"/usr/share/vulkan/icd.d/lvp_icd*.json | head -n 1)
+  if [[ ! -f $lib || -z $manifest ]]; then
+    echo "setup: the backports package has no lavapipe library or ICD manifest where expected ($lib)" >&2
+    exit 1
+  fi
+  if ldd "$lib" | grep -q 'not found'; then
+    echo "setup: backports lavapipe $version needs libraries this system lacks:" \
+      "$(ldd "$lib" | grep 'not found' | tr -s ' \n' ' ')" >&2
+    exit 1
+  fi
   local api
-  api=$(sed -n 's/.*"api_version": *"\([^"]*\)".*/\1/p' "$ORBIT_MESA_PREFIX/usr/share/vulkan/icd.d/lvp_icd.json")
+  api=$(sed -n 's/.*"api_version": *"\([^"]*\)".*/\1/p' "$manifest")
   printf '{\n  "file_format_version": "1.0.0",\n  "ICD": {"library_path": "%s", "api_version": "%s"}\n}\n' \
     "$lib" "$api" | "${sudo[@]}" tee "$icd.tmp" >/dev/null
   echo "$version" | "${sudo[@]}" tee "$ORBIT_MESA_PREFIX/VERSION" >/dev/null
   "${sudo[@]}" mv "$icd.tmp" "$icd"
-  rm -rf "$work"
   echo "setup: backports lavapipe $version installed: VK_DRIVER_FILES=$icd"
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -61,20 +62,20 @@ std::uint64_t memoryFileGrowth(const std::vector<int>& files, std::uint64_t byte
   return any ? roundUp(largest, pageSize()) + bytes : 0;
 }
 
-std::uint64_t fileSizeLimit() {
+std::optional<std::uint64_t> fileSizeLimit() {
   struct rlimit limit {};
-  if (::getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return 0;
+  if (::getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return std::nullopt;
   return static_cast<std::uint64_t>(limit.rlim_cur);
 }
 
 void checkMemoryFileRoom(const std::vector<int>& files, std::uint64_t bytes, const char* what) {
   if (files.empty()) return;
-  const std::uint64_t limit = fileSizeLimit();
-  if (limit == 0) return;
+  const std::optional<std::uint64_t> limit = fileSizeLimit();
+  if (!limit) return;
   const std::uint64_t needed = memoryFileGrowth(files, bytes);
-  if (needed <= limit) return;
+  if (needed <= *limit) return;
   throw GpuError("no room for " + std::string(what) + " of " + std::to_string(bytes) +
-                 " bytes under the file size limit (ulimit -f) of " + std::to_string(limit) +
+                 " bytes under the file size limit (ulimit -f) of " + std::to_string(*limit) +
                  " bytes: this driver keeps GPU memory in one file, which would grow to " + std::to_string(needed) +
                  " bytes; raise the limit");
 }

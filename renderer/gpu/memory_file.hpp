@@ -14,6 +14,7 @@
 // page, plus the allocation: refusing past that bound never lets the file pass the limit.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace orbit::gpu {
@@ -28,8 +29,8 @@ std::vector<int> newMemoryFiles(const std::vector<int>& before, const std::vecto
 /// (0 when `files` is empty).
 std::uint64_t memoryFileGrowth(const std::vector<int>& files, std::uint64_t bytes);
 
-/// The soft file size limit in bytes, or 0 when there is none (RLIM_INFINITY).
-std::uint64_t fileSizeLimit();
+/// The soft file size limit in bytes, or nothing when there is none (RLIM_INFINITY).
+std::optional<std::uint64_t> fileSizeLimit();
 
 /// Throws GpuError, one line naming `what`, its size, the limit and what the file would need,
 /// when allocating `bytes` for `what` could grow one of `files` past the file size limit.

@@ -156,10 +156,11 @@ bool waitUntilShown(const Window& window) {
 }
 
 /// The window's frames from the first to the last: set-up in the constructor, one step a frame in
-/// run(), teardown by the destructors. The members are made in the order they are declared and
-/// destroyed in reverse: the presenter (the swapchain) first, then what its frames in flight
-/// read (the renderers' pictures, the overlay's buffers), then `drained_`, which waits for those
-/// frames, so that however the loop ends they finish before anything they read goes.
+/// run(), teardown by the destructors. The members are made in the order they are declared: the
+/// presenter (the swapchain) first, then what its frames in flight read (the renderers'
+/// pictures, the overlay's buffers), then `drained_`. They are destroyed in the reverse order,
+/// so `drained_` goes first and waits for the frames in flight: however the loop ends, those
+/// finish before anything they read goes.
 class ViewLoop {
  public:
   ViewLoop(const ViewArgs& args, const scene::Scene& scene, const render::SceneSetup& setup, Window& window,
@@ -197,7 +198,7 @@ class ViewLoop {
         continue;
       }
       advance();
-      if (input_.quitRequested()) break;
+      if (player_ && input_.quitRequested()) break;  // a script's quit ends the loop at once
       if (input_.takeScreenshotRequest()) screenshot(nextScreenshotName());
       // Scripts draw every frame (their waits count frames); real input only what changed.
       const bool refresh = window_.takeRefreshRequest();

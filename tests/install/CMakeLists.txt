@@ -5,6 +5,7 @@ if(NOT ORBIT_SANITIZE)
   add_test(NAME install.consumer
            COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/work"
                    "-DGENERATOR=${CMAKE_GENERATOR}" "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer"
+                   "-DCOMPILER=${CMAKE_CXX_COMPILER}"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake")
   set_tests_properties(install.consumer PROPERTIES LABELS unit COST 5)
 endif()

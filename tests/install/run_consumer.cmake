@@ -1,4 +1,5 @@
 # cmake -DBUILD_DIR=<Orbit's build> -DWORK=<folder> -DGENERATOR=<gen> -DSOURCE=<consumer source>
+#       -DCOMPILER=<the C++ compiler Orbit was built with>
 #       -P run_consumer.cmake
 # Installs Orbit from BUILD_DIR into WORK/prefix, builds the consumer project against that
 # prefix alone, runs it, and checks what it prints against the rotations worked out here:
@@ -15,7 +16,7 @@ function(step what)
 endfunction()
 step("installing" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${WORK}/prefix")
 step("configuring the consumer" "${CMAKE_COMMAND}" -S "${SOURCE}" -B "${WORK}/build" -G "${GENERATOR}"
-     "-DCMAKE_PREFIX_PATH=${WORK}/prefix")
+     "-DCMAKE_PREFIX_PATH=${WORK}/prefix" "-DCMAKE_CXX_COMPILER=${COMPILER}")
 step("building the consumer" "${CMAKE_COMMAND}" --build "${WORK}/build")
 step("running the consumer" "${WORK}/build/consumer")
 set(expected "euler 0.965926 0.000000 0.258819 0.000000\narcball 0.866025 0.000000 0.500000 0.000000\n")
