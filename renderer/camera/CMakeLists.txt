@@ -6,7 +6,8 @@ add_library(orbit_camera STATIC
   arcball.cpp
   orbit_controller.cpp
   flythrough_path.cpp
-  pose_export.cpp)
+  pose_export.cpp
+  view_sampling.cpp)
 add_library(orbit::camera ALIAS orbit_camera)
 # Installed (cmake/install.cmake): its headers under include/orbit/camera/, so that "camera/..." includes
 # work the same in the build tree and for a project that uses find_package(Orbit).

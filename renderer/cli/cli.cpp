@@ -121,11 +121,13 @@ void runSlerp(const SlerpArgs& args) {
 }
 
 /// The render and camera options every rendering command shares (DESIGN.md).
-void addRenderOptions(CLI::App& cmd, render::RenderOverrides& o) {
+/// With `camera` false (orbit views, which places its own cameras), the picture's options only.
+void addRenderOptions(CLI::App& cmd, render::RenderOverrides& o, bool camera = true) {
   cmd.add_option("--size", o.size, "Image size WxH, e.g. 1024x768");
   cmd.add_option("--samples", o.samples, "Samples per pixel: 1 or 4 (MSAA)");
   cmd.add_option("--aa", o.aa, "Antialiasing: none, msaa4 (the default) or edge (one sample and an edge filter)");
   cmd.add_option("--background", o.background, "#rrggbb (sRGB) or transparent (writes RGBA)");
+  if (!camera) return;
   cmd.add_option("--azimuth", o.azimuth, "Camera azimuth in degrees (0: on +Z; positive toward +X)");
   cmd.add_option("--elevation", o.elevation, "Camera elevation in degrees, -90 to 90");
   cmd.add_option("--distance", o.distance, "Camera distance from the target (default: fit the scene)");
@@ -133,11 +135,11 @@ void addRenderOptions(CLI::App& cmd, render::RenderOverrides& o) {
 }
 
 /// What turntable and flythrough share: SCENE, -o DIR, the render options and the sequence ones.
-void addSequenceOptions(CLI::App& cmd, SequenceArgs& a) {
+void addSequenceOptions(CLI::App& cmd, SequenceArgs& a, bool cameraOptions = true) {
   cmd.add_option("SCENE", a.scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
   cmd.add_option("-o,--output", a.output, "Directory for frame_0000.png onward and the poses (created when missing)")
       ->required();
-  addRenderOptions(cmd, a.overrides);
+  addRenderOptions(cmd, a.overrides, cameraOptions);
   cmd.add_option("--device", a.device, "Vulkan device: index or part of its name (orbit devices)");
   cmd.add_option("--poses", a.poses,
                  "Camera poses to write: colmap (DIR/colmap/*.txt), nerf (DIR/transforms.json), colmap,nerf "
@@ -204,6 +206,27 @@ void addFlythroughCommand(CLI::App& app) {
       "  orbit flythrough -o fly                      # the default scene's path\n"
       "  orbit flythrough scenes/flythrough.json -o fly --fps 24 --interp squad\n"
       "Frames are sampled at t = t0 + k/fps from the first key to the last.");
+}
+
+void addViewsCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "views", "Render views from cameras sampled on a sphere around the target, with their poses (COLMAP, NeRF)");
+  auto a = withCallback<SequenceArgs>(cmd, runViews);
+  addSequenceOptions(*cmd, *a, /*cameraOptions=*/false);
+  ViewsArgs& v = a->views;
+  cmd->add_option("--count", v.count, "Number of views")->required();
+  cmd->add_option("--sampling", v.sampling, "fibonacci (default: an even lattice), uniform (random) or grid");
+  cmd->add_option("--elevation", v.elevation, "Elevations MIN:MAX in degrees (default -90:90; 0:90 a hemisphere)");
+  cmd->add_option("--distance", v.distance, "D or MIN:MAX from the target (default: the scene camera's)");
+  cmd->add_option("--roll-jitter", v.rollJitter, "Roll each view by up to this many degrees about its axis");
+  cmd->add_option("--target-jitter", v.targetJitter, "Move each view's target by up to this distance");
+  cmd->add_option("--seed", v.seed, "Seed of the random choices (default 0): the same seed, the same views");
+  cmd->footer(
+      "Examples:\n"
+      "  orbit views bunny.obj -o bunny-views --count 100 --elevation 0:90\n"
+      "  orbit views scene.json -o pose-data --count 1000 --sampling uniform --seed 7 --distance 2:4 \\\n"
+      "      --roll-jitter 15 --target-jitter 0.05\n"
+      "Every view looks at its target with the scene's up axis (the orbit camera's convention).");
 }
 
 void addViewCommand(CLI::App& app) {
@@ -302,8 +325,8 @@ int runCli(int argc, char** argv) {
       "  orbit devices\n"
       "  orbit bench rotate --vertices 16000000\n"
       "Run 'orbit SUBCOMMAND --help' for the options of one subcommand.");
-  for (auto add : {addRenderCommand, addTurntableCommand, addFlythroughCommand, addViewCommand, addRotationCommand,
-                   addSlerpCommand, addDevicesCommand, addBenchCommand})
+  for (auto add : {addRenderCommand, addTurntableCommand, addFlythroughCommand, addViewsCommand, addViewCommand,
+                   addRotationCommand, addSlerpCommand, addDevicesCommand, addBenchCommand})
     add(app);
 
   try {

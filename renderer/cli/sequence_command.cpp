@@ -12,12 +12,15 @@
 #include <functional>
 #include <stdexcept>
 #include <system_error>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "base/error.hpp"
 #include "base/interrupt.hpp"
 #include "base/output_file.hpp"
 #include "base/stopwatch.hpp"
+#include "camera/view_sampling.hpp"
 #include "cli/progress.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "image/png.hpp"
@@ -256,6 +259,61 @@ void runFlythrough(const SequenceArgs& args) {
   const render::SequencePlan plan = render::flythroughPlan(scene, fps, args.interp);
   runSequence(args, scene, plan.frames.size(),
               [&plan](const scene::Scene&, const render::SceneExtent&) { return plan; });
+}
+
+namespace {
+
+/// "A:B" into two finite numbers, or "D" into D twice when `single` allows it.
+std::pair<double, double> parseRange(const std::string& text, const std::string& option, bool single) {
+  const std::size_t colon = text.find(':');
+  if (colon == std::string::npos) {
+    if (!single) throw InputError(option + " '" + text + "': expected MIN:MAX");
+    const double v = render::parseNumber(text, option);
+    return {v, v};
+  }
+  return {render::parseNumber(text.substr(0, colon), option), render::parseNumber(text.substr(colon + 1), option)};
+}
+
+camera::ViewSamplingOptions viewSamplingOptions(const ViewsArgs& v) {
+  camera::ViewSamplingOptions o;
+  o.method = camera::parseViewSampling(v.sampling);
+  const double count = render::parseNumber(v.count, "--count");
+  if (count != std::floor(count) || count < 1 || count > 1'000'000)
+    throw InputError("--count '" + v.count + "' must be a whole number from 1 to 1000000");
+  o.count = static_cast<std::size_t>(count);
+  const auto [e0, e1] = parseRange(v.elevation, "--elevation", false);
+  if (e0 < -90.0 || e1 > 90.0) throw InputError("--elevation '" + v.elevation + "': from -90 to 90 degrees");
+  if (e0 > e1) throw InputError("--elevation '" + v.elevation + "': MIN is above MAX");
+  o.minElevation = math::radians(e0);
+  o.maxElevation = math::radians(e1);
+  o.minDistance = o.maxDistance = 0.0;  // the scene camera's (render::viewsPlan)
+  if (v.distance) {
+    std::tie(o.minDistance, o.maxDistance) = parseRange(*v.distance, "--distance", true);
+    if (!(o.minDistance > 0.0)) throw InputError("--distance '" + *v.distance + "': must be positive");
+    if (o.minDistance > o.maxDistance) throw InputError("--distance '" + *v.distance + "': MIN is above MAX");
+  }
+  const double roll = render::parseNumber(v.rollJitter, "--roll-jitter");
+  const double shift = render::parseNumber(v.targetJitter, "--target-jitter");
+  if (roll < 0.0 || roll > 180.0) throw InputError("--roll-jitter '" + v.rollJitter + "': from 0 to 180 degrees");
+  if (shift < 0.0) throw InputError("--target-jitter '" + v.targetJitter + "': must be zero or positive");
+  o.rollJitter = math::radians(roll);
+  o.targetJitter = shift;
+  const double seed = render::parseNumber(v.seed, "--seed");
+  if (seed != std::floor(seed) || seed < 0 || seed > 9007199254740992.0)
+    throw InputError("--seed '" + v.seed + "' must be a whole number from 0 to 2^53");
+  o.seed = static_cast<std::uint64_t>(seed);
+  return o;
+}
+
+}  // namespace
+
+void runViews(const SequenceArgs& args) {
+  const camera::ViewSamplingOptions options = viewSamplingOptions(args.views);  // bad options before any file
+  scene::Scene scene = render::loadScene(args.scene);
+  render::applyOverrides(scene, args.overrides);
+  runSequence(args, scene, options.count, [&options](const scene::Scene& s, const render::SceneExtent& extent) {
+    return render::viewsPlan(s, extent, options);
+  });
 }
 
 }  // namespace orbit::cli

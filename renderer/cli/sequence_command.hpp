@@ -16,6 +16,17 @@
 
 namespace orbit::cli {
 
+/// `orbit views`: the camera sampling's options, as typed (camera/view_sampling.hpp).
+struct ViewsArgs {
+  std::string count;
+  std::string sampling = "fibonacci";
+  std::string elevation = "-90:90";
+  std::optional<std::string> distance;  ///< D or MIN:MAX; default: the scene camera's distance
+  std::string rollJitter = "0";
+  std::string targetJitter = "0";
+  std::string seed = "0";
+};
+
 struct SequenceArgs {
   std::string scene;   ///< empty: the built-in default scene
   std::string output;  ///< the directory (created when missing)
@@ -29,9 +40,11 @@ struct SequenceArgs {
   std::string frames = "36";          ///< turntable: frame count
   std::string fps = "30";             ///< fly-through: frames per second
   std::optional<std::string> interp;  ///< fly-through: overrides the scene's interpolation
+  ViewsArgs views;                    ///< views: the camera sampling
 };
 
 void runTurntable(const SequenceArgs& args);
 void runFlythrough(const SequenceArgs& args);
+void runViews(const SequenceArgs& args);
 
 }  // namespace orbit::cli

@@ -30,6 +30,22 @@ SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent,
   return plan;
 }
 
+SequencePlan viewsPlan(const scene::Scene& scene, const SceneExtent& extent, camera::ViewSamplingOptions options) {
+  const double aspect = double(scene.render.width) / double(scene.render.height);
+  const camera::Bookmark start = orbitView(scene.camera, extent, aspect);
+  if (options.minDistance == 0.0 && options.maxDistance == 0.0) options.minDistance = options.maxDistance = start.distance;
+  SequencePlan plan;
+  plan.fovY = math::radians(scene.camera.fovDeg);
+  const math::Vec3 up = glm::normalize(scene.camera.up);
+  for (const camera::SampledView& v : camera::sampleViews(options)) {
+    const math::Quat facing = camera::orbitOrientation(v.azimuth, v.elevation, up);
+    const math::Quat roll = math::toQuat(math::AxisAngle{{0.0, 0.0, 1.0}, v.roll});  // about the camera's own z
+    plan.frames.push_back(
+        {0.0, camera::orbitPose(start.target + v.targetOffset, v.distance, math::normalize(math::multiply(facing, roll)))});
+  }
+  return plan;
+}
+
 camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<std::string>& interp) {
   if (!scene.flythrough) throw InputError("the scene has no \"flythrough\" section to follow");
   const scene::Flythrough& f = *scene.flythrough;

@@ -17,6 +17,7 @@
 
 #include "camera/camera_geometry.hpp"
 #include "camera/flythrough_path.hpp"
+#include "camera/view_sampling.hpp"
 #include "render/frame_setup.hpp"
 #include "scene/scene.hpp"
 
@@ -34,6 +35,13 @@ struct SequencePlan {
 
 /// `frames` views around the scene (frames >= 1).
 SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent, std::size_t frames);
+
+/// Views sampled around the scene's target (camera/view_sampling.hpp): view k looks at the
+/// target (plus its jitter) from azimuth and elevation of sample k about the scene's up axis, at
+/// its distance, rolled about its view axis. `distance` in the options of 0 (both ends) means
+/// the scene camera's own distance ("auto": the one that frames the scene). The scene stays at
+/// time 0.
+SequencePlan viewsPlan(const scene::Scene& scene, const SceneExtent& extent, camera::ViewSamplingOptions options);
 
 /// The scene's fly-through sampled at `fps` (> 0), with the orientation interpolation `interp`
 /// ("slerp", "squad", "euler:SEQ") when given instead of the scene's. Throws InputError when the

@@ -499,6 +499,16 @@ std::vector<Row> table() {
       {"turntable_file_size_limit",
        {"turntable", "-o", "@/frames", "--frames", "2", "--size", "64x64", "--samples", "1", "--poses", "none"},
        kRuntime, {"@/frames/frame_0000.png", "File too large"}, folder("frames"), Runner::FileSizeLimit},
+      // orbit views: the sampling's options, refused before any file (issue 15).
+      {"views_count_zero", {"views", "-o", "@/v", "--count", "0"}, kBadInput, {"--count '0'"}},
+      {"views_elevation_crossed", {"views", "-o", "@/v", "--count", "3", "--elevation", "50:10"}, kBadInput,
+       {"--elevation '50:10'", "MIN is above MAX"}},
+      {"views_elevation_past_the_pole", {"views", "-o", "@/v", "--count", "3", "--elevation", "0:91"}, kBadInput,
+       {"--elevation '0:91'"}},
+      {"views_distance_crossed", {"views", "-o", "@/v", "--count", "3", "--distance", "4:2"}, kBadInput,
+       {"--distance '4:2'", "MIN is above MAX"}},
+      {"views_unknown_sampling", {"views", "-o", "@/v", "--count", "3", "--sampling", "spiral"}, kBadInput,
+       {"--sampling 'spiral'"}},
       // Outputs that are inputs, through links or not (issue 12): refused, nothing replaced.
       {"render_onto_its_own_scene", renderTo("@/scene.json", "@/scene.json"), kBadInput,
        {"@/scene.json", "is an input of this command"}, file("scene.json", kCubeScene)},

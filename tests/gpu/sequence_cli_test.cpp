@@ -298,6 +298,48 @@ TEST_F(SequenceCli, SlicesTogetherEqualTheWholeRun) {
                                                   "frame_0005.png", "frame_0006.png", "transforms.json"}));
 }
 
+TEST_F(SequenceCli, ViewsAreTheSameForASeedAndTheirSlicesEqualTheWholeRun) {
+  // Random views (uniform, jittered): the same seed gives the same bytes, slices of a run the
+  // whole run, and the poses written are the views' (each camera looks at the jittered target
+  // from within the distance shell and the elevation band).
+  const std::string target = temp_.write("target.json", R"({"meshes": [{"mesh": "builtin:cube"}],
+                                                              "camera": {"target": [0, 0, 0]}})").string();
+  const std::vector<std::string> common = {"views", target, "--count", "5", "--sampling", "uniform",
+                                           "--elevation", "10:80", "--distance", "3:4",
+                                           "--roll-jitter", "20", "--size", "48x32", "--samples", "1", "-q"};
+  auto run = [&](const fs::path& out, std::vector<std::string> extra, const char* seed = "9") {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), {"-o", out.string(), "--seed", seed});
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ProcessResult r = orbit(args);
+    EXPECT_EQ(r.exitStatus, 0) << r.err;
+  };
+  run(dir_ / "a", {});
+  run(dir_ / "b", {});
+  run(dir_ / "sliced", {"--frames-range", "3:"});
+  run(dir_ / "sliced", {"--frames-range", ":3"});
+  const auto a = tree(dir_ / "a");
+  EXPECT_EQ(a.size(), 5u + 4u);  // 5 frames, 3 COLMAP files, transforms.json
+  EXPECT_EQ(tree(dir_ / "b"), a);
+  EXPECT_EQ(tree(dir_ / "sliced"), a);
+  run(dir_ / "other-seed", {}, "10");
+  EXPECT_NE(tree(dir_ / "other-seed").at("transforms.json"), a.at("transforms.json"));
+  const nlohmann::json nerf = nlohmann::json::parse(a.at("transforms.json"));
+  ASSERT_EQ(nerf["frames"].size(), 5u);
+  for (const nlohmann::json& frame : nerf["frames"]) {
+    const nlohmann::json& m = frame["transform_matrix"];  // camera-to-world, OpenGL camera axes
+    const glm::dvec3 eye(m[0][3].get<double>(), m[1][3].get<double>(), m[2][3].get<double>());
+    const glm::dvec3 back(m[0][2].get<double>(), m[1][2].get<double>(), m[2][2].get<double>());
+    const double distance = glm::length(eye);  // the target is the origin
+    EXPECT_GE(distance, 3.0 - 1e-6);
+    EXPECT_LE(distance, 4.0 + 1e-6);
+    const double elevation = glm::degrees(std::asin(eye.y / distance));
+    EXPECT_GE(elevation, 10.0 - 1e-6);
+    EXPECT_LE(elevation, 80.0 + 1e-6);
+    EXPECT_LT(glm::length(glm::normalize(eye) - back), 1e-6) << "the camera looks at the target";
+  }
+}
+
 TEST_F(SequenceCli, GnuParallelSplitsTheSequenceOverTwoJobs) {
   if (!fs::exists("/usr/bin/parallel")) GTEST_SKIP() << "GNU parallel is not installed (scripts/setup.sh installs it)";
   const fs::path whole = dir_ / "whole", parallel = dir_ / "parallel";
