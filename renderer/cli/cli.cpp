@@ -82,19 +82,10 @@ struct BenchRotateArgs {
   bool json = false;
 };
 
-/// A whole number in [lo, hi] from a command-line argument.
-std::uint64_t parseCount(const std::string& text, const std::string& what, std::uint64_t lo, std::uint64_t hi) {
-  const double v = render::parseNumber(text, what);
-  if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
-    throw InputError(what + " '" + text + "' must be a whole number from " + std::to_string(lo) + " to " +
-                     std::to_string(hi));
-  return static_cast<std::uint64_t>(v);
-}
-
 void runBenchRotate(const BenchRotateArgs& args) {
   RotateBenchmarkOptions options;
-  options.vertices = parseCount(args.vertices, "--vertices", 1, 4'000'000'000ull);
-  options.repeat = static_cast<unsigned>(parseCount(args.repeat, "--repeat", 1, 10'000));
+  options.vertices = render::parseWholeNumber(args.vertices, "--vertices", 1, 4'000'000'000ull);
+  options.repeat = static_cast<unsigned>(render::parseWholeNumber(args.repeat, "--repeat", 1, 10'000));
   const gpu::Context context(gpu::contextOptionsFromEnvironment(args.device));
   const RotateBenchmarkResult result = runRotateBenchmark(context, options);
   emit(args.json ? formatJson(result) : formatTable(result));

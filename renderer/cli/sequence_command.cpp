@@ -96,13 +96,6 @@ void removeStaleTemporaries(const fs::path& dir, const render::FrameRange& range
   }
 }
 
-std::size_t parseFrameCount(const std::string& text) {
-  const double v = render::parseNumber(text, "--frames");
-  if (v != std::floor(v) || v < 1 || v > 1'000'000)
-    throw InputError("--frames '" + text + "' must be a whole number from 1 to 1000000");
-  return static_cast<std::size_t>(v);
-}
-
 /// The set-up stages, the first frame (it pays the shaders' first use) and the others, then
 /// the per-frame medians that the sequence benchmark compares: a frame's wall time against its
 /// draw plus readback, with PNG encoding on the second thread.
@@ -245,7 +238,7 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
 void runTurntable(const SequenceArgs& args) {
   scene::Scene scene = render::loadScene(args.scene);
   render::applyOverrides(scene, args.overrides);
-  const std::size_t frames = parseFrameCount(args.frames);
+  const auto frames = static_cast<std::size_t>(render::parseWholeNumber(args.frames, "--frames", 1, 1'000'000));
   runSequence(args, scene, frames, [frames](const scene::Scene& s, const render::SceneExtent& extent) {
     return render::turntablePlan(s, extent, frames);
   });
@@ -277,10 +270,7 @@ std::pair<double, double> parseRange(const std::string& text, const std::string&
 camera::ViewSamplingOptions viewSamplingOptions(const ViewsArgs& v) {
   camera::ViewSamplingOptions o;
   o.method = camera::parseViewSampling(v.sampling);
-  const double count = render::parseNumber(v.count, "--count");
-  if (count != std::floor(count) || count < 1 || count > 1'000'000)
-    throw InputError("--count '" + v.count + "' must be a whole number from 1 to 1000000");
-  o.count = static_cast<std::size_t>(count);
+  o.count = static_cast<std::size_t>(render::parseWholeNumber(v.count, "--count", 1, 1'000'000));
   const auto [e0, e1] = parseRange(v.elevation, "--elevation", false);
   if (e0 < -90.0 || e1 > 90.0) throw InputError("--elevation '" + v.elevation + "': from -90 to 90 degrees");
   if (e0 > e1) throw InputError("--elevation '" + v.elevation + "': MIN is above MAX");
@@ -298,10 +288,7 @@ camera::ViewSamplingOptions viewSamplingOptions(const ViewsArgs& v) {
   if (shift < 0.0) throw InputError("--target-jitter '" + v.targetJitter + "': must be zero or positive");
   o.rollJitter = math::radians(roll);
   o.targetJitter = shift;
-  const double seed = render::parseNumber(v.seed, "--seed");
-  if (seed != std::floor(seed) || seed < 0 || seed > 9007199254740992.0)
-    throw InputError("--seed '" + v.seed + "' must be a whole number from 0 to 2^53");
-  o.seed = static_cast<std::uint64_t>(seed);
+  o.seed = render::parseWholeNumber(v.seed, "--seed", 0, std::uint64_t{1} << 53);
   return o;
 }
 

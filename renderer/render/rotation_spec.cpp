@@ -78,6 +78,14 @@ math::Quat parseBody(std::string_view kind, std::string_view body) {
 
 }  // namespace
 
+std::uint64_t parseWholeNumber(std::string_view text, std::string_view what, std::uint64_t lo, std::uint64_t hi) {
+  const double v = parseNumber(text, what);
+  if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
+    throw InputError(std::string(what) + " '" + std::string(text) + "' must be a whole number from " +
+                     std::to_string(lo) + " to " + std::to_string(hi));
+  return static_cast<std::uint64_t>(v);
+}
+
 double parseNumber(std::string_view text, std::string_view what) {
   std::string_view s = trim(text);
   if (s.empty()) throw InputError(std::string(what) + " is missing");
