@@ -6,6 +6,9 @@
 #include "mesh_interface.glsl"
 
 layout(set = 0, binding = 1) uniform sampler2D diffuseTexture;
+layout(push_constant, std430) uniform Material {
+  vec4 color;  // linear rgb, a unused
+} material;
 // Specialized per pipeline (gpu/mesh_pipeline.hpp): on lavapipe a loop over a uniform count,
 // and a texture read behind a uniform branch, cost nearly as much when they do nothing (the
 // bunny's draw: 19 % for the loop, 12 % for the texture and its coordinates; bench/draw_notes.md).

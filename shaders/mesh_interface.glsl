@@ -1,6 +1,7 @@
-// What mesh.vert and mesh.frag share with the host (renderer/gpu/mesh_pipeline.hpp, std140):
-// the frame's camera and lights in set 0, binding 0; the material's texture in binding 1; the
-// draw's material in push constants. Colours are linear (the host decodes sRGB); the colour
+// What mesh.vert, mesh.frag and surface.frag share with the host (renderer/gpu/mesh_pipeline.hpp,
+// std140): the frame's camera and lights in set 0, binding 0; the material's texture in binding 1.
+// The push constants, 16 bytes, are each fragment shader's own: mesh.frag's material colour,
+// surface.frag's object id. Colours are linear (the host decodes sRGB); the colour
 // attachment is an sRGB format, so the hardware encodes on write.
 
 const uint kMaxLights = 4u;
@@ -12,8 +13,5 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   vec4 toLight[kMaxLights];         // world space, unit, toward each light; w unused
   vec4 lightColor[kMaxLights];      // linear rgb times intensity
   uvec4 counts;                     // x: lights in use (also the pipeline's LIGHTS)
+  vec4 viewAxis;                    // world space, unit: where the camera looks (surface.frag)
 } frame;
-
-layout(push_constant, std430) uniform Material {
-  vec4 color;  // linear rgb, a unused
-} material;

@@ -84,7 +84,8 @@ std::string colmapPointsText() {
          "# Number of points: 0, mean track length: 0\n";
 }
 
-std::string nerfTransformsJson(const Intrinsics& k, std::span<const PosedImage> images) {
+std::string nerfTransformsJson(const Intrinsics& k, std::span<const PosedImage> images,
+                               std::optional<double> depthUnitScale) {
   nlohmann::ordered_json j;
   j["camera_angle_x"] = 2.0 * std::atan(double(k.width) / (2.0 * k.fx));
   j["fl_x"] = k.fx;
@@ -93,13 +94,17 @@ std::string nerfTransformsJson(const Intrinsics& k, std::span<const PosedImage> 
   j["cy"] = k.cy;
   j["w"] = k.width;
   j["h"] = k.height;
+  if (depthUnitScale) j["depth_unit_scale_factor"] = *depthUnitScale;
   nlohmann::ordered_json frames = nlohmann::ordered_json::array();
   for (const PosedImage& image : images) {
     const math::Mat4 m = nerfTransform(image.pose);
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     // GLM is m[column][row]; + 0.0 turns -0 into 0, as number() does for COLMAP's files.
     for (int r = 0; r < 4; ++r) rows.push_back({m[0][r] + 0.0, m[1][r] + 0.0, m[2][r] + 0.0, m[3][r] + 0.0});
-    frames.push_back({{"file_path", image.fileName}, {"transform_matrix", rows}});
+    nlohmann::ordered_json frame{{"file_path", image.fileName}, {"transform_matrix", rows}};
+    if (!image.depthFile.empty()) frame["depth_file_path"] = image.depthFile;
+    if (!image.maskFile.empty()) frame["mask_path"] = image.maskFile;
+    frames.push_back(std::move(frame));
   }
   j["frames"] = frames;
   return j.dump(2) + "\n";

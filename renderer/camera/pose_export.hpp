@@ -14,6 +14,7 @@
 // Numbers are written in the shortest form that reads back as the same double.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -48,6 +49,8 @@ math::Mat4 nerfTransform(const Pose& pose);
 struct PosedImage {
   std::string fileName;
   Pose pose;
+  std::string depthFile;  ///< transforms.json's depth_file_path, when not empty
+  std::string maskFile;   ///< transforms.json's mask_path, when not empty
 };
 
 /// cameras.txt: camera 1, PINHOLE, with the given intrinsics.
@@ -58,7 +61,9 @@ std::string colmapCamerasText(const Intrinsics& intrinsics);
 std::string colmapImagesText(std::span<const PosedImage> images);
 /// points3D.txt: the header only.
 std::string colmapPointsText();
-/// transforms.json, with file paths relative to the file itself.
-std::string nerfTransformsJson(const Intrinsics& intrinsics, std::span<const PosedImage> images);
+/// transforms.json, with file paths relative to the file itself; with `depthUnitScale`, its
+/// depth_unit_scale_factor (scene units per stored depth unit, nerfstudio's name).
+std::string nerfTransformsJson(const Intrinsics& intrinsics, std::span<const PosedImage> images,
+                               std::optional<double> depthUnitScale = std::nullopt);
 
 }  // namespace orbit::camera

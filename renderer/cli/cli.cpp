@@ -125,12 +125,24 @@ void addRenderOptions(CLI::App& cmd, render::RenderOverrides& o, bool camera = t
   cmd.add_option("--orientation", o.orientation, "Camera-to-world rotation w,x,y,z (replaces azimuth/elevation)");
 }
 
+/// The outputs beside the colour picture (render/surface_outputs.hpp).
+void addSurfaceOptions(CLI::App& cmd, SurfaceArgs& s) {
+  cmd.add_option("--outputs", s.outputs,
+                 "What to write beside the colour PNG: color,depth,normal,mask (any of them; colour is always "
+                 "written)");
+  cmd.add_option("--depth", s.depth, "Depth maps hold the distance along the optical axis (axis, default) or the ray");
+  cmd.add_option("--normals", s.normals, "Normal maps in world space (world, default) or the camera's axes (camera)");
+  cmd.add_option("--depth-png-scale", s.depthPngScale,
+                 "Also a 16-bit depth PNG holding round(depth*S), 0 where nothing is seen (1000: millimetres)");
+}
+
 /// What turntable and flythrough share: SCENE, -o DIR, the render options and the sequence ones.
 void addSequenceOptions(CLI::App& cmd, SequenceArgs& a, bool cameraOptions = true) {
   cmd.add_option("SCENE", a.scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
   cmd.add_option("-o,--output", a.output, "Directory for frame_0000.png onward and the poses (created when missing)")
       ->required();
   addRenderOptions(cmd, a.overrides, cameraOptions);
+  addSurfaceOptions(cmd, a.surface);
   cmd.add_option("--device", a.device, "Vulkan device: index or part of its name (orbit devices)");
   cmd.add_option("--poses", a.poses,
                  "Camera poses to write: colmap (DIR/colmap/*.txt), nerf (DIR/transforms.json), colmap,nerf "
@@ -159,6 +171,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("-o,--output", a->output,
                   "PNG to write (default: SCENE's name with .png, in the working directory; - for stdout)");
   addRenderOptions(*cmd, a->overrides);
+  addSurfaceOptions(*cmd, a->surface);
   cmd->add_option("--device", a->device, "Vulkan device: index or part of its name (orbit devices)");
   cmd->add_option("--posing", a->posing,
                   "Who poses the vertices: gpu (the compute shader, default) or cpu (the reference)");

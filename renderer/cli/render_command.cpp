@@ -28,7 +28,22 @@ namespace {
 
 using base::Clock;
 
+/// "out.png" into "out.objects.json", beside it.
+std::string objectsPathFor(const std::string& output) {
+  const std::filesystem::path p(output);
+  return (p.parent_path() / (p.stem().string() + ".objects.json")).string();
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  base::writeOutput(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+}
+
 }  // namespace
+
+render::SurfaceOptions surfaceOptions(const SurfaceArgs& args) {
+  return render::parseSurfaceOptions(render::parseOutputs(args.outputs), args.depth, args.normals,
+                                     args.depthPngScale);
+}
 
 std::string defaultOutputPath(const std::string& sceneArgument) {
   if (sceneArgument.empty()) return "orbit-default.png";
@@ -39,27 +54,34 @@ void runRender(const RenderArgs& args) {
   if (args.posing != "gpu" && args.posing != "cpu")
     throw InputError("--posing '" + args.posing + "': expected gpu or cpu");
   render::backHeapWithHugePages();  // one picture: fewer first-touch faults (heap_tuning.hpp)
+  const render::SurfaceOptions surface = surfaceOptions(args.surface);
   render::StageTimings timings;
   auto start = Clock::now();
   scene::Scene scene = render::loadScene(args.scene);
   render::applyOverrides(scene, args.overrides);
 
-  // The output is resolved and checked before any GPU work (base/output_file.hpp): a folder
+  // The outputs are resolved and checked before any GPU work (base/output_file.hpp): a folder
   // that does not exist, a directory or an input named by -o should not cost a render.
   const std::string output = args.output.empty() ? defaultOutputPath(args.scene) : args.output;
-  base::resolveOutput(output);
+  if (output == "-" && surface.outputs.surface())
+    throw InputError("-o -: the depth, normal and mask outputs need a file name to be written beside");
+  std::vector<std::string> outputs = render::framePaths(output, surface);
+  if (surface.outputs.mask) outputs.push_back(objectsPathFor(output));
+  for (const std::string& path : outputs) base::resolveOutput(path);
 
   timings.emplace_back("scene parsing", base::millisecondsSince(start));
   const render::SceneSetup setup = render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &timings);
-  base::resolveOutput(output);  // again: textures and .mtl files are inputs now known too
+  for (const std::string& path : outputs) base::resolveOutput(path);  // again: textures and .mtl files are inputs too
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const render::CameraView view = render::resolveCamera(scene.camera, setup.extent, aspect);
+  render::checkSurfaceLimits(surface, view.depth.far, scene.meshes.size());
 
   start = Clock::now();
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, scene.render.width, scene.render.height,
                                   scene.render.samples, args.posing == "cpu" ? gpu::Posing::Cpu : gpu::Posing::Gpu);
-  renderer.preparePipelines(render::frameLightCount(scene));
   renderer.setEdgeFilter(scene.render.edgeFilter);
+  renderer.setSurfacePass(surface.outputs.surface(), surface.rayDepth);
+  renderer.preparePipelines(render::frameLightCount(scene));
   timings.emplace_back("target, pipelines, shader compile", base::millisecondsSince(start));
 
   gpu::FrameTimings frame;
@@ -67,6 +89,12 @@ void runRender(const RenderArgs& args) {
   timings.emplace_back(std::string("posing (") + args.posing + ")", frame.poseMs);
   timings.emplace_back("draw", frame.drawMs);
   timings.emplace_back("readback", frame.readbackMs);
+  std::vector<render::EncodedFile> surfaceFiles;
+  if (surface.outputs.surface()) {
+    start = Clock::now();
+    surfaceFiles = render::encodeSurfaceFiles(output, renderer.surface(), view.pose.orientation, surface);
+    timings.emplace_back("depth, normal and mask encoding", base::millisecondsSince(start));
+  }
 
   start = Clock::now();
   image::PngOptions png;
@@ -76,6 +104,8 @@ void runRender(const RenderArgs& args) {
 
   start = Clock::now();
   base::throwIfInterrupted("; nothing was written");  // the one frame boundary of a render
+  for (const render::EncodedFile& file : surfaceFiles) base::writeOutput(file.path, file.bytes);
+  if (surface.outputs.mask) writeText(objectsPathFor(output), render::objectsJson(scene));
   base::writeOutput(output, bytes);
   timings.emplace_back("writing", base::millisecondsSince(start));
   // Warnings (a missing .mtl or texture) once the picture is written: a failed render says

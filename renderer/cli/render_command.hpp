@@ -6,13 +6,26 @@
 #include <string>
 
 #include "render/overrides.hpp"
+#include "render/surface_outputs.hpp"
 
 namespace orbit::cli {
+
+/// The outputs beside the colour picture, as typed (render/surface_outputs.hpp).
+struct SurfaceArgs {
+  std::string outputs = "color";
+  std::string depth = "axis";
+  std::string normals = "world";
+  std::string depthPngScale;  ///< empty: no depth PNG
+};
+
+/// Checks and converts them. Throws InputError.
+render::SurfaceOptions surfaceOptions(const SurfaceArgs& args);
 
 struct RenderArgs {
   std::string scene;   ///< empty: the built-in default scene
   std::string output;  ///< empty: <scene name>.png in the working directory; "-": stdout
   render::RenderOverrides overrides;
+  SurfaceArgs surface;
   std::string device;
   std::string posing = "gpu";  ///< "gpu" (the compute shader) or "cpu" (the float reference)
   bool timings = false;        ///< where the time went, on stderr

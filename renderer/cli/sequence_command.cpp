@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 #include <tuple>
@@ -23,6 +24,7 @@
 #include "camera/view_sampling.hpp"
 #include "cli/progress.hpp"
 #include "gpu/offscreen_renderer.hpp"
+#include "image/exr.hpp"
 #include "image/png.hpp"
 #include "render/frame_writer.hpp"
 #include "render/median.hpp"
@@ -67,11 +69,24 @@ void makeOutputDirectory(const std::string& dir) {
   if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
 }
 
-/// True when `path` holds a complete PNG of the given size.
-bool isWholeFrame(const fs::path& path, std::uint32_t width, std::uint32_t height) {
+/// True when `path` holds a complete file of its kind (by its name: .exr, .mask.png and
+/// .depth.png 16-bit grey, other .png 8-bit) of the given size.
+bool isWholeFile(const fs::path& path, std::uint32_t width, std::uint32_t height) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;
+  const std::string name = path.filename().string();
+  const auto endsWith = [&name](const std::string& end) {
+    return name.size() >= end.size() && name.compare(name.size() - end.size(), end.size(), end) == 0;
+  };
   try {
+    if (endsWith(".exr")) {
+      const image::ExrImage exr = image::readExr(path.string());
+      return exr.width == width && exr.height == height;
+    }
+    if (endsWith(".mask.png") || endsWith(".depth.png")) {
+      const image::Gray16Image gray = image::readGray16Png(path.string());
+      return gray.width == width && gray.height == height;
+    }
     const image::Image picture = image::readPng(path.string());
     return picture.width == width && picture.height == height;
   } catch (const std::exception&) {
@@ -79,20 +94,31 @@ bool isWholeFrame(const fs::path& path, std::uint32_t width, std::uint32_t heigh
   }
 }
 
+/// A frame is whole when every one of its files is.
+bool isWholeFrame(const std::vector<std::string>& paths, std::uint32_t width, std::uint32_t height) {
+  return std::all_of(paths.begin(), paths.end(),
+                     [&](const std::string& path) { return isWholeFile(path, width, height); });
+}
+
+/// Every file of frame k: its colour PNG and its surface outputs.
+std::vector<std::string> framePaths(const fs::path& dir, std::size_t k, const render::SurfaceOptions& surface) {
+  return render::framePaths((dir / render::frameFileName(k)).string(), surface);
+}
+
 /// Removes temporary files that a killed run left for frames in [range.begin, range.end):
-/// ".frame_0007.png.tmp-<pid>-<n>" (base/output_file.hpp). Nobody else writes those frames.
-void removeStaleTemporaries(const fs::path& dir, const render::FrameRange& range) {
+/// ".frame_0007.png.tmp-<pid>-<n>", ".frame_0007.depth.exr.tmp-..." (base/output_file.hpp).
+/// Nobody else writes those frames.
+void removeStaleTemporaries(const fs::path& dir, const render::FrameRange& range,
+                            const render::SurfaceOptions& surface) {
+  std::set<std::string> targets;
+  for (std::size_t k = range.begin; k < range.end; ++k)
+    for (const std::string& path : framePaths(dir, k, surface)) targets.insert(fs::path(path).filename().string());
   std::error_code ec;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
     const std::size_t tmp = name.find(".tmp-");
     if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos) continue;
-    const std::string target = name.substr(1, tmp - 1);
-    for (std::size_t k = range.begin; k < range.end; ++k)
-      if (target == render::frameFileName(k)) {
-        fs::remove(entry.path(), ec);
-        break;
-      }
+    if (targets.count(name.substr(1, tmp - 1)) != 0) fs::remove(entry.path(), ec);
   }
 }
 
@@ -141,6 +167,7 @@ FrameRun renderFrames(const SequenceArgs& args, const scene::Scene& scene, const
                       const render::SequencePlan& plan, gpu::OffscreenRenderer& renderer,
                       const std::vector<std::size_t>& todo, render::FrameWriter& writer, Progress& progress) {
   const fs::path dir(args.output);
+  const bool surface = writer.surfaceOptions().outputs.surface();
   const double aspect = double(scene.render.width) / double(scene.render.height);
   FrameRun run;
   for (std::size_t i = 0; i < todo.size(); ++i) {
@@ -149,8 +176,10 @@ FrameRun renderFrames(const SequenceArgs& args, const scene::Scene& scene, const
     const render::SequenceFrame& frame = plan.frames[todo[i]];
     const render::CameraView view = render::cameraView(frame.pose, plan.fovY, aspect, setup.swept);
     gpu::FrameTimings timing;
-    writer.write(renderer.render(render::frameParams(scene, view, frame.time), &timing),
-                 (dir / render::frameFileName(todo[i])).string());
+    render::FrameJob job{renderer.render(render::frameParams(scene, view, frame.time), &timing),
+                         (dir / render::frameFileName(todo[i])).string(), std::nullopt, frame.pose.orientation};
+    if (surface) job.surface = renderer.surface();
+    writer.write(std::move(job));
     if (args.timings) {
       run.timings.push_back(timing);
       run.wallMs.push_back(base::millisecondsSince(start));
@@ -181,12 +210,42 @@ FrameRun renderFramesOrSayHowFar(const SequenceArgs& args, const scene::Scene& s
   }
 }
 
+/// The largest far plane of the plan's frames: no depth any frame holds reaches it.
+double farthestDepth(const scene::Scene& scene, const render::SceneSetup& setup, const render::SequencePlan& plan) {
+  const double aspect = double(scene.render.width) / double(scene.render.height);
+  double farthest = 0.0;
+  for (const render::SequenceFrame& frame : plan.frames)
+    farthest = std::max(farthest, render::cameraView(frame.pose, plan.fovY, aspect, setup.swept).depth.far);
+  return farthest;
+}
+
+/// The pose files of the whole sequence (naming each frame's depth and mask files when they are
+/// written) and, with masks, objects.json: the same bytes from every slice.
+void writeSequencePoses(const std::string& dir, const render::PoseFormats& formats, const scene::Scene& scene,
+                        const render::SequencePlan& plan, const render::SurfaceOptions& surface) {
+  std::vector<camera::PosedImage> images;
+  for (std::size_t k = 0; k < plan.frames.size(); ++k) {
+    const std::string name = render::frameFileName(k);
+    images.push_back({name, plan.frames[k].pose, render::depthFileFor(name, surface), render::maskFileFor(name, surface)});
+  }
+  const std::optional<double> depthUnit =
+      surface.depthPngScale ? std::optional<double>(1.0 / *surface.depthPngScale) : std::nullopt;
+  const camera::Intrinsics intrinsics = camera::pinholeIntrinsics(scene.render.width, scene.render.height, plan.fovY);
+  render::writePoseFiles(dir, formats, intrinsics, images, depthUnit);
+  if (surface.outputs.mask) {
+    const std::string text = render::objectsJson(scene);
+    base::writeOutput((fs::path(dir) / "objects.json").string(),
+                      std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+  }
+}
+
 using Planner = std::function<render::SequencePlan(const scene::Scene&, const render::SceneExtent&)>;
 
 /// `count` frames, planned by `planner` once the scene's extent is known. Everything that can
 /// be checked without the device (options, the output directory) is checked first.
 void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_t count, const Planner& planner) {
   const render::PoseFormats formats = render::parsePoseFormats(args.poses);
+  const render::SurfaceOptions surface = surfaceOptions(args.surface);
   const render::FrameRange range =
       args.framesRange ? render::parseFrameRange(*args.framesRange, count) : render::FrameRange{0, count};
   checkOutputDirectory(args.output);
@@ -195,33 +254,32 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
       render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages, render::MeshUse::ManyFrames);
   const render::SequencePlan plan = planner(scene, setup.extent);
   const std::uint32_t width = scene.render.width, height = scene.render.height;
+  render::checkSurfaceLimits(surface, farthestDepth(scene, setup, plan), scene.meshes.size());
   // The targets before the folder: a size the device cannot hold leaves nothing behind.
   auto start = std::chrono::steady_clock::now();
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,
                                   gpu::Posing::Gpu);
-  renderer.preparePipelines(render::frameLightCount(scene));
   renderer.setEdgeFilter(scene.render.edgeFilter);
+  renderer.setSurfacePass(surface.outputs.surface(), surface.rayDepth);
+  renderer.preparePipelines(render::frameLightCount(scene));
   stages.emplace_back("target, pipelines, shader compile", base::millisecondsSince(start));
   base::throwIfInterrupted("; nothing was written");
   makeOutputDirectory(args.output);
   const fs::path dir(args.output);
 
   std::vector<std::size_t> todo;
-  if (args.resume) removeStaleTemporaries(dir, range);
+  if (args.resume) removeStaleTemporaries(dir, range, surface);
   for (std::size_t k = range.begin; k < range.end; ++k)
-    if (!args.resume || !isWholeFrame(dir / render::frameFileName(k), width, height)) todo.push_back(k);
-  // Every frame's path before the first is drawn (a folder, a block device or an input where a
+    if (!args.resume || !isWholeFrame(framePaths(dir, k, surface), width, height)) todo.push_back(k);
+  // Every frame's paths before the first is drawn (a folder, a block device or an input where a
   // frame should go fails now, not after hours of frames; base/output_file.hpp).
-  for (const std::size_t k : todo) base::resolveOutput((dir / render::frameFileName(k)).string());
+  for (const std::size_t k : todo)
+    for (const std::string& path : framePaths(dir, k, surface)) base::resolveOutput(path);
 
-  std::vector<camera::PosedImage> images;
-  for (std::size_t k = 0; k < plan.frames.size(); ++k)
-    images.push_back({render::frameFileName(k), plan.frames[k].pose});
-  render::writePoseFiles(args.output, formats, camera::pinholeIntrinsics(width, height, plan.fovY), images);
-
+  writeSequencePoses(args.output, formats, scene, plan, surface);
   image::PngOptions png;
   png.alpha = scene.background.a < 1.0f;
-  render::FrameWriter writer(png);
+  render::FrameWriter writer(png, surface);
   Progress progress(Progress::styleFor(args.quiet), todo.size(), (range.end - range.begin) - todo.size(), args.output);
   const FrameRun run = renderFramesOrSayHowFar(args, scene, setup, plan, renderer, todo, writer, progress);
   progress.finish();

@@ -31,6 +31,7 @@ struct SequenceArgs {
   std::string scene;   ///< empty: the built-in default scene
   std::string output;  ///< the directory (created when missing)
   render::RenderOverrides overrides;
+  SurfaceArgs surface;
   std::string device;
   std::string poses = "colmap,nerf";
   std::optional<std::string> framesRange;

@@ -15,7 +15,9 @@ add_library(orbit_gpu STATIC
   memory_file.cpp
   image.cpp
   texture.cpp
+  render_pass.cpp
   offscreen_target.cpp
+  surface_target.cpp
   mesh_pipeline.cpp
   scene_geometry.cpp
   edge_filter_pass.cpp

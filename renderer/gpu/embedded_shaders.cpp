@@ -5,6 +5,7 @@
 #include "shaders/mesh_vert.h"
 #include "shaders/rotate_baseline_comp.h"
 #include "shaders/rotate_comp.h"
+#include "shaders/surface_frag.h"
 
 namespace orbit::gpu::shaders {
 
@@ -13,5 +14,6 @@ std::span<const std::uint32_t> rotateBaseline() { return orbit_rotate_baseline_c
 std::span<const std::uint32_t> edgeFilter() { return orbit_edge_filter_comp; }
 std::span<const std::uint32_t> meshVertex() { return orbit_mesh_vert; }
 std::span<const std::uint32_t> meshFragment() { return orbit_mesh_frag; }
+std::span<const std::uint32_t> surfaceFragment() { return orbit_surface_frag; }
 
 }  // namespace orbit::gpu::shaders

@@ -11,5 +11,6 @@ std::span<const std::uint32_t> rotateBaseline();
 std::span<const std::uint32_t> edgeFilter();
 std::span<const std::uint32_t> meshVertex();
 std::span<const std::uint32_t> meshFragment();
+std::span<const std::uint32_t> surfaceFragment();
 
 }  // namespace orbit::gpu::shaders

@@ -58,7 +58,8 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
                            VkSampleCountFlagBits samples, const MeshVariant& variant) {
   VkDevice device = context.device();
   const UniqueShaderModule vert = makeShaderModule(context, shaders::meshVertex());
-  const UniqueShaderModule frag = makeShaderModule(context, shaders::meshFragment());
+  const UniqueShaderModule frag =
+      makeShaderModule(context, variant.surface ? shaders::surfaceFragment() : shaders::meshFragment());
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -67,10 +68,11 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = frag.get();
-  // constant_id 0: LIGHTS, 1: TEXTURED (a VkBool32), in both stages.
-  const std::uint32_t constants[2] = {variant.lights, variant.textured ? VK_TRUE : VK_FALSE};
-  const VkSpecializationMapEntry entries[2] = {{0, 0, 4}, {1, 4, 4}};
-  const VkSpecializationInfo specialization{2, entries, sizeof constants, constants};
+  // constant_id 0: LIGHTS, 1: TEXTURED, 2: RAY_DISTANCE (VkBool32s), in both stages.
+  const std::uint32_t constants[3] = {variant.lights, variant.textured ? VK_TRUE : VK_FALSE,
+                                      variant.rayDistance ? VK_TRUE : VK_FALSE};
+  const VkSpecializationMapEntry entries[3] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}};
+  const VkSpecializationInfo specialization{3, entries, sizeof constants, constants};
   stages[0].pSpecializationInfo = &specialization;
   stages[1].pSpecializationInfo = &specialization;
 
@@ -95,12 +97,13 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
   depth.depthTestEnable = VK_TRUE;
   depth.depthWriteEnable = VK_TRUE;
   depth.depthCompareOp = VK_COMPARE_OP_LESS;
-  VkPipelineColorBlendAttachmentState blendAttachment{};
-  blendAttachment.colorWriteMask =
-      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  VkPipelineColorBlendAttachmentState blendAttachments[2]{};
+  for (auto& attachment : blendAttachments)
+    attachment.colorWriteMask =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = 1;
-  blend.pAttachments = &blendAttachment;
+  blend.attachmentCount = variant.surface ? 2 : 1;  // surface: normal and depth, object id
+  blend.pAttachments = blendAttachments;
   const VkDynamicState dynamicStates[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dynamic.dynamicStateCount = 2;

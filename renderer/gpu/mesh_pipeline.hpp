@@ -28,8 +28,9 @@ struct FrameUniforms {
   glm::vec4 toLight[kMaxLights];  ///< unit, toward the light (the shader does not normalize)
   glm::vec4 lightColor[kMaxLights];
   glm::uvec4 counts;
+  glm::vec4 viewAxis;  ///< unit, where the camera looks (the surface pass's axis depth)
 };
-static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 + 64 + 64 + 16);
+static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 + 64 + 64 + 16 + 16);
 
 /// Push constants `Material` of shaders/mesh_interface.glsl.
 struct MaterialPush {
@@ -37,11 +38,21 @@ struct MaterialPush {
 };
 static_assert(sizeof(MaterialPush) == 16);
 
+/// Push constants `Surface` of shaders/surface.frag, in the same range: x = 1 + the object's index.
+struct SurfacePush {
+  glm::uvec4 object;
+};
+static_assert(sizeof(SurfacePush) == sizeof(MaterialPush));
+
 /// What a mesh pipeline is specialized for (shaders/mesh.frag and mesh.vert).
 struct MeshVariant {
   VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
   std::uint32_t lights = 1;  ///< 0 to kMaxLights: the light loop's fixed count
   bool textured = false;     ///< multiply by the texture of binding 1, and pass coordinates on
+  /// The surface pass (shaders/surface.frag, gpu/surface_target.hpp) instead of the picture: two
+  /// colour attachments, one sample; lights and texture unused.
+  bool surface = false;
+  bool rayDistance = false;  ///< surface pass: depth along the ray, not the optical axis
   auto operator<=>(const MeshVariant&) const = default;
 };
 

@@ -141,6 +141,7 @@ void OffscreenRenderer::writeFrameUniforms(const FrameParams& frame) {
     u.lightColor[i] = glm::vec4(frame.lights[i].color, 0.0f);
   }
   u.counts = glm::uvec4(static_cast<std::uint32_t>(frame.lights.size()), 0u, 0u, 0u);
+  u.viewAxis = glm::vec4(glm::normalize(glm::vec3(frame.viewAxis)), 0.0f);
   std::memcpy(frameUniforms_.mapped(), &u, sizeof u);
 }
 
@@ -150,6 +151,7 @@ image::Image OffscreenRenderer::render(const FrameParams& frame, FrameTimings* t
   runner_.run([&](VkCommandBuffer cmd) {
     target_.recordReadback(cmd);
     if (edgeFilter_) edgeFilter_->record(cmd);
+    if (surface_) surface_->recordReadback(cmd);
   });
   image::Image picture = target_.readback();
   if (frame.clear.a < 1.0f) image::unpremultiplyAlpha(picture);
@@ -168,10 +170,11 @@ void OffscreenRenderer::draw(const FrameParams& frame, FrameTimings* timings) {
     // A frame of many parts takes seconds: SIGINT and SIGTERM stop it between parts
     // (base/interrupt.hpp), before anything of it is read back or written.
     if (p > 0) base::throwIfInterrupted("; the frame in progress was not finished");
-    const VkRenderPass pass = parts_.size() == 1 ? target_.renderPass()
-                              : p == 0           ? target_.firstPartPass()
-                                                 : target_.nextPartPass();
-    runner_.run([&](VkCommandBuffer cmd) { recordPart(cmd, pass, parts_[p], frame); });
+    const PassPart part = parts_.size() == 1 ? PassPart::Whole : p == 0 ? PassPart::First : PassPart::Next;
+    runner_.run([&](VkCommandBuffer cmd) {
+      recordPart(cmd, part, parts_[p], frame);
+      if (surface_) recordSurfacePart(cmd, part, parts_[p]);
+    });
   }
   if (timings) timings->drawMs = base::millisecondsSince(start);
 }
@@ -182,22 +185,39 @@ void OffscreenRenderer::setEdgeFilter(bool on) {
                    : nullptr;
 }
 
+void OffscreenRenderer::setSurfacePass(bool on, bool rayDistance) {
+  surface_ = on ? std::make_unique<SurfaceTarget>(*context_, target_.extent().width, target_.extent().height) : nullptr;
+  rayDistance_ = rayDistance;
+}
+
+image::SurfaceMaps OffscreenRenderer::surface() const { return surface_ ? surface_->readback() : image::SurfaceMaps{}; }
+
 void OffscreenRenderer::preparePipelines(std::uint32_t lights) {
   for (const Draw& draw : geometry_->draws()) {
-    pipeline({VK_CULL_MODE_BACK_BIT, lights, draw.texture >= 0});
-    if (!draw.cullBackFaces) pipeline({VK_CULL_MODE_FRONT_BIT, lights, draw.texture >= 0});
+    for (const VkCullModeFlags cull : {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT}) {
+      if (cull == VK_CULL_MODE_FRONT_BIT && draw.cullBackFaces) continue;
+      pipeline({cull, lights, draw.texture >= 0});
+      if (surface_) pipeline(surfaceVariant(cull));
+    }
   }
+}
+
+MeshVariant OffscreenRenderer::surfaceVariant(VkCullModeFlags cull) const {
+  return {cull, 0, false, true, rayDistance_};
 }
 
 VkPipeline OffscreenRenderer::pipeline(const MeshVariant& variant) {
   auto it = pipelines_.find(variant);
-  if (it == pipelines_.end())
-    it = pipelines_.try_emplace(variant, *context_, layout_, target_.renderPass(), target_.samples(), variant).first;
+  if (it == pipelines_.end()) {
+    const VkRenderPass pass = variant.surface ? surface_->renderPass(PassPart::Whole) : target_.renderPass();
+    const VkSampleCountFlagBits samples = variant.surface ? VK_SAMPLE_COUNT_1_BIT : target_.samples();
+    it = pipelines_.try_emplace(variant, *context_, layout_, pass, samples, variant).first;
+  }
   return it->second.get();
 }
 
 void OffscreenRenderer::recordDraw(VkCommandBuffer cmd, const DrawPiece& piece,
-                                   std::optional<std::uint32_t>& boundObject) {
+                                   std::optional<std::uint32_t>& boundObject, bool surface) {
   const Draw& draw = geometry_->draws()[piece.draw];
   if (draw.object != boundObject) {  // its own posed vertices, its mesh's coordinates
     const ObjectRange& object = geometry_->objects()[draw.object];
@@ -208,25 +228,27 @@ void OffscreenRenderer::recordDraw(VkCommandBuffer cmd, const DrawPiece& piece,
     boundObject = draw.object;
   }
   // Every pipeline shares layout_: bound descriptor sets and push constants stay valid.
-  const VkDescriptorSet set = sets_[static_cast<std::size_t>(draw.texture + 1)];
+  // The surface pass reads no texture: the white one's set serves it.
+  const VkDescriptorSet set = sets_[surface ? 0 : static_cast<std::size_t>(draw.texture + 1)];
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 0, nullptr);
-  MaterialPush push{};
-  push.color = draw.linearColor;
-  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+  if (surface) {
+    const SurfacePush push{glm::uvec4(draw.object + 1, 0u, 0u, 0u)};
+    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+  } else {
+    const MaterialPush push{draw.linearColor};
+    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+  }
   vkCmdDrawIndexed(cmd, piece.indexCount, 1, piece.firstIndex, 0, 0);
 }
 
-void OffscreenRenderer::recordPart(VkCommandBuffer cmd, VkRenderPass pass, const std::vector<DrawPiece>& pieces,
-                                   const FrameParams& frame) {
-  VkClearValue clears[2]{};
-  clears[0].color = {{frame.clear.r, frame.clear.g, frame.clear.b, frame.clear.a}};
-  clears[1].depthStencil = {1.0f, 0};
+void OffscreenRenderer::beginPass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer framebuffer,
+                                  std::span<const VkClearValue> clears) const {
   VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   begin.renderPass = pass;
-  begin.framebuffer = target_.framebuffer();
+  begin.framebuffer = framebuffer;
   begin.renderArea = {{0, 0}, target_.extent()};
-  begin.clearValueCount = 2;
-  begin.pClearValues = clears;
+  begin.clearValueCount = static_cast<std::uint32_t>(clears.size());
+  begin.pClearValues = clears.data();
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
   const VkExtent2D extent = target_.extent();
   const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
@@ -234,6 +256,17 @@ void OffscreenRenderer::recordPart(VkCommandBuffer cmd, VkRenderPass pass, const
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindIndexBuffer(cmd, geometry_->indices().get(), 0, VK_INDEX_TYPE_UINT32);
+}
+
+void OffscreenRenderer::recordPart(VkCommandBuffer cmd, PassPart part, const std::vector<DrawPiece>& pieces,
+                                   const FrameParams& frame) {
+  VkClearValue clears[2]{};
+  clears[0].color = {{frame.clear.r, frame.clear.g, frame.clear.b, frame.clear.a}};
+  clears[1].depthStencil = {1.0f, 0};
+  const VkRenderPass pass = part == PassPart::Whole   ? target_.renderPass()
+                            : part == PassPart::First ? target_.firstPartPass()
+                                                      : target_.nextPartPass();
+  beginPass(cmd, pass, target_.framebuffer(), clears);
   // Every draw's front faces first, then the back faces of open meshes against the filled depth:
   // the back faces hidden behind front ones then fail the depth test before they are shaded
   // (12 % of the bunny's draw at one sample, bench/draw_notes.md), where one two-sided pass
@@ -247,7 +280,24 @@ void OffscreenRenderer::recordPart(VkCommandBuffer cmd, VkRenderPass pass, const
       if (cull == VK_CULL_MODE_FRONT_BIT && draw.cullBackFaces) continue;  // closed: no back face shows
       const VkPipeline p = pipeline({cull, lights, draw.texture >= 0});
       if (p != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = p);
-      recordDraw(cmd, piece, boundObject);
+      recordDraw(cmd, piece, boundObject, false);
+    }
+  }
+  vkCmdEndRenderPass(cmd);
+}
+
+void OffscreenRenderer::recordSurfacePart(VkCommandBuffer cmd, PassPart part, const std::vector<DrawPiece>& pieces) {
+  VkClearValue clears[3]{};  // normal and depth 0, id 0 (nothing seen), depth buffer 1
+  clears[2].depthStencil = {1.0f, 0};
+  beginPass(cmd, surface_->renderPass(part), surface_->framebuffer(), clears);
+  // The same order as the picture's (front faces, then open meshes' back faces): the same
+  // surface wins each pixel.
+  std::optional<std::uint32_t> boundObject;
+  for (const VkCullModeFlags cull : {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT}) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(surfaceVariant(cull)));
+    for (const DrawPiece& piece : pieces) {
+      if (cull == VK_CULL_MODE_FRONT_BIT && geometry_->draws()[piece.draw].cullBackFaces) continue;
+      recordDraw(cmd, piece, boundObject, true);
     }
   }
   vkCmdEndRenderPass(cmd);

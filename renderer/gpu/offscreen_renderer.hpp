@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -22,8 +23,10 @@
 #include "gpu/offscreen_target.hpp"
 #include "gpu/rotate_pass.hpp"
 #include "gpu/scene_geometry.hpp"
+#include "gpu/surface_target.hpp"
 #include "gpu/texture.hpp"
 #include "image/image.hpp"
+#include "image/surface_maps.hpp"
 #include "math/types.hpp"
 #include "math/vertex_transform.hpp"
 
@@ -43,6 +46,7 @@ struct FrameLight {
 struct FrameParams {
   math::Mat4 viewProjection{1.0};  ///< world -> Vulkan clip space
   math::Vec3 eye{0.0};
+  math::Vec3 viewAxis{0.0, 0.0, -1.0};  ///< unit, where the camera looks (the surface pass's depth)
   std::vector<FrameLight> lights;  ///< at most kMaxLights
   glm::vec3 ambient{0.03f};        ///< linear
   /// Linear rgb and alpha. With alpha < 1 give it premultiplied (rgb·alpha): the picture is
@@ -91,6 +95,12 @@ class OffscreenRenderer {
   /// With `on`, render() runs the post-process edge filter (edge_filter_pass.hpp) on the picture
   /// it reads back (meant for one sample: `--aa edge`); draw() and the viewer are not affected.
   void setEdgeFilter(bool on);
+  /// With `on`, every frame is drawn a second time, at one sample, into a SurfaceTarget: depth
+  /// (along the optical axis, or with `rayDistance` along each pixel's ray), normals and object
+  /// ids, read back by render() beside the picture and returned by surface().
+  void setSurfacePass(bool on, bool rayDistance = false);
+  /// The maps of the last render(); empty when the surface pass is off.
+  image::SurfaceMaps surface() const;
   /// Makes now the pipelines frames with `lights` lights will use (otherwise the first frame
   /// makes them, paying their shader compile inside its draw).
   void preparePipelines(std::uint32_t lights);
@@ -100,10 +110,14 @@ class OffscreenRenderer {
  private:
   void pose(const std::vector<math::RigidTransform>& transforms);
   void writeFrameUniforms(const FrameParams& frame);
-  void recordPart(VkCommandBuffer cmd, VkRenderPass pass, const std::vector<DrawPiece>& pieces,
-                  const FrameParams& frame);
-  void recordDraw(VkCommandBuffer cmd, const DrawPiece& piece, std::optional<std::uint32_t>& boundObject);
+  void recordPart(VkCommandBuffer cmd, PassPart part, const std::vector<DrawPiece>& pieces, const FrameParams& frame);
+  void recordSurfacePart(VkCommandBuffer cmd, PassPart part, const std::vector<DrawPiece>& pieces);
+  void beginPass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer framebuffer,
+                 std::span<const VkClearValue> clears) const;
+  void recordDraw(VkCommandBuffer cmd, const DrawPiece& piece, std::optional<std::uint32_t>& boundObject,
+                  bool surface);
   VkPipeline pipeline(const MeshVariant& variant);
+  MeshVariant surfaceVariant(VkCullModeFlags cull) const;
 
   const Context* context_;
   const SceneGeometry* geometry_;
@@ -121,6 +135,8 @@ class OffscreenRenderer {
   UniqueDescriptorPool pool_;                   // frees sets_ with it
   std::vector<VkDescriptorSet> sets_;           // [0]: white; [1 + i]: geometry texture i
   std::unique_ptr<EdgeFilterPass> edgeFilter_;  // render() only, when set
+  std::unique_ptr<SurfaceTarget> surface_;      // when the surface pass is on
+  bool rayDistance_ = false;
   CommandRunner runner_;
   std::vector<std::vector<DrawPiece>> parts_;  // one submission each
 };

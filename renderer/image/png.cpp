@@ -2,16 +2,15 @@
 
 #include <png.h>
 
-#include <cerrno>
+#include <bit>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <new>
 #include <stdexcept>
 
 #include "base/error.hpp"
 #include "base/output_file.hpp"
+#include "image/file_bytes.hpp"
 
 // libpng reports errors by calling an error function that must not return. It is a C library,
 // so the error function must not throw through its frames either: it longjmps back to a setjmp
@@ -96,19 +95,29 @@ struct ReadStructs {
 
 // ---- setjmp frames: trivially destructible locals only -------------------------------------
 
-bool writeAll(png_structp png, png_infop info, const std::uint8_t* rgba, png_uint_32 width, png_uint_32 height,
-              bool alpha, int zlibLevel) {
+/// What is written: 8-bit RGBA rows (written as RGBA or, with the 4th byte stripped, RGB), or
+/// 16-bit grey rows of native-endian samples (no colour space: ids and scaled depths).
+struct RowFormat {
+  enum Kind { Rgba8, Gray16 } kind = Rgba8;
+  bool alpha = false;  ///< Rgba8: keep the 4th byte
+};
+
+bool writeAll(png_structp png, png_infop info, const std::uint8_t* pixels, png_uint_32 width, png_uint_32 height,
+              RowFormat format, int zlibLevel) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, width, height, 8, alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  const bool gray = format.kind == RowFormat::Gray16;
+  const int colorType = gray ? PNG_COLOR_TYPE_GRAY : format.alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB;
+  png_set_IHDR(png, info, width, height, gray ? 16 : 8, colorType, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  if (!gray) png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, kRowFilter);
   png_set_compression_level(png, zlibLevel);
   png_set_compression_buffer_size(png, 1 << 16);
   png_write_info(png, info);
-  if (!alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);  // on writing: strips the 4th byte
-  const std::size_t stride = std::size_t{width} * 4;
-  for (png_uint_32 y = 0; y < height; ++y) png_write_row(png, rgba + y * stride);
+  if (gray && std::endian::native == std::endian::little) png_set_swap(png);  // PNG is big-endian
+  if (!gray && !format.alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);      // on writing: strips the 4th byte
+  const std::size_t stride = std::size_t{width} * (gray ? 2 : 4);
+  for (png_uint_32 y = 0; y < height; ++y) png_write_row(png, pixels + y * stride);
   png_write_end(png, nullptr);
   return true;
 }
@@ -129,6 +138,19 @@ bool readHeader(png_structp png, png_infop info, png_uint_32* width, png_uint_32
   return true;
 }
 
+/// Reads the header of what must be a 16-bit grey PNG (*ok false otherwise), samples native-endian.
+bool readGray16Header(png_structp png, png_infop info, png_uint_32* width, png_uint_32* height, bool* ok) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_info(png, info);
+  *width = png_get_image_width(png, info);
+  *height = png_get_image_height(png, info);
+  *ok = png_get_color_type(png, info) == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) == 16;
+  if (std::endian::native == std::endian::little) png_set_swap(png);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  return true;
+}
+
 bool readRows(png_structp png, png_infop info, png_bytepp rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_read_image(png, rows);
@@ -143,26 +165,21 @@ bool readRows(png_structp png, png_infop info, png_bytepp rows) {
   throw InputError(name + ": bad PNG data: " + ctx.message);
 }
 
-}  // namespace
-
-std::vector<std::uint8_t> encodePng(const Image& image, const PngOptions& options) {
-  if (image.width == 0 || image.height == 0)
-    throw InputError("cannot encode a PNG of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+void checkEncodable(std::uint32_t width, std::uint32_t height, int zlibLevel) {
+  if (width == 0 || height == 0)
+    throw InputError("cannot encode a PNG of " + std::to_string(width) + "x" + std::to_string(height) +
                      " pixels: PNG needs at least 1x1");
-  if (image.width > PNG_UINT_31_MAX || image.height > PNG_UINT_31_MAX)
-    throw InputError("cannot encode a PNG of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+  if (width > PNG_UINT_31_MAX || height > PNG_UINT_31_MAX)
+    throw InputError("cannot encode a PNG of " + std::to_string(width) + "x" + std::to_string(height) +
                      " pixels: too large for PNG");
-  if (options.zlibLevel < 0 || options.zlibLevel > 9)
-    throw InputError("PNG zlib level " + std::to_string(options.zlibLevel) + " is outside 0..9");
-  const std::size_t expected = std::size_t{image.width} * image.height * 4;
-  if (image.rgba.size() != expected)
-    throw std::invalid_argument("encodePng: image of " + std::to_string(image.width) + "x" +
-                                std::to_string(image.height) + " pixels holds " + std::to_string(image.rgba.size()) +
-                                " bytes, not " + std::to_string(expected));
+  if (zlibLevel < 0 || zlibLevel > 9) throw InputError("PNG zlib level " + std::to_string(zlibLevel) + " is outside 0..9");
+}
 
+std::vector<std::uint8_t> encodeRows(const std::uint8_t* pixels, std::uint32_t width, std::uint32_t height,
+                                     RowFormat format, int zlibLevel, std::size_t rawBytes) {
   std::vector<std::uint8_t> out;
   // Uncompressed size plus a little: one reservation for typical outputs, none at level 0.
-  out.reserve(expected / 2 + 1024);
+  out.reserve(rawBytes / 2 + 1024);
   Context ctx;
   ctx.out = &out;
   WriteStructs s;
@@ -171,11 +188,31 @@ std::vector<std::uint8_t> encodePng(const Image& image, const PngOptions& option
   s.info = png_create_info_struct(s.png);
   if (s.info == nullptr) throw std::bad_alloc();
   png_set_write_fn(s.png, &ctx, writeToVector, flushNothing);
-  if (!writeAll(s.png, s.info, image.rgba.data(), image.width, image.height, options.alpha, options.zlibLevel)) {
+  if (!writeAll(s.png, s.info, pixels, width, height, format, zlibLevel)) {
     if (ctx.outOfMemory) throw std::bad_alloc();
     throw std::runtime_error(std::string("cannot encode PNG: ") + ctx.message);
   }
   return out;
+}
+
+void checkDecodable(const std::string& name, png_uint_32 width, png_uint_32 height) {
+  if (std::uint64_t{width} * height > kMaxDecodedPixels)
+    throw InputError(name + ": image of " + std::to_string(width) + "x" + std::to_string(height) +
+                     " pixels is too large (at most " + std::to_string(kMaxDecodedPixels) + " pixels)");
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodePng(const Image& image, const PngOptions& options) {
+  checkEncodable(image.width, image.height, options.zlibLevel);
+  const std::size_t expected = std::size_t{image.width} * image.height * 4;
+  if (image.rgba.size() != expected)
+    throw std::invalid_argument("encodePng: image of " + std::to_string(image.width) + "x" +
+                                std::to_string(image.height) + " pixels holds " + std::to_string(image.rgba.size()) +
+                                " bytes, not " + std::to_string(expected));
+
+  return encodeRows(image.rgba.data(), image.width, image.height, {RowFormat::Rgba8, options.alpha},
+                    options.zlibLevel, expected);
 }
 
 Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
@@ -199,9 +236,7 @@ Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
   png_uint_32 width = 0;
   png_uint_32 height = 0;
   if (!readHeader(s.png, s.info, &width, &height)) throwDecodeError(name, ctx);
-  if (std::uint64_t{width} * height > kMaxDecodedPixels)
-    throw InputError(name + ": image of " + std::to_string(width) + "x" + std::to_string(height) +
-                     " pixels is too large (at most " + std::to_string(kMaxDecodedPixels) + " pixels)");
+  checkDecodable(name, width, height);
   if (png_get_rowbytes(s.png, s.info) != std::size_t{width} * 4)
     throw InputError(name + ": bad PNG data: unsupported pixel format");
 
@@ -212,24 +247,42 @@ Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
   return image;
 }
 
-Image readPng(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) throw InputError(path + ": no such file");
-  if (fs::is_directory(status)) throw InputError(path + " is a directory, not a PNG file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(0, std::ios::beg);
-  if (size < 0 || !in) throw InputError(path + ": cannot read: " + std::strerror(errno));
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (in.gcount() != static_cast<std::streamsize>(bytes.size()))
-    throw InputError(path + ": cannot read: " + std::strerror(errno));
-  return decodePng(bytes, path);
+Image readPng(const std::string& path) { return decodePng(readFileBytes(path, "a PNG file"), path); }
+
+std::vector<std::uint8_t> encodeGray16Png(std::uint32_t width, std::uint32_t height,
+                                          std::span<const std::uint16_t> values, int zlibLevel) {
+  checkEncodable(width, height, zlibLevel);
+  if (values.size() != std::size_t{width} * height)
+    throw std::invalid_argument("encodeGray16Png: " + std::to_string(values.size()) + " values for " +
+                                std::to_string(width) + "x" + std::to_string(height) + " pixels");
+  return encodeRows(reinterpret_cast<const std::uint8_t*>(values.data()), width, height, {RowFormat::Gray16},
+                    zlibLevel, values.size_bytes());
 }
+
+Gray16Image decodeGray16Png(std::span<const std::uint8_t> bytes, const std::string& name) {
+  Context ctx;
+  ctx.data = bytes.data();
+  ctx.size = bytes.size();
+  ReadStructs s;
+  s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &ctx, onError, onWarning);
+  if (s.png == nullptr) throw std::bad_alloc();
+  s.info = png_create_info_struct(s.png);
+  if (s.info == nullptr) throw std::bad_alloc();
+  png_set_read_fn(s.png, &ctx, readFromMemory);
+  png_uint_32 width = 0, height = 0;
+  bool gray16 = false;
+  if (!readGray16Header(s.png, s.info, &width, &height, &gray16)) throwDecodeError(name, ctx);
+  if (!gray16) throw InputError(name + ": not a 16-bit grey PNG");
+  checkDecodable(name, width, height);
+  Gray16Image image{width, height, std::vector<std::uint16_t>(std::size_t{width} * height)};
+  std::vector<png_bytep> rows(height);
+  for (png_uint_32 y = 0; y < height; ++y)
+    rows[y] = reinterpret_cast<png_bytep>(image.values.data() + std::size_t{y} * width);
+  if (!readRows(s.png, s.info, rows.data())) throwDecodeError(name, ctx);
+  return image;
+}
+
+Gray16Image readGray16Png(const std::string& path) { return decodeGray16Png(readFileBytes(path, "a PNG file"), path); }
 
 void writePngFile(const std::string& path, const Image& image, const PngOptions& options) {
   base::writeOutput(path, encodePng(image, options));

@@ -44,6 +44,22 @@ Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name = "
 /// missing, a directory, unreadable or not a valid PNG file.
 Image readPng(const std::string& path);
 
+/// A 16-bit grey image (object ids, scaled depths): samples are plain numbers, no colour space.
+struct Gray16Image {
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  std::vector<std::uint16_t> values;  ///< width * height, rows top first
+};
+
+/// Encodes 16-bit grey samples (colour type 0, bit depth 16, no sRGB chunk). Throws as
+/// encodePng does; std::invalid_argument when `values` does not hold width * height samples.
+std::vector<std::uint8_t> encodeGray16Png(std::uint32_t width, std::uint32_t height,
+                                          std::span<const std::uint16_t> values, int zlibLevel = 1);
+/// Decodes a 16-bit grey PNG with its samples as they are; any other PNG is an InputError
+/// ("<name>: not a 16-bit grey PNG"), as is bad data.
+Gray16Image decodeGray16Png(std::span<const std::uint8_t> bytes, const std::string& name = "PNG data");
+Gray16Image readGray16Png(const std::string& path);
+
 /// Encodes `image` and writes it to `path` with base::writeOutput (base/output_file.hpp): "-" is
 /// standard output; otherwise an existing file is replaced only once the new one is complete.
 void writePngFile(const std::string& path, const Image& image, const PngOptions& options = {});

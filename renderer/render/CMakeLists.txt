@@ -10,13 +10,14 @@ add_library(orbit_render STATIC
   scene_setup.cpp
   sequence_plan.cpp
   pose_files.cpp
+  surface_outputs.cpp
   frame_writer.cpp
   heap_tuning.cpp)
 add_library(orbit::render ALIAS orbit_render)
 target_include_directories(orbit_render PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_render
   PUBLIC orbit::base orbit::math orbit::camera orbit::scene orbit::image orbit::gpu
-  PRIVATE orbit_warnings)
+  PRIVATE nlohmann_json::nlohmann_json orbit_warnings)
 orbit_layer(orbit_render ALLOWED "every library below it, but no window system, ImGui or CLI11"
             FORBID_INCLUDES "${ORBIT_NO_WINDOW_OR_CLI_INCLUDES}"
             FORBID_LINKS ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

@@ -105,6 +105,7 @@ gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, 
   gpu::FrameParams frame;
   frame.viewProjection = view.viewProjection;
   frame.eye = view.pose.position;
+  frame.viewAxis = view.pose.forward();
   if (scene.lights.empty()) {
     frame.lights.push_back({glm::vec3(glm::normalize(view.pose.orientation * kHeadlightInView)), glm::vec3(1.0f)});
   } else {

@@ -12,11 +12,14 @@ FrameWriter::~FrameWriter() {
   if (pending_.valid()) pending_.wait();
 }
 
-void FrameWriter::write(image::Image picture, std::string path) {
+void FrameWriter::write(FrameJob job) {
   finish();
-  pending_ = std::async(std::launch::async, [picture = std::move(picture), path = std::move(path), this] {
+  pending_ = std::async(std::launch::async, [job = std::move(job), this] {
     const auto start = base::Clock::now();
-    base::writeOutput(path, image::encodePng(picture, options_));
+    if (job.surface)
+      for (const EncodedFile& file : encodeSurfaceFiles(job.path, *job.surface, job.camera, surface_))
+        base::writeOutput(file.path, file.bytes);
+    base::writeOutput(job.path, image::encodePng(job.picture, options_));
     ++written_;
     frameMs_.push_back(base::millisecondsSince(start));
   });

@@ -39,7 +39,7 @@ PoseFormats parsePoseFormats(const std::string& text) {
 }
 
 void writePoseFiles(const std::string& directory, const PoseFormats& formats, const camera::Intrinsics& intrinsics,
-                    std::span<const camera::PosedImage> images) {
+                    std::span<const camera::PosedImage> images, std::optional<double> depthUnitScale) {
   const std::filesystem::path dir(directory);
   if (formats.colmap) {
     const std::filesystem::path colmap = dir / "colmap";
@@ -52,7 +52,7 @@ void writePoseFiles(const std::string& directory, const PoseFormats& formats, co
     writeText(colmap / "images.txt", camera::colmapImagesText(images));
     writeText(colmap / "points3D.txt", camera::colmapPointsText());
   }
-  if (formats.nerf) writeText(dir / "transforms.json", camera::nerfTransformsJson(intrinsics, images));
+  if (formats.nerf) writeText(dir / "transforms.json", camera::nerfTransformsJson(intrinsics, images, depthUnitScale));
 }
 
 }  // namespace orbit::render

@@ -5,6 +5,7 @@
 // renders: every slice writes the same bytes, so slices rendered on many machines merge by
 // copying their directories together, and the files are whole from the first frame on.
 
+#include <optional>
 #include <span>
 #include <string>
 
@@ -23,6 +24,6 @@ PoseFormats parsePoseFormats(const std::string& text);
 /// Writes the chosen files under `directory` (which must exist; colmap/ is created), each
 /// atomically. Throws std::runtime_error naming the file on failure.
 void writePoseFiles(const std::string& directory, const PoseFormats& formats, const camera::Intrinsics& intrinsics,
-                    std::span<const camera::PosedImage> images);
+                    std::span<const camera::PosedImage> images, std::optional<double> depthUnitScale = std::nullopt);
 
 }  // namespace orbit::render

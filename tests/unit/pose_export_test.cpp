@@ -51,9 +51,9 @@ Pose randomPose(orbit::testing::RandomRotations& rnd) {
 std::vector<PosedImage> someImages() {
   orbit::testing::RandomRotations rnd(53u);
   std::vector<PosedImage> images;
-  for (int i = 0; i < 5; ++i) images.push_back({"frame_000" + std::to_string(i) + ".png", randomPose(rnd)});
+  for (int i = 0; i < 5; ++i) images.push_back({"frame_000" + std::to_string(i) + ".png", randomPose(rnd), "", ""});
   // A plain orbit camera too, whose numbers are short.
-  images.push_back({"front.png", orbitPose({0.0, 0.0, 0.0}, 5.0, orbitOrientation(0.0, 0.0))});
+  images.push_back({"front.png", orbitPose({0.0, 0.0, 0.0}, 5.0, orbitOrientation(0.0, 0.0)), "", ""});
   return images;
 }
 

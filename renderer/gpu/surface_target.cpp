@@ -1,0 +1,83 @@
+#include "gpu/surface_target.hpp"
+
+#include <cstring>
+
+#include "gpu/vulkan_error.hpp"
+
+namespace orbit::gpu {
+namespace {
+
+constexpr VkFormat kColorFormats[2] = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_UINT};
+constexpr VkDeviceSize kSurfaceTexel = 16, kIdTexel = 4;
+
+ImageDesc colorDesc(std::uint32_t width, std::uint32_t height, VkFormat format) {
+  return {width, height, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+          VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT};
+}
+
+}  // namespace
+
+SurfaceTarget::SurfaceTarget(const Context& context, std::uint32_t width, std::uint32_t height)
+    : extent_{width, height},
+      depthFormat_(depthAttachmentFormat(context)),
+      surface_(context, colorDesc(width, height, kColorFormats[0])),
+      id_(context, colorDesc(width, height, kColorFormats[1])),
+      depth_(context, ImageDesc{width, height, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_DEPTH_BIT}),
+      readback_(context, VkDeviceSize(width) * height * (kSurfaceTexel + kIdTexel), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                MemoryUse::Staging) {
+  for (const PassPart part : {PassPart::Whole, PassPart::First, PassPart::Next})
+    passes_[static_cast<int>(part)] = makeRenderPass(context.device(), {kColorFormats, depthFormat_}, part);
+  const VkImageView views[3] = {surface_.view(), id_.view(), depth_.view()};
+  VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  info.renderPass = passes_[0].get();
+  info.attachmentCount = 3;
+  info.pAttachments = views;
+  info.width = width;
+  info.height = height;
+  info.layers = 1;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  check(vkCreateFramebuffer(context.device(), &info, nullptr, &framebuffer), "vkCreateFramebuffer");
+  framebuffer_ = UniqueFramebuffer(context.device(), framebuffer);
+}
+
+std::uint64_t SurfaceTarget::bytesFor(std::uint32_t width, std::uint32_t height) {
+  return std::uint64_t{width} * height * 2 * (kSurfaceTexel + kIdTexel + 4);  // images, readback, depth (generous)
+}
+
+VkRenderPass SurfaceTarget::renderPass(PassPart part) const { return passes_[static_cast<int>(part)].get(); }
+
+void SurfaceTarget::recordReadback(VkCommandBuffer cmd) const {
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {extent_.width, extent_.height, 1};
+  vkCmdCopyImageToBuffer(cmd, surface_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.get(), 1, &region);
+  region.bufferOffset = VkDeviceSize(extent_.width) * extent_.height * kSurfaceTexel;
+  vkCmdCopyImageToBuffer(cmd, id_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.get(), 1, &region);
+  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0,
+                       nullptr);
+}
+
+image::SurfaceMaps SurfaceTarget::readback() const {
+  image::SurfaceMaps maps;
+  maps.width = extent_.width;
+  maps.height = extent_.height;
+  const std::size_t n = maps.pixels();
+  maps.depth.resize(n);
+  maps.normal.resize(3 * n);
+  maps.id.resize(n);
+  const auto* texels = static_cast<const float*>(readback_.mapped());
+  std::memcpy(maps.id.data(), static_cast<const std::uint8_t*>(readback_.mapped()) + n * kSurfaceTexel, n * kIdTexel);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* t = texels + 4 * i;
+    const bool seen = maps.id[i] != 0;
+    for (int c = 0; c < 3; ++c) maps.normal[3 * i + c] = seen ? t[c] : 0.0f;
+    maps.depth[i] = seen ? t[3] : image::kBackgroundDepth;
+  }
+  return maps;
+}
+
+}  // namespace orbit::gpu

@@ -1,0 +1,192 @@
+#include "render/surface_outputs.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include "base/error.hpp"
+#include "image/exr.hpp"
+#include "image/image.hpp"
+#include "image/png.hpp"
+
+namespace orbit::render {
+namespace {
+
+constexpr double kPngMax = 65535.0;
+
+/// "frame_0000.png" and ".depth.exr" into "frame_0000.depth.exr" (beside it, in its folder).
+std::string sibling(const std::string& colorPath, const std::string& suffix) {
+  const std::filesystem::path p(colorPath);
+  return (p.parent_path() / (p.stem().string() + suffix)).string();
+}
+
+std::string formatNumber(double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+/// The 16-bit depth PNG: round(depth·scale), 0 where nothing is seen.
+std::vector<std::uint8_t> depthPng(const image::SurfaceMaps& maps, double scale, const std::string& path) {
+  std::vector<std::uint16_t> values(maps.pixels(), 0);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (maps.id[i] == 0) continue;
+    const double v = std::round(double(maps.depth[i]) * scale);
+    if (!(v <= kPngMax))
+      throw InputError(path + ": depth " + formatNumber(maps.depth[i]) + " at pixel (" +
+                       std::to_string(i % maps.width) + ", " + std::to_string(i / maps.width) +
+                       ") times --depth-png-scale " + formatNumber(scale) + " is past 65535");
+    values[i] = static_cast<std::uint16_t>(v);
+  }
+  return image::encodeGray16Png(maps.width, maps.height, values);
+}
+
+/// The normals to write: world space as the pass gives them, or in the camera's axes (C⁻¹·n).
+std::vector<float> normalsToWrite(const image::SurfaceMaps& maps, const math::Quat& camera, bool cameraSpace) {
+  if (!cameraSpace) return maps.normal;
+  const glm::mat3 toCamera(glm::mat3_cast(glm::conjugate(camera)));
+  std::vector<float> out(maps.normal.size());
+  for (std::size_t i = 0; i < maps.pixels(); ++i) {
+    const glm::vec3 n = toCamera * glm::vec3(maps.normal[3 * i], maps.normal[3 * i + 1], maps.normal[3 * i + 2]);
+    for (int c = 0; c < 3; ++c) out[3 * i + c] = n[c];
+  }
+  return out;
+}
+
+std::vector<std::uint8_t> normalPng(const image::SurfaceMaps& maps, const std::vector<float>& normals) {
+  image::Image picture(maps.width, maps.height);
+  for (std::size_t i = 0; i < maps.pixels(); ++i) {
+    std::uint8_t* p = picture.rgba.data() + 4 * i;
+    p[3] = 255;
+    if (maps.id[i] == 0) continue;  // black: no unit normal maps there
+    for (int c = 0; c < 3; ++c)
+      p[c] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(normals[3 * i + c] * 0.5f + 0.5f, 0.0f, 1.0f)));
+  }
+  return image::encodePng(picture);
+}
+
+std::vector<std::uint8_t> maskPng(const image::SurfaceMaps& maps) {
+  std::vector<std::uint16_t> ids(maps.pixels());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<std::uint16_t>(maps.id[i]);  // <= 65535: checked
+  return image::encodeGray16Png(maps.width, maps.height, ids);
+}
+
+}  // namespace
+
+OutputSet parseOutputs(const std::string& text) {
+  OutputSet set;
+  bool color = false;
+  std::stringstream in(text);
+  std::string item;
+  const std::string known = " (known: color, depth, normal, mask)";
+  while (std::getline(in, item, ',')) {
+    bool* flag = item == "color" ? &color : item == "depth" ? &set.depth : item == "normal" ? &set.normal
+                                        : item == "mask"    ? &set.mask
+                                                            : nullptr;
+    if (flag == nullptr) throw InputError("--outputs '" + text + "': unknown output '" + item + "'" + known);
+    if (*flag) throw InputError("--outputs '" + text + "': '" + item + "' is named twice");
+    *flag = true;
+  }
+  if (text.empty() || text.back() == ',') throw InputError("--outputs '" + text + "': an empty name" + known);
+  return set;
+}
+
+SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const std::string& depth, const std::string& normals,
+                                   const std::string& depthPngScale) {
+  SurfaceOptions o;
+  o.outputs = outputs;
+  if (depth != "axis" && depth != "ray") throw InputError("--depth '" + depth + "': expected axis or ray");
+  if (normals != "world" && normals != "camera")
+    throw InputError("--normals '" + normals + "': expected world or camera");
+  o.rayDepth = depth == "ray";
+  o.cameraNormals = normals == "camera";
+  if (!depthPngScale.empty()) {
+    if (!outputs.depth) throw InputError("--depth-png-scale needs the depth output (--outputs color,depth)");
+    std::size_t used = 0;
+    double s = 0.0;
+    try {
+      s = std::stod(depthPngScale, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != depthPngScale.size() || !std::isfinite(s) || !(s > 0.0))
+      throw InputError("--depth-png-scale '" + depthPngScale + "': expected a positive number");
+    o.depthPngScale = s;
+  }
+  return o;
+}
+
+void checkSurfaceLimits(const SurfaceOptions& options, double farthest, std::size_t meshCount) {
+  if (options.outputs.mask && meshCount > 65535)
+    throw InputError("--outputs mask: the scene has " + std::to_string(meshCount) +
+                     " meshes, more than a 16-bit mask can tell apart (65535)");
+  if (!options.depthPngScale) return;
+  const double scale = *options.depthPngScale;
+  if (std::round(farthest * scale) > kPngMax)
+    throw InputError("--depth-png-scale " + formatNumber(scale) + ": depths here reach " + formatNumber(farthest) +
+                     " scene units (the far plane), and " + formatNumber(farthest * scale) +
+                     " is past the 16-bit PNG's 65535; at most " + formatNumber(std::floor(kPngMax / farthest * 1e3) / 1e3) +
+                     " fits");
+}
+
+std::vector<std::string> framePaths(const std::string& colorPath, const SurfaceOptions& options) {
+  std::vector<std::string> paths{colorPath};
+  if (options.outputs.depth) paths.push_back(sibling(colorPath, ".depth.exr"));
+  if (options.outputs.depth && options.depthPngScale) paths.push_back(sibling(colorPath, ".depth.png"));
+  if (options.outputs.normal) {
+    paths.push_back(sibling(colorPath, ".normal.exr"));
+    paths.push_back(sibling(colorPath, ".normal.png"));
+  }
+  if (options.outputs.mask) paths.push_back(sibling(colorPath, ".mask.png"));
+  return paths;
+}
+
+std::string depthFileFor(const std::string& colorFile, const SurfaceOptions& options) {
+  if (!options.outputs.depth) return {};
+  return sibling(colorFile, options.depthPngScale ? ".depth.png" : ".depth.exr");
+}
+
+std::string maskFileFor(const std::string& colorFile, const SurfaceOptions& options) {
+  return options.outputs.mask ? sibling(colorFile, ".mask.png") : std::string();
+}
+
+std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const image::SurfaceMaps& maps,
+                                            const math::Quat& camera, const SurfaceOptions& options) {
+  std::vector<EncodedFile> files;
+  const OutputSet& out = options.outputs;
+  if (out.depth) {
+    const image::ExrChannelView z{"Z", maps.depth.data(), 1};
+    files.push_back({sibling(colorPath, ".depth.exr"), image::encodeExr(maps.width, maps.height, {&z, 1})});
+    if (options.depthPngScale) {
+      const std::string path = sibling(colorPath, ".depth.png");
+      files.push_back({path, depthPng(maps, *options.depthPngScale, path)});
+    }
+  }
+  if (out.normal) {
+    const std::vector<float> normals = normalsToWrite(maps, camera, options.cameraNormals);
+    const image::ExrChannelView xyz[3] = {{"X", normals.data(), 3}, {"Y", normals.data() + 1, 3},
+                                          {"Z", normals.data() + 2, 3}};
+    files.push_back({sibling(colorPath, ".normal.exr"), image::encodeExr(maps.width, maps.height, xyz)});
+    files.push_back({sibling(colorPath, ".normal.png"), normalPng(maps, normals)});
+  }
+  if (out.mask) files.push_back({sibling(colorPath, ".mask.png"), maskPng(maps)});
+  return files;
+}
+
+std::string objectsJson(const scene::Scene& scene) {
+  nlohmann::ordered_json objects = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+    const std::string& source = scene.meshes[i].source;
+    const std::string name = source.rfind("builtin:", 0) == 0 ? source.substr(8)
+                                                              : std::filesystem::path(source).stem().string();
+    objects.push_back({{"id", i + 1}, {"name", name}, {"source", source}, {"index", i}});
+  }
+  nlohmann::ordered_json j{{"background", 0}, {"objects", objects}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace orbit::render
