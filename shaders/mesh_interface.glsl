@@ -14,4 +14,5 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   vec4 lightColor[kMaxLights];      // linear rgb times intensity
   uvec4 counts;                     // x: lights in use (also the pipeline's LIGHTS)
   vec4 viewAxis;                    // world space, unit: where the camera looks (surface.frag)
+  vec4 depthRange;                  // x near, y far: the frame's depth planes (surface_view.frag)
 } frame;

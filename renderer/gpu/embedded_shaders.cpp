@@ -6,6 +6,7 @@
 #include "shaders/rotate_baseline_comp.h"
 #include "shaders/rotate_comp.h"
 #include "shaders/surface_frag.h"
+#include "shaders/surface_view_frag.h"
 
 namespace orbit::gpu::shaders {
 
@@ -15,5 +16,6 @@ std::span<const std::uint32_t> edgeFilter() { return orbit_edge_filter_comp; }
 std::span<const std::uint32_t> meshVertex() { return orbit_mesh_vert; }
 std::span<const std::uint32_t> meshFragment() { return orbit_mesh_frag; }
 std::span<const std::uint32_t> surfaceFragment() { return orbit_surface_frag; }
+std::span<const std::uint32_t> surfaceViewFragment() { return orbit_surface_view_frag; }
 
 }  // namespace orbit::gpu::shaders

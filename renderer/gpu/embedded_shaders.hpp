@@ -12,5 +12,6 @@ std::span<const std::uint32_t> edgeFilter();
 std::span<const std::uint32_t> meshVertex();
 std::span<const std::uint32_t> meshFragment();
 std::span<const std::uint32_t> surfaceFragment();
+std::span<const std::uint32_t> surfaceViewFragment();
 
 }  // namespace orbit::gpu::shaders

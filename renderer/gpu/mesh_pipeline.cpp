@@ -58,8 +58,9 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
                            VkSampleCountFlagBits samples, const MeshVariant& variant) {
   VkDevice device = context.device();
   const UniqueShaderModule vert = makeShaderModule(context, shaders::meshVertex());
-  const UniqueShaderModule frag =
-      makeShaderModule(context, variant.surface ? shaders::surfaceFragment() : shaders::meshFragment());
+  const UniqueShaderModule frag = makeShaderModule(context, variant.show != 0 ? shaders::surfaceViewFragment()
+                                                            : variant.surface ? shaders::surfaceFragment()
+                                                                              : shaders::meshFragment());
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -68,11 +69,11 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = frag.get();
-  // constant_id 0: LIGHTS, 1: TEXTURED, 2: RAY_DISTANCE (VkBool32s), in both stages.
-  const std::uint32_t constants[3] = {variant.lights, variant.textured ? VK_TRUE : VK_FALSE,
-                                      variant.rayDistance ? VK_TRUE : VK_FALSE};
-  const VkSpecializationMapEntry entries[3] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}};
-  const VkSpecializationInfo specialization{3, entries, sizeof constants, constants};
+  // constant_id 0: LIGHTS, 1: TEXTURED, 2: RAY_DISTANCE (VkBool32s), 3: SHOW, in both stages.
+  const std::uint32_t constants[4] = {variant.lights, variant.textured ? VK_TRUE : VK_FALSE,
+                                      variant.rayDistance ? VK_TRUE : VK_FALSE, variant.show};
+  const VkSpecializationMapEntry entries[4] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}};
+  const VkSpecializationInfo specialization{4, entries, sizeof constants, constants};
   stages[0].pSpecializationInfo = &specialization;
   stages[1].pSpecializationInfo = &specialization;
 

@@ -28,9 +28,10 @@ struct FrameUniforms {
   glm::vec4 toLight[kMaxLights];  ///< unit, toward the light (the shader does not normalize)
   glm::vec4 lightColor[kMaxLights];
   glm::uvec4 counts;
-  glm::vec4 viewAxis;  ///< unit, where the camera looks (the surface pass's axis depth)
+  glm::vec4 viewAxis;    ///< unit, where the camera looks (the surface pass's axis depth)
+  glm::vec4 depthRange;  ///< x near, y far (the viewer's depth view)
 };
-static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 + 64 + 64 + 16 + 16);
+static_assert(sizeof(FrameUniforms) == 64 + 16 + 16 + 64 + 64 + 16 + 16 + 16);
 
 /// Push constants `Material` of shaders/mesh_interface.glsl.
 struct MaterialPush {
@@ -53,6 +54,9 @@ struct MeshVariant {
   /// colour attachments, one sample; lights and texture unused.
   bool surface = false;
   bool rayDistance = false;  ///< surface pass: depth along the ray, not the optical axis
+  /// Not 0: the picture's pass shows the surface instead of lighting it (shaders/surface_view.frag):
+  /// 1 depth, 2 normals, 3 object ids.
+  std::uint32_t show = 0;
   auto operator<=>(const MeshVariant&) const = default;
 };
 

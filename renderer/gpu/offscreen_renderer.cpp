@@ -142,6 +142,7 @@ void OffscreenRenderer::writeFrameUniforms(const FrameParams& frame) {
   }
   u.counts = glm::uvec4(static_cast<std::uint32_t>(frame.lights.size()), 0u, 0u, 0u);
   u.viewAxis = glm::vec4(glm::normalize(glm::vec3(frame.viewAxis)), 0.0f);
+  u.depthRange = glm::vec4(frame.depthRange, 0.0f, 0.0f);
   std::memcpy(frameUniforms_.mapped(), &u, sizeof u);
 }
 
@@ -217,7 +218,7 @@ VkPipeline OffscreenRenderer::pipeline(const MeshVariant& variant) {
 }
 
 void OffscreenRenderer::recordDraw(VkCommandBuffer cmd, const DrawPiece& piece,
-                                   std::optional<std::uint32_t>& boundObject, bool surface) {
+                                   std::optional<std::uint32_t>& boundObject, bool objectIds) {
   const Draw& draw = geometry_->draws()[piece.draw];
   if (draw.object != boundObject) {  // its own posed vertices, its mesh's coordinates
     const ObjectRange& object = geometry_->objects()[draw.object];
@@ -228,10 +229,10 @@ void OffscreenRenderer::recordDraw(VkCommandBuffer cmd, const DrawPiece& piece,
     boundObject = draw.object;
   }
   // Every pipeline shares layout_: bound descriptor sets and push constants stay valid.
-  // The surface pass reads no texture: the white one's set serves it.
-  const VkDescriptorSet set = sets_[surface ? 0 : static_cast<std::size_t>(draw.texture + 1)];
+  // The surface shaders read no texture: the white one's set serves them.
+  const VkDescriptorSet set = sets_[objectIds ? 0 : static_cast<std::size_t>(draw.texture + 1)];
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 0, nullptr);
-  if (surface) {
+  if (objectIds) {
     const SurfacePush push{glm::uvec4(draw.object + 1, 0u, 0u, 0u)};
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
   } else {
@@ -274,13 +275,15 @@ void OffscreenRenderer::recordPart(VkCommandBuffer cmd, PassPart part, const std
   std::optional<std::uint32_t> boundObject;
   VkPipeline bound = VK_NULL_HANDLE;
   const auto lights = static_cast<std::uint32_t>(frame.lights.size());
+  const bool lit = frame.shown == Shown::Lit;
   for (const VkCullModeFlags cull : {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT}) {
     for (const DrawPiece& piece : pieces) {
       const Draw& draw = geometry_->draws()[piece.draw];
       if (cull == VK_CULL_MODE_FRONT_BIT && draw.cullBackFaces) continue;  // closed: no back face shows
-      const VkPipeline p = pipeline({cull, lights, draw.texture >= 0});
+      const VkPipeline p = pipeline(lit ? MeshVariant{cull, lights, draw.texture >= 0}
+                                        : MeshVariant{cull, 0, false, false, false, static_cast<std::uint32_t>(frame.shown)});
       if (p != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = p);
-      recordDraw(cmd, piece, boundObject, false);
+      recordDraw(cmd, piece, boundObject, !lit);
     }
   }
   vkCmdEndRenderPass(cmd);

@@ -43,10 +43,16 @@ struct FrameLight {
   glm::vec3 color{1.0f};
 };
 
+/// What the picture shows: the lit scene, or (the viewer's look at the surface outputs) the
+/// depth, normals or object ids that the surface pass writes, in colour (shaders/surface_view.frag).
+enum class Shown : std::uint32_t { Lit = 0, Depth = 1, Normal = 2, Mask = 3 };
+
 struct FrameParams {
   math::Mat4 viewProjection{1.0};  ///< world -> Vulkan clip space
   math::Vec3 eye{0.0};
   math::Vec3 viewAxis{0.0, 0.0, -1.0};  ///< unit, where the camera looks (the surface pass's depth)
+  glm::vec2 depthRange{0.1f, 100.0f};    ///< near and far planes (Shown::Depth's grey scale)
+  Shown shown = Shown::Lit;
   std::vector<FrameLight> lights;  ///< at most kMaxLights
   glm::vec3 ambient{0.03f};        ///< linear
   /// Linear rgb and alpha. With alpha < 1 give it premultiplied (rgb·alpha): the picture is
@@ -115,7 +121,7 @@ class OffscreenRenderer {
   void beginPass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer framebuffer,
                  std::span<const VkClearValue> clears) const;
   void recordDraw(VkCommandBuffer cmd, const DrawPiece& piece, std::optional<std::uint32_t>& boundObject,
-                  bool surface);
+                  bool objectIds);
   VkPipeline pipeline(const MeshVariant& variant);
   MeshVariant surfaceVariant(VkCullModeFlags cull) const;
 

@@ -106,6 +106,7 @@ gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, 
   frame.viewProjection = view.viewProjection;
   frame.eye = view.pose.position;
   frame.viewAxis = view.pose.forward();
+  frame.depthRange = glm::vec2(float(view.depth.near), float(view.depth.far));
   if (scene.lights.empty()) {
     frame.lights.push_back({glm::vec3(glm::normalize(view.pose.orientation * kHeadlightInView)), glm::vec3(1.0f)});
   } else {

@@ -22,6 +22,7 @@ struct ShownState {
   bool readout = true, turntable = false, playing = false;
   math::EulerSequence sequence{};
   VkExtent2D extent{};
+  int showing = 0;  ///< what the picture shows (viewer_input.hpp's Showing)
   bool operator==(const ShownState& o) const;
   /// The camera, the scene's time and the size are the same: nothing moved.
   bool sameView(const ShownState& o) const;

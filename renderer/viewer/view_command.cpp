@@ -47,7 +47,8 @@ ShownState shownState(const ViewerInput& input, VkExtent2D extent) {
           input.controller().mode() == camera::OrbitMode::Turntable,
           input.playing(),
           input.eulerSequence(),
-          extent};
+          extent,
+          static_cast<int>(input.showing())};
 }
 
 /// Where the viewer starts and the limits of its camera: framed as `orbit render` frames it.
@@ -122,6 +123,7 @@ ReadoutState readoutState(const ViewerInput& input, double frameMs, const std::s
   readout.turntable = input.controller().mode() == camera::OrbitMode::Turntable;
   readout.playing = input.playing();
   readout.frameMs = frameMs;
+  readout.showing = showingName(input.showing());
   readout.quality = quality;
   return readout;
 }
@@ -256,7 +258,14 @@ class ViewLoop {
     const double aspect = double(renderers_.full->extent().width) / double(renderers_.full->extent().height);
     const render::CameraView view =
         render::cameraView(input_.pose(), math::radians(scene_.camera.fovDeg), aspect, setup_.swept);
-    return render::frameParams(scene_, view, input_.sceneTime());
+    gpu::FrameParams params = render::frameParams(scene_, view, input_.sceneTime());
+    static_assert(static_cast<int>(gpu::Shown::Mask) == static_cast<int>(Showing::Mask));  // the same order
+    params.shown = static_cast<gpu::Shown>(input_.showing());
+    if (params.shown != gpu::Shown::Lit) params.clear = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // as the maps' background
+    // The depth's grey spans the scene's own bounding sphere, nearer than the swept one's planes.
+    const camera::DepthRange grey = camera::depthRange(input_.pose(), setup_.extent.center, setup_.extent.radius);
+    params.depthRange = glm::vec2(float(grey.near), float(grey.far));
+    return params;
   }
 
   /// The full-quality picture at the framebuffer's size, without the readout.

@@ -33,11 +33,26 @@ std::optional<Key> keyFromName(const std::string& name) {
   if (n == "e") return Key::E;
   if (n == "h") return Key::H;
   if (n == "p") return Key::P;
+  if (n == "v") return Key::V;
   if (n == "escape" || n == "esc") return Key::Escape;
   if (n == "q") return Key::Q;
   if (n.size() == 1 && n[0] >= '1' && n[0] <= '9')
     return static_cast<Key>(static_cast<int>(Key::Digit1) + (n[0] - '1'));
   return std::nullopt;
+}
+
+const char* showingName(Showing showing) {
+  switch (showing) {
+    case Showing::Depth:
+      return "depth";
+    case Showing::Normal:
+      return "normals";
+    case Showing::Mask:
+      return "object ids";
+    case Showing::Lit:
+      break;
+  }
+  return "lit";
 }
 
 ViewerInput::ViewerInput(const camera::Viewport& viewport, ViewerSettings settings)
@@ -132,6 +147,9 @@ void ViewerInput::key(Key key, Modifiers modifiers) {
       break;
     case Key::P:
       screenshot_ = true;
+      break;
+    case Key::V:
+      showing_ = static_cast<Showing>((static_cast<int>(showing_) + 1) % 4);
       break;
     case Key::Escape:
     case Key::Q:

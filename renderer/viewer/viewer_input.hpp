@@ -8,7 +8,7 @@
 // middle drag = pan; scroll = zoom; T = turntable or arcball; F = frame all; R = reset to the
 // scene's camera; Space = play or pause the scene's fly-through; 1-9 = fly to a bookmark;
 // Ctrl+1-9 = save one; E = next Euler sequence in the readout; H = show or hide the readout;
-// P = screenshot; Esc or Q = quit.
+// V = what the picture shows (lit, depth, normals, object ids); P = screenshot; Esc or Q = quit.
 
 #include <array>
 #include <cstddef>
@@ -24,6 +24,13 @@ namespace orbit::viewer {
 
 enum class MouseButton { Left, Right, Middle };
 
+/// What the picture shows, V cycling through them: the lit scene, then what `--outputs depth`,
+/// `normal` and `mask` write (the depth as grey, the normal PNG's colours, a colour an id).
+enum class Showing { Lit, Depth, Normal, Mask };
+
+/// "lit", "depth", "normals", "object ids".
+const char* showingName(Showing showing);
+
 enum class Key {
   T,
   F,
@@ -32,6 +39,7 @@ enum class Key {
   E,
   H,
   P,
+  V,
   Escape,
   Q,
   Digit1,
@@ -82,6 +90,7 @@ class ViewerInput {
   bool playing() const { return playing_; }
   const math::EulerSequence& eulerSequence() const;
   bool readoutVisible() const { return readout_; }
+  Showing showing() const { return showing_; }
   /// True once after P: the caller writes a screenshot.
   bool takeScreenshotRequest();
   bool quitRequested() const { return quit_; }
@@ -107,6 +116,7 @@ class ViewerInput {
   bool playing_ = false;
   std::size_t euler_ = 0;  ///< index into math::allEulerSequences()
   bool readout_ = true;
+  Showing showing_ = Showing::Lit;
   bool screenshot_ = false;
   bool quit_ = false;
 };

@@ -37,6 +37,8 @@ std::optional<Key> keyFromGlfw(int key) {
       return Key::H;
     case GLFW_KEY_P:
       return Key::P;
+    case GLFW_KEY_V:
+      return Key::V;
     case GLFW_KEY_ESCAPE:
       return Key::Escape;
     case GLFW_KEY_Q:

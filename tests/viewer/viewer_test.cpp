@@ -10,11 +10,13 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <thread>
 #include <vector>
@@ -251,6 +253,65 @@ TEST_F(Viewer, FlythroughScreenshotsEqualOrbitFlythroughFrames) {
   // The two moments differ: the camera did move along the path.
   const auto d = orbit::image::compareImages(orbit::image::readPng(a.string()), orbit::image::readPng(b.string()), 8);
   EXPECT_GT(d.differingFraction, 0.05);
+}
+
+TEST_F(Viewer, TheVKeyShowsTheNormalsAndIdsThatRenderWrites) {
+  // V: lit, depth, normals, object ids, lit again. The normals view holds the normal PNG's
+  // colours and the ids view one colour an id, everywhere inside a surface (at edges the
+  // viewer's 4x MSAA blends, where the written maps never do).
+  const fs::path depth = dir_ / "depth.png", normals = dir_ / "normals.png", ids = dir_ / "ids.png",
+                 lit = dir_ / "lit.png";
+  const fs::path s = script("key v\nscreenshot " + depth.string() + "\nkey v\nscreenshot " + normals.string() +
+                            "\nkey v\nscreenshot " + ids.string() + "\nkey v\nscreenshot " + lit.string() + "\n");
+  const ProcessResult r = orbit({"view", "--size", kSize, "--script", s.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const fs::path out = dir_ / "out.png";
+  const ProcessResult w = orbit({"render", "--size", kSize, "--outputs", "normal,mask", "-o", out.string()});
+  ASSERT_EQ(w.exitStatus, 0) << w.err;
+  const orbit::image::Image written = orbit::image::readPng((dir_ / "out.normal.png").string());
+  const orbit::image::Gray16Image mask = orbit::image::readGray16Png((dir_ / "out.mask.png").string());
+  const orbit::image::Image shownNormals = orbit::image::readPng(normals.string());
+  const orbit::image::Image shownIds = orbit::image::readPng(ids.string());
+  const auto id = [&](int x, int y) { return mask.values[std::size_t(y) * kWidth + x]; };
+  std::map<int, std::array<std::uint8_t, 3>> colorOf;
+  std::size_t inside = 0, worst = 0;
+  for (int y = 1; y + 1 < kHeight; ++y)
+    for (int x = 1; x + 1 < kWidth; ++x) {
+      // Inside an object: the same id all around. Smooth: no crease of one object's surface (the
+      // teapot's lid) either, the written normals of the neighbours within 8 levels of the pixel's.
+      bool sameId = true, smooth = true;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          sameId = sameId && id(x + dx, y + dy) == id(x, y);
+          for (int c = 0; c < 3; ++c)
+            smooth = smooth && std::abs(int(written.pixel(x + dx, y + dy)[c]) - int(written.pixel(x, y)[c])) <= 8;
+        }
+      if (!sameId) continue;
+      if (smooth) {
+        ++inside;
+        const std::uint8_t* a = shownNormals.pixel(x, y);
+        const std::uint8_t* b = written.pixel(x, y);
+        for (int c = 0; c < 3; ++c) worst = std::max<std::size_t>(worst, std::abs(int(a[c]) - int(b[c])));
+      }
+      const std::uint8_t* p = shownIds.pixel(x, y);
+      const std::array<std::uint8_t, 3> rgb{p[0], p[1], p[2]};
+      const auto [it, added] = colorOf.try_emplace(id(x, y), rgb);
+      EXPECT_EQ(it->second, rgb) << "id " << id(x, y) << " has one colour, at (" << x << ", " << y << ")";
+      if (!added) continue;
+      for (const auto& [other, color] : colorOf)
+        if (other != id(x, y)) {
+          EXPECT_NE(color, rgb) << "ids " << other << " and " << id(x, y);
+        }
+    }
+  EXPECT_GT(inside, std::size_t(kWidth * kHeight / 2));
+  EXPECT_LE(worst, 1u) << "the normals view against the written normal PNG";
+  EXPECT_EQ(colorOf.size(), 5u) << "the background and the default scene's four meshes";
+  // Depth is grey; the fourth V press is back to the lit picture, as `orbit render` draws it.
+  const orbit::image::Image shownDepth = orbit::image::readPng(depth.string());
+  const std::uint8_t* g = shownDepth.pixel(kWidth / 2, kHeight / 2);
+  EXPECT_TRUE(g[0] == g[1] && g[1] == g[2]);
+  expectSame(orbit::image::readPng(lit.string()), out, "lit after four presses");
 }
 
 TEST_F(Viewer, BadScriptLinesAreNamedBeforeAnyWindowOpens) {
