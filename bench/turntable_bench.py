@@ -22,7 +22,7 @@ import bench_device
 
 HERE = Path(__file__).resolve().parent
 BUNNY = HERE.parent.parent / "shared" / "models" / "stanford-bunny.obj"
-PER_FRAME = re.compile(r"draw ([\d.]+), readback ([\d.]+), PNG encoding and writing ([\d.]+).*"
+PER_FRAME = re.compile(r"draw ([\d.]+), readback ([\d.]+), encoding and writing ([\d.]+).*"
                        r"wall ([\d.]+) = ([\d.]+) x")
 
 

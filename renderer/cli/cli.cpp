@@ -134,6 +134,8 @@ void addSurfaceOptions(CLI::App& cmd, SurfaceArgs& s) {
   cmd.add_option("--normals", s.normals, "Normal maps in world space (world, default) or the camera's axes (camera)");
   cmd.add_option("--depth-png-scale", s.depthPngScale,
                  "Also a 16-bit depth PNG holding round(depth*S), 0 where nothing is seen (1000: millimetres)");
+  cmd.add_option("--exr-compression", s.exrCompression,
+                 "Lossless compression of the EXR maps: rle (default), zip (smaller, slower) or none");
 }
 
 /// What turntable and flythrough share: SCENE, -o DIR, the render options and the sequence ones.

@@ -42,7 +42,7 @@ void writeText(const std::string& path, const std::string& text) {
 
 render::SurfaceOptions surfaceOptions(const SurfaceArgs& args) {
   return render::parseSurfaceOptions(render::parseOutputs(args.outputs), args.depth, args.normals,
-                                     args.depthPngScale);
+                                     args.depthPngScale, args.exrCompression);
 }
 
 std::string defaultOutputPath(const std::string& sceneArgument) {

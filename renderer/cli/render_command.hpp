@@ -16,6 +16,7 @@ struct SurfaceArgs {
   std::string depth = "axis";
   std::string normals = "world";
   std::string depthPngScale;  ///< empty: no depth PNG
+  std::string exrCompression = "rle";
 };
 
 /// Checks and converts them. Throws InputError.

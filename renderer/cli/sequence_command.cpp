@@ -132,7 +132,7 @@ void printSequenceTimings(render::StageTimings stages, const std::vector<gpu::Fr
     double rest = 0.0;
     for (std::size_t i = 1; i < wallMs.size(); ++i) rest += wallMs[i];
     stages.emplace_back("other " + std::to_string(frames.size() - 1) + " frames", rest);
-    stages.emplace_back("last frame's PNG encoding and writing", lastWriteMs);
+    stages.emplace_back("last frame's encoding and writing", lastWriteMs);
   }
   render::printTimings(stages);
   if (frames.size() < 2) return;
@@ -145,7 +145,7 @@ void printSequenceTimings(render::StageTimings stages, const std::vector<gpu::Fr
   const double wall = render::median(std::vector<double>(wallMs.begin() + 1, wallMs.end()));
   const double drawAndReadback = render::median(draw) + render::median(readback);
   std::fprintf(stderr,
-               "per frame after the first, medians (ms): pose %.1f, draw %.1f, readback %.1f, PNG encoding and "
+               "per frame after the first, medians (ms): pose %.1f, draw %.1f, readback %.1f, encoding and "
                "writing %.1f (second thread); wall %.1f = %.2f x (draw + readback)\n",
                render::median(pose), render::median(draw), render::median(readback), render::median(encodeMs), wall,
                drawAndReadback > 0.0 ? wall / drawAndReadback : 0.0);

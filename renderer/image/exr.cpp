@@ -23,7 +23,8 @@ constexpr std::uint64_t kMaxDecodedPixels = std::uint64_t{1} << 28;
 
 class MemoryOutput : public Imf::OStream {
  public:
-  MemoryOutput() : Imf::OStream("memory") {}
+  /// `expected`: about the size it will hold (one allocation, no copies as it grows).
+  explicit MemoryOutput(std::size_t expected) : Imf::OStream("memory") { bytes_.reserve(expected); }
   void write(const char c[], int n) override {
     const std::size_t end = position_ + static_cast<std::size_t>(n);
     if (end > bytes_.size()) bytes_.resize(end);
@@ -70,12 +71,22 @@ const ExrChannel* ExrImage::channel(const std::string& name) const {
   return nullptr;
 }
 
-std::vector<std::uint8_t> encodeExr(std::uint32_t width, std::uint32_t height, std::span<const ExrChannelView> channels) {
+ExrCompression parseExrCompression(const std::string& text, const std::string& option) {
+  if (text == "none") return ExrCompression::None;
+  if (text == "rle") return ExrCompression::Rle;
+  if (text == "zip") return ExrCompression::Zip;
+  throw InputError(option + " '" + text + "': expected none, rle or zip");
+}
+
+std::vector<std::uint8_t> encodeExr(std::uint32_t width, std::uint32_t height, std::span<const ExrChannelView> channels,
+                                    ExrCompression compression) {
   if (width == 0 || height == 0)
     throw InputError("cannot encode an EXR of " + std::to_string(width) + "x" + std::to_string(height) + " pixels");
   if (channels.empty()) throw std::invalid_argument("encodeExr: no channels");
   Imf::Header header(static_cast<int>(width), static_cast<int>(height));
-  header.compression() = Imf::ZIP_COMPRESSION;
+  header.compression() = compression == ExrCompression::None  ? Imf::NO_COMPRESSION
+                         : compression == ExrCompression::Rle ? Imf::RLE_COMPRESSION
+                                                              : Imf::ZIP_COMPRESSION;
   header.zipCompressionLevel() = 1;
   Imf::FrameBuffer frame;
   for (const ExrChannelView& c : channels) {
@@ -83,7 +94,8 @@ std::vector<std::uint8_t> encodeExr(std::uint32_t width, std::uint32_t height, s
     header.channels().insert(c.name, Imf::Channel(Imf::FLOAT));
     frame.insert(c.name, floatSlice(c.values, c.stride, width));
   }
-  MemoryOutput out;
+  // Raw floats, the line offsets and a header: what an uncompressed file holds, at most.
+  MemoryOutput out(std::size_t(width) * height * sizeof(float) * channels.size() + std::size_t(height) * 8 + 4096);
   try {
     Imf::OutputFile file(out, header);
     file.setFrameBuffer(frame);

@@ -1,8 +1,10 @@
 #pragma once
 // 32-bit float OpenEXR files (Debian's libopenexr-dev), in memory: one part, scanlines, the
 // channels named by the caller (depth maps: "Z"; normal maps: "X", "Y", "Z"), rows top first
-// (EXR's increasing-y line order), lossless ZIP compression of 16 rows at a time at zlib level
-// 1 (about a third of the size of raw floats for rendered maps, at a fraction of level 6's time).
+// (EXR's increasing-y line order), with one of OpenEXR's lossless compressions. For the
+// Stanford bunny's 1024x1024 depth and normal maps (bench/surface_notes.md), against 4.2 and
+// 12.6 MB raw: RLE 2.7 and 3.5 MB in about 20 and 40 ms; ZIP (zlib level 1, 16 rows a block)
+// 1.0 and 3.3 MB in about 55 and 165 ms; none 3 and 13 ms.
 //
 // Errors: bad or truncated EXR data is an orbit::InputError whose one-line message starts with
 // the name of the file; a file past the pixel limit is refused before its pixels are allocated.
@@ -36,9 +38,15 @@ struct ExrChannelView {
   std::size_t stride = 1;
 };
 
+enum class ExrCompression { None, Rle, Zip };
+
+/// "none", "rle" or "zip"; throws InputError naming `option` otherwise.
+ExrCompression parseExrCompression(const std::string& text, const std::string& option);
+
 /// Encodes the channels as an EXR file held in memory. Throws InputError for a 0-sized image,
 /// std::invalid_argument for no channels or a null one.
-std::vector<std::uint8_t> encodeExr(std::uint32_t width, std::uint32_t height, std::span<const ExrChannelView> channels);
+std::vector<std::uint8_t> encodeExr(std::uint32_t width, std::uint32_t height, std::span<const ExrChannelView> channels,
+                                    ExrCompression compression = ExrCompression::Rle);
 
 /// Decodes EXR data (float, half or uint channels, all returned as float). `name` is what error
 /// messages call the data. Throws InputError.

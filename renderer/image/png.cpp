@@ -1,6 +1,7 @@
 #include "image/png.hpp"
 
 #include <png.h>
+#include <zlib.h>  // Z_RLE (libpng-dev brings zlib1g-dev)
 
 #include <bit>
 #include <cstdio>
@@ -99,7 +100,8 @@ struct ReadStructs {
 /// 16-bit grey rows of native-endian samples (no colour space: ids and scaled depths).
 struct RowFormat {
   enum Kind { Rgba8, Gray16 } kind = Rgba8;
-  bool alpha = false;  ///< Rgba8: keep the 4th byte
+  bool alpha = false;       ///< Rgba8: keep the 4th byte
+  bool runLengths = false;  ///< zlib's Z_RLE strategy
 };
 
 bool writeAll(png_structp png, png_infop info, const std::uint8_t* pixels, png_uint_32 width, png_uint_32 height,
@@ -112,6 +114,7 @@ bool writeAll(png_structp png, png_infop info, const std::uint8_t* pixels, png_u
   if (!gray) png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, kRowFilter);
   png_set_compression_level(png, zlibLevel);
+  if (format.runLengths) png_set_compression_strategy(png, Z_RLE);
   png_set_compression_buffer_size(png, 1 << 16);
   png_write_info(png, info);
   if (gray && std::endian::native == std::endian::little) png_set_swap(png);  // PNG is big-endian
@@ -211,8 +214,8 @@ std::vector<std::uint8_t> encodePng(const Image& image, const PngOptions& option
                                 std::to_string(image.height) + " pixels holds " + std::to_string(image.rgba.size()) +
                                 " bytes, not " + std::to_string(expected));
 
-  return encodeRows(image.rgba.data(), image.width, image.height, {RowFormat::Rgba8, options.alpha},
-                    options.zlibLevel, expected);
+  return encodeRows(image.rgba.data(), image.width, image.height,
+                    {RowFormat::Rgba8, options.alpha, options.runLengths}, options.zlibLevel, expected);
 }
 
 Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
@@ -255,7 +258,7 @@ std::vector<std::uint8_t> encodeGray16Png(std::uint32_t width, std::uint32_t hei
   if (values.size() != std::size_t{width} * height)
     throw std::invalid_argument("encodeGray16Png: " + std::to_string(values.size()) + " values for " +
                                 std::to_string(width) + "x" + std::to_string(height) + " pixels");
-  return encodeRows(reinterpret_cast<const std::uint8_t*>(values.data()), width, height, {RowFormat::Gray16},
+  return encodeRows(reinterpret_cast<const std::uint8_t*>(values.data()), width, height, {RowFormat::Gray16, false, true},
                     zlibLevel, values.size_bytes());
 }
 

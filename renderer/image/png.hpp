@@ -28,6 +28,11 @@ struct PngOptions {
   /// about 10 ms for 1024x1024 RGB; level 6 makes rendered pictures about a third smaller at
   /// nearly four times the time.
   int zlibLevel = 1;
+  /// zlib's run-length strategy (Z_RLE) instead of its default: for maps of flat regions and
+  /// smooth gradients (the normal PNG) both faster and smaller (1024x1024 bunny normals: 43
+  /// against 56 ms, 335 against 391 kB); for rendered pictures no faster. 16-bit grey PNGs always
+  /// use it (the bunny's mask: 10 against 16 ms, 7 against 19 kB).
+  bool runLengths = false;
 };
 
 /// Encodes `image` as a PNG file held in memory: non-interlaced, 8 bits per sample, every row

@@ -45,9 +45,8 @@ std::vector<std::uint8_t> depthPng(const image::SurfaceMaps& maps, double scale,
   return image::encodeGray16Png(maps.width, maps.height, values);
 }
 
-/// The normals to write: world space as the pass gives them, or in the camera's axes (C⁻¹·n).
-std::vector<float> normalsToWrite(const image::SurfaceMaps& maps, const math::Quat& camera, bool cameraSpace) {
-  if (!cameraSpace) return maps.normal;
+/// The normals in the camera's axes (C⁻¹·n), for --normals camera.
+std::vector<float> cameraNormals(const image::SurfaceMaps& maps, const math::Quat& camera) {
   const glm::mat3 toCamera(glm::mat3_cast(glm::conjugate(camera)));
   std::vector<float> out(maps.normal.size());
   for (std::size_t i = 0; i < maps.pixels(); ++i) {
@@ -57,16 +56,20 @@ std::vector<float> normalsToWrite(const image::SurfaceMaps& maps, const math::Qu
   return out;
 }
 
-std::vector<std::uint8_t> normalPng(const image::SurfaceMaps& maps, const std::vector<float>& normals) {
+/// round(255·(n·0.5 + 0.5)), clamped to 0..255: floor(127.5·n + 128), which rounds halves up
+/// as lround does for these positive values, without a library call per channel.
+std::uint8_t normalByte(float n) { return static_cast<std::uint8_t>(std::clamp(127.5f * n + 128.0f, 0.0f, 255.0f)); }
+
+std::vector<std::uint8_t> normalPng(const image::SurfaceMaps& maps, const float* normals) {
   image::Image picture(maps.width, maps.height);
   for (std::size_t i = 0; i < maps.pixels(); ++i) {
     std::uint8_t* p = picture.rgba.data() + 4 * i;
-    p[3] = 255;
     if (maps.id[i] == 0) continue;  // black: no unit normal maps there
-    for (int c = 0; c < 3; ++c)
-      p[c] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(normals[3 * i + c] * 0.5f + 0.5f, 0.0f, 1.0f)));
+    for (int c = 0; c < 3; ++c) p[c] = normalByte(normals[3 * i + c]);
   }
-  return image::encodePng(picture);
+  image::PngOptions png;  // RGB: the fourth byte is dropped
+  png.runLengths = true;
+  return image::encodePng(picture, png);
 }
 
 std::vector<std::uint8_t> maskPng(const image::SurfaceMaps& maps) {
@@ -96,9 +99,10 @@ OutputSet parseOutputs(const std::string& text) {
 }
 
 SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const std::string& depth, const std::string& normals,
-                                   const std::string& depthPngScale) {
+                                   const std::string& depthPngScale, const std::string& exrCompression) {
   SurfaceOptions o;
   o.outputs = outputs;
+  o.exrCompression = image::parseExrCompression(exrCompression, "--exr-compression");
   if (depth != "axis" && depth != "ray") throw InputError("--depth '" + depth + "': expected axis or ray");
   if (normals != "world" && normals != "camera")
     throw InputError("--normals '" + normals + "': expected world or camera");
@@ -160,17 +164,19 @@ std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const 
   const OutputSet& out = options.outputs;
   if (out.depth) {
     const image::ExrChannelView z{"Z", maps.depth.data(), 1};
-    files.push_back({sibling(colorPath, ".depth.exr"), image::encodeExr(maps.width, maps.height, {&z, 1})});
+    files.push_back(
+        {sibling(colorPath, ".depth.exr"), image::encodeExr(maps.width, maps.height, {&z, 1}, options.exrCompression)});
     if (options.depthPngScale) {
       const std::string path = sibling(colorPath, ".depth.png");
       files.push_back({path, depthPng(maps, *options.depthPngScale, path)});
     }
   }
   if (out.normal) {
-    const std::vector<float> normals = normalsToWrite(maps, camera, options.cameraNormals);
-    const image::ExrChannelView xyz[3] = {{"X", normals.data(), 3}, {"Y", normals.data() + 1, 3},
-                                          {"Z", normals.data() + 2, 3}};
-    files.push_back({sibling(colorPath, ".normal.exr"), image::encodeExr(maps.width, maps.height, xyz)});
+    const std::vector<float> turned = options.cameraNormals ? cameraNormals(maps, camera) : std::vector<float>();
+    const float* normals = options.cameraNormals ? turned.data() : maps.normal.data();
+    const image::ExrChannelView xyz[3] = {{"X", normals, 3}, {"Y", normals + 1, 3}, {"Z", normals + 2, 3}};
+    files.push_back(
+        {sibling(colorPath, ".normal.exr"), image::encodeExr(maps.width, maps.height, xyz, options.exrCompression)});
     files.push_back({sibling(colorPath, ".normal.png"), normalPng(maps, normals)});
   }
   if (out.mask) files.push_back({sibling(colorPath, ".mask.png"), maskPng(maps)});

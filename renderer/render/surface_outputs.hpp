@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "camera/camera_geometry.hpp"
+#include "image/exr.hpp"
 #include "image/surface_maps.hpp"
 #include "scene/scene.hpp"
 
@@ -33,6 +34,7 @@ struct SurfaceOptions {
   bool rayDepth = false;       ///< --depth ray: distance along each pixel's ray, not the optical axis
   bool cameraNormals = false;  ///< --normals camera: Orbit's camera axes (x right, y up, z backward)
   std::optional<double> depthPngScale;  ///< --depth-png-scale S (> 0): also the 16-bit PNG
+  image::ExrCompression exrCompression = image::ExrCompression::Rle;  ///< --exr-compression
 };
 
 /// "color", "depth", "normal", "mask", comma-separated, each at most once, in any order; colour is
@@ -40,11 +42,11 @@ struct SurfaceOptions {
 /// unknown or repeated output.
 OutputSet parseOutputs(const std::string& text);
 
-/// The command line's --depth (axis|ray), --normals (world|camera) and --depth-png-scale
-/// (a positive number, or empty for none) with `outputs`. Throws InputError for other values
-/// and for a depth option without the depth output.
+/// The command line's --depth (axis|ray), --normals (world|camera), --depth-png-scale (a
+/// positive number, or empty for none) and --exr-compression (none|rle|zip) with `outputs`.
+/// Throws InputError for other values and for a depth option without the depth output.
 SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const std::string& depth, const std::string& normals,
-                                   const std::string& depthPngScale);
+                                   const std::string& depthPngScale, const std::string& exrCompression = "rle");
 
 /// Refuses, before anything is drawn, a --depth-png-scale that could overflow: every depth the
 /// frames can hold is below `farthest` (the largest far plane of the frames), so S·farthest must

@@ -524,6 +524,8 @@ std::vector<Row> table() {
        {"--depth-png-scale '-5'"}},
       {"outputs_unknown_depth_kind", {"render", "-o", "@/o.png", "--outputs", "depth", "--depth", "z"}, kBadInput,
        {"--depth 'z'"}},
+      {"outputs_unknown_exr_compression", {"render", "-o", "@/o.png", "--outputs", "depth", "--exr-compression", "b44"},
+       kBadInput, {"--exr-compression 'b44'"}},
       {"outputs_to_stdout", {"render", "-o", "-", "--outputs", "mask"}, kBadInput, {"-o -"}},
       // Outputs that are inputs, through links or not (issue 12): refused, nothing replaced.
       {"render_onto_its_own_scene", renderTo("@/scene.json", "@/scene.json"), kBadInput,

@@ -42,6 +42,12 @@ TEST(Exr, RoundTripsFloatsBitForBitWithInfinityAndStridedChannels) {
     for (int c = 0; c < 3; ++c) xyz[3 * i + c] = std::sin(float(i * 3 + c)) * 1e-3f * float(c + 1);
   }
   const image::ExrChannelView depth{"Z", z.data(), 1};
+  for (const char* name : {"none", "rle", "zip"}) {  // every compression is lossless
+    const image::ExrCompression compression = image::parseExrCompression(name, "--exr-compression");
+    const image::ExrImage e = image::decodeExr(image::encodeExr(w, h, {&depth, 1}, compression));
+    for (std::size_t i = 0; i < z.size(); ++i) ASSERT_EQ(bits(e.channel("Z")->values[i]), bits(z[i])) << name << " " << i;
+  }
+  EXPECT_THROW(image::parseExrCompression("piz", "--exr-compression"), InputError);
   const image::ExrImage a = image::decodeExr(image::encodeExr(w, h, {&depth, 1}));
   ASSERT_EQ(a.width, w);
   ASSERT_EQ(a.height, h);
