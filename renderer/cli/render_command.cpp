@@ -74,7 +74,9 @@ void runRender(const RenderArgs& args) {
   for (const std::string& path : outputs) base::resolveOutput(path);  // again: textures and .mtl files are inputs too
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const render::CameraView view = render::resolveCamera(scene.camera, setup.extent, aspect);
-  render::checkSurfaceLimits(surface, view.depth.far, scene.meshes.size());
+  render::checkSurfaceLimits(surface, view.depth.far,
+                             camera::pinholeIntrinsics(scene.render.width, scene.render.height, view.fovY),
+                             scene.meshes.size());
 
   start = Clock::now();
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, scene.render.width, scene.render.height,

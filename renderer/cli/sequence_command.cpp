@@ -254,7 +254,8 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
       render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages, render::MeshUse::ManyFrames);
   const render::SequencePlan plan = planner(scene, setup.extent);
   const std::uint32_t width = scene.render.width, height = scene.render.height;
-  render::checkSurfaceLimits(surface, farthestDepth(scene, setup, plan), scene.meshes.size());
+  render::checkSurfaceLimits(surface, farthestDepth(scene, setup, plan),
+                             camera::pinholeIntrinsics(width, height, plan.fovY), scene.meshes.size());
   // The targets before the folder: a size the device cannot hold leaves nothing behind.
   auto start = std::chrono::steady_clock::now();
   gpu::OffscreenRenderer renderer(*setup.context, *setup.geometry, width, height, scene.render.samples,

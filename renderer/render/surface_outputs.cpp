@@ -124,15 +124,19 @@ SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const std::string& 
   return o;
 }
 
-void checkSurfaceLimits(const SurfaceOptions& options, double farthest, std::size_t meshCount) {
+void checkSurfaceLimits(const SurfaceOptions& options, double farPlane, const camera::Intrinsics& intrinsics,
+                        std::size_t meshCount) {
   if (options.outputs.mask && meshCount > 65535)
     throw InputError("--outputs mask: the scene has " + std::to_string(meshCount) +
                      " meshes, more than a 16-bit mask can tell apart (65535)");
   if (!options.depthPngScale) return;
   const double scale = *options.depthPngScale;
+  const double corner = std::hypot(1.0, intrinsics.cx / intrinsics.fx, intrinsics.cy / intrinsics.fy);
+  const double farthest = options.rayDepth ? farPlane * corner : farPlane;
   if (std::round(farthest * scale) > kPngMax)
     throw InputError("--depth-png-scale " + formatNumber(scale) + ": depths here reach " + formatNumber(farthest) +
-                     " scene units (the far plane), and " + formatNumber(farthest * scale) +
+                     (options.rayDepth ? " scene units (the far plane, along the corner's ray), and "
+                                       : " scene units (the far plane), and ") + formatNumber(farthest * scale) +
                      " is past the 16-bit PNG's 65535; at most " + formatNumber(std::floor(kPngMax / farthest * 1e3) / 1e3) +
                      " fits");
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "camera/camera_geometry.hpp"
+#include "camera/pose_export.hpp"
 #include "image/exr.hpp"
 #include "image/surface_maps.hpp"
 #include "scene/scene.hpp"
@@ -48,10 +49,13 @@ OutputSet parseOutputs(const std::string& text);
 SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const std::string& depth, const std::string& normals,
                                    const std::string& depthPngScale, const std::string& exrCompression = "rle");
 
-/// Refuses, before anything is drawn, a --depth-png-scale that could overflow: every depth the
-/// frames can hold is below `farthest` (the largest far plane of the frames), so S·farthest must
-/// stay within 65535. A scene of more than 65535 meshes cannot have a mask. Throws InputError.
-void checkSurfaceLimits(const SurfaceOptions& options, double farthest, std::size_t meshCount);
+/// Refuses, before anything is drawn, a --depth-png-scale that could overflow: every axis depth
+/// the frames can hold is below `farPlane` (the largest far plane of the frames), and every ray
+/// depth below it times the ray's length at the image's corner (1 / the cosine there, from
+/// `intrinsics`), so S times that must stay within 65535. A scene of more than 65535 meshes
+/// cannot have a mask. Throws InputError.
+void checkSurfaceLimits(const SurfaceOptions& options, double farPlane, const camera::Intrinsics& intrinsics,
+                        std::size_t meshCount);
 
 /// The files of the frame whose colour PNG is `colorPath` (that first), in the order written.
 std::vector<std::string> framePaths(const std::string& colorPath, const SurfaceOptions& options);

@@ -123,12 +123,23 @@ TEST(SurfaceOutputs, ParsesOutputListsAndRefusesUnknownOrRepeatedNames) {
 
 TEST(SurfaceOutputs, RefusesADepthScaleThatCouldOverflowAndTooManyMeshesForAMask) {
   render::SurfaceOptions o = render::parseSurfaceOptions(render::parseOutputs("depth,mask"), "axis", "world", "1000");
-  EXPECT_NO_THROW(render::checkSurfaceLimits(o, 65.535, 3));   // 65535 exactly
-  EXPECT_THROW(render::checkSurfaceLimits(o, 65.536, 3), InputError);
-  EXPECT_NO_THROW(render::checkSurfaceLimits(o, 1.0, 65535));
-  EXPECT_THROW(render::checkSurfaceLimits(o, 1.0, 65536), InputError);
+  // 400x300 at fx = fy = 200: the corner's ray is sqrt(1 + 1 + 0.75²) = 1.60 times its axis depth.
+  orbit::camera::Intrinsics k;
+  k.width = 400;
+  k.height = 300;
+  k.fx = k.fy = 200;
+  k.cx = 200;
+  k.cy = 150;
+  EXPECT_NO_THROW(render::checkSurfaceLimits(o, 65.535, k, 3));  // 65535 exactly
+  EXPECT_THROW(render::checkSurfaceLimits(o, 65.536, k, 3), InputError);
+  EXPECT_NO_THROW(render::checkSurfaceLimits(o, 1.0, k, 65535));
+  EXPECT_THROW(render::checkSurfaceLimits(o, 1.0, k, 65536), InputError);
+  o.rayDepth = true;
+  const double corner = std::sqrt(1.0 + 1.0 + 0.75 * 0.75);
+  EXPECT_NO_THROW(render::checkSurfaceLimits(o, 65.535 / corner - 1e-6, k, 3));
+  EXPECT_THROW(render::checkSurfaceLimits(o, 65.535 / corner + 1e-3, k, 3), InputError);
   o.depthPngScale.reset();
-  EXPECT_NO_THROW(render::checkSurfaceLimits(o, 1e30, 3));
+  EXPECT_NO_THROW(render::checkSurfaceLimits(o, 1e30, k, 3));
 }
 
 TEST(SurfaceOutputs, NamesEveryFileAfterTheColourFrame) {
