@@ -266,4 +266,8 @@ void writeOutput(const std::string& path, std::span<const std::uint8_t> bytes) {
   }
 }
 
+void writeTextOutput(const std::string& path, std::string_view text) {
+  writeOutput(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+}
+
 }  // namespace orbit::base

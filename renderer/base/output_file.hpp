@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 
 namespace orbit::base {
 
@@ -54,5 +55,7 @@ OutputTarget resolveOutput(const std::string& path);
 
 /// Resolves `path` again (it may have changed since) and writes `bytes` there.
 void writeOutput(const std::string& path, std::span<const std::uint8_t> bytes);
+/// The same for text (pose files, objects.json).
+void writeTextOutput(const std::string& path, std::string_view text);
 
 }  // namespace orbit::base

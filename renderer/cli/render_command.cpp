@@ -28,16 +28,6 @@ namespace {
 
 using base::Clock;
 
-/// "out.png" into "out.objects.json", beside it.
-std::string objectsPathFor(const std::string& output) {
-  const std::filesystem::path p(output);
-  return (p.parent_path() / (p.stem().string() + ".objects.json")).string();
-}
-
-void writeText(const std::string& path, const std::string& text) {
-  base::writeOutput(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
-}
-
 }  // namespace
 
 render::SurfaceOptions surfaceOptions(const SurfaceArgs& args) {
@@ -66,11 +56,12 @@ void runRender(const RenderArgs& args) {
   if (output == "-" && surface.outputs.surface())
     throw InputError("-o -: the depth, normal and mask outputs need a file name to be written beside");
   std::vector<std::string> outputs = render::framePaths(output, surface);
-  if (surface.outputs.mask) outputs.push_back(objectsPathFor(output));
+  if (surface.outputs.mask) outputs.push_back(render::siblingPath(output, ".objects.json"));
   for (const std::string& path : outputs) base::resolveOutput(path);
 
   timings.emplace_back("scene parsing", base::millisecondsSince(start));
-  const render::SceneSetup setup = render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &timings);
+  const render::SceneSetup setup = render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &timings,
+                                                      render::MeshUse::OneFrame, surface.outputs.surface());
   for (const std::string& path : outputs) base::resolveOutput(path);  // again: textures and .mtl files are inputs too
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const render::CameraView view = render::resolveCamera(scene.camera, setup.extent, aspect);
@@ -107,7 +98,7 @@ void runRender(const RenderArgs& args) {
   start = Clock::now();
   base::throwIfInterrupted("; nothing was written");  // the one frame boundary of a render
   for (const render::EncodedFile& file : surfaceFiles) base::writeOutput(file.path, file.bytes);
-  if (surface.outputs.mask) writeText(objectsPathFor(output), render::objectsJson(scene));
+  if (surface.outputs.mask) base::writeTextOutput(render::siblingPath(output, ".objects.json"), render::objectsJson(scene));
   base::writeOutput(output, bytes);
   timings.emplace_back("writing", base::millisecondsSince(start));
   // Warnings (a missing .mtl or texture) once the picture is written: a failed render says

@@ -13,10 +13,7 @@ namespace orbit::cli {
 /// The outputs beside the colour picture, as typed (render/surface_outputs.hpp).
 struct SurfaceArgs {
   std::string outputs = "color";
-  std::string depth = "axis";
-  std::string normals = "world";
-  std::string depthPngScale;  ///< empty: no depth PNG
-  std::string exrCompression = "rle";
+  render::Choice depth, normals, depthPngScale, exrCompression;  ///< empty when not given
 };
 
 /// Checks and converts them. Throws InputError.

@@ -9,8 +9,9 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <cctype>
 #include <functional>
-#include <set>
+#include <string_view>
 #include <stdexcept>
 #include <system_error>
 #include <tuple>
@@ -105,20 +106,36 @@ std::vector<std::string> framePaths(const fs::path& dir, std::size_t k, const re
   return render::framePaths((dir / render::frameFileName(k)).string(), surface);
 }
 
+/// The frame a file of a sequence belongs to: "frame_0007.png" or any of its surface files
+/// ("frame_0007.depth.exr", ...: render/surface_outputs.hpp), whatever the options of the run
+/// that wrote it; nothing for other names.
+std::optional<std::size_t> frameOfFile(const std::string& name) {
+  static constexpr const char* kSuffixes[] = {".png", ".depth.exr", ".depth.png", ".normal.exr", ".normal.png",
+                                              ".mask.png"};
+  const std::string_view prefix = "frame_";
+  if (name.rfind(prefix, 0) != 0) return std::nullopt;
+  std::size_t end = prefix.size();
+  while (end < name.size() && std::isdigit(static_cast<unsigned char>(name[end]))) ++end;
+  if (end == prefix.size() || end - prefix.size() > 9) return std::nullopt;
+  const std::string_view rest = std::string_view(name).substr(end);
+  if (std::none_of(std::begin(kSuffixes), std::end(kSuffixes), [rest](const char* s) { return rest == s; }))
+    return std::nullopt;
+  const std::size_t index = std::stoul(name.substr(prefix.size(), end - prefix.size()));
+  return render::frameFileName(index) == name.substr(0, end) + ".png" ? std::optional(index) : std::nullopt;
+}
+
 /// Removes temporary files that a killed run left for frames in [range.begin, range.end):
 /// ".frame_0007.png.tmp-<pid>-<n>", ".frame_0007.depth.exr.tmp-..." (base/output_file.hpp).
-/// Nobody else writes those frames.
-void removeStaleTemporaries(const fs::path& dir, const render::FrameRange& range,
-                            const render::SurfaceOptions& surface) {
-  std::set<std::string> targets;
-  for (std::size_t k = range.begin; k < range.end; ++k)
-    for (const std::string& path : framePaths(dir, k, surface)) targets.insert(fs::path(path).filename().string());
+/// Nobody else writes those frames. (The pose files and objects.json, which every slice writes,
+/// are left alone: another slice may be writing them now.)
+void removeStaleTemporaries(const fs::path& dir, const render::FrameRange& range) {
   std::error_code ec;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
     const std::size_t tmp = name.find(".tmp-");
     if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos) continue;
-    if (targets.count(name.substr(1, tmp - 1)) != 0) fs::remove(entry.path(), ec);
+    const std::optional<std::size_t> frame = frameOfFile(name.substr(1, tmp - 1));
+    if (frame && *frame >= range.begin && *frame < range.end) fs::remove(entry.path(), ec);
   }
 }
 
@@ -232,11 +249,7 @@ void writeSequencePoses(const std::string& dir, const render::PoseFormats& forma
       surface.depthPngScale ? std::optional<double>(1.0 / *surface.depthPngScale) : std::nullopt;
   const camera::Intrinsics intrinsics = camera::pinholeIntrinsics(scene.render.width, scene.render.height, plan.fovY);
   render::writePoseFiles(dir, formats, intrinsics, images, depthUnit);
-  if (surface.outputs.mask) {
-    const std::string text = render::objectsJson(scene);
-    base::writeOutput((fs::path(dir) / "objects.json").string(),
-                      std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
-  }
+  if (surface.outputs.mask) base::writeTextOutput((fs::path(dir) / "objects.json").string(), render::objectsJson(scene));
 }
 
 using Planner = std::function<render::SequencePlan(const scene::Scene&, const render::SceneExtent&)>;
@@ -251,7 +264,8 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   checkOutputDirectory(args.output);
   render::StageTimings stages;
   const render::SceneSetup setup =
-      render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages, render::MeshUse::ManyFrames);
+      render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages, render::MeshUse::ManyFrames,
+                         surface.outputs.surface());
   const render::SequencePlan plan = planner(scene, setup.extent);
   const std::uint32_t width = scene.render.width, height = scene.render.height;
   render::checkSurfaceLimits(surface, farthestDepth(scene, setup, plan),
@@ -269,13 +283,14 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   const fs::path dir(args.output);
 
   std::vector<std::size_t> todo;
-  if (args.resume) removeStaleTemporaries(dir, range, surface);
+  if (args.resume) removeStaleTemporaries(dir, range);
   for (std::size_t k = range.begin; k < range.end; ++k)
     if (!args.resume || !isWholeFrame(framePaths(dir, k, surface), width, height)) todo.push_back(k);
   // Every frame's paths before the first is drawn (a folder, a block device or an input where a
   // frame should go fails now, not after hours of frames; base/output_file.hpp).
   for (const std::size_t k : todo)
     for (const std::string& path : framePaths(dir, k, surface)) base::resolveOutput(path);
+  if (surface.outputs.mask) base::resolveOutput((dir / "objects.json").string());
 
   writeSequencePoses(args.output, formats, scene, plan, surface);
   image::PngOptions png;

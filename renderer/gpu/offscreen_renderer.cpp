@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -268,41 +269,45 @@ void OffscreenRenderer::recordPart(VkCommandBuffer cmd, PassPart part, const std
                             : part == PassPart::First ? target_.firstPartPass()
                                                       : target_.nextPartPass();
   beginPass(cmd, pass, target_.framebuffer(), clears);
+  const auto lights = static_cast<std::uint32_t>(frame.lights.size());
+  const auto shown = static_cast<std::uint32_t>(frame.shown);
+  if (frame.shown == Shown::Lit)
+    recordDraws(cmd, pieces, false, [lights](VkCullModeFlags cull, const Draw& draw) {
+      return MeshVariant{cull, lights, draw.texture >= 0};
+    });
+  else
+    recordDraws(cmd, pieces, true, [shown](VkCullModeFlags cull, const Draw&) {
+      return MeshVariant{cull, 0, false, false, false, shown};
+    });
+  vkCmdEndRenderPass(cmd);
+}
+
+void OffscreenRenderer::recordDraws(VkCommandBuffer cmd, const std::vector<DrawPiece>& pieces, bool objectIds,
+                                    const std::function<MeshVariant(VkCullModeFlags, const Draw&)>& variantOf) {
   // Every draw's front faces first, then the back faces of open meshes against the filled depth:
   // the back faces hidden behind front ones then fail the depth test before they are shaded
   // (12 % of the bunny's draw at one sample, bench/draw_notes.md), where one two-sided pass
-  // shades whichever comes first. The picture is the same.
+  // shades whichever comes first. The picture is the same, and so is the surface each pixel of
+  // the surface pass sees.
   std::optional<std::uint32_t> boundObject;
   VkPipeline bound = VK_NULL_HANDLE;
-  const auto lights = static_cast<std::uint32_t>(frame.lights.size());
-  const bool lit = frame.shown == Shown::Lit;
   for (const VkCullModeFlags cull : {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT}) {
     for (const DrawPiece& piece : pieces) {
       const Draw& draw = geometry_->draws()[piece.draw];
       if (cull == VK_CULL_MODE_FRONT_BIT && draw.cullBackFaces) continue;  // closed: no back face shows
-      const VkPipeline p = pipeline(lit ? MeshVariant{cull, lights, draw.texture >= 0}
-                                        : MeshVariant{cull, 0, false, false, false, static_cast<std::uint32_t>(frame.shown)});
+      const VkPipeline p = pipeline(variantOf(cull, draw));
       if (p != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = p);
-      recordDraw(cmd, piece, boundObject, !lit);
+      recordDraw(cmd, piece, boundObject, objectIds);
     }
   }
-  vkCmdEndRenderPass(cmd);
 }
 
 void OffscreenRenderer::recordSurfacePart(VkCommandBuffer cmd, PassPart part, const std::vector<DrawPiece>& pieces) {
-  VkClearValue clears[3]{};  // normal and depth 0, id 0 (nothing seen), depth buffer 1
+  VkClearValue clears[3]{};  // nothing seen: normal 0, depth +inf, id 0; the depth buffer 1
+  clears[0].color.float32[3] = image::kBackgroundDepth;
   clears[2].depthStencil = {1.0f, 0};
   beginPass(cmd, surface_->renderPass(part), surface_->framebuffer(), clears);
-  // The same order as the picture's (front faces, then open meshes' back faces): the same
-  // surface wins each pixel.
-  std::optional<std::uint32_t> boundObject;
-  for (const VkCullModeFlags cull : {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT}) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(surfaceVariant(cull)));
-    for (const DrawPiece& piece : pieces) {
-      if (cull == VK_CULL_MODE_FRONT_BIT && geometry_->draws()[piece.draw].cullBackFaces) continue;
-      recordDraw(cmd, piece, boundObject, true);
-    }
-  }
+  recordDraws(cmd, pieces, true, [this](VkCullModeFlags cull, const Draw&) { return surfaceVariant(cull); });
   vkCmdEndRenderPass(cmd);
 }
 

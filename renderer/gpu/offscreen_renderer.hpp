@@ -6,6 +6,7 @@
 // the time of each is known.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -118,6 +119,10 @@ class OffscreenRenderer {
   void writeFrameUniforms(const FrameParams& frame);
   void recordPart(VkCommandBuffer cmd, PassPart part, const std::vector<DrawPiece>& pieces, const FrameParams& frame);
   void recordSurfacePart(VkCommandBuffer cmd, PassPart part, const std::vector<DrawPiece>& pieces);
+  /// Records the pieces' draws in the passes' shared order, each with the pipeline of
+  /// `variantOf(cull, draw)`; `objectIds`: push each draw's object id, not its material.
+  void recordDraws(VkCommandBuffer cmd, const std::vector<DrawPiece>& pieces, bool objectIds,
+                   const std::function<MeshVariant(VkCullModeFlags, const Draw&)>& variantOf);
   void beginPass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer framebuffer,
                  std::span<const VkClearValue> clears) const;
   void recordDraw(VkCommandBuffer cmd, const DrawPiece& piece, std::optional<std::uint32_t>& boundObject,

@@ -42,7 +42,8 @@ SurfaceTarget::SurfaceTarget(const Context& context, std::uint32_t width, std::u
 }
 
 std::uint64_t SurfaceTarget::bytesFor(std::uint32_t width, std::uint32_t height) {
-  return std::uint64_t{width} * height * 2 * (kSurfaceTexel + kIdTexel + 4);  // images, readback, depth (generous)
+  // The two colour images and their readback, and a 32-bit depth buffer.
+  return std::uint64_t{width} * height * (2 * (kSurfaceTexel + kIdTexel) + 4);
 }
 
 VkRenderPass SurfaceTarget::renderPass(PassPart part) const { return passes_[static_cast<int>(part)].get(); }
@@ -66,17 +67,12 @@ image::SurfaceMaps SurfaceTarget::readback() const {
   maps.width = extent_.width;
   maps.height = extent_.height;
   const std::size_t n = maps.pixels();
-  maps.depth.resize(n);
-  maps.normal.resize(3 * n);
+  maps.texels.resize(4 * n);
   maps.id.resize(n);
-  const auto* texels = static_cast<const float*>(readback_.mapped());
-  std::memcpy(maps.id.data(), static_cast<const std::uint8_t*>(readback_.mapped()) + n * kSurfaceTexel, n * kIdTexel);
-  for (std::size_t i = 0; i < n; ++i) {
-    const float* t = texels + 4 * i;
-    const bool seen = maps.id[i] != 0;
-    for (int c = 0; c < 3; ++c) maps.normal[3 * i + c] = seen ? t[c] : 0.0f;
-    maps.depth[i] = seen ? t[3] : image::kBackgroundDepth;
-  }
+  // Plain copies, each in one go: on a discrete GPU the mapped memory may be uncached.
+  const auto* bytes = static_cast<const std::uint8_t*>(readback_.mapped());
+  std::memcpy(maps.texels.data(), bytes, n * kSurfaceTexel);
+  std::memcpy(maps.id.data(), bytes + n * kSurfaceTexel, n * kIdTexel);
   return maps;
 }
 

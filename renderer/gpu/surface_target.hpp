@@ -34,8 +34,8 @@ class SurfaceTarget {
   /// Records, after the pass has ended, the copies of both colour attachments into the readback
   /// buffer and the barrier that makes them visible to the host.
   void recordReadback(VkCommandBuffer cmd) const;
-  /// The maps from the readback buffer, once the recorded work has completed: depth +inf and
-  /// normal zero where the id is 0.
+  /// The maps from the readback buffer, once the recorded work has completed (the pass clears
+  /// to what image/surface_maps.hpp says nothing seen holds: 0, 0, 0, +inf and id 0).
   image::SurfaceMaps readback() const;
 
  private:

@@ -9,14 +9,6 @@
 #include "base/output_file.hpp"
 
 namespace orbit::render {
-namespace {
-
-void writeText(const std::filesystem::path& path, const std::string& text) {
-  base::writeOutput(path.string(), std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
-}
-
-}  // namespace
-
 PoseFormats parsePoseFormats(const std::string& text) {
   PoseFormats f;
   if (text == "none") return f;
@@ -48,11 +40,11 @@ void writePoseFiles(const std::string& directory, const PoseFormats& formats, co
     if (ec || !std::filesystem::is_directory(colmap))
       throw std::runtime_error("cannot create " + colmap.string() + ": " +
                                (ec ? ec.message() : std::string("a file of that name is in the way")));
-    writeText(colmap / "cameras.txt", camera::colmapCamerasText(intrinsics));
-    writeText(colmap / "images.txt", camera::colmapImagesText(images));
-    writeText(colmap / "points3D.txt", camera::colmapPointsText());
+    base::writeTextOutput((colmap / "cameras.txt").string(), camera::colmapCamerasText(intrinsics));
+    base::writeTextOutput((colmap / "images.txt").string(), camera::colmapImagesText(images));
+    base::writeTextOutput((colmap / "points3D.txt").string(), camera::colmapPointsText());
   }
-  if (formats.nerf) writeText(dir / "transforms.json", camera::nerfTransformsJson(intrinsics, images, depthUnitScale));
+  if (formats.nerf) base::writeTextOutput((dir / "transforms.json").string(), camera::nerfTransformsJson(intrinsics, images, depthUnitScale));
 }
 
 }  // namespace orbit::render

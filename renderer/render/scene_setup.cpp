@@ -12,6 +12,7 @@
 #include "base/stopwatch.hpp"
 #include "gpu/memory.hpp"
 #include "gpu/offscreen_target.hpp"
+#include "gpu/surface_target.hpp"
 #include "render/resident_memory.hpp"
 #include "render/scene_loading.hpp"
 
@@ -34,10 +35,11 @@ std::string breakdown(const MemoryNeed& need) {
 }
 
 MemoryNeed checkMemory(const gpu::Context& context, std::span<const gpu::GeometryObject> objects,
-                       const scene::RenderSettings& render) {
+                       const scene::RenderSettings& render, bool surfacePass) {
   MemoryNeed need;
   need.geometry = gpu::estimateGeometry(objects);
   need.targets = gpu::OffscreenTarget::bytesFor(render.width, render.height, render.samples);
+  if (surfacePass) need.targets += gpu::SurfaceTarget::bytesFor(render.width, render.height);
   need.heap = gpu::deviceLocalHeapSize(context);
   if (need.total() > need.heap)
     throw std::runtime_error("the scene needs " + mib(need.total()) + " MiB of GPU memory for " +
@@ -67,13 +69,13 @@ void printTimings(const StageTimings& rows) {
 }
 
 SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings,
-                      MeshUse use) {
+                      MeshUse use, bool surfacePass) {
   return setUpScene(
-      scene, [&options] { return std::make_unique<gpu::Context>(options); }, timings, use);
+      scene, [&options] { return std::make_unique<gpu::Context>(options); }, timings, use, surfacePass);
 }
 
 SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings,
-                      MeshUse use) {
+                      MeshUse use, bool surfacePass) {
   const auto record = [timings](std::string name, double ms) {
     if (timings) timings->emplace_back(std::move(name), ms);
   };
@@ -104,7 +106,7 @@ SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeConte
   // here in milliseconds, not after gigabytes (issue 12).
   start = Clock::now();
   const std::vector<gpu::GeometryObject> objects = geometryObjects(scene, loaded);
-  setup.memory = checkMemory(*setup.context, objects, scene.render);
+  setup.memory = checkMemory(*setup.context, objects, scene.render, surfacePass);
   record("memory estimate", base::millisecondsSince(start));
 
   start = Clock::now();

@@ -29,7 +29,8 @@ void printTimings(const StageTimings& timings);
 /// allocated), and the heap they must fit.
 struct MemoryNeed {
   gpu::GeometryBytes geometry;
-  std::uint64_t targets = 0;  ///< the frame's colour, depth and readback at the scene's size
+  std::uint64_t targets = 0;  ///< the frame's colour, depth and readback at the scene's size, and
+                              ///< the surface pass's target when it is on
   std::uint64_t heap = 0;
   std::uint64_t total() const { return geometry.total() + targets; }
 };
@@ -54,15 +55,17 @@ struct SceneSetup {
 /// is), and
 /// frees the host copies of the meshes before returning, so that the driver's targets reuse
 /// memory already touched (heap_tuning.hpp). Appends its stages to `timings` when given.
+/// `surfacePass`: the frames will also draw the surface pass (gpu/surface_target.hpp), whose
+/// target counts in the estimate.
 SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings = nullptr,
-                      MeshUse use = MeshUse::OneFrame);
+                      MeshUse use = MeshUse::OneFrame, bool surfacePass = false);
 
 /// The same with the context made by `makeContext`, on this thread while the meshes load (the
 /// viewer opens its window there, so that a bad mesh is reported, exit status 2, even when no
 /// window can open).
 using ContextFactory = std::function<std::unique_ptr<gpu::Context>()>;
 SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings = nullptr,
-                      MeshUse use = MeshUse::OneFrame);
+                      MeshUse use = MeshUse::OneFrame, bool surfacePass = false);
 
 /// Prints each of the set-up's warnings (a missing .mtl, an unreadable texture) once, as an
 /// "orbit: warning: ..." line on stderr: what every command does when it is done.

@@ -12,17 +12,14 @@
 #include "image/exr.hpp"
 #include "image/image.hpp"
 #include "image/png.hpp"
+#include "render/rotation_spec.hpp"
 
 namespace orbit::render {
 namespace {
 
 constexpr double kPngMax = 65535.0;
 
-/// "frame_0000.png" and ".depth.exr" into "frame_0000.depth.exr" (beside it, in its folder).
-std::string sibling(const std::string& colorPath, const std::string& suffix) {
-  const std::filesystem::path p(colorPath);
-  return (p.parent_path() / (p.stem().string() + suffix)).string();
-}
+std::string sibling(const std::string& colorPath, const std::string& suffix) { return siblingPath(colorPath, suffix); }
 
 std::string formatNumber(double v) {
   char text[64];
@@ -35,9 +32,9 @@ std::vector<std::uint8_t> depthPng(const image::SurfaceMaps& maps, double scale,
   std::vector<std::uint16_t> values(maps.pixels(), 0);
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (maps.id[i] == 0) continue;
-    const double v = std::round(double(maps.depth[i]) * scale);
+    const double v = std::round(double(maps.depth(i)) * scale);
     if (!(v <= kPngMax))
-      throw InputError(path + ": depth " + formatNumber(maps.depth[i]) + " at pixel (" +
+      throw InputError(path + ": depth " + formatNumber(maps.depth(i)) + " at pixel (" +
                        std::to_string(i % maps.width) + ", " + std::to_string(i / maps.width) +
                        ") times --depth-png-scale " + formatNumber(scale) + " is past 65535");
     values[i] = static_cast<std::uint16_t>(v);
@@ -45,12 +42,13 @@ std::vector<std::uint8_t> depthPng(const image::SurfaceMaps& maps, double scale,
   return image::encodeGray16Png(maps.width, maps.height, values);
 }
 
-/// The normals in the camera's axes (C⁻¹·n), for --normals camera.
+/// The normals in the camera's axes (C⁻¹·n), for --normals camera: 3 floats a pixel.
 std::vector<float> cameraNormals(const image::SurfaceMaps& maps, const math::Quat& camera) {
-  const glm::mat3 toCamera(glm::mat3_cast(glm::conjugate(camera)));
-  std::vector<float> out(maps.normal.size());
+  const glm::mat3 toCamera(glm::mat3_cast(glm::conjugate(glm::normalize(camera))));
+  std::vector<float> out(3 * maps.pixels());
   for (std::size_t i = 0; i < maps.pixels(); ++i) {
-    const glm::vec3 n = toCamera * glm::vec3(maps.normal[3 * i], maps.normal[3 * i + 1], maps.normal[3 * i + 2]);
+    const float* w = maps.normal(i);
+    const glm::vec3 n = toCamera * glm::vec3(w[0], w[1], w[2]);
     for (int c = 0; c < 3; ++c) out[3 * i + c] = n[c];
   }
   return out;
@@ -60,12 +58,13 @@ std::vector<float> cameraNormals(const image::SurfaceMaps& maps, const math::Qua
 /// as lround does for these positive values, without a library call per channel.
 std::uint8_t normalByte(float n) { return static_cast<std::uint8_t>(std::clamp(127.5f * n + 128.0f, 0.0f, 255.0f)); }
 
-std::vector<std::uint8_t> normalPng(const image::SurfaceMaps& maps, const float* normals) {
+/// `normals`: a pixel's normal every `stride` floats.
+std::vector<std::uint8_t> normalPng(const image::SurfaceMaps& maps, const float* normals, std::size_t stride) {
   image::Image picture(maps.width, maps.height);
   for (std::size_t i = 0; i < maps.pixels(); ++i) {
     std::uint8_t* p = picture.rgba.data() + 4 * i;
     if (maps.id[i] == 0) continue;  // black: no unit normal maps there
-    for (int c = 0; c < 3; ++c) p[c] = normalByte(normals[3 * i + c]);
+    for (int c = 0; c < 3; ++c) p[c] = normalByte(normals[stride * i + c]);
   }
   image::PngOptions png;  // RGB: the fourth byte is dropped
   png.runLengths = true;
@@ -79,6 +78,11 @@ std::vector<std::uint8_t> maskPng(const image::SurfaceMaps& maps) {
 }
 
 }  // namespace
+
+std::string siblingPath(const std::string& colorPath, const std::string& suffix) {
+  const std::filesystem::path p(colorPath);
+  return (p.parent_path() / (p.stem().string() + suffix)).string();
+}
 
 OutputSet parseOutputs(const std::string& text) {
   OutputSet set;
@@ -98,27 +102,27 @@ OutputSet parseOutputs(const std::string& text) {
   return set;
 }
 
-SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const std::string& depth, const std::string& normals,
-                                   const std::string& depthPngScale, const std::string& exrCompression) {
+SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const Choice& depth, const Choice& normals,
+                                   const Choice& depthPngScale, const Choice& exrCompression) {
   SurfaceOptions o;
   o.outputs = outputs;
-  o.exrCompression = image::parseExrCompression(exrCompression, "--exr-compression");
-  if (depth != "axis" && depth != "ray") throw InputError("--depth '" + depth + "': expected axis or ray");
-  if (normals != "world" && normals != "camera")
-    throw InputError("--normals '" + normals + "': expected world or camera");
+  // An option for an output that is not written would be silently ignored: refused instead.
+  const auto needs = [](const Choice& option, bool on, const char* name, const char* output) {
+    if (option && !on) throw InputError(std::string(name) + " needs the " + output + " output (--outputs color," + output + ")");
+  };
+  needs(depth, outputs.depth, "--depth", "depth");
+  needs(depthPngScale, outputs.depth, "--depth-png-scale", "depth");
+  needs(normals, outputs.normal, "--normals", "normal");
+  needs(exrCompression, outputs.depth || outputs.normal, "--exr-compression", "depth");
+  if (exrCompression) o.exrCompression = image::parseExrCompression(*exrCompression, "--exr-compression");
+  if (depth && *depth != "axis" && *depth != "ray") throw InputError("--depth '" + *depth + "': expected axis or ray");
+  if (normals && *normals != "world" && *normals != "camera")
+    throw InputError("--normals '" + *normals + "': expected world or camera");
   o.rayDepth = depth == "ray";
   o.cameraNormals = normals == "camera";
-  if (!depthPngScale.empty()) {
-    if (!outputs.depth) throw InputError("--depth-png-scale needs the depth output (--outputs color,depth)");
-    std::size_t used = 0;
-    double s = 0.0;
-    try {
-      s = std::stod(depthPngScale, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != depthPngScale.size() || !std::isfinite(s) || !(s > 0.0))
-      throw InputError("--depth-png-scale '" + depthPngScale + "': expected a positive number");
+  if (depthPngScale) {
+    const double s = parseNumber(*depthPngScale, "--depth-png-scale");
+    if (!(s > 0.0)) throw InputError("--depth-png-scale '" + *depthPngScale + "': expected a positive number");
     o.depthPngScale = s;
   }
   return o;
@@ -167,7 +171,7 @@ std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const 
   std::vector<EncodedFile> files;
   const OutputSet& out = options.outputs;
   if (out.depth) {
-    const image::ExrChannelView z{"Z", maps.depth.data(), 1};
+    const image::ExrChannelView z{"Z", maps.texels.data() + 3, 4};
     files.push_back(
         {sibling(colorPath, ".depth.exr"), image::encodeExr(maps.width, maps.height, {&z, 1}, options.exrCompression)});
     if (options.depthPngScale) {
@@ -176,12 +180,14 @@ std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const 
     }
   }
   if (out.normal) {
+    // World normals straight from the pass's texels (4 floats a pixel), camera ones turned (3).
     const std::vector<float> turned = options.cameraNormals ? cameraNormals(maps, camera) : std::vector<float>();
-    const float* normals = options.cameraNormals ? turned.data() : maps.normal.data();
-    const image::ExrChannelView xyz[3] = {{"X", normals, 3}, {"Y", normals + 1, 3}, {"Z", normals + 2, 3}};
+    const float* normals = options.cameraNormals ? turned.data() : maps.texels.data();
+    const std::size_t stride = options.cameraNormals ? 3 : 4;
+    const image::ExrChannelView xyz[3] = {{"X", normals, stride}, {"Y", normals + 1, stride}, {"Z", normals + 2, stride}};
     files.push_back(
         {sibling(colorPath, ".normal.exr"), image::encodeExr(maps.width, maps.height, xyz, options.exrCompression)});
-    files.push_back({sibling(colorPath, ".normal.png"), normalPng(maps, normals)});
+    files.push_back({sibling(colorPath, ".normal.png"), normalPng(maps, normals, stride)});
   }
   if (out.mask) files.push_back({sibling(colorPath, ".mask.png"), maskPng(maps)});
   return files;

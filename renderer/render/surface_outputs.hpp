@@ -7,7 +7,8 @@
 //   frame_0000.normal.png  8-bit RGB, round(255·(n·0.5 + 0.5)); black where nothing is seen
 //   frame_0000.mask.png    16-bit grey, object ids: 0 = nothing, 1.. = the scene's mesh entries
 // and objects.json, which maps each id to its mesh entry. Colour is always written: the pose
-// files name it. Everything here is plain CPU work, done on the encoding thread.
+// files name it. Everything here is plain CPU work: the sequences do it on their encoding thread
+// (frame_writer.hpp), `orbit render` for its one frame on the main thread.
 
 #include <cstdint>
 #include <optional>
@@ -43,11 +44,21 @@ struct SurfaceOptions {
 /// unknown or repeated output.
 OutputSet parseOutputs(const std::string& text);
 
-/// The command line's --depth (axis|ray), --normals (world|camera), --depth-png-scale (a
-/// positive number, or empty for none) and --exr-compression (none|rle|zip) with `outputs`.
-/// Throws InputError for other values and for a depth option without the depth output.
-SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const std::string& depth, const std::string& normals,
-                                   const std::string& depthPngScale, const std::string& exrCompression = "rle");
+/// An option as typed, or nothing when it was not given.
+using Choice = std::optional<std::string>;
+
+/// The command line's --depth (axis|ray, default axis), --normals (world|camera, default world),
+/// --depth-png-scale (a positive number; none by default) and --exr-compression (none|rle|zip,
+/// default rle) with `outputs`. Throws InputError for other values, and for an option given
+/// without its output (--depth or --depth-png-scale without depth, --normals without normal,
+/// --exr-compression without either): it would do nothing.
+SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const Choice& depth = std::nullopt,
+                                   const Choice& normals = std::nullopt, const Choice& depthPngScale = std::nullopt,
+                                   const Choice& exrCompression = std::nullopt);
+
+/// "frame_0000.png" and ".depth.exr" into "frame_0000.depth.exr": a file beside the colour
+/// frame, in its folder, named after it.
+std::string siblingPath(const std::string& colorPath, const std::string& suffix);
 
 /// Refuses, before anything is drawn, a --depth-png-scale that could overflow: every axis depth
 /// the frames can hold is below `farPlane` (the largest far plane of the frames), and every ray

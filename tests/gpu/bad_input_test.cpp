@@ -526,6 +526,10 @@ std::vector<Row> table() {
        {"--depth 'z'"}},
       {"outputs_unknown_exr_compression", {"render", "-o", "@/o.png", "--outputs", "depth", "--exr-compression", "b44"},
        kBadInput, {"--exr-compression 'b44'"}},
+      {"outputs_depth_kind_without_depth", {"render", "-o", "@/o.png", "--outputs", "mask", "--depth", "ray"},
+       kBadInput, {"--depth needs the depth output"}},
+      {"outputs_normals_space_without_normal", {"turntable", "-o", "@/t", "--frames", "2", "--normals", "camera"},
+       kBadInput, {"--normals needs the normal output"}},
       {"outputs_to_stdout", {"render", "-o", "-", "--outputs", "mask"}, kBadInput, {"-o -"}},
       // Outputs that are inputs, through links or not (issue 12): refused, nothing replaced.
       {"render_onto_its_own_scene", renderTo("@/scene.json", "@/scene.json"), kBadInput,

@@ -19,7 +19,7 @@ namespace orbit::testing {
 inline image::Image renderScene(const gpu::Context& context, const scene::Scene& scene,
                                 gpu::Posing posing = gpu::Posing::Gpu, bool textures = true, double time = 0.0,
                                 std::uint64_t trianglesPerSubmission = gpu::kTrianglesPerSubmission,
-                                std::size_t* submissions = nullptr) {
+                                std::size_t* submissions = nullptr, image::SurfaceMaps* surface = nullptr) {
   const render::LoadedMeshes loaded = render::loadMeshes(scene);
   std::vector<gpu::GeometryObject> objects = render::geometryObjects(scene, loaded);
   if (!textures)
@@ -29,10 +29,13 @@ inline image::Image renderScene(const gpu::Context& context, const scene::Scene&
                                   posing, trianglesPerSubmission);
   if (submissions) *submissions = renderer.submissionsPerFrame();
   renderer.setEdgeFilter(scene.render.edgeFilter);
+  renderer.setSurfacePass(surface != nullptr);
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const render::CameraView view =
       render::resolveCamera(scene.camera, render::sceneExtent(scene, loaded.meshes, time), aspect);
-  return renderer.render(render::frameParams(scene, view, time));
+  image::Image picture = renderer.render(render::frameParams(scene, view, time));
+  if (surface) *surface = renderer.surface();
+  return picture;
 }
 
 /// Pixels whose colour differs from `background` (any channel by more than 8).

@@ -3,7 +3,10 @@
 // scenes, GPU-posed against CPU-posed vertices, determinism, and the real meshes of ../shared.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -224,7 +227,9 @@ TEST_F(Render, StagingUploadsGiveTheSameImage) {
 
 TEST_F(Render, AFrameDrawnInManySubmissionsIsTheSameBitForBit) {
   // Lavapipe's memory per submission is bounded by drawing large frames in parts (colour and
-  // depth loaded and kept between them, gpu/offscreen_renderer.hpp): the picture must not change.
+  // depth loaded and kept between them, gpu/offscreen_renderer.hpp): the picture must not change,
+  // and neither must the surface pass's maps (their own passes' parts), nor the picture with the
+  // surface pass on.
   for (auto [name, s] : goldenScenes()) {
     for (const std::uint32_t samples : {1u, 4u}) {
       s.render.samples = samples;
@@ -236,8 +241,19 @@ TEST_F(Render, AFrameDrawnInManySubmissionsIsTheSameBitForBit) {
       EXPECT_GT(parts, 10u) << name;
       const image::ImageDifference d = image::compareImages(many, one, 0);
       EXPECT_EQ(d.differingPixels, 0u) << name << " at " << samples << " samples, in " << parts << " parts";
+      image::SurfaceMaps oneMaps, manyMaps;
+      EXPECT_EQ(renderScene(context(), s, gpu::Posing::Gpu, true, 0.0, gpu::kTrianglesPerSubmission, nullptr, &oneMaps),
+                one) << name;
+      EXPECT_EQ(renderScene(context(), s, gpu::Posing::Gpu, true, 0.0, 97, nullptr, &manyMaps), one) << name;
+      ASSERT_EQ(oneMaps.texels.size(), std::size_t(4) * one.width * one.height);
+      EXPECT_GT(std::count_if(oneMaps.id.begin(), oneMaps.id.end(), [](std::uint32_t id) { return id != 0; }), 100)
+          << name;
+      EXPECT_TRUE(std::memcmp(manyMaps.texels.data(), oneMaps.texels.data(), oneMaps.texels.size() * sizeof(float)) == 0)
+          << name << ": the surface maps drawn in parts";
+      EXPECT_EQ(manyMaps.id, oneMaps.id) << name;
     }
   }
+  EXPECT_EQ(context().instance().validationMessages(), 0u);
 }
 
 // The SSIM of each antialiasing method against the many-sample reference, as docs/performance.md's

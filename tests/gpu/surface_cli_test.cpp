@@ -11,6 +11,8 @@
 // and a turntable with every output, split over two GNU parallel jobs, equals the whole run.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -278,12 +280,23 @@ TEST_F(SurfaceCli, ATurntableWithEveryOutputSplitOverGnuParallelEqualsTheWholeRu
   // 5 frames of 6 files each, 3 COLMAP files, transforms.json, objects.json.
   EXPECT_EQ(files.size(), 5u * 6u + 5u);
   EXPECT_TRUE(files.count("frame_0004.normal.exr") && files.count("frame_0004.depth.png"));
-  // A frame missing one output is not whole: --resume writes it again, the same bytes.
+  // A frame missing one output, or with a truncated one, is not whole: --resume writes it again,
+  // the same bytes, and leaves the whole frames alone; a killed run's temporary files go.
+  const auto inode = [&whole](const char* name) {
+    struct stat st {};
+    return ::stat((whole / name).c_str(), &st) == 0 ? st.st_ino : ino_t(0);
+  };
+  const ino_t kept = inode("frame_0000.mask.png"), redone = inode("frame_0002.normal.png");
   fs::remove(whole / "frame_0003.normal.png");
+  const std::string depth = files.at("frame_0002.depth.exr");
+  temp_.write("whole/frame_0002.depth.exr", depth.substr(0, depth.size() / 2));
+  temp_.write("whole/.frame_0004.depth.exr.tmp-99999-1", "left by a killed run");
   args = {"turntable", "-o", whole.string(), "--resume"};
   args.insert(args.end(), common.begin(), common.end());
   ASSERT_EQ(orbit(args).exitStatus, 0);
   EXPECT_EQ(tree(whole), files);
+  EXPECT_EQ(inode("frame_0000.mask.png"), kept) << "a whole frame was written again";
+  EXPECT_NE(inode("frame_0002.normal.png"), redone) << "the frame with a truncated EXR was not";
 }
 
 }  // namespace surface_cli_test

@@ -7,12 +7,14 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
+#include <stb_image.h>
 
 #include "base/error.hpp"
 #include "image/exr.hpp"
@@ -96,6 +98,16 @@ TEST(Gray16Png, RoundTripsEveryValueAndRefusesOtherPngs) {
   EXPECT_EQ(back.width, 256u);
   EXPECT_EQ(back.height, 3u);
   EXPECT_EQ(back.values, v);
+  // An independent decoder (stb_image, not libpng) reads the same samples: the byte order on
+  // disk is PNG's, not this machine's.
+  int w = 0, h = 0, channels = 0;
+  const std::unique_ptr<stbi_us, void (*)(void*)> theirs(
+      stbi_load_16_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels, 1), stbi_image_free);
+  ASSERT_NE(theirs, nullptr) << stbi_failure_reason();
+  EXPECT_EQ(w, 256);
+  EXPECT_EQ(h, 3);
+  EXPECT_EQ(channels, 1);
+  EXPECT_TRUE(std::equal(v.begin(), v.end(), theirs.get()));
   // An 8-bit RGB PNG is not a mask.
   const std::vector<std::uint8_t> rgb = image::encodePng(image::Image(4, 4));
   EXPECT_THROW(image::decodeGray16Png(rgb, "colour.png"), InputError);
@@ -110,19 +122,29 @@ TEST(SurfaceOutputs, ParsesOutputListsAndRefusesUnknownOrRepeatedNames) {
   EXPECT_TRUE(depth.depth && !depth.normal && !depth.mask);
   for (const char* bad : {"", "color,", ",depth", "albedo", "color,depth,depth", "Depth"})
     EXPECT_THROW(render::parseOutputs(bad), InputError) << bad;
-  EXPECT_THROW(render::parseSurfaceOptions(all, "axis", "world", "0"), InputError);
-  EXPECT_THROW(render::parseSurfaceOptions(all, "axis", "world", "inf"), InputError);
-  EXPECT_THROW(render::parseSurfaceOptions(all, "axis", "world", "12mm"), InputError);
-  EXPECT_THROW(render::parseSurfaceOptions(render::parseOutputs("mask"), "axis", "world", "1000"), InputError);
-  EXPECT_THROW(render::parseSurfaceOptions(all, "z", "world", ""), InputError);
-  EXPECT_THROW(render::parseSurfaceOptions(all, "axis", "object", ""), InputError);
-  const render::SurfaceOptions o = render::parseSurfaceOptions(all, "ray", "camera", "250");
+  for (const char* scale : {"0", "-2", "inf", "nan", "12mm", "0x10", ""})
+    EXPECT_THROW(render::parseSurfaceOptions(all, std::nullopt, std::nullopt, scale), InputError) << scale;
+  EXPECT_THROW(render::parseSurfaceOptions(all, "z"), InputError);
+  EXPECT_THROW(render::parseSurfaceOptions(all, "axis", "object"), InputError);
+  EXPECT_THROW(render::parseSurfaceOptions(all, "axis", "world", std::nullopt, "piz"), InputError);
+  // An option for an output that is not written is refused: it would do nothing.
+  const render::OutputSet mask = render::parseOutputs("mask");
+  EXPECT_THROW(render::parseSurfaceOptions(mask, std::nullopt, std::nullopt, "1000"), InputError);
+  EXPECT_THROW(render::parseSurfaceOptions(mask, "ray"), InputError);
+  EXPECT_THROW(render::parseSurfaceOptions(mask, std::nullopt, "camera"), InputError);
+  EXPECT_THROW(render::parseSurfaceOptions(mask, std::nullopt, std::nullopt, std::nullopt, "zip"), InputError);
+  EXPECT_NO_THROW(render::parseSurfaceOptions(render::parseOutputs("normal"), std::nullopt, "world", std::nullopt, "zip"));
+  const render::SurfaceOptions defaults = render::parseSurfaceOptions(all);
+  EXPECT_FALSE(defaults.rayDepth || defaults.cameraNormals || defaults.depthPngScale);
+  EXPECT_EQ(defaults.exrCompression, image::ExrCompression::Rle);
+  const render::SurfaceOptions o = render::parseSurfaceOptions(all, "ray", "camera", "250", "none");
   EXPECT_TRUE(o.rayDepth && o.cameraNormals);
   EXPECT_EQ(o.depthPngScale, 250.0);
+  EXPECT_EQ(o.exrCompression, image::ExrCompression::None);
 }
 
 TEST(SurfaceOutputs, RefusesADepthScaleThatCouldOverflowAndTooManyMeshesForAMask) {
-  render::SurfaceOptions o = render::parseSurfaceOptions(render::parseOutputs("depth,mask"), "axis", "world", "1000");
+  render::SurfaceOptions o = render::parseSurfaceOptions(render::parseOutputs("depth,mask"), "axis", std::nullopt, "1000");
   // 400x300 at fx = fy = 200: the corner's ray is sqrt(1 + 1 + 0.75²) = 1.60 times its axis depth.
   orbit::camera::Intrinsics k;
   k.width = 400;
@@ -151,7 +173,7 @@ TEST(SurfaceOutputs, NamesEveryFileAfterTheColourFrame) {
                                       "out/frame_0007.mask.png"}));
   EXPECT_EQ(render::depthFileFor("frame_0007.png", o), "frame_0007.depth.png");
   EXPECT_EQ(render::maskFileFor("frame_0007.png", o), "frame_0007.mask.png");
-  const render::SurfaceOptions exr = render::parseSurfaceOptions(render::parseOutputs("depth"), "axis", "world", "");
+  const render::SurfaceOptions exr = render::parseSurfaceOptions(render::parseOutputs("depth"));
   EXPECT_EQ(render::depthFileFor("frame_0007.png", exr), "frame_0007.depth.exr");
   EXPECT_EQ(render::maskFileFor("frame_0007.png", exr), "");
 }
@@ -162,9 +184,8 @@ image::SurfaceMaps handMadeMaps() {
   m.width = 2;
   m.height = 2;
   m.id = {1, 0, 2, 1};
-  m.depth = {2.5f, kInf, 0.0004f, 65.5f};
   const float s = 1.0f / std::sqrt(3.0f);
-  m.normal = {1, 0, 0, 0, 0, 0, 0, 0, -1, s, -s, s};
+  m.texels = {1, 0, 0, 2.5f, 0, 0, 0, kInf, 0, 0, -1, 0.0004f, s, -s, s, 65.5f};  // normal, depth
   return m;
 }
 
@@ -178,12 +199,12 @@ TEST(SurfaceOutputs, EncodesDepthNormalsAndIdsAsTheHeaderStates) {
   ASSERT_EQ(files.size(), 5u);
   EXPECT_EQ(files[0].path, "d/f.depth.exr");
   const image::ExrImage depth = image::decodeExr(files[0].bytes);
-  EXPECT_EQ(depth.channel("Z")->values, maps.depth);
+  EXPECT_EQ(depth.channel("Z")->values, (std::vector<float>{2.5f, kInf, 0.0004f, 65.5f}));
   EXPECT_EQ(image::decodeGray16Png(files[1].bytes).values, (std::vector<std::uint16_t>{2500, 0, 0, 65500}));
   const image::ExrImage normals = image::decodeExr(files[2].bytes);
   const glm::dvec3 right(0, 0, -1), up(0, 1, 0), back(1, 0, 0);  // the camera's axes in the world
   for (std::size_t i = 0; i < 4; ++i) {
-    const glm::dvec3 w(maps.normal[3 * i], maps.normal[3 * i + 1], maps.normal[3 * i + 2]);
+    const glm::dvec3 w(maps.texels[4 * i], maps.texels[4 * i + 1], maps.texels[4 * i + 2]);
     EXPECT_NEAR(normals.channel("X")->values[i], glm::dot(w, right), 1e-6) << i;
     EXPECT_NEAR(normals.channel("Y")->values[i], glm::dot(w, up), 1e-6) << i;
     EXPECT_NEAR(normals.channel("Z")->values[i], glm::dot(w, back), 1e-6) << i;
@@ -202,8 +223,8 @@ TEST(SurfaceOutputs, EncodesDepthNormalsAndIdsAsTheHeaderStates) {
 
 TEST(SurfaceOutputs, ADepthPastTheScaleIsAnErrorNeverAClip) {
   image::SurfaceMaps maps = handMadeMaps();
-  maps.depth[3] = 70.0f;  // 70000 at 1000 per unit
-  const render::SurfaceOptions o = render::parseSurfaceOptions(render::parseOutputs("depth"), "axis", "world", "1000");
+  maps.texels[15] = 70.0f;  // pixel 3's depth: 70000 at 1000 per unit
+  const render::SurfaceOptions o = render::parseSurfaceOptions(render::parseOutputs("depth"), "axis", std::nullopt, "1000");
   try {
     render::encodeSurfaceFiles("f.png", maps, orbit::math::Quat(1, 0, 0, 0), o);
     ADD_FAILURE() << "no error";
