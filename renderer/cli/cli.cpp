@@ -355,5 +355,4 @@ int runCli(int argc, char** argv) {
   }
 }
 
-
 }  // namespace orbit::cli

@@ -31,8 +31,8 @@ using base::Clock;
 }  // namespace
 
 render::SurfaceOptions surfaceOptions(const SurfaceArgs& args) {
-  return render::parseSurfaceOptions(render::parseOutputs(args.outputs), args.depth, args.normals,
-                                     args.depthPngScale, args.exrCompression);
+  return render::parseSurfaceOptions(render::parseOutputs(args.outputs), args.depth, args.normals, args.depthPngScale,
+                                     args.exrCompression);
 }
 
 std::string defaultOutputPath(const std::string& sceneArgument) {
@@ -98,7 +98,8 @@ void runRender(const RenderArgs& args) {
   start = Clock::now();
   base::throwIfInterrupted("; nothing was written");  // the one frame boundary of a render
   for (const render::EncodedFile& file : surfaceFiles) base::writeOutput(file.path, file.bytes);
-  if (surface.outputs.mask) base::writeTextOutput(render::siblingPath(output, ".objects.json"), render::objectsJson(scene));
+  if (surface.outputs.mask)
+    base::writeTextOutput(render::siblingPath(output, ".objects.json"), render::objectsJson(scene));
   base::writeOutput(output, bytes);
   timings.emplace_back("writing", base::millisecondsSince(start));
   // Warnings (a missing .mtl or texture) once the picture is written: a failed render says

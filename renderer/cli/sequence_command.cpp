@@ -3,16 +3,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <cctype>
 #include <functional>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 #include <tuple>
 #include <utility>
@@ -110,8 +110,8 @@ std::vector<std::string> framePaths(const fs::path& dir, std::size_t k, const re
 /// ("frame_0007.depth.exr", ...: render/surface_outputs.hpp), whatever the options of the run
 /// that wrote it; nothing for other names.
 std::optional<std::size_t> frameOfFile(const std::string& name) {
-  static constexpr const char* kSuffixes[] = {".png", ".depth.exr", ".depth.png", ".normal.exr", ".normal.png",
-                                              ".mask.png"};
+  static constexpr const char* kSuffixes[] = {".png",        ".depth.exr",  ".depth.png",
+                                              ".normal.exr", ".normal.png", ".mask.png"};
   const std::string_view prefix = "frame_";
   if (name.rfind(prefix, 0) != 0) return std::nullopt;
   std::size_t end = prefix.size();
@@ -243,13 +243,15 @@ void writeSequencePoses(const std::string& dir, const render::PoseFormats& forma
   std::vector<camera::PosedImage> images;
   for (std::size_t k = 0; k < plan.frames.size(); ++k) {
     const std::string name = render::frameFileName(k);
-    images.push_back({name, plan.frames[k].pose, render::depthFileFor(name, surface), render::maskFileFor(name, surface)});
+    images.push_back(
+        {name, plan.frames[k].pose, render::depthFileFor(name, surface), render::maskFileFor(name, surface)});
   }
   const std::optional<double> depthUnit =
       surface.depthPngScale ? std::optional<double>(1.0 / *surface.depthPngScale) : std::nullopt;
   const camera::Intrinsics intrinsics = camera::pinholeIntrinsics(scene.render.width, scene.render.height, plan.fovY);
   render::writePoseFiles(dir, formats, intrinsics, images, depthUnit);
-  if (surface.outputs.mask) base::writeTextOutput((fs::path(dir) / "objects.json").string(), render::objectsJson(scene));
+  if (surface.outputs.mask)
+    base::writeTextOutput((fs::path(dir) / "objects.json").string(), render::objectsJson(scene));
 }
 
 using Planner = std::function<render::SequencePlan(const scene::Scene&, const render::SceneExtent&)>;
@@ -263,9 +265,8 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
       args.framesRange ? render::parseFrameRange(*args.framesRange, count) : render::FrameRange{0, count};
   checkOutputDirectory(args.output);
   render::StageTimings stages;
-  const render::SceneSetup setup =
-      render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages, render::MeshUse::ManyFrames,
-                         surface.outputs.surface());
+  const render::SceneSetup setup = render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages,
+                                                      render::MeshUse::ManyFrames, surface.outputs.surface());
   const render::SequencePlan plan = planner(scene, setup.extent);
   const std::uint32_t width = scene.render.width, height = scene.render.height;
   render::checkSurfaceLimits(surface, farthestDepth(scene, setup, plan),

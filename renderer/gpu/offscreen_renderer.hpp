@@ -52,7 +52,7 @@ struct FrameParams {
   math::Mat4 viewProjection{1.0};  ///< world -> Vulkan clip space
   math::Vec3 eye{0.0};
   math::Vec3 viewAxis{0.0, 0.0, -1.0};  ///< unit, where the camera looks (the surface pass's depth)
-  glm::vec2 depthRange{0.1f, 100.0f};    ///< near and far planes (Shown::Depth's grey scale)
+  glm::vec2 depthRange{0.1f, 100.0f};   ///< near and far planes (Shown::Depth's grey scale)
   Shown shown = Shown::Lit;
   std::vector<FrameLight> lights;  ///< at most kMaxLights
   glm::vec3 ambient{0.03f};        ///< linear

@@ -18,7 +18,7 @@ namespace orbit::gpu {
 enum class PassPart { Whole, First, Next };
 
 struct RenderPassDesc {
-  std::span<const VkFormat> colors;  ///< attachments 0..n-1
+  std::span<const VkFormat> colors;       ///< attachments 0..n-1
   VkFormat depth = VK_FORMAT_D32_SFLOAT;  ///< attachment n
   /// With more than one sample, colour 0 is resolved into attachment n + 1 (single-sample); the
   /// other colours must then be absent.

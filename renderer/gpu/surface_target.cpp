@@ -11,8 +11,12 @@ constexpr VkFormat kColorFormats[2] = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_
 constexpr VkDeviceSize kSurfaceTexel = 16, kIdTexel = 4;
 
 ImageDesc colorDesc(std::uint32_t width, std::uint32_t height, VkFormat format) {
-  return {width, height, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-          VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT};
+  return {width,
+          height,
+          format,
+          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+          VK_SAMPLE_COUNT_1_BIT,
+          VK_IMAGE_ASPECT_COLOR_BIT};
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ class SurfaceTarget {
   Image surface_;  // RGBA32F: normal xyz, depth
   Image id_;       // R32_UINT
   Image depth_;
-  Buffer readback_;  // the surface image's texels, then the ids'
+  Buffer readback_;             // the surface image's texels, then the ids'
   UniqueRenderPass passes_[3];  // by PassPart
   UniqueFramebuffer framebuffer_;
 };

@@ -42,15 +42,19 @@ class MemoryOutput : public Imf::OStream {
 
 class MemoryInput : public Imf::IStream {
  public:
-  MemoryInput(std::span<const std::uint8_t> bytes, const std::string& name) : Imf::IStream(name.c_str()), bytes_(bytes) {}
+  MemoryInput(std::span<const std::uint8_t> bytes, const std::string& name)
+      : Imf::IStream(name.c_str()), bytes_(bytes) {}
   bool read(char c[], int n) override {
-    if (n < 0 || static_cast<std::size_t>(n) > bytes_.size() - position_) throw std::runtime_error("truncated EXR data");
+    if (n < 0 || static_cast<std::size_t>(n) > bytes_.size() - position_)
+      throw std::runtime_error("truncated EXR data");
     std::memcpy(c, bytes_.data() + position_, static_cast<std::size_t>(n));
     position_ += static_cast<std::size_t>(n);
     return position_ < bytes_.size();
   }
   std::uint64_t tellg() override { return position_; }
-  void seekg(std::uint64_t pos) override { position_ = static_cast<std::size_t>(std::min<std::uint64_t>(pos, bytes_.size())); }
+  void seekg(std::uint64_t pos) override {
+    position_ = static_cast<std::size_t>(std::min<std::uint64_t>(pos, bytes_.size()));
+  }
 
  private:
   std::span<const std::uint8_t> bytes_;
@@ -127,7 +131,8 @@ ExrImage decodeExr(std::span<const std::uint8_t> bytes, const std::string& name)
       image.channels.push_back({it.name(), std::vector<float>(std::size_t(w) * std::size_t(h))});
     for (ExrChannel& c : image.channels) {
       // The slice's base is where pixel (0, 0) of the file's coordinates would be.
-      char* base = reinterpret_cast<char*>(c.values.data()) - std::ptrdiff_t(window.min.x) * std::ptrdiff_t(sizeof(float)) -
+      char* base = reinterpret_cast<char*>(c.values.data()) -
+                   std::ptrdiff_t(window.min.x) * std::ptrdiff_t(sizeof(float)) -
                    std::ptrdiff_t(window.min.y) * std::ptrdiff_t(stride);
       frame.insert(c.name, Imf::Slice(Imf::FLOAT, base, sizeof(float), stride));
     }

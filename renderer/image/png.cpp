@@ -118,7 +118,7 @@ bool writeAll(png_structp png, png_infop info, const std::uint8_t* pixels, png_u
   png_set_compression_buffer_size(png, 1 << 16);
   png_write_info(png, info);
   if (gray && std::endian::native == std::endian::little) png_set_swap(png);  // PNG is big-endian
-  if (!gray && !format.alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);      // on writing: strips the 4th byte
+  if (!gray && !format.alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);       // on writing: strips the 4th byte
   const std::size_t stride = std::size_t{width} * (gray ? 2 : 4);
   for (png_uint_32 y = 0; y < height; ++y) png_write_row(png, pixels + y * stride);
   png_write_end(png, nullptr);
@@ -175,7 +175,8 @@ void checkEncodable(std::uint32_t width, std::uint32_t height, int zlibLevel) {
   if (width > PNG_UINT_31_MAX || height > PNG_UINT_31_MAX)
     throw InputError("cannot encode a PNG of " + std::to_string(width) + "x" + std::to_string(height) +
                      " pixels: too large for PNG");
-  if (zlibLevel < 0 || zlibLevel > 9) throw InputError("PNG zlib level " + std::to_string(zlibLevel) + " is outside 0..9");
+  if (zlibLevel < 0 || zlibLevel > 9)
+    throw InputError("PNG zlib level " + std::to_string(zlibLevel) + " is outside 0..9");
 }
 
 std::vector<std::uint8_t> encodeRows(const std::uint8_t* pixels, std::uint32_t width, std::uint32_t height,
@@ -214,8 +215,8 @@ std::vector<std::uint8_t> encodePng(const Image& image, const PngOptions& option
                                 std::to_string(image.height) + " pixels holds " + std::to_string(image.rgba.size()) +
                                 " bytes, not " + std::to_string(expected));
 
-  return encodeRows(image.rgba.data(), image.width, image.height,
-                    {RowFormat::Rgba8, options.alpha, options.runLengths}, options.zlibLevel, expected);
+  return encodeRows(image.rgba.data(), image.width, image.height, {RowFormat::Rgba8, options.alpha, options.runLengths},
+                    options.zlibLevel, expected);
 }
 
 Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
@@ -258,8 +259,8 @@ std::vector<std::uint8_t> encodeGray16Png(std::uint32_t width, std::uint32_t hei
   if (values.size() != std::size_t{width} * height)
     throw std::invalid_argument("encodeGray16Png: " + std::to_string(values.size()) + " values for " +
                                 std::to_string(width) + "x" + std::to_string(height) + " pixels");
-  return encodeRows(reinterpret_cast<const std::uint8_t*>(values.data()), width, height, {RowFormat::Gray16, false, true},
-                    zlibLevel, values.size_bytes());
+  return encodeRows(reinterpret_cast<const std::uint8_t*>(values.data()), width, height,
+                    {RowFormat::Gray16, false, true}, zlibLevel, values.size_bytes());
 }
 
 Gray16Image decodeGray16Png(std::span<const std::uint8_t> bytes, const std::string& name) {

@@ -44,7 +44,9 @@ void writePoseFiles(const std::string& directory, const PoseFormats& formats, co
     base::writeTextOutput((colmap / "images.txt").string(), camera::colmapImagesText(images));
     base::writeTextOutput((colmap / "points3D.txt").string(), camera::colmapPointsText());
   }
-  if (formats.nerf) base::writeTextOutput((dir / "transforms.json").string(), camera::nerfTransformsJson(intrinsics, images, depthUnitScale));
+  if (formats.nerf)
+    base::writeTextOutput((dir / "transforms.json").string(),
+                          camera::nerfTransformsJson(intrinsics, images, depthUnitScale));
 }
 
 }  // namespace orbit::render

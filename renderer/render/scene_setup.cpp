@@ -68,14 +68,14 @@ void printTimings(const StageTimings& rows) {
   std::fprintf(stderr, "  %-48s %8.1f\n", "total", total);
 }
 
-SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings,
-                      MeshUse use, bool surfacePass) {
+SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings, MeshUse use,
+                      bool surfacePass) {
   return setUpScene(
       scene, [&options] { return std::make_unique<gpu::Context>(options); }, timings, use, surfacePass);
 }
 
-SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings,
-                      MeshUse use, bool surfacePass) {
+SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings, MeshUse use,
+                      bool surfacePass) {
   const auto record = [timings](std::string name, double ms) {
     if (timings) timings->emplace_back(std::move(name), ms);
   };

@@ -91,9 +91,11 @@ OutputSet parseOutputs(const std::string& text) {
   std::string item;
   const std::string known = " (known: color, depth, normal, mask)";
   while (std::getline(in, item, ',')) {
-    bool* flag = item == "color" ? &color : item == "depth" ? &set.depth : item == "normal" ? &set.normal
-                                        : item == "mask"    ? &set.mask
-                                                            : nullptr;
+    bool* flag = item == "color"    ? &color
+                 : item == "depth"  ? &set.depth
+                 : item == "normal" ? &set.normal
+                 : item == "mask"   ? &set.mask
+                                    : nullptr;
     if (flag == nullptr) throw InputError("--outputs '" + text + "': unknown output '" + item + "'" + known);
     if (*flag) throw InputError("--outputs '" + text + "': '" + item + "' is named twice");
     *flag = true;
@@ -108,7 +110,8 @@ SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const Choice& depth
   o.outputs = outputs;
   // An option for an output that is not written would be silently ignored: refused instead.
   const auto needs = [](const Choice& option, bool on, const char* name, const char* output) {
-    if (option && !on) throw InputError(std::string(name) + " needs the " + output + " output (--outputs color," + output + ")");
+    if (option && !on)
+      throw InputError(std::string(name) + " needs the " + output + " output (--outputs color," + output + ")");
   };
   needs(depth, outputs.depth, "--depth", "depth");
   needs(depthPngScale, outputs.depth, "--depth-png-scale", "depth");
@@ -140,9 +143,9 @@ void checkSurfaceLimits(const SurfaceOptions& options, double farPlane, const ca
   if (std::round(farthest * scale) > kPngMax)
     throw InputError("--depth-png-scale " + formatNumber(scale) + ": depths here reach " + formatNumber(farthest) +
                      (options.rayDepth ? " scene units (the far plane, along the corner's ray), and "
-                                       : " scene units (the far plane), and ") + formatNumber(farthest * scale) +
-                     " is past the 16-bit PNG's 65535; at most " + formatNumber(std::floor(kPngMax / farthest * 1e3) / 1e3) +
-                     " fits");
+                                       : " scene units (the far plane), and ") +
+                     formatNumber(farthest * scale) + " is past the 16-bit PNG's 65535; at most " +
+                     formatNumber(std::floor(kPngMax / farthest * 1e3) / 1e3) + " fits");
 }
 
 std::vector<std::string> framePaths(const std::string& colorPath, const SurfaceOptions& options) {
@@ -184,7 +187,8 @@ std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const 
     const std::vector<float> turned = options.cameraNormals ? cameraNormals(maps, camera) : std::vector<float>();
     const float* normals = options.cameraNormals ? turned.data() : maps.texels.data();
     const std::size_t stride = options.cameraNormals ? 3 : 4;
-    const image::ExrChannelView xyz[3] = {{"X", normals, stride}, {"Y", normals + 1, stride}, {"Z", normals + 2, stride}};
+    const image::ExrChannelView xyz[3] = {
+        {"X", normals, stride}, {"Y", normals + 1, stride}, {"Z", normals + 2, stride}};
     files.push_back(
         {sibling(colorPath, ".normal.exr"), image::encodeExr(maps.width, maps.height, xyz, options.exrCompression)});
     files.push_back({sibling(colorPath, ".normal.png"), normalPng(maps, normals, stride)});
@@ -197,8 +201,8 @@ std::string objectsJson(const scene::Scene& scene) {
   nlohmann::ordered_json objects = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
     const std::string& source = scene.meshes[i].source;
-    const std::string name = source.rfind("builtin:", 0) == 0 ? source.substr(8)
-                                                              : std::filesystem::path(source).stem().string();
+    const std::string name =
+        source.rfind("builtin:", 0) == 0 ? source.substr(8) : std::filesystem::path(source).stem().string();
     objects.push_back({{"id", i + 1}, {"name", name}, {"source", source}, {"index", i}});
   }
   nlohmann::ordered_json j{{"background", 0}, {"objects", objects}};

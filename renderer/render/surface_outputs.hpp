@@ -33,8 +33,8 @@ struct OutputSet {
 /// How the surface outputs are written (the command line's --depth, --normals, --depth-png-scale).
 struct SurfaceOptions {
   OutputSet outputs;
-  bool rayDepth = false;       ///< --depth ray: distance along each pixel's ray, not the optical axis
-  bool cameraNormals = false;  ///< --normals camera: Orbit's camera axes (x right, y up, z backward)
+  bool rayDepth = false;                ///< --depth ray: distance along each pixel's ray, not the optical axis
+  bool cameraNormals = false;           ///< --normals camera: Orbit's camera axes (x right, y up, z backward)
   std::optional<double> depthPngScale;  ///< --depth-png-scale S (> 0): also the 16-bit PNG
   image::ExrCompression exrCompression = image::ExrCompression::Rle;  ///< --exr-compression
 };

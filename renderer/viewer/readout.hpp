@@ -21,7 +21,7 @@ struct ReadoutState {
   bool playing = false;
   double frameMs = 0.0;
   std::string showing = "lit";  ///< what the picture shows (V)
-  std::string quality;  ///< how the frame was drawn, e.g. "4 samples", "1 sample at 75 % size while moving"
+  std::string quality;          ///< how the frame was drawn, e.g. "4 samples", "1 sample at 75 % size while moving"
 };
 
 /// True when the middle Euler angle of `orientation` in `sequence` is within `marginDeg` of

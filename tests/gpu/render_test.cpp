@@ -243,12 +243,14 @@ TEST_F(Render, AFrameDrawnInManySubmissionsIsTheSameBitForBit) {
       EXPECT_EQ(d.differingPixels, 0u) << name << " at " << samples << " samples, in " << parts << " parts";
       image::SurfaceMaps oneMaps, manyMaps;
       EXPECT_EQ(renderScene(context(), s, gpu::Posing::Gpu, true, 0.0, gpu::kTrianglesPerSubmission, nullptr, &oneMaps),
-                one) << name;
+                one)
+          << name;
       EXPECT_EQ(renderScene(context(), s, gpu::Posing::Gpu, true, 0.0, 97, nullptr, &manyMaps), one) << name;
       ASSERT_EQ(oneMaps.texels.size(), std::size_t(4) * one.width * one.height);
       EXPECT_GT(std::count_if(oneMaps.id.begin(), oneMaps.id.end(), [](std::uint32_t id) { return id != 0; }), 100)
           << name;
-      EXPECT_TRUE(std::memcmp(manyMaps.texels.data(), oneMaps.texels.data(), oneMaps.texels.size() * sizeof(float)) == 0)
+      EXPECT_TRUE(std::memcmp(manyMaps.texels.data(), oneMaps.texels.data(), oneMaps.texels.size() * sizeof(float)) ==
+                  0)
           << name << ": the surface maps drawn in parts";
       EXPECT_EQ(manyMaps.id, oneMaps.id) << name;
     }

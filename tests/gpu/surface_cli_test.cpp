@@ -63,10 +63,12 @@ std::string sphereObj(int segments, int rings) {
   for (int r = 0; r < rings; ++r)
     for (int s = 0; s < segments; ++s) {
       const int a = index(r, s), b = index(r + 1, s), c = index(r + 1, s + 1), d = index(r, s + 1);
-      if (r > 0) obj += "f " + std::to_string(a) + "//" + std::to_string(a) + " " + std::to_string(b) + "//" +
-                        std::to_string(b) + " " + std::to_string(d) + "//" + std::to_string(d) + "\n";
-      if (r < rings - 1) obj += "f " + std::to_string(b) + "//" + std::to_string(b) + " " + std::to_string(c) + "//" +
-                                std::to_string(c) + " " + std::to_string(d) + "//" + std::to_string(d) + "\n";
+      if (r > 0)
+        obj += "f " + std::to_string(a) + "//" + std::to_string(a) + " " + std::to_string(b) + "//" +
+               std::to_string(b) + " " + std::to_string(d) + "//" + std::to_string(d) + "\n";
+      if (r < rings - 1)
+        obj += "f " + std::to_string(b) + "//" + std::to_string(b) + " " + std::to_string(c) + "//" +
+               std::to_string(c) + " " + std::to_string(d) + "//" + std::to_string(d) + "\n";
     }
   return obj;
 }
@@ -76,8 +78,8 @@ std::string planeObj() {
   char text[512];
   const double h = kPlaneHalf, y = kPlaneY;
   std::snprintf(text, sizeof text,
-                "v %g %g %g\nv %g %g %g\nv %g %g %g\nv %g %g %g\nvn 0 1 0\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n", -h,
-                y, -h, -h, y, h, h, y, h, h, y, -h);
+                "v %g %g %g\nv %g %g %g\nv %g %g %g\nv %g %g %g\nvn 0 1 0\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n", -h, y,
+                -h, -h, y, h, h, y, h, h, y, -h);
   return text;
 }
 
@@ -97,8 +99,14 @@ Camera cameraOf(const nlohmann::json& nerf, const nlohmann::json& frame) {
   const auto column = [&m](int c) {
     return glm::dvec3(m[0][c].get<double>(), m[1][c].get<double>(), m[2][c].get<double>());
   };
-  return {nerf["fl_x"].get<double>(), nerf["fl_y"].get<double>(), nerf["cx"].get<double>(), nerf["cy"].get<double>(),
-          column(3), column(0), column(1), column(2)};
+  return {nerf["fl_x"].get<double>(),
+          nerf["fl_y"].get<double>(),
+          nerf["cx"].get<double>(),
+          nerf["cy"].get<double>(),
+          column(3),
+          column(0),
+          column(1),
+          column(2)};
 }
 
 /// The nearest analytic surface the ray from `eye` along `d` meets: 1 the sphere, 2 the plane, 0 none.
@@ -137,9 +145,11 @@ class SurfaceCli : public ::testing::Test {
   /// Three views from above the plane, with every output; `extra` options after.
   fs::path views(const std::string& name, std::vector<std::string> extra) {
     const fs::path out = temp_.path() / name;
-    std::vector<std::string> args = {"views",     scene_, "-o",          out.string(), "--count", "3",
-                                     "--seed",    "4",    "--sampling",  "uniform",    "--elevation", "15:60",
-                                     "--distance", "3:4", "--outputs",  "color,depth,normal,mask", "-q"};
+    std::vector<std::string> args = {"views",      scene_,    "-o",          out.string(),
+                                     "--count",    "3",       "--seed",      "4",
+                                     "--sampling", "uniform", "--elevation", "15:60",
+                                     "--distance", "3:4",     "--outputs",   "color,depth,normal,mask",
+                                     "-q"};
     args.insert(args.end(), extra.begin(), extra.end());
     const ProcessResult r = orbit(args);
     EXPECT_EQ(r.exitStatus, 0) << r.err;
@@ -200,8 +210,8 @@ TEST_F(SurfaceCli, DepthNormalsAndMasksAgreeWithTheAnalyticScene) {
       const glm::dvec3 p = cam.eye + double(depth[i]) * cam.ray(u, v);
       const glm::dvec3 n(nx[i], ny[i], nz[i]);
       const glm::dvec3 analytic = id == 1 ? glm::normalize(p - kCenter) : glm::dvec3(0, 1, 0);
-      worstSurface = std::max(worstSurface, id == 1 ? std::abs(glm::length(p - kCenter) - kRadius)
-                                                    : std::abs(p.y - kPlaneY));
+      worstSurface =
+          std::max(worstSurface, id == 1 ? std::abs(glm::length(p - kCenter) - kRadius) : std::abs(p.y - kPlaneY));
       worstUnit = std::max(worstUnit, std::abs(glm::length(n) - 1.0));
       worstNormal = std::max(worstNormal, glm::length(n - analytic));
       EXPECT_EQ(depthPng.values[i], std::lround(double(depth[i]) * 1000.0)) << "pixel " << i;
@@ -263,13 +273,14 @@ std::map<std::string, std::string> tree(const fs::path& dir) {
 TEST_F(SurfaceCli, ATurntableWithEveryOutputSplitOverGnuParallelEqualsTheWholeRun) {
   if (!fs::exists("/usr/bin/parallel")) GTEST_SKIP() << "GNU parallel is not installed (scripts/setup.sh installs it)";
   const fs::path whole = temp_.path() / "whole", split = temp_.path() / "split";
-  const std::vector<std::string> common = {scene_, "--frames", "5", "--size", "64x48", "--outputs",
-                                           "color,depth,normal,mask", "--depth-png-scale", "1000", "-q"};
+  const std::vector<std::string> common = {
+      scene_, "--frames", "5", "--size", "64x48", "--outputs", "color,depth,normal,mask", "--depth-png-scale",
+      "1000", "-q"};
   std::vector<std::string> args = {"turntable", "-o", whole.string()};
   args.insert(args.end(), common.begin(), common.end());
   ASSERT_EQ(orbit(args).exitStatus, 0);
-  args = {"/usr/bin/parallel", "--will-cite", "--halt", "now,fail=1", "-j2", ORBIT_EXECUTABLE, "turntable", "-o",
-          split.string()};
+  args = {"/usr/bin/parallel", "--will-cite", "--halt", "now,fail=1",  "-j2",
+          ORBIT_EXECUTABLE,    "turntable",   "-o",     split.string()};
   args.insert(args.end(), common.begin(), common.end());
   args.insert(args.end(), {"--frames-range", "{}", ":::", "0:2", "2:"});
   const ProcessResult r = orbit::testing::runProcess(args, std::nullopt, orbit::testing::kOrbitEnvironment);

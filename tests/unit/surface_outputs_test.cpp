@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
+#include <stb_image.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
-#include <stb_image.h>
 
 #include "base/error.hpp"
 #include "image/exr.hpp"
@@ -47,7 +47,8 @@ TEST(Exr, RoundTripsFloatsBitForBitWithInfinityAndStridedChannels) {
   for (const char* name : {"none", "rle", "zip"}) {  // every compression is lossless
     const image::ExrCompression compression = image::parseExrCompression(name, "--exr-compression");
     const image::ExrImage e = image::decodeExr(image::encodeExr(w, h, {&depth, 1}, compression));
-    for (std::size_t i = 0; i < z.size(); ++i) ASSERT_EQ(bits(e.channel("Z")->values[i]), bits(z[i])) << name << " " << i;
+    for (std::size_t i = 0; i < z.size(); ++i)
+      ASSERT_EQ(bits(e.channel("Z")->values[i]), bits(z[i])) << name << " " << i;
   }
   EXPECT_THROW(image::parseExrCompression("piz", "--exr-compression"), InputError);
   const image::ExrImage a = image::decodeExr(image::encodeExr(w, h, {&depth, 1}));
@@ -133,7 +134,8 @@ TEST(SurfaceOutputs, ParsesOutputListsAndRefusesUnknownOrRepeatedNames) {
   EXPECT_THROW(render::parseSurfaceOptions(mask, "ray"), InputError);
   EXPECT_THROW(render::parseSurfaceOptions(mask, std::nullopt, "camera"), InputError);
   EXPECT_THROW(render::parseSurfaceOptions(mask, std::nullopt, std::nullopt, std::nullopt, "zip"), InputError);
-  EXPECT_NO_THROW(render::parseSurfaceOptions(render::parseOutputs("normal"), std::nullopt, "world", std::nullopt, "zip"));
+  EXPECT_NO_THROW(
+      render::parseSurfaceOptions(render::parseOutputs("normal"), std::nullopt, "world", std::nullopt, "zip"));
   const render::SurfaceOptions defaults = render::parseSurfaceOptions(all);
   EXPECT_FALSE(defaults.rayDepth || defaults.cameraNormals || defaults.depthPngScale);
   EXPECT_EQ(defaults.exrCompression, image::ExrCompression::Rle);
@@ -144,7 +146,8 @@ TEST(SurfaceOutputs, ParsesOutputListsAndRefusesUnknownOrRepeatedNames) {
 }
 
 TEST(SurfaceOutputs, RefusesADepthScaleThatCouldOverflowAndTooManyMeshesForAMask) {
-  render::SurfaceOptions o = render::parseSurfaceOptions(render::parseOutputs("depth,mask"), "axis", std::nullopt, "1000");
+  render::SurfaceOptions o =
+      render::parseSurfaceOptions(render::parseOutputs("depth,mask"), "axis", std::nullopt, "1000");
   // 400x300 at fx = fy = 200: the corner's ray is sqrt(1 + 1 + 0.75²) = 1.60 times its axis depth.
   orbit::camera::Intrinsics k;
   k.width = 400;
@@ -167,10 +170,10 @@ TEST(SurfaceOutputs, RefusesADepthScaleThatCouldOverflowAndTooManyMeshesForAMask
 TEST(SurfaceOutputs, NamesEveryFileAfterTheColourFrame) {
   const render::SurfaceOptions o =
       render::parseSurfaceOptions(render::parseOutputs("color,depth,normal,mask"), "axis", "world", "1000");
-  EXPECT_EQ(render::framePaths("out/frame_0007.png", o),
-            (std::vector<std::string>{"out/frame_0007.png", "out/frame_0007.depth.exr", "out/frame_0007.depth.png",
-                                      "out/frame_0007.normal.exr", "out/frame_0007.normal.png",
-                                      "out/frame_0007.mask.png"}));
+  EXPECT_EQ(
+      render::framePaths("out/frame_0007.png", o),
+      (std::vector<std::string>{"out/frame_0007.png", "out/frame_0007.depth.exr", "out/frame_0007.depth.png",
+                                "out/frame_0007.normal.exr", "out/frame_0007.normal.png", "out/frame_0007.mask.png"}));
   EXPECT_EQ(render::depthFileFor("frame_0007.png", o), "frame_0007.depth.png");
   EXPECT_EQ(render::maskFileFor("frame_0007.png", o), "frame_0007.mask.png");
   const render::SurfaceOptions exr = render::parseSurfaceOptions(render::parseOutputs("depth"));
@@ -224,7 +227,8 @@ TEST(SurfaceOutputs, EncodesDepthNormalsAndIdsAsTheHeaderStates) {
 TEST(SurfaceOutputs, ADepthPastTheScaleIsAnErrorNeverAClip) {
   image::SurfaceMaps maps = handMadeMaps();
   maps.texels[15] = 70.0f;  // pixel 3's depth: 70000 at 1000 per unit
-  const render::SurfaceOptions o = render::parseSurfaceOptions(render::parseOutputs("depth"), "axis", std::nullopt, "1000");
+  const render::SurfaceOptions o =
+      render::parseSurfaceOptions(render::parseOutputs("depth"), "axis", std::nullopt, "1000");
   try {
     render::encodeSurfaceFiles("f.png", maps, orbit::math::Quat(1, 0, 0, 0), o);
     ADD_FAILURE() << "no error";
@@ -241,8 +245,8 @@ TEST(SurfaceOutputs, ObjectsJsonNamesEveryMeshEntryInOrder) {
   const nlohmann::json j = nlohmann::json::parse(render::objectsJson(scene));
   EXPECT_EQ(j["background"], 0);
   ASSERT_EQ(j["objects"].size(), 2u);
-  EXPECT_EQ(j["objects"][0], nlohmann::json({{"id", 1}, {"name", "bunny"}, {"source", "/data/models/bunny.obj"},
-                                             {"index", 0}}));
+  EXPECT_EQ(j["objects"][0],
+            nlohmann::json({{"id", 1}, {"name", "bunny"}, {"source", "/data/models/bunny.obj"}, {"index", 0}}));
   EXPECT_EQ(j["objects"][1]["id"], 2);
   EXPECT_EQ(j["objects"][1]["name"], "teapot");
 }
