@@ -41,4 +41,12 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspe
                      VkImageLayout to, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
                      VkPipelineStageFlags dstStage, VkAccessFlags dstAccess);
 
+/// Records the copy of a colour image's texels (in TRANSFER_SRC_OPTIMAL layout, the whole of
+/// `extent`) into `buffer` at `offset`, rows tightly packed: a readback.
+void recordImageToBuffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer,
+                         VkDeviceSize offset = 0);
+
+/// Records the barrier that makes the transfers before it visible to the host.
+void recordHostReadBarrier(VkCommandBuffer cmd);
+
 }  // namespace orbit::gpu

@@ -85,16 +85,8 @@ std::uint64_t OffscreenTarget::bytesFor(std::uint32_t width, std::uint32_t heigh
 }
 
 void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
-  VkBufferImageCopy region{};
-  region.bufferRowLength = 0;  // tightly packed
-  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {extent_.width, extent_.height, 1};
-  vkCmdCopyImageToBuffer(cmd, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.get(), 1, &region);
-  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0,
-                       nullptr);
+  recordImageToBuffer(cmd, color_.get(), extent_, readback_.get());
+  recordHostReadBarrier(cmd);
 }
 
 image::Image OffscreenTarget::readback() const {

@@ -53,17 +53,10 @@ std::uint64_t SurfaceTarget::bytesFor(std::uint32_t width, std::uint32_t height)
 VkRenderPass SurfaceTarget::renderPass(PassPart part) const { return passes_[static_cast<int>(part)].get(); }
 
 void SurfaceTarget::recordReadback(VkCommandBuffer cmd) const {
-  VkBufferImageCopy region{};
-  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {extent_.width, extent_.height, 1};
-  vkCmdCopyImageToBuffer(cmd, surface_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.get(), 1, &region);
-  region.bufferOffset = VkDeviceSize(extent_.width) * extent_.height * kSurfaceTexel;
-  vkCmdCopyImageToBuffer(cmd, id_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.get(), 1, &region);
-  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0,
-                       nullptr);
+  recordImageToBuffer(cmd, surface_.get(), extent_, readback_.get());
+  recordImageToBuffer(cmd, id_.get(), extent_, readback_.get(),
+                      VkDeviceSize(extent_.width) * extent_.height * kSurfaceTexel);
+  recordHostReadBarrier(cmd);
 }
 
 image::SurfaceMaps SurfaceTarget::readback() const {

@@ -199,6 +199,17 @@ std::vector<std::uint8_t> encodeRows(const std::uint8_t* pixels, std::uint32_t w
   return out;
 }
 
+/// libpng's read structs for `bytes`, reporting to `ctx` (both the caller's: no setjmp here).
+void openReader(ReadStructs& s, Context& ctx, std::span<const std::uint8_t> bytes) {
+  ctx.data = bytes.data();
+  ctx.size = bytes.size();
+  s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &ctx, onError, onWarning);
+  if (s.png == nullptr) throw std::bad_alloc();
+  s.info = png_create_info_struct(s.png);
+  if (s.info == nullptr) throw std::bad_alloc();
+  png_set_read_fn(s.png, &ctx, readFromMemory);
+}
+
 void checkDecodable(const std::string& name, png_uint_32 width, png_uint_32 height) {
   if (std::uint64_t{width} * height > kMaxDecodedPixels)
     throw InputError(name + ": image of " + std::to_string(width) + "x" + std::to_string(height) +
@@ -228,14 +239,8 @@ Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
     throw InputError(name + ": truncated PNG data (ends after " + std::to_string(bytes.size()) + " bytes)");
 
   Context ctx;
-  ctx.data = bytes.data();
-  ctx.size = bytes.size();
   ReadStructs s;
-  s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &ctx, onError, onWarning);
-  if (s.png == nullptr) throw std::bad_alloc();
-  s.info = png_create_info_struct(s.png);
-  if (s.info == nullptr) throw std::bad_alloc();
-  png_set_read_fn(s.png, &ctx, readFromMemory);
+  openReader(s, ctx, bytes);
 
   png_uint_32 width = 0;
   png_uint_32 height = 0;
@@ -265,14 +270,8 @@ std::vector<std::uint8_t> encodeGray16Png(std::uint32_t width, std::uint32_t hei
 
 Gray16Image decodeGray16Png(std::span<const std::uint8_t> bytes, const std::string& name) {
   Context ctx;
-  ctx.data = bytes.data();
-  ctx.size = bytes.size();
   ReadStructs s;
-  s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &ctx, onError, onWarning);
-  if (s.png == nullptr) throw std::bad_alloc();
-  s.info = png_create_info_struct(s.png);
-  if (s.info == nullptr) throw std::bad_alloc();
-  png_set_read_fn(s.png, &ctx, readFromMemory);
+  openReader(s, ctx, bytes);
   png_uint_32 width = 0, height = 0;
   bool gray16 = false;
   if (!readGray16Header(s.png, s.info, &width, &height, &gray16)) throwDecodeError(name, ctx);
