@@ -7,7 +7,6 @@
 
 #include "base/error.hpp"
 #include "gpu/render_pass.hpp"
-#include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {
 namespace {
@@ -65,16 +64,7 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
   views.push_back(multisampled_ ? multisampled_->view() : color_.view());
   views.push_back(depth_.view());
   if (multisampled_) views.push_back(color_.view());
-  VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  info.renderPass = renderPass_.get();
-  info.attachmentCount = static_cast<std::uint32_t>(views.size());
-  info.pAttachments = views.data();
-  info.width = width;
-  info.height = height;
-  info.layers = 1;
-  VkFramebuffer framebuffer = VK_NULL_HANDLE;
-  check(vkCreateFramebuffer(context.device(), &info, nullptr, &framebuffer), "vkCreateFramebuffer");
-  framebuffer_ = UniqueFramebuffer(context.device(), framebuffer);
+  framebuffer_ = makeFramebuffer(context.device(), renderPass_.get(), views, extent_);
 }
 
 std::uint64_t OffscreenTarget::bytesFor(std::uint32_t width, std::uint32_t height, std::uint32_t samples) {

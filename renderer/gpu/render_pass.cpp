@@ -105,4 +105,18 @@ VkFormat depthAttachmentFormat(const Context& context) {
   throw GpuError("the device offers no depth attachment format");
 }
 
+UniqueFramebuffer makeFramebuffer(VkDevice device, VkRenderPass pass, std::span<const VkImageView> views,
+                                  VkExtent2D extent) {
+  VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  info.renderPass = pass;
+  info.attachmentCount = static_cast<std::uint32_t>(views.size());
+  info.pAttachments = views.data();
+  info.width = extent.width;
+  info.height = extent.height;
+  info.layers = 1;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  check(vkCreateFramebuffer(device, &info, nullptr, &framebuffer), "vkCreateFramebuffer");
+  return UniqueFramebuffer(device, framebuffer);
+}
+
 }  // namespace orbit::gpu

@@ -31,6 +31,10 @@ struct RenderPassDesc {
 /// writes; after it: the colour writes (and resolve) are done before the readback copies.
 UniqueRenderPass makeRenderPass(VkDevice device, const RenderPassDesc& desc, PassPart part);
 
+/// A framebuffer of `views` (in the render pass's attachment order) for passes compatible with `pass`.
+UniqueFramebuffer makeFramebuffer(VkDevice device, VkRenderPass pass, std::span<const VkImageView> views,
+                                  VkExtent2D extent);
+
 /// The first depth format of D32_SFLOAT, X8_D24 and D16 the device can attach. Throws GpuError.
 VkFormat depthAttachmentFormat(const Context& context);
 

@@ -2,7 +2,6 @@
 
 #include <cstring>
 
-#include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {
 namespace {
@@ -33,16 +32,7 @@ SurfaceTarget::SurfaceTarget(const Context& context, std::uint32_t width, std::u
   for (const PassPart part : {PassPart::Whole, PassPart::First, PassPart::Next})
     passes_[static_cast<int>(part)] = makeRenderPass(context.device(), {kColorFormats, depthFormat_}, part);
   const VkImageView views[3] = {surface_.view(), id_.view(), depth_.view()};
-  VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  info.renderPass = passes_[0].get();
-  info.attachmentCount = 3;
-  info.pAttachments = views;
-  info.width = width;
-  info.height = height;
-  info.layers = 1;
-  VkFramebuffer framebuffer = VK_NULL_HANDLE;
-  check(vkCreateFramebuffer(context.device(), &info, nullptr, &framebuffer), "vkCreateFramebuffer");
-  framebuffer_ = UniqueFramebuffer(context.device(), framebuffer);
+  framebuffer_ = makeFramebuffer(context.device(), passes_[0].get(), views, extent_);
 }
 
 std::uint64_t SurfaceTarget::bytesFor(std::uint32_t width, std::uint32_t height) {
