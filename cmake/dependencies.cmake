@@ -4,6 +4,7 @@ find_package(glm REQUIRED CONFIG)                  # libglm-dev
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)   # nlohmann-json3-dev
 find_package(CLI11 2.1 REQUIRED CONFIG)            # libcli11-dev
 find_package(tinyobjloader REQUIRED CONFIG)        # libtinyobjloader-dev
+find_package(TinyGLTF 2.7 REQUIRED CONFIG)         # libtinygltf-dev (glTF 2.0)
 find_package(PNG REQUIRED)                         # libpng-dev
 find_package(OpenEXR 3 REQUIRED CONFIG)            # libopenexr-dev (depth and normal maps)
 find_package(meshoptimizer REQUIRED CONFIG)        # libmeshoptimizer-dev (triangle order)

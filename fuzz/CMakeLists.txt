@@ -18,11 +18,12 @@ check_cxx_source_compiles([[
 unset(CMAKE_REQUIRED_LINK_OPTIONS)
 
 set(ORBIT_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz.NAME.smoke test fuzzes, in seconds")
-set(fuzz_targets rotation_spec scene_json obj view_script)
+set(fuzz_targets rotation_spec scene_json obj gltf view_script)
 # Room for grow_mutator.hpp's deep nests and repeated spans (libFuzzer's default is the largest
 # seed, here about 4 KiB).
 set(fuzz_max_len_scene_json -max_len=131072)
 set(fuzz_max_len_obj -max_len=65536)  # OBJ parsing is slower per byte
+set(fuzz_max_len_gltf -max_len=16384)
 
 if(ORBIT_SANITIZE AND ORBIT_HAVE_LIBFUZZER)
   # Coverage feedback from the code the targets reach (libFuzzer's main is linked below).

@@ -21,21 +21,6 @@ using orbit::fuzz::finite;
 using orbit::fuzz::require;
 using orbit::fuzz::requireUnit;
 
-void checkMesh(const orbit::scene::Mesh& mesh) {
-  const std::size_t n = mesh.positions.size();
-  require(n > 0 && !mesh.indices.empty() && mesh.indices.size() % 3 == 0, "a mesh without whole triangles");
-  require(mesh.normals.size() == n && mesh.uvs.size() == n, "attribute arrays of different lengths");
-  require(mesh.triangleMaterial.size() * 3 == mesh.indices.size(), "a material count unlike the triangles'");
-  for (std::uint32_t i : mesh.indices) require(i < n, "an index out of range");
-  for (std::uint32_t m : mesh.triangleMaterial) require(m < mesh.materials.size(), "a material out of range");
-  for (std::size_t v = 0; v < n; ++v) {
-    const glm::vec3& p = mesh.positions[v];
-    const glm::vec3& normal = mesh.normals[v];
-    require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z), "a non-finite position");
-    require(std::isfinite(normal.x) && std::isfinite(normal.y) && std::isfinite(normal.z), "a non-finite normal");
-  }
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -44,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // mtllib names resolve in a folder that does not exist: a missing .mtl is a warning.
     const orbit::scene::LoadedMesh loaded =
         orbit::scene::parseObj(std::move(text), "/nonexistent/orbit-fuzz", "fuzz.obj");
-    checkMesh(loaded.mesh);
+    orbit::fuzz::requireValidMesh(loaded.mesh);
 
     orbit::scene::Scene scene;
     scene.meshes = {orbit::scene::MeshInstance{}};

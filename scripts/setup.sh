@@ -21,7 +21,7 @@ if [[ $(id -u) -ne 0 ]]; then sudo=(sudo); fi
 ORBIT_PACKAGES=(
   build-essential cmake ninja-build pkg-config git clang libclang-rt-14-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev libglfw3-dev libtinyobjloader-dev nlohmann-json3-dev libcli11-dev
+  libglm-dev libglfw3-dev libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev libpng-dev libopenexr-dev libstb-dev libimgui-dev libmeshoptimizer-dev
   python3 python3-scipy
   parallel colmap xvfb xauth xdotool

@@ -7,6 +7,7 @@ add_library(orbit_math STATIC
   euler.cpp
   frame.cpp
   interpolation.cpp
+  keyframes.cpp
   vertex_transform.cpp)
 add_library(orbit::math ALIAS orbit_math)
 # Installed (cmake/install.cmake): its headers under include/orbit/math/, so that "math/..." includes

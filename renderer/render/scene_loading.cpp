@@ -9,6 +9,7 @@
 #include "base/input_files.hpp"
 #include "scene/builtin_meshes.hpp"
 #include "scene/default_scene.hpp"
+#include "scene/gltf_loader.hpp"
 #include "scene/mesh.hpp"
 #include "scene/obj_loader.hpp"
 #include "scene/scene_json.hpp"
@@ -47,7 +48,8 @@ LoadedMeshes loadMeshes(const scene::Scene& scene, MeshUse use) {
                             scene::builtinMesh(std::string_view(instance.source).substr(scene::kBuiltinPrefix.size())));
       continue;
     }
-    scene::LoadedMesh obj = scene::loadObj(instance.source);
+    scene::LoadedMesh obj =
+        scene::isGltfPath(instance.source) ? scene::loadGltf(instance.source) : scene::loadObj(instance.source);
     if (use == MeshUse::ManyFrames) scene::optimizeTriangleOrder(obj.mesh);
     warnings.insert(warnings.end(), obj.warnings.begin(), obj.warnings.end());
     for (const scene::Material& material : obj.mesh.materials) {

@@ -1,4 +1,4 @@
-# orbit_scene: meshes (OBJ through tinyobjloader, built-in generators, textures through
+# orbit_scene: meshes (OBJ through tinyobjloader, glTF through tinygltf, built-in generators, textures through
 # stb_image) and scene files (JSON through nlohmann-json). math only: no Vulkan, no GLFW
 # (checked at build).
 add_library(orbit_scene STATIC
@@ -6,6 +6,8 @@ add_library(orbit_scene STATIC
   builtin_meshes.cpp
   teapot.cpp
   obj_loader.cpp
+  gltf_accessors.cpp
+  gltf_loader.cpp
   texture.cpp
   json_read.cpp
   text_file.cpp
@@ -16,7 +18,7 @@ add_library(orbit::scene ALIAS orbit_scene)
 target_include_directories(orbit_scene PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_scene
   PUBLIC orbit::math orbit::camera nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::STB meshoptimizer::meshoptimizer orbit_warnings)
+  PRIVATE PkgConfig::STB meshoptimizer::meshoptimizer TinyGLTF::TinyGLTF orbit_warnings)
 if(ORBIT_SANITIZE)
   # The parser itself instrumented, from the same Debian package's header (see the file).
   target_sources(orbit_scene PRIVATE tinyobj_implementation.cpp)

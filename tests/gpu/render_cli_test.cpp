@@ -12,6 +12,8 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -22,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "image/compare.hpp"
 #include "image/png.hpp"
 #include "orbit_process.hpp"
 #include "temp_dir.hpp"
@@ -55,6 +58,131 @@ class RenderCli : public ::testing::Test {
 };
 
 bool isPng(const std::string& bytes) { return bytes.size() > 8 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0; }
+
+/// A small closed mesh with no symmetry a rotation could hide: a stretched octahedron, one apex
+/// pulled off-axis, counter-clockwise outside, one normal per face (split vertices).
+struct TestMesh {
+  std::vector<float> positions, normals;
+  std::vector<std::uint16_t> indices;
+};
+
+TestMesh lopsidedOctahedron() {
+  const float v[6][3] = {{1.2f, 0, 0}, {-0.8f, 0, 0}, {0, 1.5f, 0.3f}, {0, -0.6f, 0}, {0, 0, 0.9f}, {0, 0, -1.1f}};
+  const int faces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  TestMesh m;
+  for (const auto& f : faces) {
+    float e1[3], e2[3], n[3];
+    for (int c = 0; c < 3; ++c) {
+      e1[c] = v[f[1]][c] - v[f[0]][c];
+      e2[c] = v[f[2]][c] - v[f[0]][c];
+    }
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int k = 0; k < 3; ++k) {
+      m.indices.push_back(static_cast<std::uint16_t>(m.positions.size() / 3));
+      for (int c = 0; c < 3; ++c) {
+        m.positions.push_back(v[f[k]][c]);
+        m.normals.push_back(n[c] / len);
+      }
+    }
+  }
+  return m;
+}
+
+std::string objText(const TestMesh& m) {
+  std::ostringstream obj;
+  obj.precision(9);
+  for (std::size_t i = 0; i < m.positions.size(); i += 3)
+    obj << "v " << m.positions[i] << " " << m.positions[i + 1] << " " << m.positions[i + 2] << "\n"
+        << "vn " << m.normals[i] << " " << m.normals[i + 1] << " " << m.normals[i + 2] << "\n";
+  for (std::size_t i = 0; i < m.indices.size(); i += 3) {
+    obj << "f";
+    for (int k = 0; k < 3; ++k) obj << " " << m.indices[i + k] + 1 << "//" << m.indices[i + k] + 1;
+    obj << "\n";
+  }
+  return obj.str();
+}
+
+/// The mesh as a .glb: one buffer (positions, normals, indices), one node with `rotation` as
+/// glTF's [x, y, z, w] and `translation`.
+std::string glb(const TestMesh& m, const double xyzw[4], const double t[3]) {
+  std::string bin(reinterpret_cast<const char*>(m.positions.data()), m.positions.size() * 4);
+  bin.append(reinterpret_cast<const char*>(m.normals.data()), m.normals.size() * 4);
+  bin.append(reinterpret_cast<const char*>(m.indices.data()), m.indices.size() * 2);
+  while (bin.size() % 4) bin += '\0';
+  const std::size_t p = m.positions.size() * 4, n = m.normals.size() * 4, i = m.indices.size() * 2;
+  char json[2048];
+  std::snprintf(json, sizeof json,
+                R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0, "rotation": [%.17g, %.17g, %.17g, %.17g], "translation": [%.17g, %.17g, %.17g]}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}]}],
+  "buffers": [{"byteLength": %zu}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": %zu}, {"buffer": 0, "byteOffset": %zu, "byteLength": %zu},
+                  {"buffer": 0, "byteOffset": %zu, "byteLength": %zu}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": %zu, "type": "VEC3"},
+                {"bufferView": 1, "componentType": 5126, "count": %zu, "type": "VEC3"},
+                {"bufferView": 2, "componentType": 5123, "count": %zu, "type": "SCALAR"}]})",
+                xyzw[0], xyzw[1], xyzw[2], xyzw[3], t[0], t[1], t[2], bin.size(), p, p, n, p + n, i,
+                m.positions.size() / 3, m.normals.size() / 3, m.indices.size());
+  std::string chunk = json;
+  while (chunk.size() % 4) chunk += ' ';
+  std::string out = "glTF";
+  const auto u32 = [&out](std::size_t v) {
+    const auto x = static_cast<std::uint32_t>(v);
+    out.append(reinterpret_cast<const char*>(&x), 4);
+  };
+  u32(2);
+  u32(12 + 8 + chunk.size() + 8 + bin.size());
+  u32(chunk.size());
+  out += "JSON" + chunk;
+  u32(bin.size());
+  out.append("BIN\0", 4);
+  return out + bin;
+}
+
+TEST_F(RenderCli, AGltfNodesQuaternionRendersAsTheSceneFilesOrientation) {
+  // The same mesh twice: as a .glb whose node holds the rotation (glTF's [x, y, z, w]) and a
+  // translation, and as an OBJ placed by a scene file with the same rotation written (w, x, y, z).
+  // The glTF's is composed on the CPU, the scene's posed on the GPU: the pictures agree.
+  const TestMesh mesh = lopsidedOctahedron();
+  const double angle = 1.1, axis[3] = {0.48, 0.6, -0.64};  // a unit axis
+  const double xyzw[4] = {axis[0] * std::sin(angle / 2), axis[1] * std::sin(angle / 2), axis[2] * std::sin(angle / 2),
+                          std::cos(angle / 2)};
+  const double t[3] = {0.3, -0.2, 0.1};
+  writeFile(dir_ / "mesh.glb", glb(mesh, xyzw, t));
+  writeFile(dir_ / "mesh.obj", objText(mesh));
+  const std::string camera = R"("camera": {"target": [0, 0, 0], "distance": 6, "azimuth_deg": 25, "elevation_deg": 15},
+                                "background": [0, 0, 0, 1], "render": {"width": 160, "height": 120, "samples": 1})";
+  char scene[1024];
+  std::snprintf(scene, sizeof scene,
+                R"({"meshes": [{"mesh": "mesh.obj", "orientation": {"quat_wxyz": [%.17g, %.17g, %.17g, %.17g]},
+                   "position": [%.17g, %.17g, %.17g], "color": [0.8, 0.6, 0.4]}], %s})",
+                xyzw[3], xyzw[0], xyzw[1], xyzw[2], t[0], t[1], t[2], camera.c_str());
+  writeFile(dir_ / "obj.json", scene);
+  writeFile(dir_ / "gltf.json", R"({"meshes": [{"mesh": "mesh.glb", "color": [0.8, 0.6, 0.4]}], )" + camera + "}");
+  for (const char* name : {"obj", "gltf"}) {
+    const ProcessResult r = orbit({"render", (dir_ / (std::string(name) + ".json")).string(), "-o",
+                                   (dir_ / (std::string(name) + ".png")).string()});
+    ASSERT_EQ(r.exitStatus, 0) << name << ": " << r.err;
+    EXPECT_EQ(r.err, "") << name;
+  }
+  const orbit::image::Image a = orbit::image::readPng((dir_ / "obj.png").string());
+  const orbit::image::Image b = orbit::image::readPng((dir_ / "gltf.png").string());
+  const orbit::image::ImageDifference d = orbit::image::compareImages(b, a, 8);
+  EXPECT_LE(d.differingFraction, 0.002) << "max difference " << d.maxChannelDifference;
+  // And the mesh is really there, and really turned: the unrotated OBJ gives another picture.
+  std::size_t lit = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4) lit += a.rgba[i] > 20;
+  EXPECT_GT(lit, 800u);
+  writeFile(dir_ / "plain.json", R"({"meshes": [{"mesh": "mesh.obj", "position": [0.3, -0.2, 0.1],
+                                       "color": [0.8, 0.6, 0.4]}], )" +
+                                     camera + "}");
+  ASSERT_EQ(orbit({"render", (dir_ / "plain.json").string(), "-o", (dir_ / "plain.png").string()}).exitStatus, 0);
+  EXPECT_GT(orbit::image::compareImages(orbit::image::readPng((dir_ / "plain.png").string()), a, 8).differingFraction,
+            0.02);
+}
 
 TEST_F(RenderCli, DefaultSceneToAFileSilently) {
   const fs::path out = dir_ / "default.png";

@@ -7,6 +7,8 @@ orbit_gtest(orbit_unit_tests unit
   matrix_test.cpp
   euler_test.cpp
   interpolation_test.cpp
+  keyframes_test.cpp
+  gltf_loader_test.cpp
   rotation_spec_test.cpp
   vertex_transform_test.cpp
   mesh_test.cpp

@@ -1,0 +1,323 @@
+#include "scene/gltf_loader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <utility>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "base/error.hpp"
+#include "base/input_files.hpp"
+#include "scene/gltf_accessors.hpp"
+#include "scene/text_file.hpp"
+
+namespace orbit::scene {
+namespace {
+
+using Mat4 = glm::dmat4;
+
+[[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& message) {
+  throw InputError(file + ": " + path + ": " + message);
+}
+
+std::string firstLine(const std::string& text) {
+  std::string line = text.substr(0, text.find('\n'));
+  while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+  return line.empty() ? std::string("not a glTF file") : line;
+}
+
+/// Images are not decoded here: a material's texture file is read by the texture loader.
+bool keepImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                        void*) {
+  return true;
+}
+
+tinygltf::Model parseModel(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder) {
+  if (bytes.size() > UINT_MAX) throw InputError(name + ": too large for a glTF file");
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(keepImageUndecoded, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  const auto size = static_cast<unsigned>(bytes.size());
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, folder)
+                         : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                                      size, folder);
+  if (!ok) throw InputError(name + ": " + firstLine(err.empty() ? warn : err));
+  return model;
+}
+
+bool allFinite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+/// The node's local transform: its `matrix` (column-major), or T·R·S. glTF's rotation is
+/// [x, y, z, w]; here it becomes the project's (w, x, y, z).
+Mat4 localMatrix(const tinygltf::Node& node, const std::string& file, const std::string& path,
+                 std::vector<std::string>& warnings) {
+  if (!node.matrix.empty()) {
+    if (node.matrix.size() != 16 || !allFinite(node.matrix)) fail(file, path + ".matrix", "must be 16 finite numbers");
+    Mat4 m(1.0);
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m[c][r] = node.matrix[std::size_t(c * 4 + r)];
+    return m;
+  }
+  glm::dvec3 t(0.0), s(1.0);
+  glm::dquat q(1.0, 0.0, 0.0, 0.0);
+  if (!node.translation.empty()) {
+    if (node.translation.size() != 3 || !allFinite(node.translation))
+      fail(file, path + ".translation", "must be 3 finite numbers");
+    t = {node.translation[0], node.translation[1], node.translation[2]};
+  }
+  if (!node.rotation.empty()) {
+    const auto& r = node.rotation;
+    if (r.size() != 4 || !allFinite(r)) fail(file, path + ".rotation", "must be 4 finite numbers [x, y, z, w]");
+    q = glm::dquat(r[3], r[0], r[1], r[2]);  // [x, y, z, w] -> (w, x, y, z)
+    const double n = glm::length(q);
+    if (n == 0.0) fail(file, path + ".rotation", "is the zero quaternion, not a rotation");
+    if (std::abs(n - 1.0) > 1e-6)
+      warnings.push_back(file + ": " + path + ".rotation: length " + std::to_string(n) + ", normalized");
+    q /= n;
+  }
+  if (!node.scale.empty()) {
+    if (node.scale.size() != 3 || !allFinite(node.scale)) fail(file, path + ".scale", "must be 3 finite numbers");
+    s = {node.scale[0], node.scale[1], node.scale[2]};
+  }
+  return glm::translate(Mat4(1.0), t) * glm::mat4_cast(q) * glm::scale(Mat4(1.0), s);
+}
+
+/// sRGB encoding of a linear channel (glTF's colours are linear; materials hold sRGB).
+float srgbFromLinear(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return float(c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
+}
+
+/// Builds the mesh of one scene: primitives appended one by one, materials once each.
+class MeshBuilder {
+ public:
+  MeshBuilder(const tinygltf::Model& model, std::string file, std::string folder)
+      : model_(model), file_(std::move(file)), folder_(std::move(folder)), visited_(model.nodes.size(), false) {}
+
+  void addNode(int index, const Mat4& world);
+  LoadedMesh finish();
+
+ private:
+  void addPrimitive(const tinygltf::Primitive& p, const std::string& path, const Mat4& world);
+  std::uint32_t materialSlot(int material, const std::string& path);
+  std::vector<std::uint32_t> triangleIndices(const tinygltf::Primitive& p, std::size_t vertices,
+                                             const std::string& path) const;
+
+  const tinygltf::Model& model_;
+  std::string file_, folder_;
+  LoadedMesh out_;
+  std::map<int, std::uint32_t> materials_;  // glTF material (or -1, the default) -> slot
+  std::vector<bool> visited_;               // by node: reached already, from any root
+};
+
+std::uint32_t MeshBuilder::materialSlot(int material, const std::string& path) {
+  if (const auto it = materials_.find(material); it != materials_.end()) return it->second;
+  Material m;
+  m.name = "default";
+  m.diffuse = glm::vec3(1.0f);  // glTF's default baseColorFactor
+  if (material >= 0) {
+    if (std::size_t(material) >= model_.materials.size())
+      fail(file_, path + ".material", "material " + std::to_string(material) + " does not exist");
+    const tinygltf::Material& g = model_.materials[std::size_t(material)];
+    const std::vector<double>& f = g.pbrMetallicRoughness.baseColorFactor;
+    if (f.size() != 4 || !allFinite(f))
+      fail(file_, "materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorFactor",
+           "must be 4 finite numbers");
+    m.name = g.name;
+    m.diffuse = {srgbFromLinear(f[0]), srgbFromLinear(f[1]), srgbFromLinear(f[2])};
+    const int texture = g.pbrMetallicRoughness.baseColorTexture.index;
+    if (texture >= 0) {
+      const int image =
+          std::size_t(texture) < model_.textures.size() ? model_.textures[std::size_t(texture)].source : -1;
+      if (image < 0 || std::size_t(image) >= model_.images.size())
+        fail(file_, "materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorTexture",
+             "texture " + std::to_string(texture) + " has no image");
+      const std::string& uri = model_.images[std::size_t(image)].uri;
+      if (!uri.empty() && uri.rfind("data:", 0) != 0)
+        m.diffuseTexture = (std::filesystem::path(folder_) / uri).string();
+      else
+        out_.warnings.push_back(file_ + ": images[" + std::to_string(image) +
+                                "]: embedded images are not read yet; the material's colour is used");
+    }
+  }
+  out_.mesh.materials.push_back(m);
+  const auto slot = static_cast<std::uint32_t>(out_.mesh.materials.size() - 1);
+  materials_.emplace(material, slot);
+  return slot;
+}
+
+std::vector<std::uint32_t> MeshBuilder::triangleIndices(const tinygltf::Primitive& p, std::size_t vertices,
+                                                        const std::string& path) const {
+  std::vector<std::uint32_t> indices;
+  if (p.indices < 0) {
+    if (vertices % 3 != 0) fail(file_, path, std::to_string(vertices) + " vertices without indices: not triangles");
+    for (std::size_t i = 0; i < vertices; ++i) indices.push_back(static_cast<std::uint32_t>(i));
+    return indices;
+  }
+  const AccessorData data =
+      readAccessor(model_, p.indices,
+                   {"indices",
+                    {TINYGLTF_TYPE_SCALAR},
+                    {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                    false,
+                    true},
+                   file_);
+  if (data.values.size() % 3 != 0)
+    fail(file_, path + ".indices", std::to_string(data.values.size()) + " indices: not whole triangles");
+  for (std::size_t i = 0; i < data.values.size(); ++i) {
+    if (data.values[i] >= double(vertices))
+      fail(file_, path + ".indices",
+           "index " + std::to_string(std::uint64_t(data.values[i])) + " (entry " + std::to_string(i) +
+               ") is past the " + std::to_string(vertices) + " vertices");
+    indices.push_back(static_cast<std::uint32_t>(data.values[i]));
+  }
+  return indices;
+}
+
+void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& path, const Mat4& world) {
+  static const char* const kModes[] = {"POINTS",    "LINES",          "LINE_LOOP",   "LINE_STRIP",
+                                       "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
+  if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES)
+    fail(file_, path + ".mode",
+         std::string(p.mode >= 0 && p.mode <= 6 ? kModes[p.mode] : "an unknown mode") +
+             " is not supported: only TRIANGLES");
+  const auto attribute = [&p](const char* name) {
+    const auto it = p.attributes.find(name);
+    return it == p.attributes.end() ? -1 : it->second;
+  };
+  if (attribute("POSITION") < 0) fail(file_, path + ".attributes", "has no POSITION");
+  const AccessorData positions = readAccessor(
+      model_, attribute("POSITION"), {"POSITION", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, file_);
+  const std::size_t n = positions.count();
+  std::optional<AccessorData> normals, uvs;
+  if (attribute("NORMAL") >= 0)
+    normals = readAccessor(model_, attribute("NORMAL"),
+                           {"NORMAL", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, file_);
+  if (attribute("TEXCOORD_0") >= 0)
+    uvs = readAccessor(
+        model_, attribute("TEXCOORD_0"),
+        {"TEXCOORD_0",
+         {TINYGLTF_TYPE_VEC2},
+         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+         true},
+        file_);
+  if ((normals && normals->count() != n) || (uvs && uvs->count() != n))
+    fail(file_, path + ".attributes", "NORMAL or TEXCOORD_0 has a different count than POSITION");
+  std::vector<std::uint32_t> tri = triangleIndices(p, n, path);
+
+  // World space: positions by the node's matrix, normals by its inverse transpose; a mirroring
+  // matrix reverses the winding, so the triangles are turned round to face out again.
+  const glm::dmat3 linear(world);
+  const double det = glm::determinant(linear);
+  if (!(std::abs(det) > 0.0)) fail(file_, path, "its node's matrix is singular: the primitive would be flat");
+  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
+  if (det < 0)
+    for (std::size_t t = 0; t + 2 < tri.size(); t += 3) std::swap(tri[t + 1], tri[t + 2]);
+  std::vector<glm::vec3> local(n), localNormals;
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec4 q =
+        world * glm::dvec4(positions.values[3 * i], positions.values[3 * i + 1], positions.values[3 * i + 2], 1.0);
+    local[i] = glm::vec3(q);
+  }
+  if (normals) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::dvec3 v =
+          normalMatrix * glm::dvec3(normals->values[3 * i], normals->values[3 * i + 1], normals->values[3 * i + 2]);
+      const double len = glm::length(v);
+      localNormals.push_back(len > 0.0 ? glm::vec3(v / len) : glm::vec3(0.0f, 0.0f, 1.0f));
+    }
+  } else {
+    localNormals = smoothNormals(local, tri);
+  }
+  Mesh& mesh = out_.mesh;
+  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+  const std::uint32_t slot = materialSlot(p.material, path);
+  for (std::size_t i = 0; i < n; ++i) {
+    mesh.positions.push_back(local[i]);
+    mesh.normals.push_back(localNormals[i]);
+    // glTF's v = 0 is the image's top, OBJ's its bottom (the renderer's rule): flipped here.
+    mesh.uvs.push_back(uvs ? glm::vec2(float(uvs->values[2 * i]), float(1.0 - uvs->values[2 * i + 1]))
+                           : glm::vec2(0.0f));
+  }
+  for (const std::uint32_t i : tri) mesh.indices.push_back(base + i);
+  mesh.triangleMaterial.insert(mesh.triangleMaterial.end(), tri.size() / 3, slot);
+}
+
+void MeshBuilder::addNode(int root, const Mat4& rootParent) {
+  // Depth first with an explicit stack (a hostile chain of nodes must not exhaust the call
+  // stack); a node met twice is in a cycle or has two parents, which glTF forbids.
+  std::vector<std::pair<int, Mat4>> stack{{root, rootParent}};
+  while (!stack.empty()) {
+    const auto [index, parent] = stack.back();
+    stack.pop_back();
+    if (index < 0 || std::size_t(index) >= model_.nodes.size())
+      throw InputError(file_ + ": node " + std::to_string(index) + " does not exist (the file has " +
+                       std::to_string(model_.nodes.size()) + ")");
+    const std::string path = "nodes[" + std::to_string(index) + "]";
+    if (visited_[std::size_t(index)])
+      fail(file_, path, "is reached twice: the node graph has a cycle or a node with two parents");
+    visited_[std::size_t(index)] = true;
+    const tinygltf::Node& node = model_.nodes[std::size_t(index)];
+    const Mat4 world = parent * localMatrix(node, file_, path, out_.warnings);
+    if (node.mesh >= 0) {
+      if (std::size_t(node.mesh) >= model_.meshes.size())
+        fail(file_, path + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
+      const tinygltf::Mesh& mesh = model_.meshes[std::size_t(node.mesh)];
+      for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+        addPrimitive(mesh.primitives[p],
+                     "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]", world);
+    }
+    for (const int child : node.children) stack.emplace_back(child, world);
+  }
+}
+
+LoadedMesh MeshBuilder::finish() {
+  if (out_.mesh.indices.empty()) throw InputError(file_ + ": the scene has no triangles");
+  if (out_.mesh.materials.empty()) out_.mesh.materials.push_back(Material{});
+  out_.mesh.closed = isClosed(out_.mesh);
+  validate(out_.mesh, file_);
+  return std::move(out_);
+}
+
+}  // namespace
+
+bool isGltfPath(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".gltf" || ext == ".glb";
+}
+
+LoadedMesh parseGltf(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder,
+                     std::optional<int> scene) {
+  const tinygltf::Model model = parseModel(bytes, name, folder);
+  if (model.scenes.empty()) throw InputError(name + ": the file has no scene");
+  const int chosen = scene.value_or(model.defaultScene >= 0 ? model.defaultScene : 0);
+  if (chosen < 0 || std::size_t(chosen) >= model.scenes.size())
+    throw InputError(name + ": scene " + std::to_string(chosen) + " does not exist (the file has " +
+                     std::to_string(model.scenes.size()) + ")");
+  MeshBuilder builder(model, name, folder);
+  for (const int root : model.scenes[std::size_t(chosen)].nodes) builder.addNode(root, Mat4(1.0));
+  return builder.finish();
+}
+
+LoadedMesh loadGltf(const std::string& path, std::optional<int> scene) {
+  const std::string text = readUserText(path, "glTF file", true);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  return parseGltf(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()), path,
+                   folder.empty() ? "." : folder, scene);
+}
+
+}  // namespace orbit::scene

@@ -1,0 +1,46 @@
+#pragma once
+// glTF 2.0 files (Debian's libtinygltf-dev: .gltf with external or data-URI buffers, and .glb)
+// as one mesh in the pose their default scene (or `scene`) gives them: every node of the scene,
+// its local transform T·R·S (or its `matrix`) composed down the hierarchy in double precision,
+// every TRIANGLES primitive of its mesh transformed by the node's world matrix (normals by its
+// inverse transpose; a mirroring matrix turns the triangles round so that they still face out).
+//
+// Conventions at this boundary: glTF stores a rotation as [x, y, z, w]; it is turned here, once,
+// into the project's (w, x, y, z). glTF's colours are linear; the mesh's materials hold sRGB (as
+// OBJ's Kd), so baseColorFactor is encoded here. glTF's texture coordinates have v = 0 at the
+// top of the image, OBJ's at the bottom: v is flipped here, so that the renderer's OBJ rule holds.
+//
+// Supported: indexed and non-indexed primitives; POSITION, NORMAL (computed, area-weighted, when
+// absent), TEXCOORD_0 (float or normalized integers); baseColorFactor, and baseColorTexture
+// when its image is a file beside the glTF. Not yet (issue 16's later parts): animations,
+// cameras, embedded images, vertex colours, per-node posing on the GPU.
+//
+// Errors are InputErrors "<file>: <JSON path>: ..." (gltf_accessors.hpp reads every accessor
+// with its own checks): an index out of range, a cycle or a node with two parents, a zero or
+// non-finite quaternion, a primitive mode other than TRIANGLES (named), no scene, no triangles.
+// A rotation that is not of unit length is normalized with a warning.
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "scene/mesh.hpp"
+#include "scene/obj_loader.hpp"  // LoadedMesh
+
+namespace orbit::scene {
+
+/// True for a path ending in .gltf or .glb (any case).
+bool isGltfPath(const std::string& path);
+
+/// Loads the glTF file at `path`: its scene `scene` (default: the file's default scene, else
+/// its first). Throws InputError as above.
+LoadedMesh loadGltf(const std::string& path, std::optional<int> scene = std::nullopt);
+
+/// The same for a file held in memory (.glb when it starts with the binary magic "glTF", JSON
+/// otherwise); external buffers and images are looked for in `folder`. `name` names it in
+/// messages.
+LoadedMesh parseGltf(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder,
+                     std::optional<int> scene = std::nullopt);
+
+}  // namespace orbit::scene

@@ -1,0 +1,315 @@
+// glTF 2.0 loading (scene/gltf_loader.hpp) from files the tests write themselves: small JSON
+// documents with their binary buffer as a data URI (or a .bin file, or a .glb). The expected
+// positions are worked out here from the specification's rules, independently of the loader:
+// rotations given as glTF's [x, y, z, w] and applied by the rotation-matrix formula of a unit
+// quaternion written out below, local transforms T·R·S multiplied down the hierarchy by hand.
+// Then every kind of bad file: one InputError naming the file and the JSON path.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "base/error.hpp"
+#include "scene/gltf_loader.hpp"
+#include "temp_dir.hpp"
+
+namespace {
+
+using nlohmann::json;
+using orbit::InputError;
+using orbit::scene::LoadedMesh;
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t n = (std::uint32_t(bytes[i]) << 16) | (i + 1 < bytes.size() ? bytes[i + 1] << 8 : 0) |
+                            (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+    out += kAlphabet[(n >> 18) & 63];
+    out += kAlphabet[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[n & 63] : '=';
+  }
+  return out;
+}
+
+/// A buffer the test fills, with a view and an accessor for each array appended.
+struct Builder {
+  std::vector<std::uint8_t> bytes;
+  json doc = {{"asset", {{"version", "2.0"}}}, {"bufferViews", json::array()}, {"accessors", json::array()}};
+
+  template <typename T>
+  int add(const std::vector<T>& values, int componentType, const char* type, bool normalized = false) {
+    while (bytes.size() % 4) bytes.push_back(0);
+    const std::size_t offset = bytes.size();
+    bytes.resize(offset + values.size() * sizeof(T));
+    std::memcpy(bytes.data() + offset, values.data(), values.size() * sizeof(T));
+    const int components = std::string(type) == "SCALAR" ? 1 : std::string(type) == "VEC2" ? 2 : 3;
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(T)}});
+    json accessor = {{"bufferView", doc["bufferViews"].size() - 1},
+                     {"componentType", componentType},
+                     {"count", values.size() / std::size_t(components)},
+                     {"type", type}};
+    if (normalized) accessor["normalized"] = true;
+    doc["accessors"].push_back(accessor);
+    return int(doc["accessors"].size() - 1);
+  }
+
+  /// The document with its buffer inline.
+  std::string text() const {
+    json d = doc;
+    d["buffers"] = {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}};
+    return d.dump();
+  }
+};
+
+constexpr int kFloat = 5126, kU8 = 5121, kU16 = 5123, kU32 = 5125;
+
+/// One triangle (and its indices) in a builder: mesh 0.
+Builder triangle() {
+  Builder b;
+  const int pos = b.add<float>({1, 0, 0, 0, 1, 0, 0, 0, 0}, kFloat, "VEC3");
+  const int idx = b.add<std::uint16_t>({0, 1, 2}, kU16, "SCALAR");
+  b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}}}, {"indices", idx}}}}}};
+  return b;
+}
+
+LoadedMesh load(const std::string& text) {
+  return orbit::scene::parseGltf(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()),
+                                 "test.gltf", ".");
+}
+
+/// The rotation matrix of the unit quaternion (w, x, y, z), written out.
+glm::dmat3 rotationMatrix(double w, double x, double y, double z) {
+  glm::dmat3 m;  // m[column][row]
+  m[0] = {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
+  m[1] = {2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)};
+  m[2] = {2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)};
+  return m;
+}
+
+/// T·R·S as a matrix, R from glTF's [x, y, z, w].
+glm::dmat4 trs(glm::dvec3 t, std::array<double, 4> xyzw, glm::dvec3 s) {
+  const glm::dmat3 r = rotationMatrix(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
+  glm::dmat4 m(1.0);
+  for (int c = 0; c < 3; ++c) m[c] = glm::dvec4(r[c] * s[c], 0.0);
+  m[3] = glm::dvec4(t, 1.0);
+  return m;
+}
+
+void expectPositions(const LoadedMesh& got, const std::vector<glm::dvec3>& expected, double tolerance = 1e-6) {
+  ASSERT_EQ(got.mesh.positions.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    EXPECT_LT(glm::length(glm::dvec3(got.mesh.positions[i]) - expected[i]), tolerance) << "vertex " << i;
+}
+
+TEST(Gltf, ANodesQuaternionIsReadAsXyzwAndRotatesItsMesh) {
+  Builder b = triangle();
+  const double h = std::sqrt(0.5);
+  b.doc["nodes"] = {{{"mesh", 0}, {"rotation", {0, 0, h, h}}}};  // 90° about +Z, as [x, y, z, w]
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  const LoadedMesh m = load(b.text());
+  const glm::dmat3 r = rotationMatrix(h, 0, 0, h);
+  expectPositions(m, {r * glm::dvec3(1, 0, 0), r * glm::dvec3(0, 1, 0), glm::dvec3(0)});
+  EXPECT_LT(glm::length(glm::dvec3(m.mesh.positions[0]) - glm::dvec3(0, 1, 0)), 1e-6);  // +X went to +Y
+  EXPECT_TRUE(m.warnings.empty());
+}
+
+TEST(Gltf, AThreeLevelHierarchyComposesTRSDownTheTree) {
+  Builder b = triangle();
+  const std::array<double, 4> q1{0.1, 0.7, -0.2, 0.6}, q2{-0.5, 0.1, 0.3, 0.8}, q3{0.0, 0.0, 0.0, 1.0};
+  const auto unit = [](std::array<double, 4> q) {
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    return std::array<double, 4>{q[0] / n, q[1] / n, q[2] / n, q[3] / n};
+  };
+  b.doc["nodes"] = {{{"children", {1}}, {"translation", {1, 2, 3}}, {"rotation", unit(q1)}, {"scale", {2, 0.5, 1.5}}},
+                    {{"children", {2}}, {"translation", {-1, 0, 0.5}}, {"rotation", unit(q2)}, {"scale", {1, 3, 0.25}}},
+                    {{"mesh", 0}, {"translation", {0, 0, -2}}, {"rotation", unit(q3)}, {"scale", {0.5, 0.5, 4}}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  const glm::dmat4 world = trs({1, 2, 3}, unit(q1), {2, 0.5, 1.5}) * trs({-1, 0, 0.5}, unit(q2), {1, 3, 0.25}) *
+                           trs({0, 0, -2}, unit(q3), {0.5, 0.5, 4});
+  const auto at = [&world](glm::dvec3 p) { return glm::dvec3(world * glm::dvec4(p, 1.0)); };
+  expectPositions(load(b.text()), {at({1, 0, 0}), at({0, 1, 0}), at({0, 0, 0})}, 1e-5);
+}
+
+TEST(Gltf, AMatrixNodeAndAMirrorKeepTrianglesFacingOut) {
+  Builder b = triangle();
+  // Column-major, as glTF stores it: x mirrored, then moved by (0, 0, 5).
+  b.doc["nodes"] = {{{"mesh", 0}, {"matrix", {-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 5, 1}}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  const LoadedMesh m = load(b.text());
+  expectPositions(m, {{-1, 0, 5}, {0, 1, 5}, {0, 0, 5}});
+  // The triangle was counter-clockwise seen from +Z; mirrored, its order is turned round so
+  // that it is counter-clockwise from +Z again (its computed normals point there).
+  const glm::vec3 a = m.mesh.positions[m.mesh.indices[0]], c1 = m.mesh.positions[m.mesh.indices[1]],
+                  c2 = m.mesh.positions[m.mesh.indices[2]];
+  EXPECT_GT(glm::cross(c1 - a, c2 - a).z, 0.0f);
+  EXPECT_GT(m.mesh.normals[0].z, 0.99f);
+}
+
+TEST(Gltf, IndexTypesNormalizedCoordinatesAndSparseAccessorsAreRead) {
+  for (const int type : {kU8, kU16, kU32}) {
+    Builder b;
+    const int pos = b.add<float>({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, kFloat, "VEC3");
+    int idx = 0;
+    if (type == kU8) idx = b.add<std::uint8_t>({0, 1, 2, 2, 1, 3}, kU8, "SCALAR");
+    if (type == kU16) idx = b.add<std::uint16_t>({0, 1, 2, 2, 1, 3}, kU16, "SCALAR");
+    if (type == kU32) idx = b.add<std::uint32_t>({0, 1, 2, 2, 1, 3}, kU32, "SCALAR");
+    const int uv = b.add<std::uint8_t>({0, 0, 255, 0, 0, 255, 51, 102}, kU8, "VEC2", true);
+    b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}}, {"indices", idx}}}}}};
+    b.doc["nodes"] = {{{"mesh", 0}}};
+    b.doc["scenes"] = {{{"nodes", {0}}}};
+    const LoadedMesh m = load(b.text());
+    EXPECT_EQ(m.mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3})) << type;
+    EXPECT_NEAR(m.mesh.uvs[3].x, 51.0 / 255.0, 1e-7);         // normalized: c / 255
+    EXPECT_NEAR(m.mesh.uvs[3].y, 1.0 - 102.0 / 255.0, 1e-7);  // and v flipped to OBJ's rule
+    EXPECT_NEAR(m.mesh.uvs[1].y, 1.0, 1e-7);
+  }
+  // Sparse: vertex 2 of the buffer's positions replaced by (5, 6, 7), non-indexed.
+  Builder b;
+  const int pos = b.add<float>({0, 0, 0, 1, 0, 0, 0, 1, 0}, kFloat, "VEC3");
+  b.add<std::uint8_t>({2}, kU8, "SCALAR");  // view 1: the sparse indices
+  b.add<float>({5, 6, 7}, kFloat, "VEC3");  // view 2: the sparse values
+  b.doc["accessors"][pos]["sparse"] = {
+      {"count", 1}, {"indices", {{"bufferView", 1}, {"componentType", kU8}}}, {"values", {{"bufferView", 2}}}};
+  b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}}}}}}}};
+  b.doc["nodes"] = {{{"mesh", 0}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  expectPositions(load(b.text()), {{0, 0, 0}, {1, 0, 0}, {5, 6, 7}});
+}
+
+TEST(Gltf, ExternalBuffersAndBinaryFilesLoadAsTheInlineOne) {
+  Builder b = triangle();
+  b.doc["nodes"] = {{{"mesh", 0}, {"translation", {0, 0, 1}}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  const orbit::testing::TempDir dir;
+  json external = b.doc;
+  external["buffers"] = {{{"byteLength", b.bytes.size()}, {"uri", "triangle.bin"}}};
+  dir.write("triangle.bin", std::string(b.bytes.begin(), b.bytes.end()));
+  const std::string path = dir.write("triangle.gltf", external.dump()).string();
+  const LoadedMesh inline_ = load(b.text());
+  EXPECT_EQ(orbit::scene::loadGltf(path).mesh.positions, inline_.mesh.positions);
+  // .glb: header, a JSON chunk and a BIN chunk, each padded to 4 bytes.
+  json glbDoc = b.doc;
+  glbDoc["buffers"] = {{{"byteLength", b.bytes.size()}}};
+  std::string chunk = glbDoc.dump();
+  while (chunk.size() % 4) chunk += ' ';
+  std::vector<std::uint8_t> bin = b.bytes;
+  while (bin.size() % 4) bin.push_back(0);
+  std::string glb = "glTF";
+  const auto u32 = [&glb](std::uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
+  u32(2);
+  u32(std::uint32_t(12 + 8 + chunk.size() + 8 + bin.size()));
+  u32(std::uint32_t(chunk.size()));
+  glb += "JSON";
+  glb += chunk;
+  u32(std::uint32_t(bin.size()));
+  glb.append("BIN\0", 4);
+  glb.append(bin.begin(), bin.end());
+  EXPECT_EQ(orbit::scene::loadGltf(dir.write("triangle.glb", glb).string()).mesh.positions, inline_.mesh.positions);
+  EXPECT_TRUE(orbit::scene::isGltfPath("a/B.GLB") && orbit::scene::isGltfPath("x.gltf") &&
+              !orbit::scene::isGltfPath("x.obj"));
+}
+
+TEST(Gltf, ANonUnitRotationIsNormalizedWithAWarning) {
+  Builder b = triangle();
+  b.doc["nodes"] = {{{"mesh", 0}, {"rotation", {0, 0, 2, 2}}}};  // 90° about +Z, length 2.83
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  const LoadedMesh m = load(b.text());
+  EXPECT_LT(glm::length(glm::dvec3(m.mesh.positions[0]) - glm::dvec3(0, 1, 0)), 1e-6);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("nodes[0].rotation"), std::string::npos) << m.warnings[0];
+}
+
+/// Each bad file: its one-line error names the file and the JSON path.
+TEST(Gltf, BadFilesAreRefusedNamingTheJsonPath) {
+  struct Case {
+    const char* name;
+    std::function<void(Builder&)> spoil;
+    const char* mentions;
+  };
+  const std::vector<Case> cases = {
+      {"index past the vertices",
+       [](Builder& b) {
+         b.add<std::uint16_t>({0, 1, 3}, kU16, "SCALAR");
+         b.doc["meshes"][0]["primitives"][0]["indices"] = 2;
+       },
+       "meshes[0].primitives[0].indices: index 3"},
+      {"accessor past its view", [](Builder& b) { b.doc["accessors"][0]["count"] = 4; }, "accessors[0]: 4 elements"},
+      {"view past its buffer", [](Builder& b) { b.doc["bufferViews"][0]["byteLength"] = 4096; }, "bufferViews[0]"},
+      {"no such accessor", [](Builder& b) { b.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 9; },
+       "accessor 9 does not exist"},
+      {"cycle",
+       [](Builder& b) {
+         b.doc["nodes"] = {{{"mesh", 0}, {"children", {1}}}, {{"children", {0}}}};
+       },
+       "nodes[0]: is reached twice"},
+      {"two parents",
+       [](Builder& b) {
+         b.doc["nodes"] = {{{"children", {2}}}, {{"children", {2}}}, {{"mesh", 0}}};
+         b.doc["scenes"] = {{{"nodes", {0, 1}}}};
+       },
+       "nodes[2]: is reached twice"},
+      {"zero quaternion",
+       [](Builder& b) {
+         b.doc["nodes"][0]["rotation"] = {0, 0, 0, 0};
+       },
+       "nodes[0].rotation: is the zero quaternion"},
+      {"lines", [](Builder& b) { b.doc["meshes"][0]["primitives"][0]["mode"] = 1; },
+       "meshes[0].primitives[0].mode: LINES is not supported"},
+      {"NaN position",
+       [](Builder& b) {
+         const float nan = NAN;
+         std::memcpy(b.bytes.data() + 4, &nan, 4);
+       },
+       "accessors[0]: element 0 is not finite"},
+      {"wrong component type", [](Builder& b) { b.doc["accessors"][0]["componentType"] = kU16; },
+       "accessors[0]: componentType 5123 is not one POSITION may have"},
+      {"no POSITION",
+       [](Builder& b) {
+         b.doc["meshes"][0]["primitives"][0]["attributes"] = {{"NORMAL", 0}};
+       },
+       "has no POSITION"},
+      {"no scene index", [](Builder& b) { b.doc["scene"] = 4; }, "scene 4"},
+      {"missing node",
+       [](Builder& b) {
+         b.doc["scenes"] = {{{"nodes", {7}}}};
+       },
+       "node 7 does not exist"},
+  };
+  for (const Case& c : cases) {
+    Builder b = triangle();
+    b.doc["nodes"] = {{{"mesh", 0}}};
+    b.doc["scenes"] = {{{"nodes", {0}}}};
+    c.spoil(b);
+    try {
+      load(b.text());
+      ADD_FAILURE() << c.name << ": no error";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("test.gltf: ", 0), 0u) << c.name << ": " << what;
+      EXPECT_NE(what.find(c.mentions), std::string::npos) << c.name << ": " << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << c.name << ": " << what;
+    }
+  }
+  // A buffer file that is not there, and text that is not glTF at all.
+  Builder b = triangle();
+  json d = b.doc;
+  d["buffers"] = {{{"byteLength", b.bytes.size()}, {"uri", "missing.bin"}}};
+  d["nodes"] = {{{"mesh", 0}}};
+  d["scenes"] = {{{"nodes", {0}}}};
+  EXPECT_THROW(load(d.dump()), InputError);
+  EXPECT_THROW(load("{not json"), InputError);
+  EXPECT_THROW(load(""), InputError);
+}
+
+}  // namespace
