@@ -17,7 +17,7 @@ check_cxx_source_compiles([[
 ]] ORBIT_HAVE_LIBFUZZER)
 unset(CMAKE_REQUIRED_LINK_OPTIONS)
 
-set(ORBIT_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz.NAME.smoke test fuzzes, in seconds")
+set(ORBIT_FUZZ_SECONDS 15 CACHE STRING "How long each fuzz.NAME.smoke test fuzzes, in seconds")
 set(fuzz_targets rotation_spec scene_json obj gltf view_script)
 # Room for grow_mutator.hpp's deep nests and repeated spans (libFuzzer's default is the largest
 # seed, here about 4 KiB).

@@ -18,14 +18,15 @@ add_library(orbit::scene ALIAS orbit_scene)
 target_include_directories(orbit_scene PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_scene
   PUBLIC orbit::math orbit::camera nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::STB meshoptimizer::meshoptimizer TinyGLTF::TinyGLTF orbit_warnings)
+  PRIVATE PkgConfig::STB meshoptimizer::meshoptimizer orbit_warnings)
 if(ORBIT_SANITIZE)
-  # The parser itself instrumented, from the same Debian package's header (see the file).
-  target_sources(orbit_scene PRIVATE tinyobj_implementation.cpp)
+  # The parsers themselves instrumented, from the same Debian packages' headers (see the files).
+  target_sources(orbit_scene PRIVATE tinyobj_implementation.cpp tinygltf_implementation.cpp)
   target_include_directories(orbit_scene PRIVATE
-    $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>)
+    $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>
+    $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
 else()
-  target_link_libraries(orbit_scene PRIVATE tinyobjloader::tinyobjloader)
+  target_link_libraries(orbit_scene PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
 endif()
 orbit_layer(orbit_scene ALLOWED "no Vulkan, GLFW, ImGui or CLI11"
             FORBID_INCLUDES "${ORBIT_NO_GPU_INCLUDES}"
