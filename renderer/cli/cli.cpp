@@ -118,6 +118,7 @@ void addRenderOptions(CLI::App& cmd, render::RenderOverrides& o, bool camera = t
   cmd.add_option("--samples", o.samples, "Samples per pixel: 1 or 4 (MSAA)");
   cmd.add_option("--aa", o.aa, "Antialiasing: none, msaa4 (the default) or edge (one sample and an edge filter)");
   cmd.add_option("--background", o.background, "#rrggbb (sRGB) or transparent (writes RGBA)");
+  cmd.add_option("--gltf-scene", o.gltfScene, "Which scene of a glTF file to show (default: the file's default scene)");
   if (!camera) return;
   cmd.add_option("--azimuth", o.azimuth, "Camera azimuth in degrees (0: on +Z; positive toward +X)");
   cmd.add_option("--elevation", o.elevation, "Camera elevation in degrees, -90 to 90");

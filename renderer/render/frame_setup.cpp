@@ -31,7 +31,7 @@ SceneExtent sceneExtent(const scene::Scene& scene, const std::map<std::string, s
   // once for the box, once for the farthest vertex from its centre.
   std::vector<std::pair<const scene::Mesh*, math::RigidTransform>> posed;
   for (const scene::MeshInstance& instance : scene.meshes)
-    posed.emplace_back(&meshes.at(instance.source), instanceTransform(instance, time));
+    posed.emplace_back(&meshes.at(scene::meshKey(instance)), instanceTransform(instance, time));
   const auto forEachVertex = [&](const auto& visit) {
     for (const auto& [mesh, t] : posed) {
       const math::Mat3 sr = t.scale * glm::mat3_cast(t.rotation);
@@ -84,7 +84,7 @@ SceneExtent sweptExtent(const scene::Scene& scene, const std::map<std::string, s
   SceneExtent extent;
   for (const scene::MeshInstance& instance : scene.meshes) {
     double farthest2 = 0.0;
-    for (const glm::vec3& p : meshes.at(instance.source).positions)
+    for (const glm::vec3& p : meshes.at(scene::meshKey(instance)).positions)
       farthest2 = std::max(farthest2, glm::dot(math::Vec3(p), math::Vec3(p)));
     const double r = instance.scale * std::sqrt(farthest2);
     spheres.emplace_back(instance.position, r);

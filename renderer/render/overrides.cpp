@@ -5,6 +5,7 @@
 
 #include "base/error.hpp"
 #include "render/rotation_spec.hpp"
+#include "scene/gltf_loader.hpp"
 #include "scene/scene_json.hpp"
 
 namespace orbit::render {
@@ -84,6 +85,16 @@ void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
     if (!(glm::length(c) > 1e-12))
       throw InputError("--orientation '" + *o.orientation + "': a zero quaternion is no rotation");
     scene.camera.orientation = glm::normalize(c);
+  }
+  if (o.gltfScene) {
+    const auto n = static_cast<int>(parseWholeNumber(*o.gltfScene, "--gltf-scene", 0, 2147483647));
+    bool any = false;
+    for (scene::MeshInstance& instance : scene.meshes)
+      if (scene::isGltfPath(instance.source)) {
+        instance.gltfScene = n;
+        any = true;
+      }
+    if (!any) throw InputError("--gltf-scene '" + *o.gltfScene + "': the scene has no glTF mesh");
   }
 }
 

@@ -42,14 +42,15 @@ LoadedMeshes loadMeshes(const scene::Scene& scene, MeshUse use) {
   std::set<std::string> triedTextures;
   std::vector<std::string> warnings;
   for (const scene::MeshInstance& instance : scene.meshes) {
-    if (loaded.meshes.count(instance.source)) continue;
+    const std::string key = scene::meshKey(instance);
+    if (loaded.meshes.count(key)) continue;
     if (instance.source.rfind(scene::kBuiltinPrefix, 0) == 0) {
       loaded.meshes.emplace(instance.source,
                             scene::builtinMesh(std::string_view(instance.source).substr(scene::kBuiltinPrefix.size())));
       continue;
     }
-    scene::LoadedMesh obj =
-        scene::isGltfPath(instance.source) ? scene::loadGltf(instance.source) : scene::loadObj(instance.source);
+    scene::LoadedMesh obj = scene::isGltfPath(instance.source) ? scene::loadGltf(instance.source, instance.gltfScene)
+                                                               : scene::loadObj(instance.source);
     if (use == MeshUse::ManyFrames) scene::optimizeTriangleOrder(obj.mesh);
     warnings.insert(warnings.end(), obj.warnings.begin(), obj.warnings.end());
     for (const scene::Material& material : obj.mesh.materials) {
@@ -57,7 +58,7 @@ LoadedMeshes loadMeshes(const scene::Scene& scene, MeshUse use) {
       if (std::optional<scene::Texture> t = scene::tryLoadTexture(material.diffuseTexture, warnings))
         loaded.textures.emplace(material.diffuseTexture, std::move(*t));
     }
-    loaded.meshes.emplace(instance.source, std::move(obj.mesh));
+    loaded.meshes.emplace(key, std::move(obj.mesh));
   }
   // tinyobjloader repeats a warning for every face group that names a missing material.
   for (std::string& w : warnings)
@@ -69,7 +70,7 @@ std::vector<gpu::GeometryObject> geometryObjects(const scene::Scene& scene, cons
   std::vector<gpu::GeometryObject> objects;
   for (const scene::MeshInstance& instance : scene.meshes) {
     gpu::GeometryObject object;
-    object.mesh = &loaded.meshes.at(instance.source);
+    object.mesh = &loaded.meshes.at(scene::meshKey(instance));
     object.color = instance.color;
     for (const scene::Material& material : object.mesh->materials) {
       const auto it = loaded.textures.find(material.diffuseTexture);

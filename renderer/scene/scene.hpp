@@ -33,7 +33,16 @@ struct MeshInstance {
   /// Overrides the mesh's own material colours when given (sRGB, 0..1).
   std::optional<glm::vec3> color;
   std::optional<Spin> spin;
+  /// A glTF file's scene to show (default: the file's default scene, else its first).
+  std::optional<int> gltfScene;
 };
+
+/// What the loaded meshes are kept under: the source, and for a glTF scene other than the
+/// file's default its number ("model.glb#scene=2"), so that two entries showing two scenes of
+/// one file get a mesh each.
+inline std::string meshKey(const MeshInstance& instance) {
+  return instance.gltfScene ? instance.source + "#scene=" + std::to_string(*instance.gltfScene) : instance.source;
+}
 
 struct CameraSettings {
   std::optional<math::Vec3> target;  ///< empty: "auto", the centre of the scene's bounds

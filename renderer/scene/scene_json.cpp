@@ -9,6 +9,7 @@
 #include "base/error.hpp"
 #include "math/euler.hpp"
 #include "scene/builtin_meshes.hpp"
+#include "scene/gltf_loader.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/json_read.hpp"
 #include "scene/rotation_json.hpp"
@@ -96,7 +97,7 @@ std::string meshSource(const json& j, const std::string& path, const std::string
 }
 
 MeshInstance parseMesh(const json& j, const std::string& path, const std::string& baseDir) {
-  requireObject(j, path, {"mesh", "position", "orientation", "scale", "color", "spin"});
+  requireObject(j, path, {"mesh", "position", "orientation", "scale", "color", "spin", "gltf_scene"});
   MeshInstance m;
   m.source = meshSource(required(j, path, "mesh", "\"builtin:NAME\" or an OBJ path"), jsonChild(path, "mesh"), baseDir);
   if (const json* v = find(j, "position")) m.position = readVec3(*v, jsonChild(path, "position"));
@@ -111,6 +112,14 @@ MeshInstance parseMesh(const json& j, const std::string& path, const std::string
     spin.degPerSecond =
         readNumber(required(*v, sp, "deg_per_s", "a number, degrees per second"), jsonChild(sp, "deg_per_s"));
     m.spin = spin;
+  }
+  if (const json* v = find(j, "gltf_scene")) {
+    const std::string gp = jsonChild(path, "gltf_scene");
+    const double n = readNumber(*v, gp);
+    if (!(n >= 0.0 && n < 2147483648.0 && n == std::floor(n)))
+      failAt(gp, "must be a whole number from 0 (a scene of the glTF file), got " + describeJson(*v));
+    if (!isGltfPath(m.source)) failAt(gp, "only a .gltf or .glb mesh has scenes");
+    m.gltfScene = static_cast<int>(n);
   }
   return m;
 }

@@ -545,6 +545,14 @@ std::vector<Row> table() {
        file("t.glb", std::string("glTF\x02\0\0\0\x40\0\0\0", 12))},
       {"gltf_without_triangles", {"render", "@/e.gltf", "-o", "@/o.png"}, kBadInput, {"@/e.gltf", "no triangles"},
        file("e.gltf", R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{}]})")},
+      {"gltf_scene_without_gltf", {"render", "-o", "@/o.png", "--gltf-scene", "1"}, kBadInput,
+       {"--gltf-scene '1': the scene has no glTF mesh"}},
+      {"gltf_scene_key_on_obj", {"render", "@/s.json", "-o", "@/o.png"}, kBadInput,
+       {"meshes[0].gltf_scene: only a .gltf or .glb mesh has scenes"},
+       [](const TempDir& t) {
+         t.write("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+         t.write("s.json", R"({"meshes": [{"mesh": "m.obj", "gltf_scene": 1}]})");
+       }},
       // Outputs that are inputs, through links or not (issue 12): refused, nothing replaced.
       {"render_onto_its_own_scene", renderTo("@/scene.json", "@/scene.json"), kBadInput,
        {"@/scene.json", "is an input of this command"}, file("scene.json", kCubeScene)},

@@ -230,6 +230,20 @@ TEST(Gltf, ANonUnitRotationIsNormalizedWithAWarning) {
   EXPECT_NE(m.warnings[0].find("nodes[0].rotation"), std::string::npos) << m.warnings[0];
 }
 
+TEST(Gltf, TheDefaultSceneIsShownUnlessAnotherIsChosen) {
+  Builder b = triangle();
+  b.doc["nodes"] = {{{"mesh", 0}}, {{"mesh", 0}, {"translation", {10, 0, 0}}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}, {{"nodes", {1}}}};
+  b.doc["scene"] = 1;
+  const std::string text = b.text();
+  const auto bytes = std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size());
+  EXPECT_NEAR(load(text).mesh.positions[0].x, 11.0f, 1e-6);  // the file's default: scene 1
+  EXPECT_NEAR(orbit::scene::parseGltf(bytes, "t.gltf", ".", 0).mesh.positions[0].x, 1.0f, 1e-6);
+  EXPECT_THROW(orbit::scene::parseGltf(bytes, "t.gltf", ".", 2), InputError);
+  b.doc.erase("scene");  // no default: the first
+  EXPECT_NEAR(load(b.text()).mesh.positions[0].x, 1.0f, 1e-6);
+}
+
 /// Each bad file: its one-line error names the file and the JSON path.
 TEST(Gltf, BadFilesAreRefusedNamingTheJsonPath) {
   struct Case {
