@@ -176,6 +176,7 @@ void addRenderCommand(CLI::App& app) {
   addRenderOptions(*cmd, a->overrides);
   addSurfaceOptions(*cmd, a->surface);
   cmd->add_option("--device", a->device, "Vulkan device: index or part of its name (orbit devices)");
+  cmd->add_option("--camera", a->camera, "A camera of the scene's glTF file, by name or index: the picture from it");
   cmd->add_option("--posing", a->posing,
                   "Who poses the vertices: gpu (the compute shader, default) or cpu (the reference)");
   cmd->add_flag("--timings", a->timings, "Print where the time went, on stderr");

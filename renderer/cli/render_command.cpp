@@ -17,6 +17,7 @@
 #include "gpu/scene_geometry.hpp"
 #include "image/png.hpp"
 #include "render/frame_setup.hpp"
+#include "render/gltf_camera.hpp"
 #include "render/heap_tuning.hpp"
 #include "render/rotation_spec.hpp"
 #include "render/scene_loading.hpp"
@@ -49,6 +50,14 @@ void runRender(const RenderArgs& args) {
   auto start = Clock::now();
   scene::Scene scene = render::loadScene(args.scene);
   render::applyOverrides(scene, args.overrides);
+  if (args.camera) {
+    const render::RenderOverrides& o = args.overrides;
+    if (o.azimuth || o.elevation || o.distance || o.orientation)
+      throw InputError("--camera '" + *args.camera +
+                       "' places the camera: leave out --azimuth, --elevation, "
+                       "--distance and --orientation");
+    render::useGltfCamera(scene, *args.camera);
+  }
 
   // The outputs are resolved and checked before any GPU work (base/output_file.hpp): a folder
   // that does not exist, a directory or an input named by -o should not cost a render.

@@ -26,6 +26,7 @@ struct RenderArgs {
   SurfaceArgs surface;
   std::string device;
   std::string posing = "gpu";  ///< "gpu" (the compute shader) or "cpu" (the float reference)
+  std::optional<std::string> camera;  ///< a glTF camera's name or index (render/gltf_camera.hpp)
   bool timings = false;        ///< where the time went, on stderr
 };
 

@@ -4,6 +4,7 @@
 add_library(orbit_render STATIC
   rotation_spec.cpp
   overrides.cpp
+  gltf_camera.cpp
   scene_loading.cpp
   frame_setup.cpp
   resident_memory.cpp

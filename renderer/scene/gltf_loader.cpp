@@ -100,6 +100,58 @@ float srgbFromLinear(double c) {
   return float(c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
 }
 
+/// Visits `root` and every node below it with its world matrix (`parent` times its local ones),
+/// depth first with an explicit stack (a hostile chain of nodes must not exhaust the call stack).
+/// A node met twice, from this root or an earlier one (`visited`), is in a cycle or has two
+/// parents, which glTF forbids.
+template <typename Visit>
+void walkNodes(const tinygltf::Model& model, int root, const Mat4& parent, std::vector<bool>& visited,
+               const std::string& file, std::vector<std::string>& warnings, Visit visit) {
+  std::vector<std::pair<int, Mat4>> stack{{root, parent}};
+  while (!stack.empty()) {
+    const auto [index, above] = stack.back();
+    stack.pop_back();
+    if (index < 0 || std::size_t(index) >= model.nodes.size())
+      throw InputError(file + ": node " + std::to_string(index) + " does not exist (the file has " +
+                       std::to_string(model.nodes.size()) + ")");
+    const std::string path = "nodes[" + std::to_string(index) + "]";
+    if (visited[std::size_t(index)])
+      fail(file, path, "is reached twice: the node graph has a cycle or a node with two parents");
+    visited[std::size_t(index)] = true;
+    const tinygltf::Node& node = model.nodes[std::size_t(index)];
+    const Mat4 world = above * localMatrix(node, file, path, warnings);
+    visit(node, path, world);
+    for (const int child : node.children) stack.emplace_back(child, world);
+  }
+}
+
+/// The scene to show: `scene`, or the file's default, or its first.
+const tinygltf::Scene& chosenScene(const tinygltf::Model& model, std::optional<int> scene, const std::string& name) {
+  if (model.scenes.empty()) throw InputError(name + ": the file has no scene");
+  const int chosen = scene.value_or(model.defaultScene >= 0 ? model.defaultScene : 0);
+  if (chosen < 0 || std::size_t(chosen) >= model.scenes.size())
+    throw InputError(name + ": scene " + std::to_string(chosen) + " does not exist (the file has " +
+                     std::to_string(model.scenes.size()) + ")");
+  return model.scenes[std::size_t(chosen)];
+}
+
+/// The camera's pose from its node's world matrix: the position, and the rotation of the
+/// matrix's columns made unit length (a node's scale does not turn a camera). glTF cameras look
+/// down -Z with +Y up, as Orbit's do.
+camera::Pose cameraPose(const Mat4& world, const std::string& file, const std::string& path) {
+  glm::dmat3 r(world);
+  for (int c = 0; c < 3; ++c) {
+    const double n = glm::length(r[c]);
+    if (!(n > 0.0)) fail(file, path, "the camera's matrix is singular");
+    r[c] /= n;
+  }
+  if (glm::determinant(r) < 0.0) fail(file, path, "the camera's matrix mirrors: no rotation turns a camera that way");
+  camera::Pose pose;
+  pose.orientation = glm::normalize(glm::quat_cast(r));
+  pose.position = glm::dvec3(world[3]);
+  return pose;
+}
+
 /// Builds the mesh of one scene: primitives appended one by one, materials once each.
 class MeshBuilder {
  public:
@@ -257,31 +309,16 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
 }
 
 void MeshBuilder::addNode(int root, const Mat4& rootParent) {
-  // Depth first with an explicit stack (a hostile chain of nodes must not exhaust the call
-  // stack); a node met twice is in a cycle or has two parents, which glTF forbids.
-  std::vector<std::pair<int, Mat4>> stack{{root, rootParent}};
-  while (!stack.empty()) {
-    const auto [index, parent] = stack.back();
-    stack.pop_back();
-    if (index < 0 || std::size_t(index) >= model_.nodes.size())
-      throw InputError(file_ + ": node " + std::to_string(index) + " does not exist (the file has " +
-                       std::to_string(model_.nodes.size()) + ")");
-    const std::string path = "nodes[" + std::to_string(index) + "]";
-    if (visited_[std::size_t(index)])
-      fail(file_, path, "is reached twice: the node graph has a cycle or a node with two parents");
-    visited_[std::size_t(index)] = true;
-    const tinygltf::Node& node = model_.nodes[std::size_t(index)];
-    const Mat4 world = parent * localMatrix(node, file_, path, out_.warnings);
-    if (node.mesh >= 0) {
-      if (std::size_t(node.mesh) >= model_.meshes.size())
-        fail(file_, path + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
-      const tinygltf::Mesh& mesh = model_.meshes[std::size_t(node.mesh)];
-      for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-        addPrimitive(mesh.primitives[p],
-                     "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]", world);
-    }
-    for (const int child : node.children) stack.emplace_back(child, world);
-  }
+  walkNodes(model_, root, rootParent, visited_, file_, out_.warnings,
+            [this](const tinygltf::Node& node, const std::string& path, const Mat4& world) {
+              if (node.mesh < 0) return;
+              if (std::size_t(node.mesh) >= model_.meshes.size())
+                fail(file_, path + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
+              const tinygltf::Mesh& mesh = model_.meshes[std::size_t(node.mesh)];
+              for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+                addPrimitive(mesh.primitives[p],
+                             "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]", world);
+            });
 }
 
 LoadedMesh MeshBuilder::finish() {
@@ -303,14 +340,41 @@ bool isGltfPath(const std::string& path) {
 LoadedMesh parseGltf(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder,
                      std::optional<int> scene) {
   const tinygltf::Model model = parseModel(bytes, name, folder);
-  if (model.scenes.empty()) throw InputError(name + ": the file has no scene");
-  const int chosen = scene.value_or(model.defaultScene >= 0 ? model.defaultScene : 0);
-  if (chosen < 0 || std::size_t(chosen) >= model.scenes.size())
-    throw InputError(name + ": scene " + std::to_string(chosen) + " does not exist (the file has " +
-                     std::to_string(model.scenes.size()) + ")");
   MeshBuilder builder(model, name, folder);
-  for (const int root : model.scenes[std::size_t(chosen)].nodes) builder.addNode(root, Mat4(1.0));
+  for (const int root : chosenScene(model, scene, name).nodes) builder.addNode(root, Mat4(1.0));
   return builder.finish();
+}
+
+std::vector<GltfCamera> parseGltfCameras(std::span<const unsigned char> bytes, const std::string& name,
+                                         const std::string& folder, std::optional<int> scene) {
+  const tinygltf::Model model = parseModel(bytes, name, folder);
+  std::vector<GltfCamera> cameras;
+  std::vector<bool> visited(model.nodes.size(), false);
+  std::vector<std::string> warnings;
+  for (const int root : chosenScene(model, scene, name).nodes)
+    walkNodes(
+        model, root, Mat4(1.0), visited, name, warnings,
+        [&](const tinygltf::Node& node, const std::string& path, const Mat4& world) {
+          if (node.camera < 0) return;
+          if (std::size_t(node.camera) >= model.cameras.size())
+            fail(name, path + ".camera", "camera " + std::to_string(node.camera) + " does not exist");
+          const tinygltf::Camera& c = model.cameras[std::size_t(node.camera)];
+          const std::string cameraPath = "cameras[" + std::to_string(node.camera) + "]";
+          if (c.type != "perspective")
+            fail(name, cameraPath,
+                 (c.type == "orthographic" ? "an " : "a ") + c.type + " camera is not supported: only perspective");
+          const double yfov = c.perspective.yfov;
+          if (!(yfov > 0.0 && yfov < M_PI)) fail(name, cameraPath + ".perspective.yfov", "must be in (0, pi)");
+          cameras.push_back({c.name, node.camera, yfov, cameraPose(world, name, path)});
+        });
+  return cameras;
+}
+
+std::vector<GltfCamera> loadGltfCameras(const std::string& path, std::optional<int> scene) {
+  const std::string text = readUserText(path, "glTF file", true);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  return parseGltfCameras(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()), path,
+                          folder.empty() ? "." : folder, scene);
 }
 
 LoadedMesh loadGltf(const std::string& path, std::optional<int> scene) {

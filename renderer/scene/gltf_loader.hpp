@@ -10,10 +10,13 @@
 // OBJ's Kd), so baseColorFactor is encoded here. glTF's texture coordinates have v = 0 at the
 // top of the image, OBJ's at the bottom: v is flipped here, so that the renderer's OBJ rule holds.
 //
+// Cameras: loadGltfCameras() gives each perspective camera's pose (glTF cameras look down -Z
+// with +Y up, as Orbit's) and vertical field of view.
+//
 // Supported: indexed and non-indexed primitives; POSITION, NORMAL (computed, area-weighted, when
 // absent), TEXCOORD_0 (float or normalized integers); baseColorFactor, and baseColorTexture
 // when its image is a file beside the glTF. Not yet (issue 16's later parts): animations,
-// cameras, embedded images, vertex colours, per-node posing on the GPU.
+// embedded images, vertex colours, per-node posing on the GPU.
 //
 // Errors are InputErrors "<file>: <JSON path>: ..." (gltf_accessors.hpp reads every accessor
 // with its own checks): an index out of range, a cycle or a node with two parents, a zero or
@@ -25,10 +28,19 @@
 #include <string>
 #include <vector>
 
+#include "camera/camera_geometry.hpp"
 #include "scene/mesh.hpp"
 #include "scene/obj_loader.hpp"  // LoadedMesh
 
 namespace orbit::scene {
+
+/// A perspective camera a node of the scene places.
+struct GltfCamera {
+  std::string name;   ///< the camera's name (may be empty)
+  int index = 0;      ///< in the file's cameras
+  double yfov = 0;    ///< vertical field of view, radians
+  camera::Pose pose;  ///< from its node's world matrix (its scale left out)
+};
 
 /// True for a path ending in .gltf or .glb (any case).
 bool isGltfPath(const std::string& path);
@@ -36,6 +48,12 @@ bool isGltfPath(const std::string& path);
 /// Loads the glTF file at `path`: its scene `scene` (default: the file's default scene, else
 /// its first). Throws InputError as above.
 LoadedMesh loadGltf(const std::string& path, std::optional<int> scene = std::nullopt);
+
+/// The perspective cameras the nodes of the scene place, in the order the nodes are met. A
+/// camera that is not perspective, or a node matrix that mirrors, is an InputError.
+std::vector<GltfCamera> loadGltfCameras(const std::string& path, std::optional<int> scene = std::nullopt);
+std::vector<GltfCamera> parseGltfCameras(std::span<const unsigned char> bytes, const std::string& name,
+                                         const std::string& folder, std::optional<int> scene = std::nullopt);
 
 /// The same for a file held in memory (.glb when it starts with the binary magic "glTF", JSON
 /// otherwise); external buffers and images are looked for in `folder`. `name` names it in

@@ -553,6 +553,16 @@ std::vector<Row> table() {
          t.write("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
          t.write("s.json", R"({"meshes": [{"mesh": "m.obj", "gltf_scene": 1}]})");
        }},
+      {"gltf_camera_without_gltf", {"render", "-o", "@/o.png", "--camera", "0"}, kBadInput,
+       {"--camera '0': the scene has no glTF mesh"}},
+      {"gltf_camera_and_azimuth", {"render", "@/e.gltf", "-o", "@/o.png", "--camera", "0", "--azimuth", "10"},
+       kBadInput, {"--camera '0' places the camera"},
+       file("e.gltf", R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{}]})")},
+      {"gltf_orthographic_camera", {"render", "@/o.gltf", "-o", "@/o.png", "--camera", "0"}, kBadInput,
+       {"@/o.gltf", "cameras[0]: an orthographic camera is not supported"},
+       file("o.gltf", R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"camera": 0}],
+                          "cameras": [{"type": "orthographic",
+                                       "orthographic": {"xmag": 1, "ymag": 1, "znear": 0.1, "zfar": 10}}]})")},
       // Outputs that are inputs, through links or not (issue 12): refused, nothing replaced.
       {"render_onto_its_own_scene", renderTo("@/scene.json", "@/scene.json"), kBadInput,
        {"@/scene.json", "is an input of this command"}, file("scene.json", kCubeScene)},

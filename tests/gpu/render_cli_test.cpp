@@ -105,18 +105,17 @@ std::string objText(const TestMesh& m) {
   return obj.str();
 }
 
-/// The mesh as a .glb: one buffer (positions, normals, indices), one node with `rotation` as
-/// glTF's [x, y, z, w] and `translation`.
-std::string glb(const TestMesh& m, const double xyzw[4], const double t[3]) {
+/// The mesh as a .glb: one buffer (positions, normals, indices), mesh 0, and `nodes`: the
+/// JSON members that place it ("scene", "scenes", "nodes" and any "cameras").
+std::string glb(const TestMesh& m, const std::string& nodes) {
   std::string bin(reinterpret_cast<const char*>(m.positions.data()), m.positions.size() * 4);
   bin.append(reinterpret_cast<const char*>(m.normals.data()), m.normals.size() * 4);
   bin.append(reinterpret_cast<const char*>(m.indices.data()), m.indices.size() * 2);
   while (bin.size() % 4) bin += '\0';
   const std::size_t p = m.positions.size() * 4, n = m.normals.size() * 4, i = m.indices.size() * 2;
-  char json[2048];
+  char json[4096];
   std::snprintf(json, sizeof json,
-                R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
-  "nodes": [{"mesh": 0, "rotation": [%.17g, %.17g, %.17g, %.17g], "translation": [%.17g, %.17g, %.17g]}],
+                R"({"asset": {"version": "2.0"}, %s,
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}]}],
   "buffers": [{"byteLength": %zu}],
   "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": %zu}, {"buffer": 0, "byteOffset": %zu, "byteLength": %zu},
@@ -124,8 +123,8 @@ std::string glb(const TestMesh& m, const double xyzw[4], const double t[3]) {
   "accessors": [{"bufferView": 0, "componentType": 5126, "count": %zu, "type": "VEC3"},
                 {"bufferView": 1, "componentType": 5126, "count": %zu, "type": "VEC3"},
                 {"bufferView": 2, "componentType": 5123, "count": %zu, "type": "SCALAR"}]})",
-                xyzw[0], xyzw[1], xyzw[2], xyzw[3], t[0], t[1], t[2], bin.size(), p, p, n, p + n, i,
-                m.positions.size() / 3, m.normals.size() / 3, m.indices.size());
+                nodes.c_str(), bin.size(), p, p, n, p + n, i, m.positions.size() / 3, m.normals.size() / 3,
+                m.indices.size());
   std::string chunk = json;
   while (chunk.size() % 4) chunk += ' ';
   std::string out = "glTF";
@@ -151,7 +150,12 @@ TEST_F(RenderCli, AGltfNodesQuaternionRendersAsTheSceneFilesOrientation) {
   const double xyzw[4] = {axis[0] * std::sin(angle / 2), axis[1] * std::sin(angle / 2), axis[2] * std::sin(angle / 2),
                           std::cos(angle / 2)};
   const double t[3] = {0.3, -0.2, 0.1};
-  writeFile(dir_ / "mesh.glb", glb(mesh, xyzw, t));
+  char nodes[512];
+  std::snprintf(nodes, sizeof nodes,
+                R"("scene": 0, "scenes": [{"nodes": [0]}],
+                   "nodes": [{"mesh": 0, "rotation": [%.17g, %.17g, %.17g, %.17g], "translation": [%.17g, %.17g, %.17g]}])",
+                xyzw[0], xyzw[1], xyzw[2], xyzw[3], t[0], t[1], t[2]);
+  writeFile(dir_ / "mesh.glb", glb(mesh, nodes));
   writeFile(dir_ / "mesh.obj", objText(mesh));
   const std::string camera = R"("camera": {"target": [0, 0, 0], "distance": 6, "azimuth_deg": 25, "elevation_deg": 15},
                                 "background": [0, 0, 0, 1], "render": {"width": 160, "height": 120, "samples": 1})";
@@ -182,6 +186,68 @@ TEST_F(RenderCli, AGltfNodesQuaternionRendersAsTheSceneFilesOrientation) {
   ASSERT_EQ(orbit({"render", (dir_ / "plain.json").string(), "-o", (dir_ / "plain.png").string()}).exitStatus, 0);
   EXPECT_GT(orbit::image::compareImages(orbit::image::readPng((dir_ / "plain.png").string()), a, 8).differingFraction,
             0.02);
+}
+
+TEST_F(RenderCli, AGltfCameraNodesPictureIsOrbitRenderFromTheSamePose) {
+  // A camera node below a moved and scaled parent: its world pose is the parent's translation
+  // plus the parent's scale times its own translation, its orientation the parent's rotation
+  // times its own (scale left out). The same pose written as a scene file's camera, from another
+  // distance along the same line of sight, gives the same picture.
+  const TestMesh mesh = lopsidedOctahedron();
+  const double half = 0.3;  // the camera turned 0.6 rad about +Y, its parent 0.25 rad about +X
+  char nodes[1024];
+  std::snprintf(nodes, sizeof nodes,
+                R"("cameras": [{"type": "perspective", "name": "side", "perspective": {"yfov": 0.7, "znear": 0.1}}],
+  "nodes": [{"mesh": 0}, {"children": [2], "translation": [0.5, 0.2, 0], "rotation": [%.17g, 0, 0, %.17g],
+             "scale": [2, 2, 2]}, {"camera": 0, "translation": [0.8, 0.1, 2.4], "rotation": [0, %.17g, 0, %.17g]}],
+  "scene": 0, "scenes": [{"nodes": [0, 1]}])",
+                std::sin(0.125), std::cos(0.125), std::sin(half), std::cos(half));
+  writeFile(dir_ / "camera.glb", glb(mesh, nodes));
+
+  // Independently: parent P = T(0.5, 0.2, 0)·Rx(0.25)·S(2), child T(0.8, 0.1, 2.4)·Ry(0.6).
+  const double a = 0.25, b = 0.6;
+  const double local[3] = {0.8 * 2, 0.1 * 2, 2.4 * 2};  // S(2) first
+  const double eye[3] = {0.5 + local[0], 0.2 + std::cos(a) * local[1] - std::sin(a) * local[2],
+                         std::sin(a) * local[1] + std::cos(a) * local[2]};
+  // C = Rx(a)·Ry(b) as a quaternion (w, x, y, z): (cos a/2, sin a/2, 0, 0)·(cos b/2, 0, sin b/2, 0).
+  const double ca = std::cos(a / 2), sa = std::sin(a / 2), cb = std::cos(b / 2), sb = std::sin(b / 2);
+  const double c[4] = {ca * cb, sa * cb, ca * sb, sa * sb};
+  // Its forward, C·(0, 0, -1), is minus the third column of the rotation matrix.
+  const double forward[3] = {-(2 * (c[1] * c[3] + c[0] * c[2])), -(2 * (c[2] * c[3] - c[0] * c[1])),
+                             -(1 - 2 * (c[1] * c[1] + c[2] * c[2]))};
+  const double d = 3.5;
+  char scene[1024];
+  std::snprintf(scene, sizeof scene,
+                R"({"meshes": [{"mesh": "camera.glb"}], "background": [0, 0, 0, 1],
+                   "render": {"width": 160, "height": 120, "samples": 1},
+                   "camera": {"target": [%.17g, %.17g, %.17g], "distance": %.17g, "fov_deg": %.17g,
+                              "orientation": {"quat_wxyz": [%.17g, %.17g, %.17g, %.17g]}}})",
+                eye[0] + d * forward[0], eye[1] + d * forward[1], eye[2] + d * forward[2], d, 0.7 * 180 / M_PI, c[0],
+                c[1], c[2], c[3]);
+  writeFile(dir_ / "expected.json", scene);
+  writeFile(dir_ / "from-camera.json", R"({"meshes": [{"mesh": "camera.glb"}], "background": [0, 0, 0, 1],
+                                           "render": {"width": 160, "height": 120, "samples": 1}})");
+  const ProcessResult e = orbit({"render", (dir_ / "expected.json").string(), "-o", (dir_ / "expected.png").string()});
+  ASSERT_EQ(e.exitStatus, 0) << e.err;
+  for (const char* choice : {"side", "0"}) {
+    const ProcessResult r = orbit(
+        {"render", (dir_ / "from-camera.json").string(), "--camera", choice, "-o", (dir_ / "camera.png").string()});
+    ASSERT_EQ(r.exitStatus, 0) << choice << ": " << r.err;
+    EXPECT_EQ(r.err, "");
+    const orbit::image::ImageDifference diff =
+        orbit::image::compareImages(orbit::image::readPng((dir_ / "camera.png").string()),
+                                    orbit::image::readPng((dir_ / "expected.png").string()), 8);
+    EXPECT_LE(diff.differingFraction, 0.002) << choice << ": max difference " << diff.maxChannelDifference;
+  }
+  const orbit::image::Image picture = orbit::image::readPng((dir_ / "expected.png").string());
+  std::size_t lit = 0;
+  for (std::size_t i = 0; i < picture.rgba.size(); i += 4) lit += picture.rgba[i] > 20;
+  EXPECT_GT(lit, 300u) << "the mesh is in view";
+  const ProcessResult bad =
+      orbit({"render", (dir_ / "from-camera.json").string(), "--camera", "front", "-o", (dir_ / "x.png").string()});
+  EXPECT_EQ(bad.exitStatus, 2);
+  EXPECT_NE(bad.err.find("--camera 'front'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("0 'side'"), std::string::npos) << bad.err;
 }
 
 TEST_F(RenderCli, DefaultSceneToAFileSilently) {
