@@ -94,6 +94,24 @@ Mat4 localMatrix(const tinygltf::Node& node, const std::string& file, const std:
   return glm::translate(Mat4(1.0), t) * glm::mat4_cast(q) * glm::scale(Mat4(1.0), s);
 }
 
+/// A relative URI's path: %XX escapes decoded (RFC 3986), as glTF's URIs are written.
+std::string decodeUri(const std::string& uri, const std::string& file, const std::string& path) {
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] != '%') {
+      out += uri[i];
+      continue;
+    }
+    const auto hex = [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; };
+    if (i + 2 >= uri.size() || !hex(uri[i + 1]) || !hex(uri[i + 2]))
+      fail(file, path + ".uri", "a % not followed by two hexadecimal digits");
+    out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+    i += 2;
+  }
+  if (out.find('\0') != std::string::npos) fail(file, path + ".uri", "a NUL byte in the path");
+  return out;
+}
+
 /// sRGB encoding of a linear channel (glTF's colours are linear; materials hold sRGB).
 float srgbFromLinear(double c) {
   c = std::clamp(c, 0.0, 1.0);
@@ -197,11 +215,16 @@ std::uint32_t MeshBuilder::materialSlot(int material, const std::string& path) {
         fail(file_, "materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorTexture",
              "texture " + std::to_string(texture) + " has no image");
       const std::string& uri = model_.images[std::size_t(image)].uri;
-      if (!uri.empty() && uri.rfind("data:", 0) != 0)
-        m.diffuseTexture = (std::filesystem::path(folder_) / uri).string();
-      else
-        out_.warnings.push_back(file_ + ": images[" + std::to_string(image) +
-                                "]: embedded images are not read yet; the material's colour is used");
+      const std::string imagePath = "images[" + std::to_string(image) + "]";
+      if (!uri.empty() && uri.rfind("data:", 0) != 0) {
+        m.diffuseTexture = (std::filesystem::path(folder_) / decodeUri(uri, file_, imagePath)).string();
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(m.diffuseTexture, ec))
+          fail(file_, imagePath + ".uri", "cannot read " + m.diffuseTexture + ": no such file");
+      } else {
+        out_.warnings.push_back(file_ + ": " + imagePath +
+                                ": embedded images are not read yet; the material's colour is used");
+      }
     }
   }
   out_.mesh.materials.push_back(m);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -242,6 +243,37 @@ TEST(Gltf, TheDefaultSceneIsShownUnlessAnotherIsChosen) {
   EXPECT_THROW(orbit::scene::parseGltf(bytes, "t.gltf", ".", 2), InputError);
   b.doc.erase("scene");  // no default: the first
   EXPECT_NEAR(load(b.text()).mesh.positions[0].x, 1.0f, 1e-6);
+}
+
+TEST(Gltf, MaterialsGiveSrgbColoursAndTextureFilesWhoseUrisAreDecoded) {
+  Builder b = triangle();
+  b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+  b.doc["materials"] = {
+      {{"name", "brick"},
+       {"pbrMetallicRoughness", {{"baseColorFactor", {0.2140, 1.0, 0.0, 1.0}}, {"baseColorTexture", {{"index", 0}}}}}}};
+  b.doc["textures"] = {{{"source", 0}}};
+  b.doc["images"] = {{{"uri", "my%20brick.png"}}};
+  b.doc["nodes"] = {{{"mesh", 0}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  const orbit::testing::TempDir dir;
+  dir.write("my brick.png", "any bytes: the texture loader reads it later");
+  const std::string path = dir.write("m.gltf", b.text()).string();
+  const LoadedMesh m = orbit::scene::loadGltf(path);
+  ASSERT_EQ(m.mesh.materials.size(), 1u);
+  EXPECT_EQ(m.mesh.materials[0].name, "brick");
+  EXPECT_EQ(m.mesh.materials[0].diffuseTexture, (dir.path() / "my brick.png").string());
+  // Linear 0.2140 is sRGB 0.5 (1.055·0.214^(1/2.4) - 0.055); 1 and 0 stay.
+  EXPECT_NEAR(m.mesh.materials[0].diffuse.r, 0.5f, 1e-3);
+  EXPECT_NEAR(m.mesh.materials[0].diffuse.g, 1.0f, 1e-6);
+  EXPECT_NEAR(m.mesh.materials[0].diffuse.b, 0.0f, 1e-6);
+  // The image file missing: one line naming the image's URI.
+  std::filesystem::remove(dir.path() / "my brick.png");
+  try {
+    orbit::scene::loadGltf(path);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("images[0].uri: cannot read"), std::string::npos) << e.what();
+  }
 }
 
 /// Each bad file: its one-line error names the file and the JSON path.
