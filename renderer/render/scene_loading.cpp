@@ -53,8 +53,11 @@ LoadedMeshes loadMeshes(const scene::Scene& scene, MeshUse use) {
                                                                : scene::loadObj(instance.source);
     if (use == MeshUse::ManyFrames) scene::optimizeTriangleOrder(obj.mesh);
     warnings.insert(warnings.end(), obj.warnings.begin(), obj.warnings.end());
+    for (auto& [name, texture] : obj.textures) loaded.textures.emplace(name, std::move(texture));
     for (const scene::Material& material : obj.mesh.materials) {
-      if (material.diffuseTexture.empty() || !triedTextures.insert(material.diffuseTexture).second) continue;
+      if (material.diffuseTexture.empty() || loaded.textures.count(material.diffuseTexture) ||
+          !triedTextures.insert(material.diffuseTexture).second)
+        continue;
       if (std::optional<scene::Texture> t = scene::tryLoadTexture(material.diffuseTexture, warnings))
         loaded.textures.emplace(material.diffuseTexture, std::move(*t));
     }

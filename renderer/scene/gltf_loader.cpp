@@ -34,9 +34,13 @@ std::string firstLine(const std::string& text) {
   return line.empty() ? std::string("not a glTF file") : line;
 }
 
-/// Images are not decoded here: a material's texture file is read by the texture loader.
-bool keepImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                        void*) {
+/// tinygltf hands each image's bytes (a file's, a data URI's, a buffer view's) here: they are
+/// kept as they are, undecoded (width 0 says so), and decoded by the texture loader only when a
+/// material uses the image.
+bool keepImageUndecoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                        const unsigned char* bytes, int size, void*) {
+  image->width = image->height = 0;
+  image->image.assign(bytes, bytes + std::max(size, 0));
   return true;
 }
 
@@ -222,8 +226,12 @@ std::uint32_t MeshBuilder::materialSlot(int material, const std::string& path) {
         if (!std::filesystem::is_regular_file(m.diffuseTexture, ec))
           fail(file_, imagePath + ".uri", "cannot read " + m.diffuseTexture + ": no such file");
       } else {
-        out_.warnings.push_back(file_ + ": " + imagePath +
-                                ": embedded images are not read yet; the material's colour is used");
+        // Embedded (a data URI or a buffer view): decoded now, from the bytes tinygltf kept.
+        const tinygltf::Image& embedded = model_.images[std::size_t(image)];
+        m.diffuseTexture = file_ + "#" + imagePath;
+        if (!out_.textures.count(m.diffuseTexture))
+          out_.textures.emplace(m.diffuseTexture,
+                                decodeTexture(embedded.image.data(), embedded.image.size(), file_ + ": " + imagePath));
       }
     }
   }

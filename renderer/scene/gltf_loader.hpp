@@ -15,8 +15,9 @@
 //
 // Supported: indexed and non-indexed primitives; POSITION, NORMAL (computed, area-weighted, when
 // absent), TEXCOORD_0 (float or normalized integers); baseColorFactor, and baseColorTexture
-// when its image is a file beside the glTF. Not yet (issue 16's later parts): animations,
-// embedded images, vertex colours, per-node posing on the GPU.
+// from a file beside the glTF or an image embedded in it (decoded into LoadedMesh::textures).
+// Not yet (issue 16's later parts): animations, a texture's own sampler, vertex colours, posing
+// each node on the GPU.
 //
 // Errors are InputErrors "<file>: <JSON path>: ..." (gltf_accessors.hpp reads every accessor
 // with its own checks): an index out of range, a cycle or a node with two parents, a zero or

@@ -1,6 +1,7 @@
 #include "scene/texture.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -29,6 +30,32 @@ Texture loadTexture(const std::string& path) {
     throw InputError(what + (reason ? reason : "unknown error"));
   }
   if (width <= 0 || height <= 0) throw InputError(what + "image has no pixels");
+  Texture t;
+  t.width = static_cast<std::uint32_t>(width);
+  t.height = static_cast<std::uint32_t>(height);
+  t.rgba.assign(pixels.get(), pixels.get() + std::size_t{t.width} * t.height * 4);
+  return t;
+}
+
+Texture decodeTexture(const std::uint8_t* bytes, std::size_t size, const std::string& name) {
+  const std::string what = name + ": cannot read texture: ";
+  constexpr int kMaxSide = 16384;
+  if (size == 0 || size > std::size_t(INT_MAX)) throw InputError(what + "no image data, or too much");
+  int width = 0, height = 0, channels = 0;
+  const int n = static_cast<int>(size);
+  if (!stbi_info_from_memory(bytes, n, &width, &height, &channels)) {
+    const char* reason = stbi_failure_reason();
+    throw InputError(what + (reason ? reason : "unknown image format"));
+  }
+  if (width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide)
+    throw InputError(what + "an image of " + std::to_string(width) + "x" + std::to_string(height) +
+                     " pixels (at most " + std::to_string(kMaxSide) + " a side)");
+  const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load_from_memory(bytes, n, &width, &height, &channels, 4),
+                                                         stbi_image_free);
+  if (!pixels) {
+    const char* reason = stbi_failure_reason();
+    throw InputError(what + (reason ? reason : "unknown error"));
+  }
   Texture t;
   t.width = static_cast<std::uint32_t>(width);
   t.height = static_cast<std::uint32_t>(height);

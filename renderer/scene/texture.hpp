@@ -34,6 +34,11 @@ struct Texture {
 /// file is missing, a directory, unreadable, of an unknown format or corrupt.
 Texture loadTexture(const std::string& path);
 
+/// Decodes an image held in memory (a glTF file's embedded image); `name` names it in messages.
+/// Refuses, before decoding, an image past 16384 pixels a side. Throws InputError
+/// "<name>: cannot read texture: <reason>".
+Texture decodeTexture(const std::uint8_t* bytes, std::size_t size, const std::string& name);
+
 /// As loadTexture(), for a material whose texture is optional: on failure appends that
 /// one-line message to `warnings` and returns nothing, and the material is drawn with its
 /// diffuse colour alone (the same policy as the OBJ loader's for a texture file that is missing).

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.hpp"
+#include "image/png.hpp"
 #include "scene/gltf_loader.hpp"
 #include "temp_dir.hpp"
 
@@ -273,6 +274,38 @@ TEST(Gltf, MaterialsGiveSrgbColoursAndTextureFilesWhoseUrisAreDecoded) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("images[0].uri: cannot read"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Gltf, EmbeddedImagesAreDecodedFromDataUrisAndBufferViews) {
+  // A 2x2 PNG: red, green / blue, white.
+  orbit::image::Image picture(2, 2);
+  const std::uint8_t texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  std::memcpy(picture.rgba.data(), texels, 16);
+  const std::vector<std::uint8_t> png = orbit::image::encodePng(picture, {true, 1});
+  for (const bool inBuffer : {false, true}) {
+    Builder b = triangle();
+    b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+    b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    b.doc["textures"] = {{{"source", 0}}};
+    if (inBuffer) {
+      while (b.bytes.size() % 4) b.bytes.push_back(0);
+      b.doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", b.bytes.size()}, {"byteLength", png.size()}});
+      b.bytes.insert(b.bytes.end(), png.begin(), png.end());
+      b.doc["images"] = {{{"bufferView", b.doc["bufferViews"].size() - 1}, {"mimeType", "image/png"}}};
+    } else {
+      b.doc["images"] = {{{"uri", "data:image/png;base64," + base64(png)}}};
+    }
+    b.doc["nodes"] = {{{"mesh", 0}}};
+    b.doc["scenes"] = {{{"nodes", {0}}}};
+    const LoadedMesh m = load(b.text());
+    ASSERT_EQ(m.mesh.materials.size(), 1u);
+    EXPECT_EQ(m.mesh.materials[0].diffuseTexture, "test.gltf#images[0]") << inBuffer;
+    ASSERT_EQ(m.textures.count("test.gltf#images[0]"), 1u) << inBuffer;
+    const orbit::scene::Texture& t = m.textures.at("test.gltf#images[0]");
+    EXPECT_EQ(t.width, 2u);
+    EXPECT_EQ(t.height, 2u);
+    EXPECT_EQ(t.rgba, std::vector<std::uint8_t>(texels, texels + 16)) << inBuffer;
   }
 }
 
