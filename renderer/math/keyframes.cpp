@@ -65,7 +65,7 @@ Value hermite(const Track<Value>& track, const Segment& s) {
 /// Clamped at both ends; otherwise the segment's `interpolate`.
 template <typename Value, typename Interpolate>
 Value sampleClamped(const Track<Value>& track, double t, Interpolate interpolate) {
-  if (t <= track.times.front()) return keyValue(track, 0);
+  if (!(t > track.times.front())) return keyValue(track, 0);  // NaN too: the first value
   if (t >= track.times.back()) return keyValue(track, track.times.size() - 1);
   const Segment s = segmentAt(track, t);
   if (track.interpolation == Interpolation::Step) return keyValue(track, s.k);

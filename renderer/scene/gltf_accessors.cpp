@@ -92,7 +92,8 @@ struct Located {
 };
 
 Located locate(const tinygltf::Model& model, int view, std::size_t byteOffset, std::size_t count,
-               std::size_t elementSize, bool strided, const std::string& file, const std::string& path) {
+               std::size_t elementSize, bool strided, const std::string& file, const std::string& path,
+               bool strideAllowed = true) {
   if (view < 0 || std::size_t(view) >= model.bufferViews.size())
     fail(file, path,
          "buffer view " + std::to_string(view) + " does not exist (the file has " +
@@ -106,6 +107,9 @@ Located locate(const tinygltf::Model& model, int view, std::size_t byteOffset, s
     fail(file, viewPath,
          "bytes " + std::to_string(v.byteOffset) + " to " + std::to_string(v.byteOffset + v.byteLength) +
              " run past the buffer's " + std::to_string(bufferSize));
+  if (!strideAllowed && v.byteStride != 0)
+    fail(file, viewPath,
+         "byteStride " + std::to_string(v.byteStride) + " on a view of indices (only vertex attributes have one)");
   const std::size_t stride = strided && v.byteStride != 0 ? v.byteStride : elementSize;
   if (stride < elementSize)
     fail(file, viewPath,
@@ -183,13 +187,16 @@ AccessorData readAccessor(const tinygltf::Model& model, int index, const Accesso
   out.components = components;
   const std::size_t element = size * std::size_t(components);
   if (a.bufferView >= 0) {
-    const Located at = locate(model, a.bufferView, a.byteOffset, a.count, element, true, file, path);
+    const Located at =
+        locate(model, a.bufferView, a.byteOffset, a.count, element, true, file, path, use.vertexAttribute);
     out.values.resize(a.count * std::size_t(components));
     for (std::size_t i = 0; i < a.count; ++i)
       for (int c = 0; c < components; ++c)
         out.values[i * std::size_t(components) + std::size_t(c)] =
             readComponent(at.data + i * at.stride + std::size_t(c) * size, a.componentType, a.normalized);
   } else {
+    // Zeros, which only make sense under a sparse part; bounded, as the file cannot bound them.
+    if (!a.sparse.isSparse) fail(file, path, "has neither a buffer view nor a sparse part");
     if (a.count > kMaxGeneratedValues / std::size_t(components))
       fail(file, path, "count " + std::to_string(a.count) + " without a buffer view is too large");
     out.values.assign(a.count * std::size_t(components), 0.0);
@@ -199,6 +206,20 @@ AccessorData readAccessor(const tinygltf::Model& model, int index, const Accesso
     if (!std::isfinite(out.values[i]))
       fail(file, path, "element " + std::to_string(i / std::size_t(components)) + " is not finite");
   return out;
+}
+
+std::span<const unsigned char> bufferViewBytes(const tinygltf::Model& model, int view, const std::string& file,
+                                               const std::string& path) {
+  if (view < 0 || std::size_t(view) >= model.bufferViews.size())
+    fail(file, path, "buffer view " + std::to_string(view) + " does not exist");
+  const std::size_t length = model.bufferViews[std::size_t(view)].byteLength;
+  if (length == 0) fail(file, path, "its buffer view is empty");
+  const Located at = locate(model, view, 0, 1, length, false, file, path);
+  return {at.data, length};
+}
+
+std::size_t declaredCount(const tinygltf::Model& model, int index) {
+  return index >= 0 && std::size_t(index) < model.accessors.size() ? model.accessors[std::size_t(index)].count : 0;
 }
 
 }  // namespace orbit::scene

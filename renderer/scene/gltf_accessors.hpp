@@ -7,6 +7,7 @@
 // as the specification's table says (unsigned c / max, signed max(c / max, -1)). An error is an
 // InputError "<file>: accessors[3]: ..." naming the JSON path.
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct AccessorUse {
   std::vector<int> componentTypes;  ///< TINYGLTF_COMPONENT_TYPE_* allowed
   bool integersNormalized = false;  ///< integer components must be normalized (colours, coordinates)
   bool integersPlain = false;       ///< integer components must not be normalized (indices)
+  bool vertexAttribute = true;      ///< false for indices: their view may not have a byteStride
 };
 
 /// The accessor's elements, `components` doubles each (1 for SCALAR, 2 for VEC2, ...).
@@ -32,5 +34,12 @@ struct AccessorData {
 
 /// Reads accessor `index` of `model` for `use`. `file` names the file in messages.
 AccessorData readAccessor(const tinygltf::Model& model, int index, const AccessorUse& use, const std::string& file);
+
+/// The bytes of buffer view `view` (an embedded image's), checked to lie inside its buffer.
+std::span<const unsigned char> bufferViewBytes(const tinygltf::Model& model, int view, const std::string& file,
+                                               const std::string& path);
+
+/// The element count an accessor declares (before it is read), or 0 for an index out of range.
+std::size_t declaredCount(const tinygltf::Model& model, int index);
 
 }  // namespace orbit::scene

@@ -40,22 +40,43 @@ std::string firstLine(const std::string& text) {
 bool keepImageUndecoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
                         const unsigned char* bytes, int size, void*) {
   image->width = image->height = 0;
-  image->image.assign(bytes, bytes + std::max(size, 0));
+  // A buffer view's bytes are not trusted here (tinygltf does not check the view against its
+  // buffer): they are taken, checked, when a material uses the image.
+  if (image->bufferView < 0) image->image.assign(bytes, bytes + std::max(size, 0));
   return true;
 }
 
+/// The most vertices and indices a file may give, all primitives and nodes together: a small
+/// file naming one large accessor from a thousand nodes must not allocate gigabytes.
+constexpr std::size_t kMaxVertices = std::size_t{1} << 25, kMaxIndices = std::size_t{1} << 27;
+
 tinygltf::Model parseModel(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder) {
-  if (bytes.size() > UINT_MAX) throw InputError(name + ": too large for a glTF file");
+  if (bytes.size() > UINT_MAX - 8) throw InputError(name + ": too large for a glTF file");
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageUndecoded, nullptr);
   tinygltf::Model model;
   std::string err, warn;
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  // tinygltf 2.7's binary chunk check leaves out the chunk header's 8 bytes: a copy with 8 zero
+  // bytes after the data keeps its reads inside memory we own (the size passed is the data's).
+  std::vector<unsigned char> padded(bytes.begin(), bytes.end());
+  padded.resize(bytes.size() + 8, 0);
   const auto size = static_cast<unsigned>(bytes.size());
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, folder)
-                         : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                                      size, folder);
+  bool ok = false;
+  try {
+    ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, padded.data(), size, folder)
+                : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(padded.data()), size,
+                                             folder);
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {  // e.g. std::out_of_range from a binary chunk's zero-length buffer
+    throw InputError(name + ": bad glTF data: " + firstLine(e.what()));
+  }
   if (!ok) throw InputError(name + ": " + firstLine(err.empty() ? warn : err));
+  // An extension the file says it cannot be read without (Draco, quantized attributes, ...).
+  if (!model.extensionsRequired.empty())
+    throw InputError(name + ": extensionsRequired: " + model.extensionsRequired.front() +
+                     " is needed to read the file, and Orbit does not read it");
   return model;
 }
 
@@ -72,6 +93,8 @@ Mat4 localMatrix(const tinygltf::Node& node, const std::string& file, const std:
     Mat4 m(1.0);
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) m[c][r] = node.matrix[std::size_t(c * 4 + r)];
+    if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+      fail(file, path + ".matrix", "its last row must be 0, 0, 0, 1 (an affine transform, as T·R·S gives)");
     return m;
   }
   glm::dvec3 t(0.0), s(1.0);
@@ -168,6 +191,12 @@ camera::Pose cameraPose(const Mat4& world, const std::string& file, const std::s
     r[c] /= n;
   }
   if (glm::determinant(r) < 0.0) fail(file, path, "the camera's matrix mirrors: no rotation turns a camera that way");
+  const glm::dmat3 squares = glm::transpose(r) * r;  // the identity for a rotation
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(squares[c][k] - (c == k ? 1.0 : 0.0)) > 1e-6)
+        fail(file, path,
+             "the camera's matrix shears (a non-uniform scale above a turned camera): no rotation does that");
   camera::Pose pose;
   pose.orientation = glm::normalize(glm::quat_cast(r));
   pose.position = glm::dvec3(world[3]);
@@ -228,10 +257,12 @@ std::uint32_t MeshBuilder::materialSlot(int material, const std::string& path) {
       } else {
         // Embedded (a data URI or a buffer view): decoded now, from the bytes tinygltf kept.
         const tinygltf::Image& embedded = model_.images[std::size_t(image)];
+        const std::span<const unsigned char> bytes =
+            embedded.bufferView >= 0 ? bufferViewBytes(model_, embedded.bufferView, file_, imagePath + ".bufferView")
+                                     : std::span<const unsigned char>(embedded.image);
         m.diffuseTexture = file_ + "#" + imagePath;
         if (!out_.textures.count(m.diffuseTexture))
-          out_.textures.emplace(m.diffuseTexture,
-                                decodeTexture(embedded.image.data(), embedded.image.size(), file_ + ": " + imagePath));
+          out_.textures.emplace(m.diffuseTexture, decodeTexture(bytes.data(), bytes.size(), file_ + ": " + imagePath));
       }
     }
   }
@@ -256,7 +287,8 @@ std::vector<std::uint32_t> MeshBuilder::triangleIndices(const tinygltf::Primitiv
                     {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
                     false,
-                    true},
+                    true,
+                    false},
                    file_);
   if (data.values.size() % 3 != 0)
     fail(file_, path + ".indices", std::to_string(data.values.size()) + " indices: not whole triangles");
@@ -282,6 +314,13 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
     return it == p.attributes.end() ? -1 : it->second;
   };
   if (attribute("POSITION") < 0) fail(file_, path + ".attributes", "has no POSITION");
+  // Within the budget before anything is read (counts as the accessors declare them).
+  const std::size_t vertices = declaredCount(model_, attribute("POSITION"));
+  const std::size_t indexCount = p.indices >= 0 ? declaredCount(model_, p.indices) : vertices;
+  if (vertices > kMaxVertices - out_.mesh.positions.size() || indexCount > kMaxIndices - out_.mesh.indices.size())
+    fail(file_, path,
+         "the scene's primitives together pass " + std::to_string(kMaxVertices) + " vertices or " +
+             std::to_string(kMaxIndices) + " indices");
   const AccessorData positions = readAccessor(
       model_, attribute("POSITION"), {"POSITION", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, file_);
   const std::size_t n = positions.count();

@@ -37,9 +37,9 @@ struct MeshInstance {
   std::optional<int> gltfScene;
 };
 
-/// What the loaded meshes are kept under: the source, and for a glTF scene other than the
-/// file's default its number ("model.glb#scene=2"), so that two entries showing two scenes of
-/// one file get a mesh each.
+/// What the loaded meshes are kept under: the source, and for a glTF scene chosen by number that
+/// number ("model.glb#scene=2"), so that two entries showing two scenes of one file get a mesh
+/// each (one entry naming the default scene's number and one naming none load the file twice).
 inline std::string meshKey(const MeshInstance& instance) {
   return instance.gltfScene ? instance.source + "#scene=" + std::to_string(*instance.gltfScene) : instance.source;
 }

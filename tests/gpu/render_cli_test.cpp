@@ -215,17 +215,35 @@ TEST_F(RenderCli, AGltfCameraNodesPictureIsOrbitRenderFromTheSamePose) {
   // Its forward, C·(0, 0, -1), is minus the third column of the rotation matrix.
   const double forward[3] = {-(2 * (c[1] * c[3] + c[0] * c[2])), -(2 * (c[2] * c[3] - c[0] * c[1])),
                              -(1 - 2 * (c[1] * c[1] + c[2] * c[2]))};
+  // The scene places the file: scale 1.5, 0.4 rad about +Y, moved by (1, -0.5, 0.3). The camera
+  // follows: eye' = 1.5·Ry·eye + t, C' = Ry·C (the quaternion product written out).
+  const double th = 0.4, k = 1.5, move[3] = {1, -0.5, 0.3};
+  const auto turn = [th](const double v[3], double out[3]) {
+    out[0] = v[0] * std::cos(th) + v[2] * std::sin(th);
+    out[1] = v[1];
+    out[2] = -v[0] * std::sin(th) + v[2] * std::cos(th);
+  };
+  double placedEye[3], placedForward[3];
+  turn(eye, placedEye);
+  turn(forward, placedForward);
+  for (int i = 0; i < 3; ++i) placedEye[i] = k * placedEye[i] + move[i];
+  const double aw = std::cos(th / 2), ay = std::sin(th / 2);
+  const double placedC[4] = {aw * c[0] - ay * c[2], aw * c[1] + ay * c[3], aw * c[2] + ay * c[0],
+                             aw * c[3] - ay * c[1]};
+  const std::string placement = R"("mesh": "camera.glb", "scale": 1.5, "position": [1, -0.5, 0.3],
+                                   "orientation": {"axis_angle": {"axis": [0, 1, 0], "angle_deg": 22.918311805232928}})";
   const double d = 3.5;
-  char scene[1024];
+  char scene[1536];
   std::snprintf(scene, sizeof scene,
-                R"({"meshes": [{"mesh": "camera.glb"}], "background": [0, 0, 0, 1],
+                R"({"meshes": [{%s}], "background": [0, 0, 0, 1],
                    "render": {"width": 160, "height": 120, "samples": 1},
                    "camera": {"target": [%.17g, %.17g, %.17g], "distance": %.17g, "fov_deg": %.17g,
                               "orientation": {"quat_wxyz": [%.17g, %.17g, %.17g, %.17g]}}})",
-                eye[0] + d * forward[0], eye[1] + d * forward[1], eye[2] + d * forward[2], d, 0.7 * 180 / M_PI, c[0],
-                c[1], c[2], c[3]);
+                placement.c_str(), placedEye[0] + d * placedForward[0], placedEye[1] + d * placedForward[1],
+                placedEye[2] + d * placedForward[2], d, 0.7 * 180 / M_PI, placedC[0], placedC[1], placedC[2],
+                placedC[3]);
   writeFile(dir_ / "expected.json", scene);
-  writeFile(dir_ / "from-camera.json", R"({"meshes": [{"mesh": "camera.glb"}], "background": [0, 0, 0, 1],
+  writeFile(dir_ / "from-camera.json", R"({"meshes": [{)" + placement + R"(}], "background": [0, 0, 0, 1],
                                            "render": {"width": 160, "height": 120, "samples": 1}})");
   const ProcessResult e = orbit({"render", (dir_ / "expected.json").string(), "-o", (dir_ / "expected.png").string()});
   ASSERT_EQ(e.exitStatus, 0) << e.err;

@@ -309,6 +309,58 @@ TEST(Gltf, EmbeddedImagesAreDecodedFromDataUrisAndBufferViews) {
   }
 }
 
+TEST(Gltf, NormalsFollowTheInverseTransposeUnderNonUniformScaleAndMirrors) {
+  Builder b;
+  const float s = std::sqrt(0.5f);
+  // A triangle in the plane x = z, its normal (1, 0, 1)/sqrt(2) given for every vertex.
+  const int pos = b.add<float>({0, 0, 0, 1, 0, 1, 0, 1, 0}, kFloat, "VEC3");
+  const int nrm = b.add<float>({s, 0, -s, s, 0, -s, s, 0, -s}, kFloat, "VEC3");
+  b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}}}}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  for (const double sx : {2.0, -2.0}) {
+    b.doc["nodes"] = {{{"mesh", 0}, {"scale", {sx, 1, 1}}}};
+    const LoadedMesh m = load(b.text());
+    // (S⁻¹)ᵀ·n = (s / sx, 0, -s), normalized: still perpendicular to the scaled surface.
+    const glm::dvec3 expected = glm::normalize(glm::dvec3(std::sqrt(0.5) / sx, 0, -std::sqrt(0.5)));
+    for (const glm::vec3& n : m.mesh.normals) EXPECT_LT(glm::length(glm::dvec3(n) - expected), 1e-6) << sx;
+    const glm::dvec3 edge = glm::dvec3(m.mesh.positions[1] - m.mesh.positions[0]);
+    EXPECT_NEAR(glm::dot(expected, edge), 0.0, 1e-6) << "perpendicular to the scaled triangle, sx = " << sx;
+  }
+}
+
+TEST(Gltf, ABinaryChunkWithAnEmptyBufferAndAShearedCameraAreRefused) {
+  // A .glb whose BIN chunk holds 4 bytes while its buffer says 0: an InputError, not an escape.
+  std::string text = R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 0}], "scenes": [{"nodes": []}]})";
+  while (text.size() % 4) text += ' ';
+  std::string glb = "glTF";
+  const auto u32 = [&glb](std::uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
+  u32(2);
+  u32(std::uint32_t(12 + 8 + text.size() + 8 + 4));
+  u32(std::uint32_t(text.size()));
+  glb += "JSON" + text;
+  u32(4);
+  glb.append("BIN\0", 4);
+  glb.append("\1\2\3\4", 4);
+  EXPECT_THROW(load(glb), InputError);
+  // A camera below a non-uniformly scaled parent, turned: its matrix shears.
+  const double cw = std::cos(M_PI / 8), sx = std::sin(M_PI / 8);  // 45° about +X
+  json d = {{"asset", {{"version", "2.0"}}},
+            {"cameras", {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}}},
+            {"nodes", {{{"children", {1}}, {"scale", {1, 3, 1}}}, {{"camera", 0}, {"rotation", {sx, 0, 0, cw}}}}},
+            {"scenes", {{{"nodes", {0}}}}}};
+  const auto cameras = [](const std::string& t) {
+    return orbit::scene::parseGltfCameras(std::span(reinterpret_cast<const unsigned char*>(t.data()), t.size()),
+                                          "c.gltf", ".");
+  };
+  EXPECT_THROW(cameras(d.dump()), InputError);
+  d["nodes"][0]["scale"] = {2, 2, 2};  // uniform: fine, and the camera's pose leaves it out
+  const auto found = cameras(d.dump());
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(std::abs(found[0].pose.orientation.w), cw, 1e-12);
+  EXPECT_NEAR(std::abs(found[0].pose.orientation.x), sx, 1e-12);
+  EXPECT_NEAR(found[0].yfov, 0.8, 1e-15);
+}
+
 /// Each bad file: its one-line error names the file and the JSON path.
 TEST(Gltf, BadFilesAreRefusedNamingTheJsonPath) {
   struct Case {
@@ -364,6 +416,15 @@ TEST(Gltf, BadFilesAreRefusedNamingTheJsonPath) {
          b.doc["scenes"] = {{{"nodes", {7}}}};
        },
        "node 7 does not exist"},
+      {"byteStride on indices", [](Builder& b) { b.doc["bufferViews"][1]["byteStride"] = 4; },
+       "bufferViews[1]: byteStride 4 on a view of indices"},
+      {"matrix not affine",
+       [](Builder& b) { b.doc["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0.5, 0, 0, 0, 1}; },
+       "nodes[0].matrix: its last row must be 0, 0, 0, 1"},
+      {"no view, no sparse", [](Builder& b) { b.doc["accessors"][0].erase("bufferView"); },
+       "accessors[0]: has neither a buffer view nor a sparse part"},
+      {"required extension", [](Builder& b) { b.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"}; },
+       "extensionsRequired: KHR_draco_mesh_compression"},
   };
   for (const Case& c : cases) {
     Builder b = triangle();
@@ -386,7 +447,12 @@ TEST(Gltf, BadFilesAreRefusedNamingTheJsonPath) {
   d["buffers"] = {{{"byteLength", b.bytes.size()}, {"uri", "missing.bin"}}};
   d["nodes"] = {{{"mesh", 0}}};
   d["scenes"] = {{{"nodes", {0}}}};
-  EXPECT_THROW(load(d.dump()), InputError);
+  try {
+    load(d.dump());
+    ADD_FAILURE() << "a missing buffer file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.bin"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(load("{not json"), InputError);
   EXPECT_THROW(load(""), InputError);
 }

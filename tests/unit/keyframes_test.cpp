@@ -191,6 +191,10 @@ TEST(Keyframes, BadTracksAreRefusedWithTheirName) {
   EXPECT_THROW(orbit::math::checkTrack(Vec3Track{Interpolation::Step, {0}, {Vec3(INFINITY, 0, 0)}}, "t"), InputError);
   EXPECT_THROW(orbit::math::checkTrack(QuatTrack{Interpolation::Step, {0}, {Quat(0, 0, 0, 0)}}, "r"), InputError);
   EXPECT_THROW(orbit::math::parseInterpolation("linear"), InputError);
+  // A time that is not a number gets the first value, never a read past the keys.
+  const Vec3Track steps{Interpolation::Step, {0, 1}, {{1, 2, 3}, {4, 5, 6}}};
+  EXPECT_EQ(orbit::math::sample(steps, NAN), Vec3(1, 2, 3));
+  EXPECT_EQ(orbit::math::sample(steps, INFINITY), Vec3(4, 5, 6));
   EXPECT_EQ(orbit::math::parseInterpolation("CUBICSPLINE"), Interpolation::CubicSpline);
   try {
     orbit::math::checkTrack(Vec3Track{Interpolation::Linear, {0, 1, 1}, {{}, {}, {}}}, "animations[2].channels[0]");
