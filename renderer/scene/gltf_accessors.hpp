@@ -32,6 +32,9 @@ struct AccessorData {
   std::size_t count() const { return components ? values.size() / std::size_t(components) : 0; }
 };
 
+/// Throws the glTF loader's InputError: "<file>: <JSON path>: <message>".
+[[noreturn]] void failAt(const std::string& file, const std::string& path, const std::string& message);
+
 /// Reads accessor `index` of `model` for `use`. `file` names the file in messages.
 AccessorData readAccessor(const tinygltf::Model& model, int index, const AccessorUse& use, const std::string& file);
 

@@ -24,10 +24,6 @@ namespace {
 
 using Mat4 = glm::dmat4;
 
-[[noreturn]] void fail(const std::string& file, const std::string& path, const std::string& message) {
-  throw InputError(file + ": " + path + ": " + message);
-}
-
 std::string firstLine(const std::string& text) {
   std::string line = text.substr(0, text.find('\n'));
   while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
@@ -89,33 +85,34 @@ bool allFinite(const std::vector<double>& v) {
 Mat4 localMatrix(const tinygltf::Node& node, const std::string& file, const std::string& path,
                  std::vector<std::string>& warnings) {
   if (!node.matrix.empty()) {
-    if (node.matrix.size() != 16 || !allFinite(node.matrix)) fail(file, path + ".matrix", "must be 16 finite numbers");
+    if (node.matrix.size() != 16 || !allFinite(node.matrix))
+      failAt(file, path + ".matrix", "must be 16 finite numbers");
     Mat4 m(1.0);
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) m[c][r] = node.matrix[std::size_t(c * 4 + r)];
     if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
-      fail(file, path + ".matrix", "its last row must be 0, 0, 0, 1 (an affine transform, as T·R·S gives)");
+      failAt(file, path + ".matrix", "its last row must be 0, 0, 0, 1 (an affine transform, as T·R·S gives)");
     return m;
   }
   glm::dvec3 t(0.0), s(1.0);
   glm::dquat q(1.0, 0.0, 0.0, 0.0);
   if (!node.translation.empty()) {
     if (node.translation.size() != 3 || !allFinite(node.translation))
-      fail(file, path + ".translation", "must be 3 finite numbers");
+      failAt(file, path + ".translation", "must be 3 finite numbers");
     t = {node.translation[0], node.translation[1], node.translation[2]};
   }
   if (!node.rotation.empty()) {
     const auto& r = node.rotation;
-    if (r.size() != 4 || !allFinite(r)) fail(file, path + ".rotation", "must be 4 finite numbers [x, y, z, w]");
+    if (r.size() != 4 || !allFinite(r)) failAt(file, path + ".rotation", "must be 4 finite numbers [x, y, z, w]");
     q = glm::dquat(r[3], r[0], r[1], r[2]);  // [x, y, z, w] -> (w, x, y, z)
     const double n = glm::length(q);
-    if (n == 0.0) fail(file, path + ".rotation", "is the zero quaternion, not a rotation");
+    if (n == 0.0) failAt(file, path + ".rotation", "is the zero quaternion, not a rotation");
     if (std::abs(n - 1.0) > 1e-6)
       warnings.push_back(file + ": " + path + ".rotation: length " + std::to_string(n) + ", normalized");
     q /= n;
   }
   if (!node.scale.empty()) {
-    if (node.scale.size() != 3 || !allFinite(node.scale)) fail(file, path + ".scale", "must be 3 finite numbers");
+    if (node.scale.size() != 3 || !allFinite(node.scale)) failAt(file, path + ".scale", "must be 3 finite numbers");
     s = {node.scale[0], node.scale[1], node.scale[2]};
   }
   return glm::translate(Mat4(1.0), t) * glm::mat4_cast(q) * glm::scale(Mat4(1.0), s);
@@ -131,11 +128,11 @@ std::string decodeUri(const std::string& uri, const std::string& file, const std
     }
     const auto hex = [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; };
     if (i + 2 >= uri.size() || !hex(uri[i + 1]) || !hex(uri[i + 2]))
-      fail(file, path + ".uri", "a % not followed by two hexadecimal digits");
+      failAt(file, path + ".uri", "a % not followed by two hexadecimal digits");
     out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
     i += 2;
   }
-  if (out.find('\0') != std::string::npos) fail(file, path + ".uri", "a NUL byte in the path");
+  if (out.find('\0') != std::string::npos) failAt(file, path + ".uri", "a NUL byte in the path");
   return out;
 }
 
@@ -161,7 +158,7 @@ void walkNodes(const tinygltf::Model& model, int root, const Mat4& parent, std::
                        std::to_string(model.nodes.size()) + ")");
     const std::string path = "nodes[" + std::to_string(index) + "]";
     if (visited[std::size_t(index)])
-      fail(file, path, "is reached twice: the node graph has a cycle or a node with two parents");
+      failAt(file, path, "is reached twice: the node graph has a cycle or a node with two parents");
     visited[std::size_t(index)] = true;
     const tinygltf::Node& node = model.nodes[std::size_t(index)];
     const Mat4 world = above * localMatrix(node, file, path, warnings);
@@ -187,16 +184,16 @@ camera::Pose cameraPose(const Mat4& world, const std::string& file, const std::s
   glm::dmat3 r(world);
   for (int c = 0; c < 3; ++c) {
     const double n = glm::length(r[c]);
-    if (!(n > 0.0)) fail(file, path, "the camera's matrix is singular");
+    if (!(n > 0.0)) failAt(file, path, "the camera's matrix is singular");
     r[c] /= n;
   }
-  if (glm::determinant(r) < 0.0) fail(file, path, "the camera's matrix mirrors: no rotation turns a camera that way");
+  if (glm::determinant(r) < 0.0) failAt(file, path, "the camera's matrix mirrors: no rotation turns a camera that way");
   const glm::dmat3 squares = glm::transpose(r) * r;  // the identity for a rotation
   for (int c = 0; c < 3; ++c)
     for (int k = 0; k < 3; ++k)
       if (std::abs(squares[c][k] - (c == k ? 1.0 : 0.0)) > 1e-6)
-        fail(file, path,
-             "the camera's matrix shears (a non-uniform scale above a turned camera): no rotation does that");
+        failAt(file, path,
+               "the camera's matrix shears (a non-uniform scale above a turned camera): no rotation does that");
   camera::Pose pose;
   pose.orientation = glm::normalize(glm::quat_cast(r));
   pose.position = glm::dvec3(world[3]);
@@ -232,12 +229,12 @@ std::uint32_t MeshBuilder::materialSlot(int material, const std::string& path) {
   m.diffuse = glm::vec3(1.0f);  // glTF's default baseColorFactor
   if (material >= 0) {
     if (std::size_t(material) >= model_.materials.size())
-      fail(file_, path + ".material", "material " + std::to_string(material) + " does not exist");
+      failAt(file_, path + ".material", "material " + std::to_string(material) + " does not exist");
     const tinygltf::Material& g = model_.materials[std::size_t(material)];
     const std::vector<double>& f = g.pbrMetallicRoughness.baseColorFactor;
     if (f.size() != 4 || !allFinite(f))
-      fail(file_, "materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorFactor",
-           "must be 4 finite numbers");
+      failAt(file_, "materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorFactor",
+             "must be 4 finite numbers");
     m.name = g.name;
     m.diffuse = {srgbFromLinear(f[0]), srgbFromLinear(f[1]), srgbFromLinear(f[2])};
     const int texture = g.pbrMetallicRoughness.baseColorTexture.index;
@@ -245,15 +242,15 @@ std::uint32_t MeshBuilder::materialSlot(int material, const std::string& path) {
       const int image =
           std::size_t(texture) < model_.textures.size() ? model_.textures[std::size_t(texture)].source : -1;
       if (image < 0 || std::size_t(image) >= model_.images.size())
-        fail(file_, "materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorTexture",
-             "texture " + std::to_string(texture) + " has no image");
+        failAt(file_, "materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorTexture",
+               "texture " + std::to_string(texture) + " has no image");
       const std::string& uri = model_.images[std::size_t(image)].uri;
       const std::string imagePath = "images[" + std::to_string(image) + "]";
       if (!uri.empty() && uri.rfind("data:", 0) != 0) {
         m.diffuseTexture = (std::filesystem::path(folder_) / decodeUri(uri, file_, imagePath)).string();
         std::error_code ec;
         if (!std::filesystem::is_regular_file(m.diffuseTexture, ec))
-          fail(file_, imagePath + ".uri", "cannot read " + m.diffuseTexture + ": no such file");
+          failAt(file_, imagePath + ".uri", "cannot read " + m.diffuseTexture + ": no such file");
       } else {
         // Embedded (a data URI or a buffer view): decoded now, from the bytes tinygltf kept.
         const tinygltf::Image& embedded = model_.images[std::size_t(image)];
@@ -276,7 +273,7 @@ std::vector<std::uint32_t> MeshBuilder::triangleIndices(const tinygltf::Primitiv
                                                         const std::string& path) const {
   std::vector<std::uint32_t> indices;
   if (p.indices < 0) {
-    if (vertices % 3 != 0) fail(file_, path, std::to_string(vertices) + " vertices without indices: not triangles");
+    if (vertices % 3 != 0) failAt(file_, path, std::to_string(vertices) + " vertices without indices: not triangles");
     for (std::size_t i = 0; i < vertices; ++i) indices.push_back(static_cast<std::uint32_t>(i));
     return indices;
   }
@@ -291,12 +288,12 @@ std::vector<std::uint32_t> MeshBuilder::triangleIndices(const tinygltf::Primitiv
                     false},
                    file_);
   if (data.values.size() % 3 != 0)
-    fail(file_, path + ".indices", std::to_string(data.values.size()) + " indices: not whole triangles");
+    failAt(file_, path + ".indices", std::to_string(data.values.size()) + " indices: not whole triangles");
   for (std::size_t i = 0; i < data.values.size(); ++i) {
     if (data.values[i] >= double(vertices))
-      fail(file_, path + ".indices",
-           "index " + std::to_string(std::uint64_t(data.values[i])) + " (entry " + std::to_string(i) +
-               ") is past the " + std::to_string(vertices) + " vertices");
+      failAt(file_, path + ".indices",
+             "index " + std::to_string(std::uint64_t(data.values[i])) + " (entry " + std::to_string(i) +
+                 ") is past the " + std::to_string(vertices) + " vertices");
     indices.push_back(static_cast<std::uint32_t>(data.values[i]));
   }
   return indices;
@@ -306,21 +303,21 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
   static const char* const kModes[] = {"POINTS",    "LINES",          "LINE_LOOP",   "LINE_STRIP",
                                        "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
   if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES)
-    fail(file_, path + ".mode",
-         std::string(p.mode >= 0 && p.mode <= 6 ? kModes[p.mode] : "an unknown mode") +
-             " is not supported: only TRIANGLES");
+    failAt(file_, path + ".mode",
+           std::string(p.mode >= 0 && p.mode <= 6 ? kModes[p.mode] : "an unknown mode") +
+               " is not supported: only TRIANGLES");
   const auto attribute = [&p](const char* name) {
     const auto it = p.attributes.find(name);
     return it == p.attributes.end() ? -1 : it->second;
   };
-  if (attribute("POSITION") < 0) fail(file_, path + ".attributes", "has no POSITION");
+  if (attribute("POSITION") < 0) failAt(file_, path + ".attributes", "has no POSITION");
   // Within the budget before anything is read (counts as the accessors declare them).
   const std::size_t vertices = declaredCount(model_, attribute("POSITION"));
   const std::size_t indexCount = p.indices >= 0 ? declaredCount(model_, p.indices) : vertices;
   if (vertices > kMaxVertices - out_.mesh.positions.size() || indexCount > kMaxIndices - out_.mesh.indices.size())
-    fail(file_, path,
-         "the scene's primitives together pass " + std::to_string(kMaxVertices) + " vertices or " +
-             std::to_string(kMaxIndices) + " indices");
+    failAt(file_, path,
+           "the scene's primitives together pass " + std::to_string(kMaxVertices) + " vertices or " +
+               std::to_string(kMaxIndices) + " indices");
   const AccessorData positions = readAccessor(
       model_, attribute("POSITION"), {"POSITION", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, file_);
   const std::size_t n = positions.count();
@@ -337,14 +334,14 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
          true},
         file_);
   if ((normals && normals->count() != n) || (uvs && uvs->count() != n))
-    fail(file_, path + ".attributes", "NORMAL or TEXCOORD_0 has a different count than POSITION");
+    failAt(file_, path + ".attributes", "NORMAL or TEXCOORD_0 has a different count than POSITION");
   std::vector<std::uint32_t> tri = triangleIndices(p, n, path);
 
   // World space: positions by the node's matrix, normals by its inverse transpose; a mirroring
   // matrix reverses the winding, so the triangles are turned round to face out again.
   const glm::dmat3 linear(world);
   const double det = glm::determinant(linear);
-  if (!(std::abs(det) > 0.0)) fail(file_, path, "its node's matrix is singular: the primitive would be flat");
+  if (!(std::abs(det) > 0.0)) failAt(file_, path, "its node's matrix is singular: the primitive would be flat");
   const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
   if (det < 0)
     for (std::size_t t = 0; t + 2 < tri.size(); t += 3) std::swap(tri[t + 1], tri[t + 2]);
@@ -383,7 +380,7 @@ void MeshBuilder::addNode(int root, const Mat4& rootParent) {
             [this](const tinygltf::Node& node, const std::string& path, const Mat4& world) {
               if (node.mesh < 0) return;
               if (std::size_t(node.mesh) >= model_.meshes.size())
-                fail(file_, path + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
+                failAt(file_, path + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
               const tinygltf::Mesh& mesh = model_.meshes[std::size_t(node.mesh)];
               for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
                 addPrimitive(mesh.primitives[p],
@@ -427,14 +424,14 @@ std::vector<GltfCamera> parseGltfCameras(std::span<const unsigned char> bytes, c
         [&](const tinygltf::Node& node, const std::string& path, const Mat4& world) {
           if (node.camera < 0) return;
           if (std::size_t(node.camera) >= model.cameras.size())
-            fail(name, path + ".camera", "camera " + std::to_string(node.camera) + " does not exist");
+            failAt(name, path + ".camera", "camera " + std::to_string(node.camera) + " does not exist");
           const tinygltf::Camera& c = model.cameras[std::size_t(node.camera)];
           const std::string cameraPath = "cameras[" + std::to_string(node.camera) + "]";
           if (c.type != "perspective")
-            fail(name, cameraPath,
-                 (c.type == "orthographic" ? "an " : "a ") + c.type + " camera is not supported: only perspective");
+            failAt(name, cameraPath,
+                   (c.type == "orthographic" ? "an " : "a ") + c.type + " camera is not supported: only perspective");
           const double yfov = c.perspective.yfov;
-          if (!(yfov > 0.0 && yfov < M_PI)) fail(name, cameraPath + ".perspective.yfov", "must be in (0, pi)");
+          if (!(yfov > 0.0 && yfov < M_PI)) failAt(name, cameraPath + ".perspective.yfov", "must be in (0, pi)");
           cameras.push_back({c.name, node.camera, yfov, cameraPose(world, name, path)});
         });
   return cameras;

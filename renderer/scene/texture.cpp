@@ -15,6 +15,18 @@
 #include "base/input_files.hpp"
 
 namespace orbit::scene {
+namespace {
+
+/// stb_image's decoded RGBA pixels as a Texture.
+Texture fromPixels(const stbi_uc* pixels, int width, int height) {
+  Texture t;
+  t.width = static_cast<std::uint32_t>(width);
+  t.height = static_cast<std::uint32_t>(height);
+  t.rgba.assign(pixels, pixels + std::size_t{t.width} * t.height * 4);
+  return t;
+}
+
+}  // namespace
 
 Texture loadTexture(const std::string& path) {
   const std::string what = path + ": cannot read texture: ";
@@ -30,11 +42,7 @@ Texture loadTexture(const std::string& path) {
     throw InputError(what + (reason ? reason : "unknown error"));
   }
   if (width <= 0 || height <= 0) throw InputError(what + "image has no pixels");
-  Texture t;
-  t.width = static_cast<std::uint32_t>(width);
-  t.height = static_cast<std::uint32_t>(height);
-  t.rgba.assign(pixels.get(), pixels.get() + std::size_t{t.width} * t.height * 4);
-  return t;
+  return fromPixels(pixels.get(), width, height);
 }
 
 Texture decodeTexture(const std::uint8_t* bytes, std::size_t size, const std::string& name) {
@@ -56,11 +64,7 @@ Texture decodeTexture(const std::uint8_t* bytes, std::size_t size, const std::st
     const char* reason = stbi_failure_reason();
     throw InputError(what + (reason ? reason : "unknown error"));
   }
-  Texture t;
-  t.width = static_cast<std::uint32_t>(width);
-  t.height = static_cast<std::uint32_t>(height);
-  t.rgba.assign(pixels.get(), pixels.get() + std::size_t{t.width} * t.height * 4);
-  return t;
+  return fromPixels(pixels.get(), width, height);
 }
 
 std::optional<Texture> tryLoadTexture(const std::string& path, std::vector<std::string>& warnings) {
