@@ -84,7 +84,11 @@ PlainMesh loadFramed(const Options& o) {
   plain.indices = mesh.indices;
   const double aspect = double(o.width) / double(o.height);
   plain.viewProjection = glm::mat4(
-      render::resolveCamera(scene.camera, render::sceneExtent(scene, loaded.meshes, 0.0), aspect).viewProjection);
+      render::resolveCamera(scene.camera,
+                            render::sceneExtent(render::geometryObjects(scene, loaded),
+                                                render::ScenePosing(scene, loaded).transforms(0.0)),
+                            aspect)
+          .viewProjection);
   return plain;
 }
 

@@ -34,8 +34,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     orbit::scene::Scene scene;
     scene.meshes = {orbit::scene::MeshInstance{}};
     scene.meshes.front().source = "fuzz.obj";
-    const std::map<std::string, orbit::scene::Mesh> meshes{{"fuzz.obj", loaded.mesh}};
-    const orbit::render::SceneExtent extent = orbit::render::sceneExtent(scene, meshes, 0.0);
+    orbit::render::LoadedMeshes meshes;
+    meshes.meshes.emplace("fuzz.obj", loaded.mesh);
+    const orbit::render::SceneExtent extent = orbit::render::sceneExtent(
+        orbit::render::geometryObjects(scene, meshes), orbit::render::ScenePosing(scene, meshes).transforms(0.0));
     require(finite(extent.center) && std::isfinite(extent.radius) && extent.radius >= 0.0, "a non-finite extent");
     const orbit::render::CameraView view = orbit::render::resolveCamera(scene.camera, extent, 4.0 / 3.0);
     requireUnit(view.pose.orientation, "a non-unit camera orientation");

@@ -119,6 +119,8 @@ void addRenderOptions(CLI::App& cmd, render::RenderOverrides& o, bool camera = t
   cmd.add_option("--aa", o.aa, "Antialiasing: none, msaa4 (the default) or edge (one sample and an edge filter)");
   cmd.add_option("--background", o.background, "#rrggbb (sRGB) or transparent (writes RGBA)");
   cmd.add_option("--gltf-scene", o.gltfScene, "Which scene of a glTF file to show (default: the file's default scene)");
+  cmd.add_option("--animation", o.animation,
+                 "Which animation of a glTF file plays: NAME, INDEX or none (default: its first)");
   if (!camera) return;
   cmd.add_option("--azimuth", o.azimuth, "Camera azimuth in degrees (0: on +Z; positive toward +X)");
   cmd.add_option("--elevation", o.elevation, "Camera elevation in degrees, -90 to 90");
@@ -177,6 +179,7 @@ void addRenderCommand(CLI::App& app) {
   addSurfaceOptions(*cmd, a->surface);
   cmd->add_option("--device", a->device, "Vulkan device: index or part of its name (orbit devices)");
   cmd->add_option("--camera", a->camera, "A camera of the scene's glTF file, by name or index: the picture from it");
+  cmd->add_option("--time", a->time, "Scene time in seconds: where glTF animations and spins are (default 0)");
   cmd->add_option("--posing", a->posing,
                   "Who poses the vertices: gpu (the compute shader, default) or cpu (the reference)");
   cmd->add_flag("--timings", a->timings, "Print where the time went, on stderr");
@@ -193,13 +196,16 @@ void addTurntableCommand(CLI::App& app) {
       "turntable", "Render frames around the scene's up axis, with their camera poses (COLMAP, NeRF)");
   auto a = withCallback<SequenceArgs>(cmd, runTurntable);
   addSequenceOptions(*cmd, *a);
-  cmd->add_option("--frames", a->frames, "Number of frames in the full turn (default 36)");
+  cmd->add_option("--frames", a->frames,
+                  "Number of frames in the full turn (default 36, or as many as a glTF animation's clock gives)");
+  cmd->add_option("--fps", a->fps, "Frames per second of a glTF animation's clock (default 30)");
   cmd->footer(
       "Examples:\n"
       "  orbit turntable bunny.obj -o bunny-turn --frames 36 --elevation 20 --size 512x512\n"
       "  orbit turntable scene.json -o turn --frames 360 --frames-range 0:90   # one of four slices\n"
       "The camera starts where the scene puts it and turns 360/N degrees per frame about the\n"
-      "world up axis through its target; the scene stays at time 0.");
+      "world up axis through its target; the scene stays at time 0, or plays its glTF animation\n"
+      "at --fps (frame k at the animation's start + k/fps).");
 }
 
 void addFlythroughCommand(CLI::App& app) {
@@ -213,7 +219,8 @@ void addFlythroughCommand(CLI::App& app) {
       "Examples:\n"
       "  orbit flythrough -o fly                      # the default scene's path\n"
       "  orbit flythrough scenes/flythrough.json -o fly --fps 24 --interp squad\n"
-      "Frames are sampled at t = t0 + k/fps from the first key to the last.");
+      "Frames are sampled at t = t0 + k/fps from the first key to the last. A scene with no\n"
+      "fly-through that plays a glTF animation is rendered from its camera over the animation.");
 }
 
 void addViewsCommand(CLI::App& app) {
@@ -251,7 +258,7 @@ void addViewCommand(CLI::App& app) {
       "Keys and mouse:\n"
       "  left drag  arcball (Shift: about the nearest camera axis)   right/middle drag  pan\n"
       "  scroll     zoom        T  turntable/arcball    F  frame all      R  reset\n"
-      "  Space      play/pause the fly-through          1-9  fly to a bookmark, Ctrl+1-9  save one\n"
+      "  Space      play/pause the fly-through (or the glTF animation)   1-9  fly to a bookmark, Ctrl+1-9  save one\n"
       "  E          next Euler sequence in the readout  H  readout on/off  P  screenshot\n"
       "  Esc, Q     quit\n"
       "Example:\n"

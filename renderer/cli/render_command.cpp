@@ -48,6 +48,7 @@ void runRender(const RenderArgs& args) {
   const render::SurfaceOptions surface = surfaceOptions(args.surface);
   render::StageTimings timings;
   auto start = Clock::now();
+  const double time = render::parseNumber(args.time, "--time");
   scene::Scene scene = render::loadScene(args.scene);
   render::applyOverrides(scene, args.overrides);
   if (args.camera) {
@@ -56,7 +57,7 @@ void runRender(const RenderArgs& args) {
       throw InputError("--camera '" + *args.camera +
                        "' places the camera: leave out --azimuth, --elevation, "
                        "--distance and --orientation");
-    render::useGltfCamera(scene, *args.camera);
+    render::useGltfCamera(scene, *args.camera, time);
   }
 
   // The outputs are resolved and checked before any GPU work (base/output_file.hpp): a folder
@@ -70,7 +71,7 @@ void runRender(const RenderArgs& args) {
 
   timings.emplace_back("scene parsing", base::millisecondsSince(start));
   const render::SceneSetup setup = render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &timings,
-                                                      render::MeshUse::OneFrame, surface.outputs.surface());
+                                                      render::MeshUse::OneFrame, surface.outputs.surface(), time);
   for (const std::string& path : outputs) base::resolveOutput(path);  // again: textures and .mtl files are inputs too
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const render::CameraView view = render::resolveCamera(scene.camera, setup.extent, aspect);
@@ -87,7 +88,7 @@ void runRender(const RenderArgs& args) {
   timings.emplace_back("target, pipelines, shader compile", base::millisecondsSince(start));
 
   gpu::FrameTimings frame;
-  const image::Image picture = renderer.render(render::frameParams(scene, view, 0.0), &frame);
+  const image::Image picture = renderer.render(render::frameParams(scene, setup.posing, view, time), &frame);
   timings.emplace_back(std::string("posing (") + args.posing + ")", frame.poseMs);
   timings.emplace_back("draw", frame.drawMs);
   timings.emplace_back("readback", frame.readbackMs);

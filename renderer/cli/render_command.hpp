@@ -27,6 +27,7 @@ struct RenderArgs {
   std::string device;
   std::string posing = "gpu";  ///< "gpu" (the compute shader) or "cpu" (the float reference)
   std::optional<std::string> camera;  ///< a glTF camera's name or index (render/gltf_camera.hpp)
+  std::string time = "0";             ///< scene time, seconds: spins and glTF animations
   bool timings = false;        ///< where the time went, on stderr
 };
 

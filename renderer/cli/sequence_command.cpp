@@ -193,7 +193,7 @@ FrameRun renderFrames(const SequenceArgs& args, const scene::Scene& scene, const
     const render::SequenceFrame& frame = plan.frames[todo[i]];
     const render::CameraView view = render::cameraView(frame.pose, plan.fovY, aspect, setup.swept);
     gpu::FrameTimings timing;
-    render::FrameJob job{renderer.render(render::frameParams(scene, view, frame.time), &timing),
+    render::FrameJob job{renderer.render(render::frameParams(scene, setup.posing, view, frame.time), &timing),
                          (dir / render::frameFileName(todo[i])).string(), std::nullopt, frame.pose.orientation};
     if (surface) job.surface = renderer.surface();
     writer.write(std::move(job));
@@ -254,20 +254,23 @@ void writeSequencePoses(const std::string& dir, const render::PoseFormats& forma
     base::writeTextOutput((fs::path(dir) / "objects.json").string(), render::objectsJson(scene));
 }
 
-using Planner = std::function<render::SequencePlan(const scene::Scene&, const render::SceneExtent&)>;
+using Planner = std::function<render::SequencePlan(const scene::Scene&, const render::SceneSetup&)>;
 
-/// `count` frames, planned by `planner` once the scene's extent is known. Everything that can
-/// be checked without the device (options, the output directory) is checked first.
-void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_t count, const Planner& planner) {
+/// The frames `planner` plans once the scene is loaded (its extent and its animations known).
+/// Everything that can be checked without the meshes (options, the output directory) is checked
+/// first; the frame range once the plan says how many frames there are.
+void runSequence(const SequenceArgs& args, const scene::Scene& scene, const Planner& planner) {
   const render::PoseFormats formats = render::parsePoseFormats(args.poses);
   const render::SurfaceOptions surface = surfaceOptions(args.surface);
-  const render::FrameRange range =
-      args.framesRange ? render::parseFrameRange(*args.framesRange, count) : render::FrameRange{0, count};
+  if (args.framesRange) render::parseFrameRange(*args.framesRange, 1'000'000);  // its form, before any work
   checkOutputDirectory(args.output);
   render::StageTimings stages;
   const render::SceneSetup setup = render::setUpScene(scene, gpu::contextOptionsFromEnvironment(args.device), &stages,
                                                       render::MeshUse::ManyFrames, surface.outputs.surface());
-  const render::SequencePlan plan = planner(scene, setup.extent);
+  const render::SequencePlan plan = planner(scene, setup);
+  const std::size_t count = plan.frames.size();
+  const render::FrameRange range =
+      args.framesRange ? render::parseFrameRange(*args.framesRange, count) : render::FrameRange{0, count};
   const std::uint32_t width = scene.render.width, height = scene.render.height;
   render::checkSurfaceLimits(surface, farthestDepth(scene, setup, plan),
                              camera::pinholeIntrinsics(width, height, plan.fovY), scene.meshes.size());
@@ -308,14 +311,27 @@ void runSequence(const SequenceArgs& args, const scene::Scene& scene, std::size_
   render::printWarnings(setup);
 }
 
+/// The frame times of the scene's glTF animations played through at `fps`; empty when nothing
+/// is animated.
+std::vector<double> animationClock(const render::SceneSetup& setup, double fps) {
+  const std::optional<render::AnimationSpan> span = setup.posing.animationSpan();
+  return span ? render::clockTimes(span->start, span->end, fps, "animation") : std::vector<double>{};
+}
+
 }  // namespace
 
 void runTurntable(const SequenceArgs& args) {
   scene::Scene scene = render::loadScene(args.scene);
   render::applyOverrides(scene, args.overrides);
-  const auto frames = static_cast<std::size_t>(render::parseWholeNumber(args.frames, "--frames", 1, 1'000'000));
-  runSequence(args, scene, frames, [frames](const scene::Scene& s, const render::SceneExtent& extent) {
-    return render::turntablePlan(s, extent, frames);
+  const std::optional<std::size_t> frames =
+      args.frames ? std::optional<std::size_t>(render::parseWholeNumber(*args.frames, "--frames", 1, 1'000'000))
+                  : std::nullopt;
+  const double fps = render::parseNumber(args.fps, "--fps");
+  if (!(fps > 0.0)) throw InputError("--fps must be a positive number");
+  // 36 frames, or as many as the animation's clock gives when the scene plays one.
+  runSequence(args, scene, [frames, fps](const scene::Scene& s, const render::SceneSetup& setup) {
+    const std::vector<double> times = animationClock(setup, fps);
+    return render::turntablePlan(s, setup.extent, frames.value_or(times.empty() ? 36 : times.size()), times);
   });
 }
 
@@ -323,10 +339,15 @@ void runFlythrough(const SequenceArgs& args) {
   scene::Scene scene = render::loadScene(args.scene);
   render::applyOverrides(scene, args.overrides);
   const double fps = render::parseNumber(args.fps, "--fps");
-  // The fly-through does not depend on the meshes: planned before any GPU work.
-  const render::SequencePlan plan = render::flythroughPlan(scene, fps, args.interp);
-  runSequence(args, scene, plan.frames.size(),
-              [&plan](const scene::Scene&, const render::SceneExtent&) { return plan; });
+  // A fly-through does not depend on the meshes: checked before any GPU work.
+  if (scene.flythrough) render::flythroughPlan(scene, fps, args.interp);
+  runSequence(args, scene, [&](const scene::Scene& s, const render::SceneSetup& setup) {
+    if (s.flythrough) return render::flythroughPlan(s, fps, args.interp);
+    const std::vector<double> times = animationClock(setup, fps);
+    if (times.empty())
+      throw InputError("the scene has no \"flythrough\" section to follow and plays no glTF animation");
+    return render::stillCameraPlan(s, setup.extent, times);
+  });
 }
 
 namespace {
@@ -373,8 +394,8 @@ void runViews(const SequenceArgs& args) {
   const camera::ViewSamplingOptions options = viewSamplingOptions(args.views);  // bad options before any file
   scene::Scene scene = render::loadScene(args.scene);
   render::applyOverrides(scene, args.overrides);
-  runSequence(args, scene, options.count, [&options](const scene::Scene& s, const render::SceneExtent& extent) {
-    return render::viewsPlan(s, extent, options);
+  runSequence(args, scene, [&options](const scene::Scene& s, const render::SceneSetup& setup) {
+    return render::viewsPlan(s, setup.extent, options);
   });
 }
 

@@ -38,8 +38,8 @@ struct SequenceArgs {
   bool resume = false;
   bool quiet = false;
   bool timings = false;               ///< where the time went, on stderr
-  std::string frames = "36";          ///< turntable: frame count
-  std::string fps = "30";             ///< fly-through: frames per second
+  std::optional<std::string> frames;  ///< turntable: frame count (default 36, or the animation's)
+  std::string fps = "30";             ///< fly-through, and turntable of an animation: frames per second
   std::optional<std::string> interp;  ///< fly-through: overrides the scene's interpolation
   ViewsArgs views;                    ///< views: the camera sampling
 };

@@ -99,16 +99,13 @@ OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry
   }
 }
 
-void OffscreenRenderer::pose(const std::vector<math::RigidTransform>& transforms) {
+void OffscreenRenderer::pose(const std::vector<math::AffineTransform>& transforms) {
   const auto objects = geometry_->objects();
   if (transforms.size() != objects.size())
     throw InternalError("a frame needs " + std::to_string(objects.size()) + " object transforms, got " +
                         std::to_string(transforms.size()));
-  const auto same = [](const math::RigidTransform& a, const math::RigidTransform& b) {
-    return a.rotation == b.rotation && a.translation == b.translation && a.scale == b.scale;
-  };
   const auto& posedWith = geometry_->posedWith();
-  if (posedWith && std::equal(transforms.begin(), transforms.end(), posedWith->begin(), posedWith->end(), same)) return;
+  if (posedWith && *posedWith == transforms) return;
   geometry_->setPosedWith(std::nullopt);  // until the new posing has completed
   if (posing_ == Posing::Gpu) {
     // Transforms in the posing order: each distinct mesh's objects consecutive (scene_geometry.hpp).
@@ -234,7 +231,7 @@ void OffscreenRenderer::recordDraw(VkCommandBuffer cmd, const DrawPiece& piece,
   const VkDescriptorSet set = sets_[objectIds ? 0 : static_cast<std::size_t>(draw.texture + 1)];
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set, 0, nullptr);
   if (objectIds) {
-    const SurfacePush push{glm::uvec4(draw.object + 1, 0u, 0u, 0u)};
+    const SurfacePush push{glm::uvec4(geometry_->objects()[draw.object].id, 0u, 0u, 0u)};
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
   } else {
     const MaterialPush push{draw.linearColor};

@@ -59,7 +59,7 @@ struct FrameParams {
   /// Linear rgb and alpha. With alpha < 1 give it premultiplied (rgb·alpha): the picture is
   /// converted to straight alpha after readback (image/alpha.hpp).
   glm::vec4 clear{0.0f, 0.0f, 0.0f, 1.0f};
-  std::vector<math::RigidTransform> transforms;  ///< one per object of the geometry
+  std::vector<math::AffineTransform> transforms;  ///< one per object of the geometry
 };
 
 struct FrameTimings {
@@ -115,7 +115,7 @@ class OffscreenRenderer {
   std::size_t submissionsPerFrame() const { return parts_.size(); }
 
  private:
-  void pose(const std::vector<math::RigidTransform>& transforms);
+  void pose(const std::vector<math::AffineTransform>& transforms);
   void writeFrameUniforms(const FrameParams& frame);
   void recordPart(VkCommandBuffer cmd, PassPart part, const std::vector<DrawPiece>& pieces, const FrameParams& frame);
   void recordSurfacePart(VkCommandBuffer cmd, PassPart part, const std::vector<DrawPiece>& pieces);

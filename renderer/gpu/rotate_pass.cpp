@@ -96,7 +96,7 @@ void RotatePass::recordBatched(VkCommandBuffer cmd, const Buffer& in, const Buff
   if (objectCount == 0 || objects.size() < objectCount * sizeof(GpuTransform))
     throw GpuError("rotate pass: the objects buffer is smaller than its object count");
   Push push{};
-  push.single = toGpu({});
+  push.single = toGpu(math::RigidTransform{});
   push.objectCount = objectCount;
   recordRanges(cmd, in, out, count, objects, true, push);
 }

@@ -32,6 +32,7 @@ using GpuTransform = math::PosingRows;
 /// Throws InputError for a zero, NaN or infinite quaternion (and bad translation or scale)
 /// before anything reaches the GPU.
 inline GpuTransform toGpu(const math::RigidTransform& t) { return math::posingRows(t); }
+inline GpuTransform toGpu(const math::AffineTransform& t) { return math::posingRows(t); }
 
 enum class RotateKernel {
   Fast,      ///< input through a texel buffer, several vertices per invocation, whole workgroups

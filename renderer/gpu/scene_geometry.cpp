@@ -93,7 +93,7 @@ void placeObjects(SceneGeometry::Gathered& g, std::span<const std::uint32_t> mes
   for (std::uint32_t m = 0; m < g.meshes.size(); ++m) {
     InstanceBlock block{g.meshes[m].firstVertex, g.meshes[m].vertexCount, g.posedCount, 0, slot};
     for (const std::uint32_t o : users[m]) {
-      g.objects[o] = {static_cast<std::uint32_t>(g.posedCount), g.meshes[m].vertexCount, m, slot++};
+      g.objects[o] = {static_cast<std::uint32_t>(g.posedCount), g.meshes[m].vertexCount, m, slot++, o + 1};
       g.posedCount += g.meshes[m].vertexCount;
       ++block.instanceCount;
     }
@@ -137,6 +137,8 @@ SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> ob
   g.indices.reserve(indexTotal);
   for (const scene::Mesh* mesh : meshes) appendMesh(g, *mesh);
   placeObjects(g, meshOf);
+  for (std::size_t o = 0; o < objects.size(); ++o)
+    if (objects[o].id != 0) g.objects[o].id = objects[o].id;
 
   std::map<const scene::Texture*, int> textureSlot;
   for (std::uint32_t o = 0; o < objects.size(); ++o) {

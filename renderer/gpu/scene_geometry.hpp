@@ -35,6 +35,9 @@ struct GeometryObject {
   std::optional<glm::vec3> color;
   /// One entry per mesh material: its diffuse texture, or nullptr. Empty: no textures.
   std::vector<const scene::Texture*> textures;
+  /// The id the surface pass writes for it (mask.png): several objects (the nodes of one glTF
+  /// entry) may share one. 0: its index in the objects plus 1.
+  std::uint32_t id = 0;
 };
 
 struct Draw {
@@ -58,6 +61,7 @@ struct ObjectRange {
   std::uint32_t vertexCount = 0;
   std::uint32_t mesh = 0;  ///< index into meshes()
   std::uint32_t slot = 0;  ///< its transform's place in the posing order (posingBlocks())
+  std::uint32_t id = 0;    ///< GeometryObject::id, resolved (never 0)
 };
 
 /// Bytes of GPU memory the geometry of a scene takes, by what they hold (estimateGeometry).
@@ -92,8 +96,8 @@ class SceneGeometry {
   /// here, not by each renderer, because the posed buffer is one for every renderer that draws
   /// this geometry (the viewer has two): a renderer skips posing only when the buffer holds its
   /// frame's transforms, whoever wrote them.
-  const std::optional<std::vector<math::RigidTransform>>& posedWith() const { return posedWith_; }
-  void setPosedWith(std::optional<std::vector<math::RigidTransform>> transforms) const {
+  const std::optional<std::vector<math::AffineTransform>>& posedWith() const { return posedWith_; }
+  void setPosedWith(std::optional<std::vector<math::AffineTransform>> transforms) const {
     posedWith_ = std::move(transforms);
   }
 
@@ -115,7 +119,7 @@ class SceneGeometry {
   std::vector<Draw> draws_;
   std::vector<InstanceBlock> blocks_;
   std::uint64_t posedCount_ = 0;
-  mutable std::optional<std::vector<math::RigidTransform>> posedWith_;  // see posedWith()
+  mutable std::optional<std::vector<math::AffineTransform>> posedWith_;  // see posedWith()
   std::vector<std::unique_ptr<Texture>> textures_;
   Buffer source_;
   Buffer posed_;

@@ -88,14 +88,52 @@ PoseError poseError(const RigidTransform& t, const PackedVertex& in, const Packe
   return e;
 }
 
-PosingRows posingRows(const RigidTransform& transform) {
+AffineTransform affine(const RigidTransform& transform) {
   const RigidTransform t = checked(transform);
   const Mat3 r = toMat3(t.rotation);
+  AffineTransform a;
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) a.linear[col][row] = t.scale * r[col][row];
+  a.translation = t.translation;
+  a.normal = r;
+  return a;
+}
+
+AffineTransform affine(const Mat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) throw InputError("transform: a matrix entry is not finite");
+  if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+    throw InputError("transform: the matrix's last row is not 0, 0, 0, 1");
+  AffineTransform a;
+  a.linear = Mat3(m);
+  a.translation = Vec3(m[3]);
+  // The cofactor matrix, det·A^-T, exists for a singular A too (a node scaled to zero for a
+  // while): its columns are cross products of A's.
+  const Mat3 cofactor(glm::cross(a.linear[1], a.linear[2]), glm::cross(a.linear[2], a.linear[0]),
+                      glm::cross(a.linear[0], a.linear[1]));
+  const double det = glm::determinant(a.linear);
+  if (!std::isfinite(det)) throw InputError("transform: the matrix is too large");
+  if (det != 0.0) {
+    a.normal = cofactor * (std::copysign(1.0, det) / std::cbrt(det * det));
+  } else {
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c) largest = std::max(largest, glm::length(cofactor[c]));
+    a.normal = largest > 0.0 ? cofactor / largest : Mat3(1.0);
+  }
+  return a;
+}
+
+AffineTransform compose(const AffineTransform& a, const AffineTransform& b) {
+  return {a.linear * b.linear, a.linear * b.translation + a.translation, a.normal * b.normal};
+}
+
+PosingRows posingRows(const AffineTransform& t) {
   PosingRows rows{};
   for (int row = 0; row < 3; ++row) {
     for (int col = 0; col < 3; ++col) {
-      rows.position[row][col] = static_cast<float>(t.scale * at(r, row, col));
-      rows.normal[row][col] = static_cast<float>(at(r, row, col));
+      rows.position[row][col] = static_cast<float>(t.linear[col][row]);
+      rows.normal[row][col] = static_cast<float>(t.normal[col][row]);
     }
     rows.position[row][3] = static_cast<float>(t.translation[row]);
     rows.normal[row][3] = 0.0f;
@@ -103,7 +141,14 @@ PosingRows posingRows(const RigidTransform& transform) {
   return rows;
 }
 
-void poseVertices(std::span<const PackedVertex> in, std::span<PackedVertex> out, const RigidTransform& transform,
+PosingRows posingRows(const RigidTransform& transform) { return posingRows(affine(transform)); }
+
+PosedVertex poseReference(const AffineTransform& t, const PackedVertex& v) {
+  const Vec3 p(v.position.x, v.position.y, v.position.z), n(v.normal.x, v.normal.y, v.normal.z);
+  return {t.linear * p + t.translation, t.normal * n};
+}
+
+void poseVertices(std::span<const PackedVertex> in, std::span<PackedVertex> out, const AffineTransform& transform,
                   unsigned threads) {
   if (in.size() != out.size()) throw InternalError("poseVertices: input and output sizes differ");
   const PosingRows f = posingRows(transform);
@@ -115,6 +160,12 @@ void poseVertices(std::span<const PackedVertex> in, std::span<PackedVertex> out,
   for (; begin + perThread < in.size(); begin += perThread)
     workers.emplace_back([&, begin] { poseRange(in.data() + begin, out.data() + begin, perThread, f); });
   poseRange(in.data() + begin, out.data() + begin, in.size() - begin, f);
+}
+
+void poseVertices(std::span<const PackedVertex> in, std::span<PackedVertex> out, const RigidTransform& transform,
+                  unsigned threads) {
+  if (in.size() != out.size()) throw InternalError("poseVertices: input and output sizes differ");
+  poseVertices(in, out, affine(transform), threads);
 }
 
 }  // namespace orbit::math

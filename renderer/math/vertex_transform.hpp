@@ -49,12 +49,46 @@ static_assert(sizeof(PosingRows) == 96);
 /// Throws as checked() does.
 PosingRows posingRows(const RigidTransform& t);
 
-/// Position and normal posed in double precision from the float inputs (w of each ignored):
-/// the reference for the GPU and the float path. `t` must be checked().
 struct PosedVertex {
   Vec3 position;
   Vec3 normal;
 };
+
+/// A general affine placement, p' = A p + t, with the matrix that poses normals, n' = N n: what
+/// a glTF node's world matrix (non-uniform scale, mirrors) composed with a mesh entry's
+/// RigidTransform gives. N is the inverse transpose of A divided by the cube root of its
+/// determinant's magnitude, so that a rigid A (s R) gets N = R and normals keep their length
+/// under rotation and uniform scale; the shaders normalize them after interpolation anyway.
+struct AffineTransform {
+  Mat3 linear{1.0};
+  Vec3 translation{0.0};
+  Mat3 normal{1.0};
+  bool operator==(const AffineTransform&) const = default;
+};
+
+/// The rigid transform as an affine one: linear = s·R (each entry s times R's, as posingRows
+/// computes it, so that both give the same float rows), normal = R. Throws as checked() does.
+AffineTransform affine(const RigidTransform& t);
+
+/// The affine transform of a matrix (its last row must be 0, 0, 0, 1). Throws InputError for a
+/// non-finite one. A singular one (a zero scale) is allowed: its normal matrix is then the
+/// cofactor matrix scaled to unit largest column (or the identity when that is zero too).
+AffineTransform affine(const Mat4& m);
+
+/// a after b: (a∘b)(p) = a(b(p)).
+AffineTransform compose(const AffineTransform& a, const AffineTransform& b);
+
+/// Mirrors: the linear part's determinant is negative (triangles turn round).
+inline bool mirrors(const AffineTransform& t) { return glm::determinant(t.linear) < 0.0; }
+
+/// The rows of [A | t] and [N | 0], rounded once.
+PosingRows posingRows(const AffineTransform& t);
+
+/// Position (A p + t) and normal (N n, not renormalized) in double from the float inputs.
+PosedVertex poseReference(const AffineTransform& t, const PackedVertex& v);
+
+/// Position and normal posed in double precision from the float inputs (w of each ignored):
+/// the reference for the GPU and the float path. `t` must be checked().
 PosedVertex poseReference(const RigidTransform& t, const PackedVertex& v);
 
 /// One float ULP at magnitude m: the spacing of floats in [2^e, 2^(e+1)) that holds m.
@@ -79,6 +113,9 @@ PoseError poseError(const RigidTransform& t, const PackedVertex& in, const Packe
 /// threads (0: all hardware threads). `t` is checked() first (throws as above); in and out must
 /// have the same size and may not overlap.
 void poseVertices(std::span<const PackedVertex> in, std::span<PackedVertex> out, const RigidTransform& t,
+                  unsigned threads = 0);
+/// The same with an affine transform (the normals are N n, as the GPU gives them).
+void poseVertices(std::span<const PackedVertex> in, std::span<PackedVertex> out, const AffineTransform& t,
                   unsigned threads = 0);
 
 }  // namespace orbit::math

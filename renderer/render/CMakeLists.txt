@@ -5,6 +5,7 @@ add_library(orbit_render STATIC
   rotation_spec.cpp
   overrides.cpp
   gltf_camera.cpp
+  scene_posing.cpp
   scene_loading.cpp
   frame_setup.cpp
   resident_memory.cpp

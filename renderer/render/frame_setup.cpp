@@ -26,17 +26,14 @@ math::RigidTransform instanceTransform(const scene::MeshInstance& instance, doub
   return math::RigidTransform{glm::normalize(rotation), instance.position, instance.scale};
 }
 
-SceneExtent sceneExtent(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes, double time) {
-  // Pose every vertex in double (one rotation each; cheap next to loading the file), twice:
-  // once for the box, once for the farthest vertex from its centre.
-  std::vector<std::pair<const scene::Mesh*, math::RigidTransform>> posed;
-  for (const scene::MeshInstance& instance : scene.meshes)
-    posed.emplace_back(&meshes.at(scene::meshKey(instance)), instanceTransform(instance, time));
+SceneExtent sceneExtent(std::span<const gpu::GeometryObject> objects,
+                        std::span<const math::AffineTransform> transforms) {
+  // Pose every vertex in double (cheap next to loading the file), twice: once for the box, once
+  // for the farthest vertex from its centre.
   const auto forEachVertex = [&](const auto& visit) {
-    for (const auto& [mesh, t] : posed) {
-      const math::Mat3 sr = t.scale * glm::mat3_cast(t.rotation);
-      for (const glm::vec3& p : mesh->positions) visit(sr * math::Vec3(p) + t.translation);
-    }
+    for (std::size_t i = 0; i < objects.size(); ++i)
+      for (const glm::vec3& p : objects[i].mesh->positions)
+        visit(transforms[i].linear * math::Vec3(p) + transforms[i].translation);
   };
   SceneExtent extent;
   forEachVertex([&](const math::Vec3& p) { extent.box.add(glm::vec3(p)); });
@@ -77,16 +74,55 @@ CameraView cameraView(const camera::Pose& pose, double fovY, double aspect, cons
   return view;
 }
 
-SceneExtent sweptExtent(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes) {
-  // Each instance as a sphere (position, scale · farthest vertex from the mesh origin); the
-  // result is the box of those spheres and the sphere around its centre that holds them all.
+namespace {
+
+/// The largest factor by which `m` stretches a vector (its largest singular value), by power
+/// iteration on mᵀm, grown by a part in a million so that it never falls short.
+double stretch(const math::Mat3& m) {
+  const math::Mat3 g = glm::transpose(m) * m;
+  math::Vec3 v(0.6, 0.7, 0.4);
+  double lambda = 0.0;
+  for (int k = 0; k < 64; ++k) {
+    const math::Vec3 w = g * v;
+    const double n = glm::length(w);
+    if (!(n > 0.0)) return 0.0;
+    lambda = n;
+    v = w / n;
+  }
+  // Power iteration approaches the largest eigenvalue from below; the Frobenius norm bounds it.
+  const double frobenius2 = g[0][0] + g[1][1] + g[2][2];
+  return std::min(std::sqrt(lambda) * (1.0 + 1e-6) + 1e-12, std::sqrt(frobenius2));
+}
+
+}  // namespace
+
+SceneExtent sweptExtent(const scene::Scene& scene, std::span<const gpu::GeometryObject> objects,
+                        const ScenePosing& posing) {
+  // Each part's reach from its mesh's origin, then each entry's from its position over the
+  // sampled times; the result is the box of the entries' spheres and the sphere around its
+  // centre that holds them all.
+  std::vector<double> reach(objects.size(), 0.0);
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    double farthest2 = 0.0;
+    for (const glm::vec3& p : objects[i].mesh->positions)
+      farthest2 = std::max(farthest2, glm::dot(math::Vec3(p), math::Vec3(p)));
+    reach[i] = std::sqrt(farthest2);
+  }
+  const std::vector<double> times = posing.extentTimes();
+  const double grow = times.size() > 1 ? 1.05 : 1.0;
+  std::vector<double> entryReach(scene.meshes.size(), 0.0);
+  for (const double t : times) {
+    const std::vector<math::AffineTransform> parts = posing.partTransforms(t);
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const double r = glm::length(parts[i].translation) + stretch(parts[i].linear) * reach[i];
+      entryReach[posing.entryOf(i)] = std::max(entryReach[posing.entryOf(i)], r * grow);
+    }
+  }
   std::vector<std::pair<math::Vec3, double>> spheres;
   SceneExtent extent;
-  for (const scene::MeshInstance& instance : scene.meshes) {
-    double farthest2 = 0.0;
-    for (const glm::vec3& p : meshes.at(scene::meshKey(instance)).positions)
-      farthest2 = std::max(farthest2, glm::dot(math::Vec3(p), math::Vec3(p)));
-    const double r = instance.scale * std::sqrt(farthest2);
+  for (std::size_t e = 0; e < scene.meshes.size(); ++e) {
+    const scene::MeshInstance& instance = scene.meshes[e];
+    const double r = instance.scale * entryReach[e];
     spheres.emplace_back(instance.position, r);
     extent.box.add(glm::vec3(instance.position - r));
     extent.box.add(glm::vec3(instance.position + r));
@@ -101,7 +137,7 @@ std::uint32_t frameLightCount(const scene::Scene& scene) {
   return scene.lights.empty() ? 1u : static_cast<std::uint32_t>(scene.lights.size());
 }
 
-gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, double time) {
+gpu::FrameParams frameParams(const scene::Scene& scene, const ScenePosing& posing, const CameraView& view, double time) {
   gpu::FrameParams frame;
   frame.viewProjection = view.viewProjection;
   frame.eye = view.pose.position;
@@ -117,8 +153,7 @@ gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, 
   frame.ambient = glm::vec3(kAmbient);
   // Premultiplied, as the renderer expects for a see-through background.
   frame.clear = glm::vec4(image::linearFromSrgb(glm::vec3(scene.background)) * scene.background.a, scene.background.a);
-  for (const scene::MeshInstance& instance : scene.meshes)
-    frame.transforms.push_back(instanceTransform(instance, time));
+  frame.transforms = posing.transforms(time);
   return frame;
 }
 

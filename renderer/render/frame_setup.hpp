@@ -4,15 +4,15 @@
 // DESIGN.md's camera geometry puts there ("auto" target and distance from those bounds), and the
 // lights in linear colour (a headlight when the scene has none).
 
-#include <map>
-#include <string>
+#include <span>
 #include <vector>
 
 #include "camera/camera_geometry.hpp"
 #include "camera/orbit_controller.hpp"
 #include "gpu/offscreen_renderer.hpp"
 #include "math/vertex_transform.hpp"
-#include "scene/mesh.hpp"
+#include "gpu/scene_geometry.hpp"
+#include "render/scene_posing.hpp"
 #include "scene/scene.hpp"
 
 namespace orbit::render {
@@ -29,12 +29,16 @@ struct SceneExtent {
   math::Vec3 center{0.0};
   double radius = 0.0;  ///< 0 for an empty scene
 };
-SceneExtent sceneExtent(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes, double time);
+/// `objects` posed by `transforms` (one each).
+SceneExtent sceneExtent(std::span<const gpu::GeometryObject> objects, std::span<const math::AffineTransform> transforms);
 
-/// A sphere that holds the scene at every time: each instance's vertices stay within scale·|v|
-/// of its position however its spin turns it. Looser than sceneExtent(), and time-independent,
-/// so one depth range serves every frame of an animated sequence.
-SceneExtent sweptExtent(const scene::Scene& scene, const std::map<std::string, scene::Mesh>& meshes);
+/// A sphere that holds the scene at every time: each entry's parts, placed within the entry by
+/// posing's partTransforms() at each of its extentTimes(), stay within scale·(their reach) of
+/// the entry's position however its spin turns them. Animated entries grow by 5% (a spline
+/// between the sampled times may go a little further). Looser than sceneExtent(), and one for
+/// all times, so one depth range serves every frame of an animated sequence.
+SceneExtent sweptExtent(const scene::Scene& scene, std::span<const gpu::GeometryObject> objects,
+                        const ScenePosing& posing);
 
 struct CameraView {
   camera::Pose pose;
@@ -57,8 +61,8 @@ CameraView resolveCamera(const scene::CameraSettings& settings, const SceneExten
 /// sphere.
 CameraView cameraView(const camera::Pose& pose, double fovY, double aspect, const SceneExtent& extent);
 
-/// Everything the renderer needs for the frame at `time`.
-gpu::FrameParams frameParams(const scene::Scene& scene, const CameraView& view, double time);
+/// Everything the renderer needs for the frame at `time`: `posing` gives the objects' transforms.
+gpu::FrameParams frameParams(const scene::Scene& scene, const ScenePosing& posing, const CameraView& view, double time);
 
 /// How many lights frameParams gives every frame of `scene`: its own, or the one headlight.
 std::uint32_t frameLightCount(const scene::Scene& scene);

@@ -8,6 +8,7 @@
 #include "base/error.hpp"
 #include "math/quaternion.hpp"
 #include "render/frame_setup.hpp"
+#include "scene/gltf_animation.hpp"
 #include "scene/gltf_loader.hpp"
 
 namespace orbit::render {
@@ -28,11 +29,13 @@ std::string listed(const std::vector<scene::GltfCamera>& cameras) {
 
 }  // namespace
 
-void useGltfCamera(scene::Scene& scene, const std::string& choice) {
+void useGltfCamera(scene::Scene& scene, const std::string& choice, double time) {
   const auto entry = std::find_if(scene.meshes.begin(), scene.meshes.end(),
                                   [](const scene::MeshInstance& m) { return scene::isGltfPath(m.source); });
   if (entry == scene.meshes.end()) throw InputError("--camera '" + choice + "': the scene has no glTF mesh");
-  const std::vector<scene::GltfCamera> cameras = scene::loadGltfCameras(entry->source, entry->gltfScene);
+  const scene::GltfAsset asset = scene::loadGltfAsset(entry->source, entry->gltfScene);
+  const scene::GltfAnimation* animation = scene::chooseAnimation(asset, entry->animation, "animation");
+  const std::vector<scene::GltfCamera> cameras = scene::gltfCameras(asset, scene::nodeWorlds(asset, animation, time));
   const auto found = std::find_if(cameras.begin(), cameras.end(), [&choice](const scene::GltfCamera& c) {
     return isIndex(choice) ? c.index == std::stoi(choice) : c.name == choice;
   });
@@ -40,7 +43,7 @@ void useGltfCamera(scene::Scene& scene, const std::string& choice) {
     throw InputError("--camera '" + choice + "': " + entry->source + " has no camera of that name or number (" +
                      listed(cameras) + ")");
   // The file's world into the scene's: p' = s·R·p + t for positions, R·C for the orientation.
-  const math::RigidTransform place = instanceTransform(*entry, 0.0);
+  const math::RigidTransform place = instanceTransform(*entry, time);
   const math::Quat r = math::normalize(place.rotation);
   const math::Quat c = math::normalize(r * found->pose.orientation);
   const math::Vec3 eye = place.scale * math::rotate(r, found->pose.position) + place.translation;

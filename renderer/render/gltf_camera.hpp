@@ -12,8 +12,9 @@
 namespace orbit::render {
 
 /// Sets the scene's camera to the camera of its first glTF mesh entry named `choice`, or whose
-/// index in the file's cameras `choice` is. Throws InputError when the scene has no glTF mesh or
-/// the file no such camera (the message lists the cameras it has).
-void useGltfCamera(scene::Scene& scene, const std::string& choice);
+/// index in the file's cameras `choice` is, where the entry's animation has its node at scene
+/// time `time`. Throws InputError when the scene has no glTF mesh or the file no such camera
+/// (the message lists the cameras it has).
+void useGltfCamera(scene::Scene& scene, const std::string& choice, double time = 0.0);
 
 }  // namespace orbit::render

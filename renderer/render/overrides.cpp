@@ -96,6 +96,15 @@ void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
       }
     if (!any) throw InputError("--gltf-scene '" + *o.gltfScene + "': the scene has no glTF mesh");
   }
+  if (o.animation) {
+    bool any = false;
+    for (scene::MeshInstance& instance : scene.meshes)
+      if (scene::isGltfPath(instance.source)) {
+        instance.animation = *o.animation;
+        any = true;
+      }
+    if (!any) throw InputError("--animation '" + *o.animation + "': the scene has no glTF mesh");
+  }
 }
 
 }  // namespace orbit::render

@@ -20,6 +20,7 @@ struct RenderOverrides {
   std::optional<std::string> distance;     ///< > 0
   std::optional<std::string> orientation;  ///< w,x,y,z: the camera-to-world rotation C
   std::optional<std::string> gltfScene;    ///< N: the scene every glTF mesh entry shows
+  std::optional<std::string> animation;    ///< NAME, INDEX or none: what every glTF mesh entry plays
 };
 
 /// Applies the overrides to the scene. Throws InputError naming the option and the value.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gpu/scene_geometry.hpp"
+#include "scene/gltf_asset.hpp"
 #include "scene/mesh.hpp"
 #include "scene/scene.hpp"
 #include "scene/texture.hpp"
@@ -20,7 +21,9 @@ namespace orbit::render {
 scene::Scene loadScene(const std::string& sceneArgument);
 
 struct LoadedMeshes {
-  std::map<std::string, scene::Mesh> meshes;       ///< by MeshInstance::source
+  std::map<std::string, scene::Mesh> meshes;       ///< built-in and OBJ meshes, by scene::meshKey
+  std::map<std::string, scene::GltfAsset> gltf;    ///< glTF files, by scene::meshKey (their
+                                                   ///< embedded images moved into `textures`)
   std::map<std::string, scene::Texture> textures;  ///< by resolved path; unreadable ones left out
   std::vector<std::string> warnings;               ///< each once, for the caller to print
 };
@@ -34,7 +37,19 @@ enum class MeshUse { OneFrame, ManyFrames };
 
 LoadedMeshes loadMeshes(const scene::Scene& scene, MeshUse use = MeshUse::OneFrame);
 
-/// The objects to draw, one per scene instance, pointing into `loaded`.
+/// One object of the scene: a mesh entry's mesh, or for a glTF entry one node that places a mesh.
+struct ScenePart {
+  std::size_t entry = 0;                  ///< index into scene.meshes
+  const scene::Mesh* mesh = nullptr;      ///< into `loaded`
+  const scene::GltfAsset* asset = nullptr;  ///< a glTF entry's file, else null
+  std::size_t node = 0;                   ///< a glTF entry's node (into asset->nodes)
+};
+
+/// The scene's objects in order: entries in scene order, a glTF entry's nodes in node order.
+std::vector<ScenePart> sceneParts(const scene::Scene& scene, const LoadedMeshes& loaded);
+
+/// The objects to draw, one per scene part, pointing into `loaded`; the parts of one entry
+/// share its mask id (the entry's index plus 1).
 std::vector<gpu::GeometryObject> geometryObjects(const scene::Scene& scene, const LoadedMeshes& loaded);
 
 }  // namespace orbit::render

@@ -69,13 +69,13 @@ void printTimings(const StageTimings& rows) {
 }
 
 SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings, MeshUse use,
-                      bool surfacePass) {
+                      bool surfacePass, double framingTime) {
   return setUpScene(
-      scene, [&options] { return std::make_unique<gpu::Context>(options); }, timings, use, surfacePass);
+      scene, [&options] { return std::make_unique<gpu::Context>(options); }, timings, use, surfacePass, framingTime);
 }
 
 SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings, MeshUse use,
-                      bool surfacePass) {
+                      bool surfacePass, double framingTime) {
   const auto record = [timings](std::string name, double ms) {
     if (timings) timings->emplace_back(std::move(name), ms);
   };
@@ -110,8 +110,9 @@ SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeConte
   record("memory estimate", base::millisecondsSince(start));
 
   start = Clock::now();
-  setup.extent = sceneExtent(scene, loaded.meshes, 0.0);
-  setup.swept = sweptExtent(scene, loaded.meshes);
+  setup.posing = ScenePosing(scene, loaded);
+  setup.extent = sceneExtent(objects, setup.posing.transforms(framingTime));
+  setup.swept = sweptExtent(scene, objects, setup.posing);
   record("framing", base::millisecondsSince(start));
 
   start = Clock::now();

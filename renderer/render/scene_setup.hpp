@@ -43,8 +43,9 @@ struct SceneSetup {
   // Destruction order matters: the geometry's buffers before the device that owns them.
   std::unique_ptr<gpu::Context> context;
   std::unique_ptr<gpu::SceneGeometry> geometry;
-  SceneExtent extent;  ///< the posed scene at time 0 (framing)
+  SceneExtent extent;  ///< the posed scene at the framing time (0 unless `orbit render --time`)
   SceneExtent swept;   ///< holds the scene at every time (depth range of animated sequences)
+  ScenePosing posing;  ///< each object's transform at a time
   MemoryNeed memory;
   std::vector<std::string> warnings;  ///< from loading (a missing .mtl or texture), to print once done
 };
@@ -56,16 +57,16 @@ struct SceneSetup {
 /// frees the host copies of the meshes before returning, so that the driver's targets reuse
 /// memory already touched (heap_tuning.hpp). Appends its stages to `timings` when given.
 /// `surfacePass`: the frames will also draw the surface pass (gpu/surface_target.hpp), whose
-/// target counts in the estimate.
+/// target counts in the estimate. `framingTime`: the scene time `extent` is measured at.
 SceneSetup setUpScene(const scene::Scene& scene, const gpu::ContextOptions& options, StageTimings* timings = nullptr,
-                      MeshUse use = MeshUse::OneFrame, bool surfacePass = false);
+                      MeshUse use = MeshUse::OneFrame, bool surfacePass = false, double framingTime = 0.0);
 
 /// The same with the context made by `makeContext`, on this thread while the meshes load (the
 /// viewer opens its window there, so that a bad mesh is reported, exit status 2, even when no
 /// window can open).
 using ContextFactory = std::function<std::unique_ptr<gpu::Context>()>;
 SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeContext, StageTimings* timings = nullptr,
-                      MeshUse use = MeshUse::OneFrame, bool surfacePass = false);
+                      MeshUse use = MeshUse::OneFrame, bool surfacePass = false, double framingTime = 0.0);
 
 /// Prints each of the set-up's warnings (a missing .mtl, an unreadable texture) once, as an
 /// "orbit: warning: ..." line on stderr: what every command does when it is done.

@@ -14,7 +14,20 @@
 
 namespace orbit::render {
 
-SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent, std::size_t frames) {
+std::vector<double> clockTimes(double start, double end, double fps, const std::string& what) {
+  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("--fps must be a positive number");
+  const double intervals = std::floor((end - start) * fps + 1e-9);
+  if (!(intervals < 1e6))
+    throw InputError("--fps " + std::to_string(fps) + " over the " + what + "'s " + std::to_string(end - start) +
+                     " s makes more than 1000000 frames");
+  std::vector<double> times;
+  for (std::size_t k = 0; k <= static_cast<std::size_t>(std::max(intervals, 0.0)); ++k)
+    times.push_back(start + double(k) / fps);
+  return times;
+}
+
+SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent, std::size_t frames,
+                           const std::vector<double>& times) {
   if (frames == 0) throw InputError("a turntable needs at least 1 frame");
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const camera::Bookmark start = orbitView(scene.camera, extent, aspect);
@@ -24,9 +37,19 @@ SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent,
   for (std::size_t k = 0; k < frames; ++k) {
     const double angle = 2.0 * std::numbers::pi * double(k) / double(frames);
     const math::Quat turn = math::toQuat(math::AxisAngle{up, angle});
-    plan.frames.push_back({0.0, camera::orbitPose(start.target, start.distance,
-                                                  math::normalize(math::multiply(turn, start.orientation)))});
+    const double time = times.empty() ? 0.0 : times[std::min(k, times.size() - 1)];
+    plan.frames.push_back({time, camera::orbitPose(start.target, start.distance,
+                                                   math::normalize(math::multiply(turn, start.orientation)))});
   }
+  return plan;
+}
+
+SequencePlan stillCameraPlan(const scene::Scene& scene, const SceneExtent& extent, const std::vector<double>& times) {
+  const double aspect = double(scene.render.width) / double(scene.render.height);
+  const camera::Pose pose = camera::pose(orbitView(scene.camera, extent, aspect));
+  SequencePlan plan;
+  plan.fovY = math::radians(scene.camera.fovDeg);
+  for (const double t : times) plan.frames.push_back({t, pose});
   return plan;
 }
 
@@ -76,16 +99,8 @@ SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::op
   const camera::FlythroughPath path = scenePath(scene, interp);
   SequencePlan plan;
   plan.fovY = math::radians(scene.camera.fovDeg);
-  const double duration = path.endTime() - path.startTime();
-  const double intervals = std::floor(duration * fps + 1e-9);
-  if (!(intervals < 1e6))
-    throw InputError("--fps " + std::to_string(fps) + " over the fly-through's " + std::to_string(duration) +
-                     " s makes more than 1000000 frames");
-  const auto count = static_cast<std::size_t>(intervals) + 1;
-  for (std::size_t k = 0; k < count; ++k) {
-    const double t = path.startTime() + double(k) / fps;
+  for (const double t : clockTimes(path.startTime(), path.endTime(), fps, "fly-through"))
     plan.frames.push_back({t, path.at(t)});
-  }
   return plan;
 }
 

@@ -4,7 +4,10 @@
 // same poses and file names as the whole run.
 //   - Turntable: the camera of the scene (azimuth, elevation or orientation; "auto" target and
 //     distance from the scene at time 0) turned about the world up axis through the target by
-//     360°·k/N for frame k of N: C_k = R_up(360°·k/N) · C_0. The scene stays at time 0.
+//     360°·k/N for frame k of N: C_k = R_up(360°·k/N) · C_0. The scene stays at time 0, or, when
+//     it plays a glTF animation, frame k is at the animation's start + k/fps.
+//   - A scene that plays a glTF animation and has no fly-through: `orbit flythrough` keeps the
+//     scene's camera still and renders the animation's whole span at fps.
 //   - Fly-through: the scene's "flythrough" keys (look_at resolved with the camera's up axis)
 //     sampled at t_k = t_first + k / fps, from the first key's time up to and including the
 //     last frame time not past the last key; the scene is animated at t_k (spins turn).
@@ -33,8 +36,18 @@ struct SequencePlan {
   double fovY = 0.0;  ///< radians, vertical
 };
 
-/// `frames` views around the scene (frames >= 1).
-SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent, std::size_t frames);
+/// Frame times on a clock: start + k/fps for k = 0, 1, ... up to the last not past `end`
+/// (floor((end - start)·fps) + 1 frames). Throws InputError for an fps that is not positive or
+/// that makes more than 1000000 frames; `what` names the span in that message.
+std::vector<double> clockTimes(double start, double end, double fps, const std::string& what);
+
+/// `frames` views around the scene (frames >= 1). `times`: the scene time of each frame (a
+/// glTF animation's clock; the last repeats when there are fewer than frames); empty: time 0.
+SequencePlan turntablePlan(const scene::Scene& scene, const SceneExtent& extent, std::size_t frames,
+                           const std::vector<double>& times = {});
+
+/// The scene's own camera, still, at each of `times`: a glTF animation played through.
+SequencePlan stillCameraPlan(const scene::Scene& scene, const SceneExtent& extent, const std::vector<double>& times);
 
 /// Views sampled around the scene's target (camera/view_sampling.hpp): view k looks at the
 /// target (plus its jitter) from azimuth and elevation of sample k about the scene's up axis, at

@@ -8,6 +8,7 @@ add_library(orbit_scene STATIC
   obj_loader.cpp
   gltf_accessors.cpp
   gltf_loader.cpp
+  gltf_animation.cpp
   texture.cpp
   json_read.cpp
   text_file.cpp

@@ -17,6 +17,7 @@
 #include "base/error.hpp"
 #include "base/input_files.hpp"
 #include "scene/gltf_accessors.hpp"
+#include "scene/gltf_animation.hpp"
 #include "scene/text_file.hpp"
 
 namespace orbit::scene {
@@ -80,10 +81,11 @@ bool allFinite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
 
-/// The node's local transform: its `matrix` (column-major), or T·R·S. glTF's rotation is
-/// [x, y, z, w]; here it becomes the project's (w, x, y, z).
-Mat4 localMatrix(const tinygltf::Node& node, const std::string& file, const std::string& path,
-                 std::vector<std::string>& warnings) {
+/// The node's local transform into `out`: its `matrix` (column-major), or its T, R and S. glTF's
+/// rotation is [x, y, z, w]; here it becomes the project's (w, x, y, z).
+void readLocalTransform(const tinygltf::Node& node, const std::string& file, GltfNode& out,
+                        std::vector<std::string>& warnings) {
+  const std::string& path = out.path;
   if (!node.matrix.empty()) {
     if (node.matrix.size() != 16 || !allFinite(node.matrix))
       failAt(file, path + ".matrix", "must be 16 finite numbers");
@@ -92,30 +94,28 @@ Mat4 localMatrix(const tinygltf::Node& node, const std::string& file, const std:
       for (int r = 0; r < 4; ++r) m[c][r] = node.matrix[std::size_t(c * 4 + r)];
     if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
       failAt(file, path + ".matrix", "its last row must be 0, 0, 0, 1 (an affine transform, as T·R·S gives)");
-    return m;
+    out.matrix = m;
+    return;
   }
-  glm::dvec3 t(0.0), s(1.0);
-  glm::dquat q(1.0, 0.0, 0.0, 0.0);
   if (!node.translation.empty()) {
     if (node.translation.size() != 3 || !allFinite(node.translation))
       failAt(file, path + ".translation", "must be 3 finite numbers");
-    t = {node.translation[0], node.translation[1], node.translation[2]};
+    out.translation = {node.translation[0], node.translation[1], node.translation[2]};
   }
   if (!node.rotation.empty()) {
     const auto& r = node.rotation;
     if (r.size() != 4 || !allFinite(r)) failAt(file, path + ".rotation", "must be 4 finite numbers [x, y, z, w]");
-    q = glm::dquat(r[3], r[0], r[1], r[2]);  // [x, y, z, w] -> (w, x, y, z)
+    glm::dquat q(r[3], r[0], r[1], r[2]);  // [x, y, z, w] -> (w, x, y, z)
     const double n = glm::length(q);
     if (n == 0.0) failAt(file, path + ".rotation", "is the zero quaternion, not a rotation");
     if (std::abs(n - 1.0) > 1e-6)
       warnings.push_back(file + ": " + path + ".rotation: length " + std::to_string(n) + ", normalized");
-    q /= n;
+    out.rotation = q / n;
   }
   if (!node.scale.empty()) {
     if (node.scale.size() != 3 || !allFinite(node.scale)) failAt(file, path + ".scale", "must be 3 finite numbers");
-    s = {node.scale[0], node.scale[1], node.scale[2]};
+    out.scale = {node.scale[0], node.scale[1], node.scale[2]};
   }
-  return glm::translate(Mat4(1.0), t) * glm::mat4_cast(q) * glm::scale(Mat4(1.0), s);
 }
 
 /// A relative URI's path: %XX escapes decoded (RFC 3986), as glTF's URIs are written.
@@ -142,29 +142,42 @@ float srgbFromLinear(double c) {
   return float(c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
 }
 
-/// Visits `root` and every node below it with its world matrix (`parent` times its local ones),
-/// depth first with an explicit stack (a hostile chain of nodes must not exhaust the call stack).
-/// A node met twice, from this root or an earlier one (`visited`), is in a cycle or has two
-/// parents, which glTF forbids.
-template <typename Visit>
-void walkNodes(const tinygltf::Model& model, int root, const Mat4& parent, std::vector<bool>& visited,
-               const std::string& file, std::vector<std::string>& warnings, Visit visit) {
-  std::vector<std::pair<int, Mat4>> stack{{root, parent}};
+/// The nodes of the chosen scene, parents before children (depth first from each root, with an
+/// explicit stack: a hostile chain of nodes must not exhaust the call stack), each with its local
+/// transform; `fileIndex` maps each to its index in the file. A node met twice is in a cycle or
+/// has two parents, which glTF forbids.
+std::vector<GltfNode> sceneNodes(const tinygltf::Model& model, const std::vector<int>& roots, const std::string& file,
+                                 std::vector<int>& fileIndex, std::vector<std::string>& warnings) {
+  std::vector<GltfNode> nodes;
+  std::vector<bool> visited(model.nodes.size(), false);
+  std::vector<std::pair<int, int>> stack;  // (file index, parent in `nodes`)
+  for (auto r = roots.rbegin(); r != roots.rend(); ++r) stack.emplace_back(*r, -1);
   while (!stack.empty()) {
-    const auto [index, above] = stack.back();
+    const auto [index, parent] = stack.back();
     stack.pop_back();
     if (index < 0 || std::size_t(index) >= model.nodes.size())
       throw InputError(file + ": node " + std::to_string(index) + " does not exist (the file has " +
                        std::to_string(model.nodes.size()) + ")");
-    const std::string path = "nodes[" + std::to_string(index) + "]";
+    GltfNode node;
+    node.path = "nodes[" + std::to_string(index) + "]";
     if (visited[std::size_t(index)])
-      failAt(file, path, "is reached twice: the node graph has a cycle or a node with two parents");
+      failAt(file, node.path, "is reached twice: the node graph has a cycle or a node with two parents");
     visited[std::size_t(index)] = true;
-    const tinygltf::Node& node = model.nodes[std::size_t(index)];
-    const Mat4 world = above * localMatrix(node, file, path, warnings);
-    visit(node, path, world);
-    for (const int child : node.children) stack.emplace_back(child, world);
+    const tinygltf::Node& n = model.nodes[std::size_t(index)];
+    node.parent = parent;
+    readLocalTransform(n, file, node, warnings);
+    if (n.mesh >= 0 && std::size_t(n.mesh) >= model.meshes.size())
+      failAt(file, node.path + ".mesh", "mesh " + std::to_string(n.mesh) + " does not exist");
+    if (n.camera >= 0 && std::size_t(n.camera) >= model.cameras.size())
+      failAt(file, node.path + ".camera", "camera " + std::to_string(n.camera) + " does not exist");
+    node.mesh = n.mesh;  // the file's for now: GltfLoader::readMeshes() renumbers it
+    node.camera = n.camera;
+    nodes.push_back(std::move(node));
+    fileIndex.push_back(index);
+    const int self = static_cast<int>(nodes.size() - 1);
+    for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.emplace_back(*c, self);
   }
+  return nodes;
 }
 
 /// The scene to show: `scene`, or the file's default, or its first.
@@ -200,26 +213,35 @@ camera::Pose cameraPose(const Mat4& world, const std::string& file, const std::s
   return pose;
 }
 
-/// Builds the mesh of one scene: primitives appended one by one, materials once each.
+/// Builds one glTF mesh, in its nodes' space: its primitives appended one by one, its materials
+/// once each (embedded images decoded into the asset's textures).
 class MeshBuilder {
  public:
-  MeshBuilder(const tinygltf::Model& model, std::string file, std::string folder)
-      : model_(model), file_(std::move(file)), folder_(std::move(folder)), visited_(model.nodes.size(), false) {}
+  MeshBuilder(const tinygltf::Model& model, std::string file, std::string folder,
+              std::map<std::string, Texture>& textures, std::size_t& vertexBudget, std::size_t& indexBudget)
+      : model_(model),
+        file_(std::move(file)),
+        folder_(std::move(folder)),
+        textures_(textures),
+        vertexBudget_(vertexBudget),
+        indexBudget_(indexBudget) {}
 
-  void addNode(int index, const Mat4& world);
-  LoadedMesh finish();
+  /// Mesh `index` of the file; `mirrored`: its triangles turned round, for nodes whose matrix
+  /// mirrors (so that they face out once placed).
+  Mesh build(int index, bool mirrored);
 
  private:
-  void addPrimitive(const tinygltf::Primitive& p, const std::string& path, const Mat4& world);
+  void addPrimitive(const tinygltf::Primitive& p, const std::string& path);
   std::uint32_t materialSlot(int material, const std::string& path);
   std::vector<std::uint32_t> triangleIndices(const tinygltf::Primitive& p, std::size_t vertices,
                                              const std::string& path) const;
 
   const tinygltf::Model& model_;
   std::string file_, folder_;
-  LoadedMesh out_;
+  std::map<std::string, Texture>& textures_;
+  std::size_t &vertexBudget_, &indexBudget_;  // what the file may still give, all meshes together
+  Mesh mesh_;
   std::map<int, std::uint32_t> materials_;  // glTF material (or -1, the default) -> slot
-  std::vector<bool> visited_;               // by node: reached already, from any root
 };
 
 std::uint32_t MeshBuilder::materialSlot(int material, const std::string& path) {
@@ -258,13 +280,13 @@ std::uint32_t MeshBuilder::materialSlot(int material, const std::string& path) {
             embedded.bufferView >= 0 ? bufferViewBytes(model_, embedded.bufferView, file_, imagePath + ".bufferView")
                                      : std::span<const unsigned char>(embedded.image);
         m.diffuseTexture = file_ + "#" + imagePath;
-        if (!out_.textures.count(m.diffuseTexture))
-          out_.textures.emplace(m.diffuseTexture, decodeTexture(bytes.data(), bytes.size(), file_ + ": " + imagePath));
+        if (!textures_.count(m.diffuseTexture))
+          textures_.emplace(m.diffuseTexture, decodeTexture(bytes.data(), bytes.size(), file_ + ": " + imagePath));
       }
     }
   }
-  out_.mesh.materials.push_back(m);
-  const auto slot = static_cast<std::uint32_t>(out_.mesh.materials.size() - 1);
+  mesh_.materials.push_back(m);
+  const auto slot = static_cast<std::uint32_t>(mesh_.materials.size() - 1);
   materials_.emplace(material, slot);
   return slot;
 }
@@ -299,7 +321,7 @@ std::vector<std::uint32_t> MeshBuilder::triangleIndices(const tinygltf::Primitiv
   return indices;
 }
 
-void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& path, const Mat4& world) {
+void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& path) {
   static const char* const kModes[] = {"POINTS",    "LINES",          "LINE_LOOP",   "LINE_STRIP",
                                        "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
   if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES)
@@ -314,10 +336,12 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
   // Within the budget before anything is read (counts as the accessors declare them).
   const std::size_t vertices = declaredCount(model_, attribute("POSITION"));
   const std::size_t indexCount = p.indices >= 0 ? declaredCount(model_, p.indices) : vertices;
-  if (vertices > kMaxVertices - out_.mesh.positions.size() || indexCount > kMaxIndices - out_.mesh.indices.size())
+  if (vertices > vertexBudget_ || indexCount > indexBudget_)
     failAt(file_, path,
-           "the scene's primitives together pass " + std::to_string(kMaxVertices) + " vertices or " +
+           "the file's primitives together pass " + std::to_string(kMaxVertices) + " vertices or " +
                std::to_string(kMaxIndices) + " indices");
+  vertexBudget_ -= vertices;
+  indexBudget_ -= indexCount;
   const AccessorData positions = readAccessor(
       model_, attribute("POSITION"), {"POSITION", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, file_);
   const std::size_t n = positions.count();
@@ -336,64 +360,208 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
   if ((normals && normals->count() != n) || (uvs && uvs->count() != n))
     failAt(file_, path + ".attributes", "NORMAL or TEXCOORD_0 has a different count than POSITION");
   std::vector<std::uint32_t> tri = triangleIndices(p, n, path);
-
-  // World space: positions by the node's matrix, normals by its inverse transpose; a mirroring
-  // matrix reverses the winding, so the triangles are turned round to face out again.
-  const glm::dmat3 linear(world);
-  const double det = glm::determinant(linear);
-  if (!(std::abs(det) > 0.0)) failAt(file_, path, "its node's matrix is singular: the primitive would be flat");
-  const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
-  if (det < 0)
-    for (std::size_t t = 0; t + 2 < tri.size(); t += 3) std::swap(tri[t + 1], tri[t + 2]);
   std::vector<glm::vec3> local(n), localNormals;
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::dvec4 q =
-        world * glm::dvec4(positions.values[3 * i], positions.values[3 * i + 1], positions.values[3 * i + 2], 1.0);
-    local[i] = glm::vec3(q);
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    local[i] = glm::vec3(float(positions.values[3 * i]), float(positions.values[3 * i + 1]),
+                         float(positions.values[3 * i + 2]));
   if (normals) {
     for (std::size_t i = 0; i < n; ++i) {
-      const glm::dvec3 v =
-          normalMatrix * glm::dvec3(normals->values[3 * i], normals->values[3 * i + 1], normals->values[3 * i + 2]);
+      const glm::dvec3 v(normals->values[3 * i], normals->values[3 * i + 1], normals->values[3 * i + 2]);
       const double len = glm::length(v);
       localNormals.push_back(len > 0.0 ? glm::vec3(v / len) : glm::vec3(0.0f, 0.0f, 1.0f));
     }
   } else {
-    localNormals = smoothNormals(local, tri);
+    localNormals = smoothNormals(local, tri);  // from the file's winding, before any turn
   }
-  Mesh& mesh = out_.mesh;
-  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+  const auto base = static_cast<std::uint32_t>(mesh_.positions.size());
   const std::uint32_t slot = materialSlot(p.material, path);
   for (std::size_t i = 0; i < n; ++i) {
-    mesh.positions.push_back(local[i]);
-    mesh.normals.push_back(localNormals[i]);
+    mesh_.positions.push_back(local[i]);
+    mesh_.normals.push_back(localNormals[i]);
     // glTF's v = 0 is the image's top, OBJ's its bottom (the renderer's rule): flipped here.
-    mesh.uvs.push_back(uvs ? glm::vec2(float(uvs->values[2 * i]), float(1.0 - uvs->values[2 * i + 1]))
-                           : glm::vec2(0.0f));
+    mesh_.uvs.push_back(uvs ? glm::vec2(float(uvs->values[2 * i]), float(1.0 - uvs->values[2 * i + 1]))
+                            : glm::vec2(0.0f));
   }
-  for (const std::uint32_t i : tri) mesh.indices.push_back(base + i);
-  mesh.triangleMaterial.insert(mesh.triangleMaterial.end(), tri.size() / 3, slot);
+  for (const std::uint32_t i : tri) mesh_.indices.push_back(base + i);
+  mesh_.triangleMaterial.insert(mesh_.triangleMaterial.end(), tri.size() / 3, slot);
 }
 
-void MeshBuilder::addNode(int root, const Mat4& rootParent) {
-  walkNodes(model_, root, rootParent, visited_, file_, out_.warnings,
-            [this](const tinygltf::Node& node, const std::string& path, const Mat4& world) {
-              if (node.mesh < 0) return;
-              if (std::size_t(node.mesh) >= model_.meshes.size())
-                failAt(file_, path + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
-              const tinygltf::Mesh& mesh = model_.meshes[std::size_t(node.mesh)];
-              for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-                addPrimitive(mesh.primitives[p],
-                             "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]", world);
-            });
+Mesh MeshBuilder::build(int index, bool mirrored) {
+  const tinygltf::Mesh& mesh = model_.meshes[std::size_t(index)];
+  for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+    addPrimitive(mesh.primitives[p], "meshes[" + std::to_string(index) + "].primitives[" + std::to_string(p) + "]");
+  // A mirroring matrix reverses the winding: the copy such nodes place is turned round.
+  if (mirrored)
+    for (std::size_t t = 0; t + 2 < mesh_.indices.size(); t += 3) std::swap(mesh_.indices[t + 1], mesh_.indices[t + 2]);
+  if (mesh_.materials.empty()) mesh_.materials.push_back(Material{});
+  mesh_.closed = !mesh_.indices.empty() && isClosed(mesh_);
+  validate(mesh_, file_ + ": meshes[" + std::to_string(index) + "]");
+  return std::move(mesh_);
 }
 
-LoadedMesh MeshBuilder::finish() {
-  if (out_.mesh.indices.empty()) throw InputError(file_ + ": the scene has no triangles");
-  if (out_.mesh.materials.empty()) out_.mesh.materials.push_back(Material{});
-  out_.mesh.closed = isClosed(out_.mesh);
-  validate(out_.mesh, file_);
-  return std::move(out_);
+/// Every node's mesh built once (twice when mirroring and plain nodes share it), and the nodes'
+/// mesh numbers changed from the file's to the asset's. Whether a node mirrors is decided at
+/// rest (an animation that turns a scale negative shows its triangles from behind).
+void readMeshes(const tinygltf::Model& model, const std::string& folder, GltfAsset& asset) {
+  const std::vector<math::Mat4> rest = nodeWorlds(asset, nullptr, 0.0);
+  std::map<std::pair<int, bool>, int> built;
+  std::size_t vertexBudget = kMaxVertices, indexBudget = kMaxIndices;
+  for (std::size_t i = 0; i < asset.nodes.size(); ++i) {
+    GltfNode& node = asset.nodes[i];
+    if (node.mesh < 0) continue;
+    const bool mirrored = glm::determinant(glm::dmat3(rest[i])) < 0.0;
+    const auto [it, fresh] = built.try_emplace({node.mesh, mirrored}, int(asset.meshes.size()));
+    if (fresh)
+      asset.meshes.push_back(
+          MeshBuilder(model, asset.file, folder, asset.textures, vertexBudget, indexBudget).build(node.mesh, mirrored));
+    node.mesh = it->second;
+  }
+}
+
+/// One channel's keys: the sampler's input times and output values (glTF's [x, y, z, w]
+/// rotations turned into (w, x, y, z), key values of unit length or normalized with a warning).
+void readChannel(const tinygltf::Model& model, const tinygltf::Animation& a, std::size_t c, const std::string& path,
+                 GltfChannel& out, GltfAsset& asset) {
+  const tinygltf::AnimationChannel& channel = a.channels[c];
+  if (channel.sampler < 0 || std::size_t(channel.sampler) >= a.samplers.size())
+    failAt(asset.file, path + ".sampler", "sampler " + std::to_string(channel.sampler) + " does not exist");
+  const tinygltf::AnimationSampler& sampler = a.samplers[std::size_t(channel.sampler)];
+  const std::string samplerPath = path.substr(0, path.find(".channels")) + ".samplers[" +
+                                  std::to_string(channel.sampler) + "]";
+  math::Interpolation interpolation = math::Interpolation::Linear;
+  try {
+    interpolation = math::parseInterpolation(sampler.interpolation.empty() ? "LINEAR" : sampler.interpolation);
+  } catch (const InputError& e) {
+    failAt(asset.file, samplerPath + ".interpolation", e.what());
+  }
+  const AccessorData times =
+      readAccessor(model, sampler.input, {"input", {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, asset.file);
+  const bool rotation = out.path == GltfPath::Rotation;
+  const AccessorData values = readAccessor(
+      model, sampler.output,
+      rotation ? AccessorUse{"rotation output",
+                             {TINYGLTF_TYPE_VEC4},
+                             {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                             true}
+               : AccessorUse{"output", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}},
+      asset.file);
+  const std::string what = asset.file + ": " + samplerPath;
+  const bool cubic = interpolation == math::Interpolation::CubicSpline;
+  if (rotation) {
+    out.rotations = {interpolation, times.values, {}};
+    for (std::size_t k = 0; k < values.count(); ++k) {
+      const double* v = &values.values[4 * k];
+      math::Quat q(v[3], v[0], v[1], v[2]);  // [x, y, z, w] -> (w, x, y, z)
+      const bool keyValue = !cubic || k % 3 == 1;  // tangents are not rotations
+      if (keyValue && std::isfinite(glm::length(q)) && glm::length(q) > 0.0 && std::abs(glm::length(q) - 1.0) > 1e-6) {
+        asset.warnings.push_back(what + ".output: key " + std::to_string(cubic ? k / 3 : k) + " has length " +
+                                 std::to_string(glm::length(q)) + ", normalized");
+        q = glm::normalize(q);
+      }
+      out.rotations.values.push_back(q);
+    }
+    math::checkTrack(out.rotations, what);
+  } else {
+    out.vectors = {interpolation, times.values, {}};
+    for (std::size_t k = 0; k < values.count(); ++k)
+      out.vectors.values.emplace_back(values.values[3 * k], values.values[3 * k + 1], values.values[3 * k + 2]);
+    math::checkTrack(out.vectors, what);
+  }
+}
+
+/// Every animation of the file, with the channels that move nodes of the chosen scene (`nodeOf`:
+/// file node index -> asset node, -1 when outside it). Morph-target weights are not played (a
+/// warning).
+void readAnimations(const tinygltf::Model& model, const std::vector<int>& nodeOf, GltfAsset& asset) {
+  for (std::size_t i = 0; i < model.animations.size(); ++i) {
+    const tinygltf::Animation& a = model.animations[i];
+    GltfAnimation animation;
+    animation.name = a.name;
+    animation.index = static_cast<int>(i);
+    bool timed = false;
+    for (std::size_t c = 0; c < a.channels.size(); ++c) {
+      const std::string path = "animations[" + std::to_string(i) + "].channels[" + std::to_string(c) + "]";
+      const tinygltf::AnimationChannel& channel = a.channels[c];
+      const std::string& property = channel.target_path;
+      if (property == "weights") {
+        asset.warnings.push_back(asset.file + ": " + path + ": morph target weights are not played");
+        continue;
+      }
+      if (property != "translation" && property != "rotation" && property != "scale")
+        failAt(asset.file, path + ".target.path", "'" + property + "': expected translation, rotation, scale or weights");
+      if (channel.target_node < 0 || std::size_t(channel.target_node) >= model.nodes.size())
+        failAt(asset.file, path + ".target.node", "node " + std::to_string(channel.target_node) + " does not exist");
+      const int node = nodeOf[std::size_t(channel.target_node)];
+      if (node < 0) continue;  // a node of another scene
+      if (asset.nodes[std::size_t(node)].matrix)
+        failAt(asset.file, path + ".target.node",
+               asset.nodes[std::size_t(node)].path + " has a matrix: glTF animates only nodes given by T, R and S");
+      GltfChannel out;
+      out.node = std::size_t(node);
+      out.path = property == "translation" ? GltfPath::Translation
+                 : property == "rotation"  ? GltfPath::Rotation
+                                           : GltfPath::Scale;
+      readChannel(model, a, c, path, out, asset);
+      const std::vector<double>& times = out.path == GltfPath::Rotation ? out.rotations.times : out.vectors.times;
+      animation.start = timed ? std::min(animation.start, times.front()) : times.front();
+      animation.end = timed ? std::max(animation.end, times.back()) : times.back();
+      timed = true;
+      animation.channels.push_back(std::move(out));
+    }
+    asset.animations.push_back(std::move(animation));
+  }
+}
+
+/// The file's cameras that nodes of the scene use.
+void readCameras(const tinygltf::Model& model, GltfAsset& asset) {
+  for (const GltfNode& node : asset.nodes) {
+    if (node.camera < 0 || asset.cameras.count(node.camera)) continue;
+    const tinygltf::Camera& c = model.cameras[std::size_t(node.camera)];
+    asset.cameras.emplace(node.camera, GltfCameraModel{c.name, c.type, c.perspective.yfov});
+  }
+}
+
+/// The whole scene as one mesh in world space: every node's mesh transformed by its matrix
+/// (positions), its inverse transpose (normals); mirroring nodes place the turned copy already.
+LoadedMesh bake(const GltfAsset& asset, const std::vector<math::Mat4>& worlds) {
+  LoadedMesh out;
+  out.warnings = asset.warnings;
+  out.textures = asset.textures;
+  std::map<std::pair<int, std::uint32_t>, std::uint32_t> materialOf;  // (mesh, its slot) -> slot
+  std::size_t vertices = 0;
+  for (std::size_t i = 0; i < asset.nodes.size(); ++i) {
+    const int m = asset.nodes[i].mesh;
+    if (m < 0) continue;
+    const Mesh& mesh = asset.meshes[std::size_t(m)];
+    if (mesh.positions.size() > kMaxVertices - vertices)
+      failAt(asset.file, asset.nodes[i].path, "the scene's nodes together place more than " +
+                                                  std::to_string(kMaxVertices) + " vertices");
+    vertices += mesh.positions.size();
+    const glm::dmat3 linear(worlds[i]);
+    if (!(std::abs(glm::determinant(linear)) > 0.0)) continue;  // a zero scale: nothing to see
+    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
+    const auto base = static_cast<std::uint32_t>(out.mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      out.mesh.positions.push_back(glm::vec3(worlds[i] * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0)));
+      const glm::dvec3 n = normalMatrix * glm::dvec3(mesh.normals[v]);
+      const double len = glm::length(n);
+      out.mesh.normals.push_back(len > 0.0 ? glm::vec3(n / len) : glm::vec3(0.0f, 0.0f, 1.0f));
+      out.mesh.uvs.push_back(mesh.uvs[v]);
+    }
+    for (const std::uint32_t index : mesh.indices) out.mesh.indices.push_back(base + index);
+    for (const std::uint32_t slot : mesh.triangleMaterial) {
+      const auto [it, fresh] = materialOf.try_emplace({m, slot}, std::uint32_t(out.mesh.materials.size()));
+      if (fresh) out.mesh.materials.push_back(mesh.materials[slot]);
+      out.mesh.triangleMaterial.push_back(it->second);
+    }
+  }
+  if (out.mesh.indices.empty()) throw InputError(asset.file + ": the scene has no triangles");
+  if (out.mesh.materials.empty()) out.mesh.materials.push_back(Material{});
+  out.mesh.closed = isClosed(out.mesh);
+  validate(out.mesh, asset.file);
+  return out;
 }
 
 }  // namespace
@@ -404,51 +572,64 @@ bool isGltfPath(const std::string& path) {
   return ext == ".gltf" || ext == ".glb";
 }
 
+GltfAsset parseGltfAsset(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder,
+                         std::optional<int> scene) {
+  const tinygltf::Model model = parseModel(bytes, name, folder);
+  GltfAsset asset;
+  asset.file = name;
+  std::vector<int> fileIndex;
+  asset.nodes = sceneNodes(model, chosenScene(model, scene, name).nodes, name, fileIndex, asset.warnings);
+  std::vector<int> nodeOf(model.nodes.size(), -1);
+  for (std::size_t i = 0; i < fileIndex.size(); ++i) nodeOf[std::size_t(fileIndex[i])] = static_cast<int>(i);
+  readMeshes(model, folder, asset);
+  readAnimations(model, nodeOf, asset);
+  readCameras(model, asset);
+  return asset;
+}
+
+GltfAsset loadGltfAsset(const std::string& path, std::optional<int> scene) {
+  const std::string text = readUserText(path, "glTF file", true);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  return parseGltfAsset(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()), path,
+                        folder.empty() ? "." : folder, scene);
+}
+
+LoadedMesh bakeGltf(const GltfAsset& asset, const GltfAnimation* animation, double time) {
+  return bake(asset, nodeWorlds(asset, animation, time));
+}
+
 LoadedMesh parseGltf(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder,
                      std::optional<int> scene) {
-  const tinygltf::Model model = parseModel(bytes, name, folder);
-  MeshBuilder builder(model, name, folder);
-  for (const int root : chosenScene(model, scene, name).nodes) builder.addNode(root, Mat4(1.0));
-  return builder.finish();
+  return bakeGltf(parseGltfAsset(bytes, name, folder, scene));
+}
+
+LoadedMesh loadGltf(const std::string& path, std::optional<int> scene) { return bakeGltf(loadGltfAsset(path, scene)); }
+
+std::vector<GltfCamera> gltfCameras(const GltfAsset& asset, const std::vector<math::Mat4>& worlds) {
+  std::vector<GltfCamera> cameras;
+  for (std::size_t i = 0; i < asset.nodes.size(); ++i) {
+    const GltfNode& node = asset.nodes[i];
+    if (node.camera < 0) continue;
+    const GltfCameraModel& c = asset.cameras.at(node.camera);
+    const std::string cameraPath = "cameras[" + std::to_string(node.camera) + "]";
+    if (c.type != "perspective")
+      failAt(asset.file, cameraPath,
+             (c.type == "orthographic" ? "an " : "a ") + c.type + " camera is not supported: only perspective");
+    if (!(c.yfov > 0.0 && c.yfov < M_PI)) failAt(asset.file, cameraPath + ".perspective.yfov", "must be in (0, pi)");
+    cameras.push_back({c.name, node.camera, c.yfov, cameraPose(worlds[i], asset.file, node.path)});
+  }
+  return cameras;
 }
 
 std::vector<GltfCamera> parseGltfCameras(std::span<const unsigned char> bytes, const std::string& name,
                                          const std::string& folder, std::optional<int> scene) {
-  const tinygltf::Model model = parseModel(bytes, name, folder);
-  std::vector<GltfCamera> cameras;
-  std::vector<bool> visited(model.nodes.size(), false);
-  std::vector<std::string> warnings;
-  for (const int root : chosenScene(model, scene, name).nodes)
-    walkNodes(
-        model, root, Mat4(1.0), visited, name, warnings,
-        [&](const tinygltf::Node& node, const std::string& path, const Mat4& world) {
-          if (node.camera < 0) return;
-          if (std::size_t(node.camera) >= model.cameras.size())
-            failAt(name, path + ".camera", "camera " + std::to_string(node.camera) + " does not exist");
-          const tinygltf::Camera& c = model.cameras[std::size_t(node.camera)];
-          const std::string cameraPath = "cameras[" + std::to_string(node.camera) + "]";
-          if (c.type != "perspective")
-            failAt(name, cameraPath,
-                   (c.type == "orthographic" ? "an " : "a ") + c.type + " camera is not supported: only perspective");
-          const double yfov = c.perspective.yfov;
-          if (!(yfov > 0.0 && yfov < M_PI)) failAt(name, cameraPath + ".perspective.yfov", "must be in (0, pi)");
-          cameras.push_back({c.name, node.camera, yfov, cameraPose(world, name, path)});
-        });
-  return cameras;
+  const GltfAsset asset = parseGltfAsset(bytes, name, folder, scene);
+  return gltfCameras(asset, nodeWorlds(asset, nullptr, 0.0));
 }
 
 std::vector<GltfCamera> loadGltfCameras(const std::string& path, std::optional<int> scene) {
-  const std::string text = readUserText(path, "glTF file", true);
-  const std::string folder = std::filesystem::path(path).parent_path().string();
-  return parseGltfCameras(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()), path,
-                          folder.empty() ? "." : folder, scene);
-}
-
-LoadedMesh loadGltf(const std::string& path, std::optional<int> scene) {
-  const std::string text = readUserText(path, "glTF file", true);
-  const std::string folder = std::filesystem::path(path).parent_path().string();
-  return parseGltf(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()), path,
-                   folder.empty() ? "." : folder, scene);
+  const GltfAsset asset = loadGltfAsset(path, scene);
+  return gltfCameras(asset, nodeWorlds(asset, nullptr, 0.0));
 }
 
 }  // namespace orbit::scene

@@ -1,9 +1,11 @@
 #pragma once
 // glTF 2.0 files (Debian's libtinygltf-dev: .gltf with external or data-URI buffers, and .glb)
-// as one mesh in the pose their default scene (or `scene`) gives them: every node of the scene,
-// its local transform T·R·S (or its `matrix`) composed down the hierarchy in double precision,
-// every TRIANGLES primitive of its mesh transformed by the node's world matrix (normals by its
-// inverse transpose; a mirroring matrix turns the triangles round so that they still face out).
+// read into a GltfAsset (scene/gltf_asset.hpp): the nodes of the default scene (or `scene`) with
+// their local transforms T·R·S (or `matrix`), each mesh once in its nodes' space (a mirroring
+// node gets a copy with its triangles turned round, so that they still face out once placed),
+// the cameras and the animations (every channel's keys checked here). The animator
+// (scene/gltf_animation.hpp) poses it at a time; bakeGltf() gives the whole scene as one mesh in
+// world space (each node's mesh by its world matrix, normals by the inverse transpose).
 //
 // Conventions at this boundary: glTF stores a rotation as [x, y, z, w]; it is turned here, once,
 // into the project's (w, x, y, z). glTF's colours are linear; the mesh's materials hold sRGB (as
@@ -16,8 +18,9 @@
 // Supported: indexed and non-indexed primitives; POSITION, NORMAL (computed, area-weighted, when
 // absent), TEXCOORD_0 (float or normalized integers); baseColorFactor, and baseColorTexture
 // from a file beside the glTF or an image embedded in it (decoded into LoadedMesh::textures).
-// Not yet (issue 16's later parts): animations, a texture's own sampler, vertex colours, posing
-// each node on the GPU.
+// Animations: translation, rotation and scale channels with STEP, LINEAR and CUBICSPLINE samplers
+// (morph-target weights are skipped with a warning). Not yet: a texture's own sampler, vertex
+// colours.
 //
 // Errors are InputErrors "<file>: <JSON path>: ..." (gltf_accessors.hpp reads every accessor
 // with its own checks): an index out of range, a cycle or a node with two parents, a zero or
@@ -30,6 +33,7 @@
 #include <vector>
 
 #include "camera/camera_geometry.hpp"
+#include "scene/gltf_asset.hpp"
 #include "scene/mesh.hpp"
 #include "scene/obj_loader.hpp"  // LoadedMesh
 
@@ -46,9 +50,26 @@ struct GltfCamera {
 /// True for a path ending in .gltf or .glb (any case).
 bool isGltfPath(const std::string& path);
 
-/// Loads the glTF file at `path`: its scene `scene` (default: the file's default scene, else
-/// its first). Throws InputError as above.
+/// Reads the glTF file at `path`: its scene `scene` (default: the file's default scene, else its
+/// first). Throws InputError as above.
+GltfAsset loadGltfAsset(const std::string& path, std::optional<int> scene = std::nullopt);
+/// The same for a file held in memory (.glb when it starts with the binary magic "glTF", JSON
+/// otherwise); external buffers and images are looked for in `folder`. `name` names it in
+/// messages.
+GltfAsset parseGltfAsset(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder,
+                         std::optional<int> scene = std::nullopt);
+
+/// The scene as one mesh in world space, posed at `time` of `animation` (null: at rest).
+/// Throws InputError when nothing is left to draw.
+LoadedMesh bakeGltf(const GltfAsset& asset, const GltfAnimation* animation = nullptr, double time = 0.0);
+
+/// bakeGltf(loadGltfAsset(path, scene)): the scene at rest.
 LoadedMesh loadGltf(const std::string& path, std::optional<int> scene = std::nullopt);
+
+/// The perspective cameras the scene's nodes place, in node order, posed by `worlds`
+/// (nodeWorlds()). A camera that is not perspective or a node matrix that mirrors or shears is an
+/// InputError.
+std::vector<GltfCamera> gltfCameras(const GltfAsset& asset, const std::vector<math::Mat4>& worlds);
 
 /// The perspective cameras the nodes of the scene place, in the order the nodes are met. A
 /// camera that is not perspective, or a node matrix that mirrors, is an InputError.
@@ -56,9 +77,7 @@ std::vector<GltfCamera> loadGltfCameras(const std::string& path, std::optional<i
 std::vector<GltfCamera> parseGltfCameras(std::span<const unsigned char> bytes, const std::string& name,
                                          const std::string& folder, std::optional<int> scene = std::nullopt);
 
-/// The same for a file held in memory (.glb when it starts with the binary magic "glTF", JSON
-/// otherwise); external buffers and images are looked for in `folder`. `name` names it in
-/// messages.
+/// bakeGltf(parseGltfAsset(...)).
 LoadedMesh parseGltf(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder,
                      std::optional<int> scene = std::nullopt);
 

@@ -35,6 +35,8 @@ struct MeshInstance {
   std::optional<Spin> spin;
   /// A glTF file's scene to show (default: the file's default scene, else its first).
   std::optional<int> gltfScene;
+  /// A glTF file's animation to play: its name, its index ("2") or "none" (default: the first).
+  std::optional<std::string> animation;
 };
 
 /// What the loaded meshes are kept under: the source, and for a glTF scene chosen by number that

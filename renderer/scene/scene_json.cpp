@@ -97,7 +97,7 @@ std::string meshSource(const json& j, const std::string& path, const std::string
 }
 
 MeshInstance parseMesh(const json& j, const std::string& path, const std::string& baseDir) {
-  requireObject(j, path, {"mesh", "position", "orientation", "scale", "color", "spin", "gltf_scene"});
+  requireObject(j, path, {"mesh", "position", "orientation", "scale", "color", "spin", "gltf_scene", "animation"});
   MeshInstance m;
   m.source = meshSource(required(j, path, "mesh", "\"builtin:NAME\" or an OBJ path"), jsonChild(path, "mesh"), baseDir);
   if (const json* v = find(j, "position")) m.position = readVec3(*v, jsonChild(path, "position"));
@@ -120,6 +120,18 @@ MeshInstance parseMesh(const json& j, const std::string& path, const std::string
       failAt(gp, "must be a whole number from 0 (a scene of the glTF file), got " + describeJson(*v));
     if (!isGltfPath(m.source)) failAt(gp, "only a .gltf or .glb mesh has scenes");
     m.gltfScene = static_cast<int>(n);
+  }
+  if (const json* v = find(j, "animation")) {
+    const std::string ap = jsonChild(path, "animation");
+    if (v->is_string()) {
+      m.animation = v->get<std::string>();
+    } else {
+      const double n = readNumber(*v, ap);
+      if (!(n >= 0.0 && n < 2147483648.0 && n == std::floor(n)))
+        failAt(ap, "must be an animation's name, its index from 0, or \"none\", got " + describeJson(*v));
+      m.animation = std::to_string(static_cast<long long>(n));
+    }
+    if (!isGltfPath(m.source)) failAt(ap, "only a .gltf or .glb mesh has animations");
   }
   return m;
 }

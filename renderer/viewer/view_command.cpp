@@ -63,6 +63,8 @@ ViewerSettings viewerSettings(const scene::Scene& scene, const render::SceneSetu
   settings.center = setup.extent.center;
   settings.radius = setup.extent.radius > 0.0 ? setup.extent.radius : 1.0;
   settings.flythrough = std::move(flythrough);
+  if (const std::optional<render::AnimationSpan> span = setup.posing.animationSpan())
+    settings.animation = std::pair(span->start, span->end);
   return settings;
 }
 
@@ -258,7 +260,7 @@ class ViewLoop {
     const double aspect = double(renderers_.full->extent().width) / double(renderers_.full->extent().height);
     const render::CameraView view =
         render::cameraView(input_.pose(), math::radians(scene_.camera.fovDeg), aspect, setup_.swept);
-    gpu::FrameParams params = render::frameParams(scene_, view, input_.sceneTime());
+    gpu::FrameParams params = render::frameParams(scene_, setup_.posing, view, input_.sceneTime());
     static_assert(static_cast<int>(gpu::Shown::Mask) == static_cast<int>(Showing::Mask));  // the same order
     params.shown = static_cast<gpu::Shown>(input_.showing());
     if (params.shown != gpu::Shown::Lit) params.clear = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // as the maps' background

@@ -129,7 +129,12 @@ void ViewerInput::key(Key key, Modifiers modifiers) {
       controller_.jumpTo(settings_.home);
       break;
     case Key::Space:
-      if (!settings_.flythrough) break;
+      if (!settings_.flythrough) {
+        if (!settings_.animation) break;
+        if (!animationTime_) animationTime_ = settings_.animation->first;
+        animating_ = !animating_;
+        break;
+      }
       if (playing_) {
         playing_ = false;  // paused: the camera stays on the path until it is moved
       } else {
@@ -179,6 +184,11 @@ void ViewerInput::leavePlayback() {
 }
 
 void ViewerInput::advance(double seconds) {
+  if (animating_) {  // in a loop: past the end, from the start again
+    const auto [start, end] = *settings_.animation;
+    const double t = *animationTime_ + seconds;
+    animationTime_ = end > start && t > end ? start + std::fmod(t - start, end - start) : std::min(t, end);
+  }
   if (playing_) {
     *playbackTime_ = std::min(*playbackTime_ + seconds, settings_.flythrough->endTime());
     if (*playbackTime_ >= settings_.flythrough->endTime()) playing_ = false;  // stays on the last frame

@@ -67,6 +67,9 @@ struct ViewerSettings {
   math::Vec3 center{0.0};  ///< the scene's bounding sphere, for F
   double radius = 1.0;
   std::optional<camera::FlythroughPath> flythrough;  ///< the scene's, for Space
+  /// The scene's glTF animation span, for Space when there is no fly-through: it plays in a loop
+  /// while the camera stays free.
+  std::optional<std::pair<double, double>> animation;
   double flyToSeconds = 0.5;                         ///< how long a fly-to-bookmark takes
 };
 
@@ -84,10 +87,11 @@ class ViewerInput {
 
   /// The camera to draw from now.
   camera::Pose pose() const;
-  /// The scene time to draw: the fly-through's time while it plays or is paused on it, else 0.
-  double sceneTime() const { return playbackTime_.value_or(0.0); }
+  /// The scene time to draw: the fly-through's time while it plays or is paused on it, else the
+  /// animation's (0 until Space starts it).
+  double sceneTime() const { return playbackTime_ ? *playbackTime_ : animationTime_.value_or(0.0); }
   const camera::OrbitController& controller() const { return controller_; }
-  bool playing() const { return playing_; }
+  bool playing() const { return playing_ || animating_; }
   const math::EulerSequence& eulerSequence() const;
   bool readoutVisible() const { return readout_; }
   Showing showing() const { return showing_; }
@@ -114,6 +118,8 @@ class ViewerInput {
   std::optional<Flight> flight_;
   std::optional<double> playbackTime_;  ///< set while the fly-through drives the camera
   bool playing_ = false;
+  std::optional<double> animationTime_;  ///< the animation's clock once Space started it
+  bool animating_ = false;
   std::size_t euler_ = 0;  ///< index into math::allEulerSequences()
   bool readout_ = true;
   Showing showing_ = Showing::Lit;

@@ -31,9 +31,10 @@ inline image::Image renderScene(const gpu::Context& context, const scene::Scene&
   renderer.setEdgeFilter(scene.render.edgeFilter);
   renderer.setSurfacePass(surface != nullptr);
   const double aspect = double(scene.render.width) / double(scene.render.height);
+  const render::ScenePosing placing(scene, loaded);
   const render::CameraView view =
-      render::resolveCamera(scene.camera, render::sceneExtent(scene, loaded.meshes, time), aspect);
-  image::Image picture = renderer.render(render::frameParams(scene, view, time));
+      render::resolveCamera(scene.camera, render::sceneExtent(objects, placing.transforms(time)), aspect);
+  image::Image picture = renderer.render(render::frameParams(scene, placing, view, time));
   if (surface) *surface = renderer.surface();
   return picture;
 }

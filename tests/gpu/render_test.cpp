@@ -344,13 +344,15 @@ TEST_F(Render, TwoRenderersOfOneGeometryNeverDrawTheOthersPose) {
   // again, not trust its own memory of the last transforms.
   scene::Scene s = scene::defaultScene();  // its teapot spins
   const render::LoadedMeshes loaded = render::loadMeshes(s);
-  const gpu::SceneGeometry geometry(context(), render::geometryObjects(s, loaded));
+  const std::vector<gpu::GeometryObject> objects = render::geometryObjects(s, loaded);
+  const render::ScenePosing posing(s, loaded);
+  const gpu::SceneGeometry geometry(context(), objects);
   gpu::OffscreenRenderer full(context(), geometry, 96, 72, 4), moving(context(), geometry, 96, 72, 1);
   const render::CameraView view =
-      render::resolveCamera(s.camera, render::sceneExtent(s, loaded.meshes, 0.0), 96.0 / 72.0);
-  const image::Image atStart = full.render(render::frameParams(s, view, 0.0));
-  moving.render(render::frameParams(s, view, 2.0));  // poses the shared buffer at t = 2
-  EXPECT_EQ(full.render(render::frameParams(s, view, 0.0)), atStart);
+      render::resolveCamera(s.camera, render::sceneExtent(objects, posing.transforms(0.0)), 96.0 / 72.0);
+  const image::Image atStart = full.render(render::frameParams(s, posing, view, 0.0));
+  moving.render(render::frameParams(s, posing, view, 2.0));  // poses the shared buffer at t = 2
+  EXPECT_EQ(full.render(render::frameParams(s, posing, view, 0.0)), atStart);
 }
 
 TEST_F(Render, RenderingTwiceGivesIdenticalBytes) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "render/frame_setup.hpp"
+#include "render/scene_loading.hpp"
 #include "scene/builtin_meshes.hpp"
 
 namespace orbit::render {
@@ -48,8 +49,10 @@ TEST(FrameSetup, SpinTurnsAfterTheOrientation) {
 TEST(FrameSetup, ExtentHoldsEveryPosedVertex) {
   scene::Scene s;
   s.meshes = {spinningInstance()};
-  std::map<std::string, scene::Mesh> meshes{{"builtin:sphere", scene::makeSphere()}};
-  const SceneExtent e = sceneExtent(s, meshes, 0.7);
+  LoadedMeshes loaded;
+  loaded.meshes.emplace("builtin:sphere", scene::makeSphere());
+  const std::vector<gpu::GeometryObject> objects = geometryObjects(s, loaded);
+  const SceneExtent e = sceneExtent(objects, ScenePosing(s, loaded).transforms(0.7));
   // A unit sphere scaled by 2 around (1, 2, 3), whatever its rotation: vertices lie on it.
   expectNear(e.center, {1, 2, 3}, 1e-3);
   EXPECT_NEAR(e.radius, 2.0, 1e-3);

@@ -72,13 +72,13 @@ TEST(PoseVertices, EveryThreadCountGivesTheSameBits) {
 
 TEST(PoseVertices, RefusesBadTransformsAndMismatchedSizes) {
   std::vector<PackedVertex> a(4), b(5);
-  EXPECT_THROW(poseVertices(a, b, {}), orbit::InternalError);  // a caller's bug, not bad input
+  EXPECT_THROW(poseVertices(a, b, RigidTransform{}), orbit::InternalError);  // a caller's bug, not bad input
   for (const RigidTransform& bad :
        {RigidTransform{Quat(0, 0, 0, 0), Vec3(0), 1.0}, RigidTransform{Quat(NAN, 0, 0, 1), Vec3(0), 1.0},
         RigidTransform{Quat(1, 0, 0, 0), Vec3(INFINITY, 0, 0), 1.0}, RigidTransform{Quat(1, 0, 0, 0), Vec3(0), -1.0},
         RigidTransform{Quat(1, 0, 0, 0), Vec3(0), 0.0}})
     EXPECT_THROW(checked(bad), orbit::InputError);
-  EXPECT_NO_THROW(poseVertices(std::span<const PackedVertex>(), std::span<PackedVertex>(), {}));
+  EXPECT_NO_THROW(poseVertices(std::span<const PackedVertex>(), std::span<PackedVertex>(), RigidTransform{}));
 }
 
 TEST(PoseVertices, ReferenceKnownValue) {

@@ -1,0 +1,79 @@
+#include "render/scene_posing.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+
+#include "render/frame_setup.hpp"
+#include "scene/gltf_animation.hpp"
+
+namespace orbit::render {
+
+ScenePosing::ScenePosing(const scene::Scene& scene, const LoadedMeshes& loaded) : entries_(scene.meshes) {
+  std::map<std::size_t, int> rigOf;  // entry -> rig
+  for (const ScenePart& part : sceneParts(scene, loaded)) {
+    Object object{part.entry, -1, part.node};
+    if (part.asset) {
+      const auto [it, fresh] = rigOf.try_emplace(part.entry, int(rigs_.size()));
+      if (fresh) {
+        Rig rig;
+        rig.nodes.file = part.asset->file;
+        rig.nodes.nodes = part.asset->nodes;
+        rig.nodes.cameras = part.asset->cameras;
+        rig.nodes.animations = part.asset->animations;
+        const scene::GltfAnimation* chosen =
+            scene::chooseAnimation(*part.asset, scene.meshes[part.entry].animation, "animation");
+        rig.animation = chosen ? int(chosen - part.asset->animations.data()) : -1;
+        rigs_.push_back(std::move(rig));
+      }
+      object.rig = it->second;
+    }
+    objects_.push_back(object);
+  }
+}
+
+const scene::GltfAnimation* ScenePosing::animationOf(const Rig& rig) const {
+  return rig.animation < 0 ? nullptr : &rig.nodes.animations[std::size_t(rig.animation)];
+}
+
+std::vector<math::AffineTransform> ScenePosing::partTransforms(double time) const {
+  std::vector<std::vector<math::Mat4>> worlds(rigs_.size());
+  for (std::size_t r = 0; r < rigs_.size(); ++r) worlds[r] = scene::nodeWorlds(rigs_[r].nodes, animationOf(rigs_[r]), time);
+  std::vector<math::AffineTransform> out;
+  for (const Object& o : objects_)
+    out.push_back(o.rig < 0 ? math::AffineTransform{} : math::affine(worlds[std::size_t(o.rig)][o.node]));
+  return out;
+}
+
+std::vector<math::AffineTransform> ScenePosing::transforms(double time) const {
+  std::vector<math::AffineTransform> out = partTransforms(time);
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    const math::AffineTransform entry = math::affine(instanceTransform(entries_[objects_[i].entry], time));
+    out[i] = objects_[i].rig < 0 ? entry : math::compose(entry, out[i]);
+  }
+  return out;
+}
+
+std::optional<AnimationSpan> ScenePosing::animationSpan() const {
+  std::optional<AnimationSpan> span;
+  for (const Rig& rig : rigs_) {
+    const scene::GltfAnimation* a = animationOf(rig);
+    if (!a || a->channels.empty()) continue;
+    span = span ? AnimationSpan{std::min(span->start, a->start), std::max(span->end, a->end)}
+                : AnimationSpan{a->start, a->end};
+  }
+  return span;
+}
+
+std::vector<double> ScenePosing::extentTimes() const {
+  std::set<double> times{0.0};
+  for (const Rig& rig : rigs_)
+    if (const scene::GltfAnimation* a = animationOf(rig)) {
+      const std::vector<double> t = scene::extentTimes(*a);
+      times.insert(t.begin(), t.end());
+    }
+  return {times.begin(), times.end()};
+}
+
+}  // namespace orbit::render
