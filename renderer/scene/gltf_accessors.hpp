@@ -17,7 +17,7 @@ namespace orbit::scene {
 
 /// What a use of an accessor allows.
 struct AccessorUse {
-  const char* what;                 ///< for messages: "POSITION", "indices", ...
+  std::string what;                 ///< for messages: "POSITION", "indices", a JSON path
   std::vector<int> types;           ///< TINYGLTF_TYPE_* allowed
   std::vector<int> componentTypes;  ///< TINYGLTF_COMPONENT_TYPE_* allowed
   bool integersNormalized = false;  ///< integer components must be normalized (colours, coordinates)

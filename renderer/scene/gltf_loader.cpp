@@ -434,18 +434,18 @@ void readChannel(const tinygltf::Model& model, const tinygltf::Animation& a, std
   } catch (const InputError& e) {
     failAt(asset.file, samplerPath + ".interpolation", e.what());
   }
-  const AccessorData times =
-      readAccessor(model, sampler.input, {"input", {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, asset.file);
+  const AccessorData times = readAccessor(
+      model, sampler.input, {samplerPath + ".input", {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, asset.file);
   const bool rotation = out.path == GltfPath::Rotation;
   const AccessorData values = readAccessor(
       model, sampler.output,
-      rotation ? AccessorUse{"rotation output",
+      rotation ? AccessorUse{samplerPath + ".output (a rotation)",
                              {TINYGLTF_TYPE_VEC4},
                              {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
                              true}
-               : AccessorUse{"output", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}},
+               : AccessorUse{samplerPath + ".output", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}},
       asset.file);
   const std::string what = asset.file + ": " + samplerPath;
   const bool cubic = interpolation == math::Interpolation::CubicSpline;
@@ -454,11 +454,15 @@ void readChannel(const tinygltf::Model& model, const tinygltf::Animation& a, std
     for (std::size_t k = 0; k < values.count(); ++k) {
       const double* v = &values.values[4 * k];
       math::Quat q(v[3], v[0], v[1], v[2]);  // [x, y, z, w] -> (w, x, y, z)
-      const bool keyValue = !cubic || k % 3 == 1;  // tangents are not rotations
-      if (keyValue && std::isfinite(glm::length(q)) && glm::length(q) > 0.0 && std::abs(glm::length(q) - 1.0) > 1e-6) {
-        asset.warnings.push_back(what + ".output: key " + std::to_string(cubic ? k / 3 : k) + " has length " +
-                                 std::to_string(glm::length(q)) + ", normalized");
-        q = glm::normalize(q);
+      // Key values are rotations (tangents are not): made unit here, as float storage leaves
+      // them only nearly so; one that is far from unit is also a warning.
+      const bool keyValue = !cubic || k % 3 == 1;
+      const double n = glm::length(q);
+      if (keyValue && std::isfinite(n) && n > 0.0) {
+        if (std::abs(n - 1.0) > 1e-6)
+          asset.warnings.push_back(what + ".output: key " + std::to_string(cubic ? k / 3 : k) + " has length " +
+                                   std::to_string(n) + ", normalized");
+        q /= n;
       }
       out.rotations.values.push_back(q);
     }

@@ -9,6 +9,7 @@ orbit_gtest(orbit_unit_tests unit
   interpolation_test.cpp
   keyframes_test.cpp
   gltf_loader_test.cpp
+  gltf_animation_test.cpp
   rotation_spec_test.cpp
   vertex_transform_test.cpp
   mesh_test.cpp

@@ -22,6 +22,7 @@
 #include "base/error.hpp"
 #include "image/png.hpp"
 #include "scene/gltf_loader.hpp"
+#include "gltf_builder.hpp"
 #include "temp_dir.hpp"
 
 namespace {
@@ -29,52 +30,14 @@ namespace {
 using nlohmann::json;
 using orbit::InputError;
 using orbit::scene::LoadedMesh;
-
-std::string base64(const std::vector<std::uint8_t>& bytes) {
-  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t n = (std::uint32_t(bytes[i]) << 16) | (i + 1 < bytes.size() ? bytes[i + 1] << 8 : 0) |
-                            (i + 2 < bytes.size() ? bytes[i + 2] : 0);
-    out += kAlphabet[(n >> 18) & 63];
-    out += kAlphabet[(n >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(n >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kAlphabet[n & 63] : '=';
-  }
-  return out;
-}
-
-/// A buffer the test fills, with a view and an accessor for each array appended.
-struct Builder {
-  std::vector<std::uint8_t> bytes;
-  json doc = {{"asset", {{"version", "2.0"}}}, {"bufferViews", json::array()}, {"accessors", json::array()}};
-
-  template <typename T>
-  int add(const std::vector<T>& values, int componentType, const char* type, bool normalized = false) {
-    while (bytes.size() % 4) bytes.push_back(0);
-    const std::size_t offset = bytes.size();
-    bytes.resize(offset + values.size() * sizeof(T));
-    std::memcpy(bytes.data() + offset, values.data(), values.size() * sizeof(T));
-    const int components = std::string(type) == "SCALAR" ? 1 : std::string(type) == "VEC2" ? 2 : 3;
-    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(T)}});
-    json accessor = {{"bufferView", doc["bufferViews"].size() - 1},
-                     {"componentType", componentType},
-                     {"count", values.size() / std::size_t(components)},
-                     {"type", type}};
-    if (normalized) accessor["normalized"] = true;
-    doc["accessors"].push_back(accessor);
-    return int(doc["accessors"].size() - 1);
-  }
-
-  /// The document with its buffer inline.
-  std::string text() const {
-    json d = doc;
-    d["buffers"] = {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}};
-    return d.dump();
-  }
-};
-
-constexpr int kFloat = 5126, kU8 = 5121, kU16 = 5123, kU32 = 5125;
+using orbit::testing::base64;
+using orbit::testing::Builder;
+using orbit::testing::kFloat;
+using orbit::testing::kU16;
+using orbit::testing::kU32;
+using orbit::testing::kU8;
+using orbit::testing::rotationMatrix;
+using orbit::testing::trs;
 
 /// One triangle (and its indices) in a builder: mesh 0.
 Builder triangle() {
@@ -88,24 +51,6 @@ Builder triangle() {
 LoadedMesh load(const std::string& text) {
   return orbit::scene::parseGltf(std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()),
                                  "test.gltf", ".");
-}
-
-/// The rotation matrix of the unit quaternion (w, x, y, z), written out.
-glm::dmat3 rotationMatrix(double w, double x, double y, double z) {
-  glm::dmat3 m;  // m[column][row]
-  m[0] = {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
-  m[1] = {2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)};
-  m[2] = {2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)};
-  return m;
-}
-
-/// T·R·S as a matrix, R from glTF's [x, y, z, w].
-glm::dmat4 trs(glm::dvec3 t, std::array<double, 4> xyzw, glm::dvec3 s) {
-  const glm::dmat3 r = rotationMatrix(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
-  glm::dmat4 m(1.0);
-  for (int c = 0; c < 3; ++c) m[c] = glm::dvec4(r[c] * s[c], 0.0);
-  m[3] = glm::dvec4(t, 1.0);
-  return m;
 }
 
 void expectPositions(const LoadedMesh& got, const std::vector<glm::dvec3>& expected, double tolerance = 1e-6) {
