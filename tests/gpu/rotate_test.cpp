@@ -255,6 +255,74 @@ TEST_F(Rotate, InstancedFormPosesEachMeshOnceStoredForEveryObject) {
   }
 }
 
+TEST_F(Rotate, AffineTransformsOfGltfNodesArePosedAsTheDoubleReference) {
+  // A glTF node's world matrix composed with its mesh entry's placement (math::compose): non-
+  // uniform scale, shear, a mirror, a zero scale, a large translation. The instanced form poses
+  // with it, and so does the CPU's float path; both within 4 float ULPs of the double reference
+  // A p + t and N n (N the scaled cofactor matrix), ULPs of the largest magnitude the arithmetic
+  // meets (|A|·|p| summed by rows, |t|, the result).
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g;
+  std::vector<math::AffineTransform> transforms;
+  const auto matrix = [&](double sx, double sy, double sz) {
+    math::Mat4 m(1.0);
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) m[c][r] = 0.3 * g(rng);
+    m[0][0] += sx, m[1][1] += sy, m[2][2] += sz;
+    m[3] = math::Vec4(10 * g(rng), 10 * g(rng), 10 * g(rng), 1.0);
+    return m;
+  };
+  const math::AffineTransform entry = math::affine(RigidTransform{Quat(0.8, 0.2, -0.4, 0.4), Vec3(1, 2, 3), 1.5});
+  transforms.push_back(math::compose(entry, math::affine(matrix(2.0, 0.5, 3.0))));    // non-uniform, sheared
+  transforms.push_back(math::compose(entry, math::affine(matrix(-1.0, 1.0, 1.0))));   // a mirror
+  transforms.push_back(math::affine(math::Mat4(glm::dmat3(0.0))));                     // scaled to nothing
+  transforms.push_back(math::compose(math::affine(RigidTransform{Quat(1, 0, 0, 0), Vec3(5e3, -2e3, 1e3), 1.0}),
+                                     math::affine(matrix(0.01, 100.0, 1.0))));
+  EXPECT_TRUE(math::mirrors(transforms[1]));
+  EXPECT_FALSE(math::mirrors(transforms[0]));
+  const auto source = randomVertices(5000, 21);
+  std::vector<gpu::InstanceBlock> blocks{{0, source.size(), 0, static_cast<std::uint32_t>(transforms.size()), 0}};
+  std::vector<gpu::GpuTransform> rows;
+  for (const math::AffineTransform& t : transforms) rows.push_back(gpu::toGpu(t));
+  gpu::Buffer src(context(), source.size() * sizeof(PackedVertex), gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
+  gpu::upload(context(), src, source.data(), src.size());
+  const std::size_t posed = source.size() * transforms.size();
+  gpu::Buffer dst(context(), posed * sizeof(PackedVertex), gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
+  gpu::RotatePass pass(context());
+  gpu::CommandRunner(context()).run([&](VkCommandBuffer cmd) { pass.recordInstanced(cmd, src, dst, blocks, rows); });
+  std::vector<PackedVertex> gpuOut(posed);
+  gpu::download(context(), dst, gpuOut.data(), dst.size());
+
+  const auto ulps = [](const math::AffineTransform& t, const PackedVertex& in, const PackedVertex& out) {
+    const math::PosedVertex ref = math::poseReference(t, in);
+    const Vec3 p(in.position), n(in.normal);
+    double pm = std::max(glm::length(t.translation), glm::length(ref.position)), nm = glm::length(ref.normal);
+    for (int r = 0; r < 3; ++r) {
+      double rowP = 0, rowN = 0;
+      for (int c = 0; c < 3; ++c) rowP += std::abs(t.linear[c][r] * p[c]), rowN += std::abs(t.normal[c][r] * n[c]);
+      pm = std::max(pm, rowP);
+      nm = std::max(nm, rowN);
+    }
+    double e = 0;
+    for (int k = 0; k < 3; ++k) {
+      e = std::max(e, std::abs(out.position[k] - ref.position[k]) / math::floatUlp(pm));
+      e = std::max(e, std::abs(out.normal[k] - ref.normal[k]) / math::floatUlp(std::max(nm, 1e-30)));
+    }
+    return out.position.w == 1.0f && out.normal.w == 0.0f ? e : INFINITY;
+  };
+  for (std::size_t k = 0; k < transforms.size(); ++k) {
+    std::vector<PackedVertex> cpuOut(source.size());
+    math::poseVertices(source, cpuOut, transforms[k], 1);
+    double worstGpu = 0, worstCpu = 0;
+    for (std::size_t i = 0; i < source.size(); ++i) {
+      worstGpu = std::max(worstGpu, ulps(transforms[k], source[i], gpuOut[k * source.size() + i]));
+      worstCpu = std::max(worstCpu, ulps(transforms[k], source[i], cpuOut[i]));
+    }
+    EXPECT_LE(worstGpu, 4.0) << "transform " << k;
+    EXPECT_LE(worstCpu, 4.0) << "transform " << k;
+  }
+}
+
 TEST_F(Rotate, RefusesBadQuaternionsBeforeTheGpu) {
   gpu::RotatePass pass(context());
   gpu::Buffer buf(context(), 64 * sizeof(PackedVertex), gpu::kVertexStreamUsage, gpu::MemoryUse::Device);
