@@ -16,7 +16,10 @@ namespace orbit::render {
 
 std::vector<double> clockTimes(double start, double end, double fps, const std::string& what) {
   if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("--fps must be a positive number");
-  const double intervals = std::floor((end - start) * fps + 1e-9);
+  // A frame a rounding short of the end counts: glTF stores key times as floats, so 1.3 s is
+  // 1.2999999523 there, and 13 intervals at 10 fps must not become 12.
+  const double exact = (end - start) * fps;
+  const double intervals = std::floor(exact + std::max(1e-9, 1e-6 * exact));
   if (!(intervals < 1e6))
     throw InputError("--fps " + std::to_string(fps) + " over the " + what + "'s " + std::to_string(end - start) +
                      " s makes more than 1000000 frames");

@@ -553,6 +553,30 @@ std::vector<Row> table() {
          t.write("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
          t.write("s.json", R"({"meshes": [{"mesh": "m.obj", "gltf_scene": 1}]})");
        }},
+      {"gltf_animation_without_gltf", {"render", "-o", "@/o.png", "--animation", "walk"}, kBadInput,
+       {"--animation 'walk': the scene has no glTF mesh"}},
+      {"gltf_animation_key_on_obj", {"render", "@/s.json", "-o", "@/o.png"}, kBadInput,
+       {"meshes[0].animation: only a .gltf or .glb mesh has animations"},
+       [](const TempDir& t) {
+         t.write("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+         t.write("s.json", R"({"meshes": [{"mesh": "m.obj", "animation": "walk"}]})");
+       }},
+      {"gltf_animation_missing", {"render", "@/a.gltf", "-o", "@/o.png", "--animation", "3"}, kBadInput,
+       {"animation '3': ", "@/a.gltf", " has no animation of that name or number (it has none)"},
+       file("a.gltf", R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+                          "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+                          "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAAAA"}],
+                          "bufferViews": [{"buffer": 0, "byteLength": 36}],
+                          "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}]})")},
+      {"gltf_animation_channel_on_matrix", {"render", "@/m.gltf", "-o", "@/o.png"}, kBadInput,
+       {"@/m.gltf", "animations[0].channels[0].target.node: nodes[0] has a matrix"},
+       file("m.gltf", R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}],
+                          "nodes": [{"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}],
+                          "animations": [{"samplers": [{"input": 0, "output": 0}],
+                                          "channels": [{"sampler": 0, "target": {"node": 0, "path": "scale"}}]}]})")},
+      {"flythrough_without_path_or_animation", {"flythrough", "@/s.json", "-o", "@/fly"}, kBadInput,
+       {"the scene has no \"flythrough\" section to follow and plays no glTF animation"},
+       file("s.json", R"({"meshes": [{"mesh": "builtin:cube"}]})")},
       {"gltf_camera_without_gltf", {"render", "-o", "@/o.png", "--camera", "0"}, kBadInput,
        {"--camera '0': the scene has no glTF mesh"}},
       {"gltf_camera_and_azimuth", {"render", "@/e.gltf", "-o", "@/o.png", "--camera", "0", "--azimuth", "10"},

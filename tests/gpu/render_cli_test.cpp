@@ -142,9 +142,11 @@ std::string glb(const TestMesh& m, const std::string& nodes) {
 }
 
 TEST_F(RenderCli, AGltfNodesQuaternionRendersAsTheSceneFilesOrientation) {
-  // The same mesh twice: as a .glb whose node holds the rotation (glTF's [x, y, z, w]) and a
-  // translation, and as an OBJ placed by a scene file with the same rotation written (w, x, y, z).
-  // The glTF's is composed on the CPU, the scene's posed on the GPU: the pictures agree.
+  // The same mesh three times: as a .glb whose node holds the rotation (glTF's [x, y, z, w]) and
+  // a translation, as an OBJ placed by a scene file with the same rotation written (w, x, y, z),
+  // and as an OBJ whose vertices the test turned itself (the rotation matrix written out below)
+  // placed with no rotation. The first two are posed on the GPU, the node's matrix and the
+  // scene entry's: the three pictures agree.
   const TestMesh mesh = lopsidedOctahedron();
   const double angle = 1.1, axis[3] = {0.48, 0.6, -0.64};  // a unit axis
   const double xyzw[4] = {axis[0] * std::sin(angle / 2), axis[1] * std::sin(angle / 2), axis[2] * std::sin(angle / 2),
@@ -165,8 +167,25 @@ TEST_F(RenderCli, AGltfNodesQuaternionRendersAsTheSceneFilesOrientation) {
                    "position": [%.17g, %.17g, %.17g], "color": [0.8, 0.6, 0.4]}], %s})",
                 xyzw[3], xyzw[0], xyzw[1], xyzw[2], t[0], t[1], t[2], camera.c_str());
   writeFile(dir_ / "obj.json", scene);
+  // Turned on the CPU: R = I + 2w[v]x + 2[v]x², with q = (w, v) unit.
+  TestMesh turned = mesh;
+  const double w = xyzw[3], x = xyzw[0], y = xyzw[1], z = xyzw[2];
+  const double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                          {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                          {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+  for (std::vector<float>* values : {&turned.positions, &turned.normals})
+    for (std::size_t i = 0; i < values->size(); i += 3) {
+      const double p[3] = {(*values)[i], (*values)[i + 1], (*values)[i + 2]};
+      for (int row = 0; row < 3; ++row)
+        (*values)[i + row] = float(r[row][0] * p[0] + r[row][1] * p[1] + r[row][2] * p[2]);
+    }
+  writeFile(dir_ / "turned.obj", objText(turned));
+  std::snprintf(scene, sizeof scene,
+                R"({"meshes": [{"mesh": "turned.obj", "position": [%.17g, %.17g, %.17g], "color": [0.8, 0.6, 0.4]}], %s})",
+                t[0], t[1], t[2], camera.c_str());
+  writeFile(dir_ / "turned.json", scene);
   writeFile(dir_ / "gltf.json", R"({"meshes": [{"mesh": "mesh.glb", "color": [0.8, 0.6, 0.4]}], )" + camera + "}");
-  for (const char* name : {"obj", "gltf"}) {
+  for (const char* name : {"obj", "gltf", "turned"}) {
     const ProcessResult r = orbit({"render", (dir_ / (std::string(name) + ".json")).string(), "-o",
                                    (dir_ / (std::string(name) + ".png")).string()});
     ASSERT_EQ(r.exitStatus, 0) << name << ": " << r.err;
@@ -176,6 +195,9 @@ TEST_F(RenderCli, AGltfNodesQuaternionRendersAsTheSceneFilesOrientation) {
   const orbit::image::Image b = orbit::image::readPng((dir_ / "gltf.png").string());
   const orbit::image::ImageDifference d = orbit::image::compareImages(b, a, 8);
   EXPECT_LE(d.differingFraction, 0.002) << "max difference " << d.maxChannelDifference;
+  const orbit::image::ImageDifference c =
+      orbit::image::compareImages(orbit::image::readPng((dir_ / "turned.png").string()), b, 8);
+  EXPECT_LE(c.differingFraction, 0.002) << "pre-turned OBJ: max difference " << c.maxChannelDifference;
   // And the mesh is really there, and really turned: the unrotated OBJ gives another picture.
   std::size_t lit = 0;
   for (std::size_t i = 0; i < a.rgba.size(); i += 4) lit += a.rgba[i] > 20;

@@ -25,6 +25,7 @@
 
 #include "image/exr.hpp"
 #include "image/png.hpp"
+#include "nerf_camera.hpp"
 #include "orbit_process.hpp"
 #include "temp_dir.hpp"
 
@@ -83,31 +84,8 @@ std::string planeObj() {
   return text;
 }
 
-/// A camera of transforms.json: pixel (u, v)'s ray through its centre, in world space, scaled
-/// so that its component along the optical axis is 1 (axis depth · ray = the point).
-struct Camera {
-  double fx, fy, cx, cy;
-  glm::dvec3 eye, right, up, back;
-  glm::dvec3 ray(double u, double v) const {
-    const double x = (u + 0.5 - cx) / fx, y = (v + 0.5 - cy) / fy;  // y down in the image
-    return x * right - y * up - back;
-  }
-};
-
-Camera cameraOf(const nlohmann::json& nerf, const nlohmann::json& frame) {
-  const nlohmann::json& m = frame["transform_matrix"];  // camera-to-world, OpenGL axes
-  const auto column = [&m](int c) {
-    return glm::dvec3(m[0][c].get<double>(), m[1][c].get<double>(), m[2][c].get<double>());
-  };
-  return {nerf["fl_x"].get<double>(),
-          nerf["fl_y"].get<double>(),
-          nerf["cx"].get<double>(),
-          nerf["cy"].get<double>(),
-          column(3),
-          column(0),
-          column(1),
-          column(2)};
-}
+using orbit::testing::Camera;
+using orbit::testing::cameraOf;
 
 /// The nearest analytic surface the ray from `eye` along `d` meets: 1 the sphere, 2 the plane, 0 none.
 int castRay(const glm::dvec3& eye, const glm::dvec3& d) {

@@ -1,0 +1,187 @@
+// glTF animations as a user plays them: a square whose node turns by a CUBICSPLINE rotation
+// channel (uneven key intervals, tangents that matter) and moves by a LINEAR translation, in a
+// .glb the test writes. `orbit flythrough` of a scene with no fly-through renders the animation's
+// whole span at --fps from the scene's camera; every frame's depth map, unprojected through the
+// pose and intrinsics transforms.json exports, lies on the plane the specification's formulas
+// (tests/support/spec_interpolation.hpp) put the square in at that frame's time. And `orbit render
+// --time`, `--animation none`, and a turntable on the animation's clock.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include "gltf_builder.hpp"
+#include "image/exr.hpp"
+#include "image/png.hpp"
+#include "nerf_camera.hpp"
+#include "orbit_process.hpp"
+#include "spec_interpolation.hpp"
+#include "temp_dir.hpp"
+
+namespace gltf_animation_cli_test {
+
+namespace fs = std::filesystem;
+using orbit::math::Interpolation;
+using orbit::math::Quat;
+using orbit::math::QuatTrack;
+using orbit::math::Vec3;
+using orbit::math::Vec3Track;
+using orbit::testing::Builder;
+using orbit::testing::json;
+using orbit::testing::ProcessResult;
+using orbit::testing::readFile;
+
+ProcessResult orbit(std::vector<std::string> args) { return orbit::testing::runOrbit(std::move(args)); }
+
+constexpr double kHalf = 2.0;  // the square's half-width, in its node's xy plane, facing +z
+
+Quat axisAngle(double deg, Vec3 axis) { return glm::angleAxis(glm::radians(deg), glm::normalize(axis)); }
+
+/// The rotation channel: four keys 0.4, 0.1 and 0.8 s apart, each with in- and out-tangents.
+QuatTrack rotationTrack() {
+  QuatTrack t{Interpolation::CubicSpline, {0.0, 0.4, 0.5, 1.3}, {}};
+  const Quat keys[] = {axisAngle(25, {1, 0, 0}), -axisAngle(-30, {0, 1, 0.2}), axisAngle(15, {1, 1, 0}),
+                       axisAngle(-20, {1, -0.5, 0.3})};
+  const Quat tangents[] = {Quat(0.1, 0.4, -0.2, 0.0), Quat(0.0, -0.6, 0.5, 0.1), Quat(-0.2, 0.3, 0.8, 0.0),
+                           Quat(0.1, -0.5, 0.2, 0.3), Quat(0.0, 0.2, -0.4, 0.1), Quat(0.3, 0.1, 0.1, -0.2),
+                           Quat(0.0, -0.3, 0.2, 0.0), Quat(0.2, 0.2, -0.1, 0.1)};
+  for (int k = 0; k < 4; ++k) t.values.insert(t.values.end(), {tangents[2 * k], keys[k], tangents[2 * k + 1]});
+  return t;
+}
+
+Vec3Track translationTrack() { return {Interpolation::Linear, {0.0, 0.9}, {{0.2, -0.1, -0.6}, {-0.3, 0.2, 0.4}}}; }
+
+/// The tracks as the file stores them: floats, rotation keys made unit (the loader's rule).
+QuatTrack stored(QuatTrack t) {
+  for (double& x : t.times) x = double(float(x));
+  for (std::size_t i = 0; i < t.values.size(); ++i) {
+    Quat& q = t.values[i];
+    q = Quat(double(float(q.w)), double(float(q.x)), double(float(q.y)), double(float(q.z)));
+    if (i % 3 == 1) q = glm::normalize(q);
+  }
+  return t;
+}
+Vec3Track stored(Vec3Track t) {
+  for (double& x : t.times) x = double(float(x));
+  for (Vec3& v : t.values) v = Vec3(glm::vec3(v));
+  return t;
+}
+
+/// The square (two triangles, normals +z) under one node animated by both tracks.
+std::string animatedSquare() {
+  Builder b;
+  const float h = float(kHalf);
+  const int pos = b.add<float>({-h, -h, 0, h, -h, 0, h, h, 0, -h, h, 0}, orbit::testing::kFloat, "VEC3");
+  const int nrm = b.add<float>({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, orbit::testing::kFloat, "VEC3");
+  const int idx = b.add<std::uint16_t>({0, 1, 2, 0, 2, 3}, orbit::testing::kU16, "SCALAR");
+  b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", idx}}}}}};
+  b.doc["nodes"] = {{{"mesh", 0}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  const QuatTrack r = rotationTrack();
+  const Vec3Track t = translationTrack();
+  std::vector<float> rv, tv;
+  for (const Quat& q : r.values) rv.insert(rv.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
+  for (const Vec3& v : t.values) tv.insert(tv.end(), {float(v.x), float(v.y), float(v.z)});
+  const int rIn = b.add<float>(std::vector<float>(r.times.begin(), r.times.end()), orbit::testing::kFloat, "SCALAR");
+  const int rOut = b.add<float>(rv, orbit::testing::kFloat, "VEC4");
+  const int tIn = b.add<float>(std::vector<float>(t.times.begin(), t.times.end()), orbit::testing::kFloat, "SCALAR");
+  const int tOut = b.add<float>(tv, orbit::testing::kFloat, "VEC3");
+  b.doc["animations"] = {
+      {{"name", "sway"},
+       {"samplers",
+        {{{"input", rIn}, {"output", rOut}, {"interpolation", "CUBICSPLINE"}}, {{"input", tIn}, {"output", tOut}}}},
+       {"channels",
+        {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "rotation"}}}},
+         {{"sampler", 1}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}};
+  return b.glb();
+}
+
+class GltfAnimationCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    temp_.write("square.glb", animatedSquare());
+    temp_.write("scene.json", R"({"meshes": [{"mesh": "square.glb"}],
+      "camera": {"target": [0, 0, 0], "distance": 7, "azimuth_deg": 10, "elevation_deg": 8},
+      "render": {"width": 80, "height": 60, "samples": 1}})");
+  }
+  orbit::testing::TempDir temp_{"orbit-gltf-animation"};
+  fs::path dir_ = temp_.path();
+};
+
+TEST_F(GltfAnimationCli, FlythroughFramesPutTheSquareWhereTheSpecificationsCubicSplineSays) {
+  const fs::path out = dir_ / "fly";
+  const ProcessResult r = orbit({"flythrough", (dir_ / "scene.json").string(), "-o", out.string(), "--fps", "10",
+                                 "--outputs", "color,depth", "--poses", "nerf", "--quiet"});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  const nlohmann::json nerf = nlohmann::json::parse(readFile(out / "transforms.json"));
+  // The animation spans 0 to 1.3 s: frames at 0, 0.1, ..., 1.3.
+  ASSERT_EQ(nerf["frames"].size(), 14u);
+  const QuatTrack rotation = stored(rotationTrack());
+  const Vec3Track translation = stored(translationTrack());
+  std::size_t checked = 0;
+  double worst = 0;
+  for (std::size_t k = 0; k < 14; ++k) {
+    const double time = double(k) / 10.0;
+    const orbit::testing::Camera camera = orbit::testing::cameraOf(nerf, nerf["frames"][k]);
+    const glm::dmat3 turn = glm::mat3_cast(orbit::testing::specRotation(rotation, time));
+    const Vec3 origin = orbit::testing::specVector(translation, time), normal = turn * Vec3(0, 0, 1);
+    const orbit::image::ExrImage exr = orbit::image::readExr((out / ("frame_" + std::string(k < 10 ? "000" : "00") +
+                                                                     std::to_string(k) + ".depth.exr"))
+                                                                 .string());
+    const orbit::image::ExrChannel* z = exr.channel("Z");
+    ASSERT_NE(z, nullptr);
+    for (std::uint32_t v = 0; v < exr.height; v += 3)
+      for (std::uint32_t u = 0; u < exr.width; u += 3) {
+        const Vec3 ray = camera.ray(u, v);
+        const double depth = glm::dot(origin - camera.eye, normal) / glm::dot(ray, normal);
+        const Vec3 local = glm::transpose(turn) * (camera.eye + depth * ray - origin);
+        if (std::abs(local.x) > kHalf - 0.1 || std::abs(local.y) > kHalf - 0.1) continue;  // off or at its edge
+        const double got = z->values[std::size_t(v) * exr.width + u];
+        worst = std::max(worst, std::abs(got - depth));
+        ++checked;
+      }
+  }
+  EXPECT_GT(checked, 1000u);
+  EXPECT_LT(worst, 2e-4) << "the depth maps leave the plane of the specification's pose";
+}
+
+TEST_F(GltfAnimationCli, RenderAtATimeAndWithoutTheAnimationAndATurntableOnItsClock) {
+  // --time 0.45 is the frame the animation gives then; --animation none the node at rest, which
+  // differs from both; a turntable takes as many frames as the clock gives.
+  const auto render = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args{"render", (dir_ / "scene.json").string(), "-o", (dir_ / name).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ProcessResult r = orbit(args);
+    EXPECT_EQ(r.exitStatus, 0) << name << ": " << r.err;
+    EXPECT_EQ(r.err, "") << name;
+    return orbit::image::readPng((dir_ / name).string());
+  };
+  const orbit::image::Image start = render("start.png", {});
+  const orbit::image::Image later = render("later.png", {"--time", "0.45"});
+  const orbit::image::Image rest = render("rest.png", {"--animation", "none"});
+  const orbit::image::Image byName = render("by-name.png", {"--animation", "sway", "--time", "0.45"});
+  EXPECT_EQ(byName, later);
+  EXPECT_NE(later, start);
+  EXPECT_NE(rest, start);  // at time 0 the keys turn it by 25 degrees
+  // Out of range and unknown choices are one line each.
+  const ProcessResult missing = orbit({"render", (dir_ / "scene.json").string(), "-o", (dir_ / "x.png").string(),
+                                       "--animation", "jump"});
+  EXPECT_EQ(missing.exitStatus, 2);
+  EXPECT_NE(missing.err.find("animation 'jump': " + (dir_ / "square.glb").string() +
+                             " has no animation of that name or number (it has 0 'sway')"),
+            std::string::npos)
+      << missing.err;
+  const fs::path turn = dir_ / "turn";
+  const ProcessResult t = orbit({"turntable", (dir_ / "scene.json").string(), "-o", turn.string(), "--fps", "5",
+                                 "--poses", "nerf", "--quiet"});
+  ASSERT_EQ(t.exitStatus, 0) << t.err;
+  EXPECT_EQ(nlohmann::json::parse(readFile(turn / "transforms.json"))["frames"].size(), 7u);  // 0, 0.2, ..., 1.2
+}
+
+}  // namespace gltf_animation_cli_test
