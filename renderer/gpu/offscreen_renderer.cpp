@@ -66,13 +66,22 @@ OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry
       rotate_(posing == Posing::Gpu ? std::make_unique<RotatePass>(context) : nullptr),
       frameUniforms_(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Staging),
       white_(context, 1, 1, kWhite),
-      sampler_(makeTextureSampler(context)),
-      pool_(makePool(context, 1 + static_cast<std::uint32_t>(geometry.textures().size()))),
+      pool_(makePool(context, 1 + static_cast<std::uint32_t>(geometry.textureBindings().size()))),
       runner_(context),
       parts_(splitIntoParts(geometry.draws(), trianglesPerSubmission)) {
   if (posing == Posing::Cpu) cpuPosed_.resize(geometry.posedVertexCount());
+  // One sampler per distinct sampling; [0], the white texture's, the default one.
+  const auto samplerFor = [&](const scene::TextureSampling& s) {
+    auto it = samplers_.find(s);
+    if (it == samplers_.end()) it = samplers_.emplace(s, makeTextureSampler(context, s)).first;
+    return it->second.get();
+  };
   std::vector<VkImageView> views{white_.view()};
-  for (const auto& t : geometry.textures()) views.push_back(t->view());
+  std::vector<VkSampler> samplers{samplerFor({})};
+  for (const TextureBinding& b : geometry.textureBindings()) {
+    views.push_back(geometry.textures()[b.texture]->view());
+    samplers.push_back(samplerFor(b.sampling));
+  }
   std::vector<VkDescriptorSetLayout> layouts(views.size(), layout_.set());
   VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   alloc.descriptorPool = pool_.get();
@@ -82,7 +91,7 @@ OffscreenRenderer::OffscreenRenderer(const Context& context, const SceneGeometry
   check(vkAllocateDescriptorSets(context.device(), &alloc, sets_.data()), "vkAllocateDescriptorSets");
   for (std::size_t i = 0; i < sets_.size(); ++i) {
     const VkDescriptorBufferInfo uniforms{frameUniforms_.get(), 0, sizeof(FrameUniforms)};
-    const VkDescriptorImageInfo texture{sampler_.get(), views[i], VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const VkDescriptorImageInfo texture{samplers[i], views[i], VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet writes[2]{};
     writes[0].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
     writes[0].dstSet = sets_[i];

@@ -142,9 +142,9 @@ class OffscreenRenderer {
   Buffer frameUniforms_;
   std::vector<math::PackedVertex> cpuPosed_;  // Posing::Cpu only
   Texture white_;                             // bound where a draw has no texture
-  UniqueSampler sampler_;
+  std::map<scene::TextureSampling, UniqueSampler> samplers_;  // one per distinct sampling
   UniqueDescriptorPool pool_;                   // frees sets_ with it
-  std::vector<VkDescriptorSet> sets_;           // [0]: white; [1 + i]: geometry texture i
+  std::vector<VkDescriptorSet> sets_;           // [0]: white; [1 + i]: the geometry's texture binding i
   std::unique_ptr<EdgeFilterPass> edgeFilter_;  // render() only, when set
   std::unique_ptr<SurfaceTarget> surface_;      // when the surface pass is on
   bool rayDistance_ = false;

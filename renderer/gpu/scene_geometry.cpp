@@ -31,6 +31,7 @@ struct SceneGeometry::Gathered {
   std::uint64_t posedCount = 0;
   std::vector<Draw> draws;
   std::vector<const scene::Texture*> textures;  // distinct, in first-use order
+  std::vector<TextureBinding> bindings;         // distinct (texture, sampling), in first-use order
 };
 
 namespace {
@@ -140,7 +141,8 @@ SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> ob
   for (std::size_t o = 0; o < objects.size(); ++o)
     if (objects[o].id != 0) g.objects[o].id = objects[o].id;
 
-  std::map<const scene::Texture*, int> textureSlot;
+  std::map<const scene::Texture*, std::uint32_t> textureSlot;
+  std::map<std::pair<std::uint32_t, scene::TextureSampling>, int> bindingSlot;
   for (std::uint32_t o = 0; o < objects.size(); ++o) {
     const GeometryObject& object = objects[o];
     const scene::Mesh& mesh = *object.mesh;
@@ -155,9 +157,13 @@ SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> ob
       const scene::Texture* texture =
           range.material < object.textures.size() ? object.textures[range.material] : nullptr;
       if (texture != nullptr) {
-        auto [it, added] = textureSlot.emplace(texture, static_cast<int>(g.textures.size()));
+        const auto [it, added] = textureSlot.emplace(texture, static_cast<std::uint32_t>(g.textures.size()));
         if (added) g.textures.push_back(texture);
-        draw.texture = it->second;
+        const TextureBinding binding{it->second, mesh.materials[range.material].diffuseSampling};
+        const auto [b, fresh] =
+            bindingSlot.emplace(std::pair(binding.texture, binding.sampling), static_cast<int>(g.bindings.size()));
+        if (fresh) g.bindings.push_back(binding);
+        draw.texture = b->second;
       }
       g.draws.push_back(draw);
     }
@@ -175,6 +181,7 @@ SceneGeometry::SceneGeometry(const Context& context, Gathered&& g)
       draws_(std::move(g.draws)),
       blocks_(std::move(g.blocks)),
       posedCount_(g.posedCount),
+      bindings_(std::move(g.bindings)),
       source_(makeFilled(context, vertices_, kVertexStreamUsage)),
       posed_(context, posedCount_ * sizeof(math::PackedVertex), kVertexStreamUsage, MemoryUse::Device),
       uvs_(makeFilled(context, g.uvs, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT)),

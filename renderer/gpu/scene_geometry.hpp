@@ -45,8 +45,14 @@ struct Draw {
   std::uint32_t firstIndex = 0;  ///< into indices(), numbered from the mesh's first vertex
   std::uint32_t indexCount = 0;
   glm::vec4 linearColor{1.0f};
-  int texture = -1;            ///< index into SceneGeometry::textures(), -1 for none
+  int texture = -1;            ///< index into SceneGeometry::textureBindings(), -1 for none
   bool cullBackFaces = false;  ///< the mesh is closed (scene::Mesh::closed)
+};
+
+/// A texture as a draw samples it: which of the geometry's textures, with which sampling.
+struct TextureBinding {
+  std::uint32_t texture = 0;  ///< index into SceneGeometry::textures()
+  scene::TextureSampling sampling;
 };
 
 /// A distinct mesh, stored once: its vertices in source() and uvs().
@@ -86,7 +92,8 @@ class SceneGeometry {
   std::span<const MeshRange> meshes() const { return meshes_; }
   std::span<const ObjectRange> objects() const { return objects_; }
   std::span<const Draw> draws() const { return draws_; }
-  std::span<const std::unique_ptr<Texture>> textures() const { return textures_; }
+  std::span<const std::unique_ptr<Texture>> textures() const { return textures_; }  ///< each image once
+  std::span<const TextureBinding> textureBindings() const { return bindings_; }
   /// The instanced posing of every object (rotate_pass.hpp): one block per distinct mesh, object
   /// transforms in slot order.
   std::span<const InstanceBlock> posingBlocks() const { return blocks_; }
@@ -121,6 +128,7 @@ class SceneGeometry {
   std::uint64_t posedCount_ = 0;
   mutable std::optional<std::vector<math::AffineTransform>> posedWith_;  // see posedWith()
   std::vector<std::unique_ptr<Texture>> textures_;
+  std::vector<TextureBinding> bindings_;
   Buffer source_;
   Buffer posed_;
   Buffer uvs_;

@@ -49,13 +49,21 @@ Texture::Texture(const Context& context, std::uint32_t width, std::uint32_t heig
   });
 }
 
-UniqueSampler makeTextureSampler(const Context& context) {
+UniqueSampler makeTextureSampler(const Context& context, const scene::TextureSampling& sampling) {
+  using Filter = scene::TextureSampling::Filter;
+  using Wrap = scene::TextureSampling::Wrap;
+  const auto filter = [](Filter f) { return f == Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; };
+  const auto wrap = [](Wrap w) {
+    return w == Wrap::ClampToEdge      ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE
+           : w == Wrap::MirroredRepeat ? VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT
+                                       : VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  };
   VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  info.magFilter = VK_FILTER_LINEAR;
-  info.minFilter = VK_FILTER_LINEAR;
+  info.magFilter = filter(sampling.magnify);
+  info.minFilter = filter(sampling.minify);
   info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  info.addressModeU = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-  info.addressModeV = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  info.addressModeU = wrap(sampling.wrapU);
+  info.addressModeV = wrap(sampling.wrapV);
   info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   info.maxLod = 0.0f;
   VkSampler sampler = VK_NULL_HANDLE;

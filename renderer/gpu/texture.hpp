@@ -1,6 +1,6 @@
 #pragma once
 // Sampled textures: RGBA8 pixels (sRGB, row 0 first) uploaded into an R8G8B8A8_SRGB image that
-// shaders sample as linear colour; and the sampler they share (linear filtering, repeat).
+// shaders sample as linear colour; and samplers (a material's filters and wrapping).
 
 #include <cstdint>
 #include <span>
@@ -8,6 +8,7 @@
 #include "gpu/context.hpp"
 #include "gpu/image.hpp"
 #include "gpu/unique_handle.hpp"
+#include "scene/mesh.hpp"
 
 namespace orbit::gpu {
 
@@ -23,7 +24,7 @@ class Texture {
   Image image_;
 };
 
-/// Linear filtering, no mipmaps (the sampler clamps to level 0), repeat in u and v.
-UniqueSampler makeTextureSampler(const Context& context);
+/// A sampler for `sampling`'s filters and wrapping, without mipmaps (it clamps to level 0).
+UniqueSampler makeTextureSampler(const Context& context, const scene::TextureSampling& sampling = {});
 
 }  // namespace orbit::gpu

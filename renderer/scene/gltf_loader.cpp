@@ -213,6 +213,47 @@ camera::Pose cameraPose(const Mat4& world, const std::string& file, const std::s
   return pose;
 }
 
+/// A texture's sampler (-1: the specification's defaults, linear and repeat). A minifying filter
+/// with a mipmap mode is its base filter (textures have no mipmaps here).
+TextureSampling textureSampling(const tinygltf::Model& model, int sampler, const std::string& file) {
+  TextureSampling out;
+  if (sampler < 0) return out;
+  const std::string path = "samplers[" + std::to_string(sampler) + "]";
+  if (std::size_t(sampler) >= model.samplers.size()) failAt(file, path, "does not exist");
+  const tinygltf::Sampler& s = model.samplers[std::size_t(sampler)];
+  using Filter = TextureSampling::Filter;
+  using Wrap = TextureSampling::Wrap;
+  const auto filter = [&](int f, const char* key, bool minifying) {
+    switch (f) {
+      case -1:
+      case TINYGLTF_TEXTURE_FILTER_LINEAR: return Filter::Linear;
+      case TINYGLTF_TEXTURE_FILTER_NEAREST: return Filter::Nearest;
+      case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+      case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+        if (minifying) return Filter::Nearest;
+        break;
+      case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+      case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR:
+        if (minifying) return Filter::Linear;
+        break;
+    }
+    failAt(file, path + "." + key, std::to_string(f) + " is not a filter the specification allows here");
+  };
+  const auto wrap = [&](int w, const char* key) {
+    switch (w) {
+      case TINYGLTF_TEXTURE_WRAP_REPEAT: return Wrap::Repeat;
+      case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::ClampToEdge;
+      case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::MirroredRepeat;
+    }
+    failAt(file, path + "." + key, std::to_string(w) + " is not a wrap mode (33071, 33648 or 10497)");
+  };
+  out.magnify = filter(s.magFilter, "magFilter", false);
+  out.minify = filter(s.minFilter, "minFilter", true);
+  out.wrapU = wrap(s.wrapS, "wrapS");
+  out.wrapV = wrap(s.wrapT, "wrapT");
+  return out;
+}
+
 /// Builds one glTF mesh, in its nodes' space: its primitives appended one by one, its materials
 /// once each (embedded images decoded into the asset's textures).
 class MeshBuilder {
@@ -266,6 +307,7 @@ std::uint32_t MeshBuilder::materialSlot(int material, const std::string& path) {
       if (image < 0 || std::size_t(image) >= model_.images.size())
         failAt(file_, "materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorTexture",
                "texture " + std::to_string(texture) + " has no image");
+      m.diffuseSampling = textureSampling(model_, model_.textures[std::size_t(texture)].sampler, file_);
       const std::string& uri = model_.images[std::size_t(image)].uri;
       const std::string imagePath = "images[" + std::to_string(image) + "]";
       if (!uri.empty() && uri.rfind("data:", 0) != 0) {

@@ -13,10 +13,23 @@
 
 namespace orbit::scene {
 
+/// How a texture is sampled (a glTF sampler; OBJ textures take the defaults). There are no
+/// mipmaps: a minifying filter with a mipmap mode samples level 0 with its base filter.
+struct TextureSampling {
+  enum class Filter : std::uint8_t { Linear, Nearest };
+  enum class Wrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+  Filter magnify = Filter::Linear;
+  Filter minify = Filter::Linear;
+  Wrap wrapU = Wrap::Repeat;  ///< glTF's wrapS
+  Wrap wrapV = Wrap::Repeat;  ///< glTF's wrapT
+  auto operator<=>(const TextureSampling&) const = default;
+};
+
 struct Material {
   std::string name;
   glm::vec3 diffuse{0.8f, 0.8f, 0.8f};  ///< sRGB, 0..1 (OBJ Kd)
   std::string diffuseTexture;           ///< path of map_Kd, resolved against the .mtl's folder; empty if none
+  TextureSampling diffuseSampling;
 };
 
 /// An axis-aligned box; empty (min > max) until a point is added.

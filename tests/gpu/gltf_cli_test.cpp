@@ -1,12 +1,16 @@
-// glTF animations as a user plays them: a square whose node turns by a CUBICSPLINE rotation
+// glTF files as a user renders them. Animations: a square whose node turns by a CUBICSPLINE rotation
 // channel (uneven key intervals, tangents that matter) and moves by a LINEAR translation, in a
 // .glb the test writes. `orbit flythrough` of a scene with no fly-through renders the animation's
 // whole span at --fps from the scene's camera; every frame's depth map, unprojected through the
 // pose and intrinsics transforms.json exports, lies on the plane the specification's formulas
 // (tests/support/spec_interpolation.hpp) put the square in at that frame's time. And `orbit render
-// --time`, `--animation none`, and a turntable on the animation's clock.
+// --time`, `--animation none`, and a turntable on the animation's clock. Samplers: a strip whose
+// texture coordinates run from -1 to 2 over a 2x1 texture (red, green), seen straight on, shows
+// at known places the texel that REPEAT, CLAMP_TO_EDGE and MIRRORED_REPEAT each pick, and at the
+// texels' boundary a blend with LINEAR and a pure texel with NEAREST.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -24,7 +28,7 @@
 #include "spec_interpolation.hpp"
 #include "temp_dir.hpp"
 
-namespace gltf_animation_cli_test {
+namespace gltf_cli_test {
 
 namespace fs = std::filesystem;
 using orbit::math::Interpolation;
@@ -102,7 +106,7 @@ std::string animatedSquare() {
   return b.glb();
 }
 
-class GltfAnimationCli : public ::testing::Test {
+class GltfCli : public ::testing::Test {
  protected:
   void SetUp() override {
     temp_.write("square.glb", animatedSquare());
@@ -114,7 +118,7 @@ class GltfAnimationCli : public ::testing::Test {
   fs::path dir_ = temp_.path();
 };
 
-TEST_F(GltfAnimationCli, FlythroughFramesPutTheSquareWhereTheSpecificationsCubicSplineSays) {
+TEST_F(GltfCli, FlythroughFramesPutTheSquareWhereTheSpecificationsCubicSplineSays) {
   const fs::path out = dir_ / "fly";
   const ProcessResult r = orbit({"flythrough", (dir_ / "scene.json").string(), "-o", out.string(), "--fps", "10",
                                  "--outputs", "color,depth", "--poses", "nerf", "--quiet"});
@@ -151,7 +155,7 @@ TEST_F(GltfAnimationCli, FlythroughFramesPutTheSquareWhereTheSpecificationsCubic
   EXPECT_LT(worst, 2e-4) << "the depth maps leave the plane of the specification's pose";
 }
 
-TEST_F(GltfAnimationCli, RenderAtATimeAndWithoutTheAnimationAndATurntableOnItsClock) {
+TEST_F(GltfCli, RenderAtATimeAndWithoutTheAnimationAndATurntableOnItsClock) {
   // --time 0.45 is the frame the animation gives then; --animation none the node at rest, which
   // differs from both; a turntable takes as many frames as the clock gives.
   const auto render = [&](const std::string& name, std::vector<std::string> extra) {
@@ -184,4 +188,82 @@ TEST_F(GltfAnimationCli, RenderAtATimeAndWithoutTheAnimationAndATurntableOnItsCl
   EXPECT_EQ(nlohmann::json::parse(readFile(turn / "transforms.json"))["frames"].size(), 7u);  // 0, 0.2, ..., 1.2
 }
 
-}  // namespace gltf_animation_cli_test
+/// The strip x in [-1.5, 1.5], y in [-0.5, 0.5] facing +z, u = x + 0.5, its texture 2x1 (red,
+/// green) sampled with `sampler` (glTF's numbers).
+std::string texturedStrip(const json& sampler) {
+  Builder b;
+  const int pos = b.add<float>({-1.5f, -0.5f, 0, 1.5f, -0.5f, 0, 1.5f, 0.5f, 0, -1.5f, 0.5f, 0}, orbit::testing::kFloat,
+                               "VEC3");
+  const int nrm = b.add<float>({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, orbit::testing::kFloat, "VEC3");
+  const int uv = b.add<float>({-1, 1, 2, 1, 2, 0, -1, 0}, orbit::testing::kFloat, "VEC2");
+  const int idx = b.add<std::uint16_t>({0, 1, 2, 0, 2, 3}, orbit::testing::kU16, "SCALAR");
+  b.doc["meshes"] = {{{"primitives",
+                       {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv}}},
+                         {"indices", idx},
+                         {"material", 0}}}}}};
+  b.doc["nodes"] = {{{"mesh", 0}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  orbit::image::Image texture(2, 1);
+  const std::uint8_t texels[8] = {255, 0, 0, 255, 0, 255, 0, 255};
+  std::copy(texels, texels + 8, texture.rgba.begin());
+  const std::vector<std::uint8_t> png = orbit::image::encodePng(texture, {true, 1});
+  b.doc["images"] = {{{"uri", "data:image/png;base64," + orbit::testing::base64(png)}}};
+  b.doc["samplers"] = {sampler};
+  b.doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
+  b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  return b.text();
+}
+
+enum class Seen { Red, Green, Blend, Other };
+
+Seen seen(const orbit::image::Image& picture, double x) {
+  // Camera on +z at distance 4, 40° vertical field of view, 160x80: 27.47 pixels per unit.
+  const double perUnit = 40.0 / (4.0 * std::tan(glm::radians(20.0)));
+  const auto column = static_cast<std::uint32_t>(std::floor(80.0 + x * perUnit));
+  const std::uint8_t* p = picture.pixel(column, 40);
+  // Lit head on, the texels saturate with the highlight's white: red is (255, ~120, ~120).
+  const double r = p[0], g = p[1];
+  if (r - g > 80) return Seen::Red;
+  if (g - r > 80) return Seen::Green;
+  if (std::abs(r - g) < 30 && std::min(r, g) > 60) return Seen::Blend;
+  return Seen::Other;
+}
+
+TEST_F(GltfCli, TextureSamplersFilterAndWrapAsTheFileSays) {
+  temp_.write("strip.json", R"({"meshes": [{"mesh": "strip.gltf"}], "background": [0, 0, 0, 1],
+    "lights": [{"direction": [0, 0, -1]}],
+    "camera": {"target": [0, 0, 0], "distance": 4, "azimuth_deg": 0, "elevation_deg": 0, "fov_deg": 40},
+    "render": {"width": 160, "height": 80, "samples": 1}})");
+  const auto render = [&](const json& sampler) {
+    temp_.write("strip.gltf", texturedStrip(sampler));
+    const ProcessResult r = orbit({"render", (dir_ / "strip.json").string(), "-o", (dir_ / "strip.png").string()});
+    EXPECT_EQ(r.exitStatus, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    return orbit::image::readPng((dir_ / "strip.png").string());
+  };
+  constexpr int kNearest = 9728, kLinear = 9729, kClamp = 33071, kMirror = 33648, kRepeat = 10497;
+  // x = -0.75 is u = -0.25, x = -1.25 is u = -0.75; x = 0.75 (u = 1.25) wraps too.
+  struct Case {
+    int wrap;
+    Seen at075, at125, atPlus075;
+  };
+  for (const Case& c : {Case{kRepeat, Seen::Green, Seen::Red, Seen::Red}, Case{kClamp, Seen::Red, Seen::Red, Seen::Green},
+                        Case{kMirror, Seen::Red, Seen::Green, Seen::Green}}) {
+    const orbit::image::Image p = render({{"magFilter", kNearest}, {"minFilter", kNearest}, {"wrapS", c.wrap}});
+    EXPECT_EQ(seen(p, -0.75), c.at075) << "wrap " << c.wrap;
+    EXPECT_EQ(seen(p, -1.25), c.at125) << "wrap " << c.wrap;
+    EXPECT_EQ(seen(p, 0.75), c.atPlus075) << "wrap " << c.wrap;
+    EXPECT_EQ(seen(p, 0.25), Seen::Green) << "wrap " << c.wrap;  // inside [0, 1]: u = 0.75
+  }
+  // At u = 0.5, between the two texels: LINEAR blends them, NEAREST picks one.
+  EXPECT_EQ(seen(render({{"magFilter", kLinear}}), 0.0), Seen::Blend);
+  const Seen nearest = seen(render({{"magFilter", kNearest}}), 0.0);
+  EXPECT_TRUE(nearest == Seen::Red || nearest == Seen::Green);
+  // A wrap mode the specification does not have is refused, naming the sampler.
+  temp_.write("strip.gltf", texturedStrip({{"wrapT", 12345}}));
+  const ProcessResult bad = orbit({"render", (dir_ / "strip.json").string(), "-o", (dir_ / "bad.png").string()});
+  EXPECT_EQ(bad.exitStatus, 2);
+  EXPECT_NE(bad.err.find("strip.gltf: samplers[0].wrapT: 12345 is not a wrap mode"), std::string::npos) << bad.err;
+}
+
+}  // namespace gltf_cli_test
