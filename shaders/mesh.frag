@@ -14,10 +14,12 @@ layout(push_constant, std430) uniform Material {
 // bunny's draw: 19 % for the loop, 12 % for the texture and its coordinates; bench/draw_notes.md).
 layout(constant_id = 0) const uint LIGHTS = 1u;
 layout(constant_id = 1) const bool TEXTURED = false;
+layout(constant_id = 4) const bool COLORED = false;  // vertex colours (glTF's COLOR_0)
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) in vec2 uv;
+layout(location = 3) in vec3 vertexColor;
 
 layout(location = 0) out vec4 outColor;
 
@@ -43,6 +45,7 @@ void main() {
   }
   vec3 base = material.color.rgb;
   if (TEXTURED) base *= texture(diffuseTexture, uv).rgb;
+  if (COLORED) base *= vertexColor;
   vec3 toEye = normalize(frame.eye.xyz - worldPosition);
 
   vec3 color = frame.ambient.rgb * base;

@@ -13,6 +13,7 @@ layout(push_constant, std430) uniform Surface {
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) in vec2 uv;  // unread: declared so that mesh.vert's every output is consumed
+layout(location = 3) in vec3 vertexColor;  // unread, likewise
 
 vec3 facingNormal() {
   vec3 n = normalize(worldNormal);

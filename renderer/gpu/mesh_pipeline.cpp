@@ -32,19 +32,23 @@ MeshLayout::MeshLayout(const Context& context) {
 
 namespace {
 
-// Binding 0: the posed vertices (position, normal); binding 1: the mesh's texture coordinates.
-constexpr VkVertexInputBindingDescription kVertexBindings[2] = {
-    {0, sizeof(math::PackedVertex), VK_VERTEX_INPUT_RATE_VERTEX}, {1, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}};
-constexpr VkVertexInputAttributeDescription kAttributes[3] = {
+// Binding 0: the posed vertices (position, normal); binding 1: the mesh's texture coordinates;
+// binding 2: its vertex colours, declared only by colored pipelines (the others read none).
+constexpr VkVertexInputBindingDescription kVertexBindings[3] = {
+    {0, sizeof(math::PackedVertex), VK_VERTEX_INPUT_RATE_VERTEX},
+    {1, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX},
+    {2, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX}};
+constexpr VkVertexInputAttributeDescription kAttributes[4] = {
     {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(math::PackedVertex, position)},
     {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(math::PackedVertex, normal)},
-    {2, 1, VK_FORMAT_R32G32_SFLOAT, 0}};
+    {2, 1, VK_FORMAT_R32G32_SFLOAT, 0},
+    {3, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
 
-VkPipelineVertexInputStateCreateInfo vertexInputState() {
+VkPipelineVertexInputStateCreateInfo vertexInputState(bool colored) {
   VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertexInput.vertexBindingDescriptionCount = 2;
+  vertexInput.vertexBindingDescriptionCount = colored ? 3 : 2;
   vertexInput.pVertexBindingDescriptions = kVertexBindings;
-  vertexInput.vertexAttributeDescriptionCount = 3;
+  vertexInput.vertexAttributeDescriptionCount = colored ? 4 : 3;
   vertexInput.pVertexAttributeDescriptions = kAttributes;
   return vertexInput;
 }
@@ -57,7 +61,8 @@ VkPipelineVertexInputStateCreateInfo vertexInputState() {
 MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
                            VkSampleCountFlagBits samples, const MeshVariant& variant) {
   VkDevice device = context.device();
-  const UniqueShaderModule vert = makeShaderModule(context, shaders::meshVertex());
+  const UniqueShaderModule vert =
+      makeShaderModule(context, variant.colored ? shaders::meshColoredVertex() : shaders::meshVertex());
   const UniqueShaderModule frag = makeShaderModule(context, variant.show != 0 ? shaders::surfaceViewFragment()
                                                             : variant.surface ? shaders::surfaceFragment()
                                                                               : shaders::meshFragment());
@@ -69,15 +74,17 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = frag.get();
-  // constant_id 0: LIGHTS, 1: TEXTURED, 2: RAY_DISTANCE (VkBool32s), 3: SHOW, in both stages.
-  const std::uint32_t constants[4] = {variant.lights, variant.textured ? VK_TRUE : VK_FALSE,
-                                      variant.rayDistance ? VK_TRUE : VK_FALSE, variant.show};
-  const VkSpecializationMapEntry entries[4] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}};
-  const VkSpecializationInfo specialization{4, entries, sizeof constants, constants};
+  // constant_id 0: LIGHTS, 1: TEXTURED, 2: RAY_DISTANCE (VkBool32s), 3: SHOW, 4: COLORED, in
+  // both stages.
+  const std::uint32_t constants[5] = {variant.lights, variant.textured ? VK_TRUE : VK_FALSE,
+                                      variant.rayDistance ? VK_TRUE : VK_FALSE, variant.show,
+                                      variant.colored ? VK_TRUE : VK_FALSE};
+  const VkSpecializationMapEntry entries[5] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}};
+  const VkSpecializationInfo specialization{5, entries, sizeof constants, constants};
   stages[0].pSpecializationInfo = &specialization;
   stages[1].pSpecializationInfo = &specialization;
 
-  const VkPipelineVertexInputStateCreateInfo vertexInput = vertexInputState();
+  const VkPipelineVertexInputStateCreateInfo vertexInput = vertexInputState(variant.colored);
 
   VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;

@@ -1,7 +1,7 @@
 #pragma once
 // The graphics pipeline of shaders/mesh.vert and mesh.frag and its layout. Vertex input:
 // binding 0 the posed vertices (math::PackedVertex, world space), binding 1 the texture
-// coordinates (vec2); triangles, counter-clockwise front faces, depth test and write (less), no
+// coordinates (vec2), binding 2 the vertex colours (vec4, colored variants only); triangles, counter-clockwise front faces, depth test and write (less), no
 // blending; back faces culled for closed meshes only (open ones show their insides). Viewport
 // and scissor are dynamic.
 
@@ -57,6 +57,7 @@ struct MeshVariant {
   /// Not 0: the picture's pass shows the surface instead of lighting it (shaders/surface_view.frag):
   /// 1 depth, 2 normals, 3 object ids.
   std::uint32_t show = 0;
+  bool colored = false;  ///< multiply by the vertex colours of binding 2 (the picture's pass only)
   auto operator<=>(const MeshVariant&) const = default;
 };
 

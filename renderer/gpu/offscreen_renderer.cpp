@@ -204,7 +204,7 @@ void OffscreenRenderer::preparePipelines(std::uint32_t lights) {
   for (const Draw& draw : geometry_->draws()) {
     for (const VkCullModeFlags cull : {VK_CULL_MODE_BACK_BIT, VK_CULL_MODE_FRONT_BIT}) {
       if (cull == VK_CULL_MODE_FRONT_BIT && draw.cullBackFaces) continue;
-      pipeline({cull, lights, draw.texture >= 0});
+      pipeline({cull, lights, draw.texture >= 0, false, false, 0, draw.colored});
       if (surface_) pipeline(surfaceVariant(cull));
     }
   }
@@ -229,10 +229,12 @@ void OffscreenRenderer::recordDraw(VkCommandBuffer cmd, const DrawPiece& piece,
   const Draw& draw = geometry_->draws()[piece.draw];
   if (draw.object != boundObject) {  // its own posed vertices, its mesh's coordinates
     const ObjectRange& object = geometry_->objects()[draw.object];
-    const VkBuffer vertexBuffers[2] = {geometry_->posed().get(), geometry_->uvs().get()};
-    const VkDeviceSize offsets[2] = {object.firstVertex * VkDeviceSize{sizeof(math::PackedVertex)},
-                                     geometry_->meshes()[object.mesh].firstVertex * VkDeviceSize{sizeof(glm::vec2)}};
-    vkCmdBindVertexBuffers(cmd, 0, 2, vertexBuffers, offsets);
+    const MeshRange& mesh = geometry_->meshes()[object.mesh];
+    const VkBuffer vertexBuffers[3] = {geometry_->posed().get(), geometry_->uvs().get(), geometry_->colors().get()};
+    const VkDeviceSize offsets[3] = {object.firstVertex * VkDeviceSize{sizeof(math::PackedVertex)},
+                                     mesh.firstVertex * VkDeviceSize{sizeof(glm::vec2)},
+                                     mesh.firstColor * VkDeviceSize{sizeof(glm::vec4)}};
+    vkCmdBindVertexBuffers(cmd, 0, draw.colored ? 3 : 2, vertexBuffers, offsets);
     boundObject = draw.object;
   }
   // Every pipeline shares layout_: bound descriptor sets and push constants stay valid.
@@ -279,7 +281,7 @@ void OffscreenRenderer::recordPart(VkCommandBuffer cmd, PassPart part, const std
   const auto shown = static_cast<std::uint32_t>(frame.shown);
   if (frame.shown == Shown::Lit)
     recordDraws(cmd, pieces, false, [lights](VkCullModeFlags cull, const Draw& draw) {
-      return MeshVariant{cull, lights, draw.texture >= 0};
+      return MeshVariant{cull, lights, draw.texture >= 0, false, false, 0, draw.colored};
     });
   else
     recordDraws(cmd, pieces, true, [shown](VkCullModeFlags cull, const Draw&) {

@@ -23,6 +23,7 @@ struct MaterialRange {
 struct SceneGeometry::Gathered {
   std::vector<math::PackedVertex> vertices;
   std::vector<glm::vec2> uvs;
+  std::vector<glm::vec4> colors;
   std::vector<std::uint32_t> indices;
   std::vector<MeshRange> meshes;
   std::vector<std::vector<MaterialRange>> materials;  // per distinct mesh
@@ -61,8 +62,9 @@ constexpr std::uint64_t kMaxCount = std::numeric_limits<std::uint32_t>::max() - 
 /// Appends one mesh's vertices, coordinates and material-sorted triangles (stable within a
 /// material), indices numbered from the mesh's first vertex.
 void appendMesh(SceneGeometry::Gathered& g, const scene::Mesh& mesh) {
-  g.meshes.push_back(
-      {static_cast<std::uint32_t>(g.vertices.size()), static_cast<std::uint32_t>(mesh.positions.size())});
+  g.meshes.push_back({static_cast<std::uint32_t>(g.vertices.size()), static_cast<std::uint32_t>(mesh.positions.size()),
+                      static_cast<std::uint32_t>(g.colors.size())});
+  g.colors.insert(g.colors.end(), mesh.colors.begin(), mesh.colors.end());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     math::PackedVertex v;
     v.position = glm::vec4(mesh.positions[i], 0.0f);
@@ -107,7 +109,8 @@ void placeObjects(SceneGeometry::Gathered& g, std::span<const std::uint32_t> mes
 GeometryBytes estimateGeometry(std::span<const GeometryObject> objects) {
   GeometryBytes bytes;
   for (const scene::Mesh* mesh : distinctMeshes(objects, nullptr)) {
-    bytes.meshVertices += mesh->positions.size() * (sizeof(math::PackedVertex) + sizeof(glm::vec2));
+    bytes.meshVertices += mesh->positions.size() * (sizeof(math::PackedVertex) + sizeof(glm::vec2)) +
+                          mesh->colors.size() * sizeof(glm::vec4);
     bytes.indices += mesh->indices.size() * sizeof(std::uint32_t);
   }
   std::map<const scene::Texture*, bool> seen;
@@ -152,6 +155,7 @@ SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> ob
       draw.firstIndex = range.firstIndex;
       draw.indexCount = range.indexCount;
       draw.cullBackFaces = mesh.closed;
+      draw.colored = !mesh.colors.empty();
       const glm::vec3 srgb = object.color.value_or(mesh.materials[range.material].diffuse);
       draw.linearColor = glm::vec4(image::linearFromSrgb(srgb), 1.0f);
       const scene::Texture* texture =
@@ -185,6 +189,8 @@ SceneGeometry::SceneGeometry(const Context& context, Gathered&& g)
       source_(makeFilled(context, vertices_, kVertexStreamUsage)),
       posed_(context, posedCount_ * sizeof(math::PackedVertex), kVertexStreamUsage, MemoryUse::Device),
       uvs_(makeFilled(context, g.uvs, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT)),
+      colors_(makeFilled(context, g.colors.empty() ? std::vector<glm::vec4>{glm::vec4(1.0f)} : g.colors,
+                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT)),
       indices_(makeFilled(context, g.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT)) {
   for (const scene::Texture* t : g.textures)
     textures_.push_back(std::make_unique<Texture>(context, t->width, t->height, t->rgba));

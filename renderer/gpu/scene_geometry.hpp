@@ -47,6 +47,7 @@ struct Draw {
   glm::vec4 linearColor{1.0f};
   int texture = -1;            ///< index into SceneGeometry::textureBindings(), -1 for none
   bool cullBackFaces = false;  ///< the mesh is closed (scene::Mesh::closed)
+  bool colored = false;        ///< the mesh has vertex colours (in colors())
 };
 
 /// A texture as a draw samples it: which of the geometry's textures, with which sampling.
@@ -59,6 +60,7 @@ struct TextureBinding {
 struct MeshRange {
   std::uint32_t firstVertex = 0;
   std::uint32_t vertexCount = 0;
+  std::uint32_t firstColor = 0;  ///< into colors(), when the mesh has vertex colours
 };
 
 /// An object of the scene, in scene order.
@@ -72,7 +74,7 @@ struct ObjectRange {
 
 /// Bytes of GPU memory the geometry of a scene takes, by what they hold (estimateGeometry).
 struct GeometryBytes {
-  std::uint64_t meshVertices = 0;   ///< source() and uvs(): each distinct mesh once
+  std::uint64_t meshVertices = 0;   ///< source(), uvs() and colors(): each distinct mesh once
   std::uint64_t indices = 0;        ///< indices(): each distinct mesh once
   std::uint64_t posedVertices = 0;  ///< posed(): every object's own
   std::uint64_t textures = 0;
@@ -111,6 +113,9 @@ class SceneGeometry {
   const Buffer& source() const { return source_; }  ///< the unposed vertices, each mesh once
   const Buffer& posed() const { return posed_; }    ///< written by posing, read by drawing
   const Buffer& uvs() const { return uvs_; }
+  /// The vertex colours (vec4, linear) of the meshes that have them, each mesh's from its
+  /// MeshRange::firstColor; one white colour when none has.
+  const Buffer& colors() const { return colors_; }
   const Buffer& indices() const { return indices_; }
 
   /// The host-side arrays before upload; defined (and only usable) in scene_geometry.cpp.
@@ -132,6 +137,7 @@ class SceneGeometry {
   Buffer source_;
   Buffer posed_;
   Buffer uvs_;
+  Buffer colors_;
   Buffer indices_;
 };
 

@@ -387,7 +387,7 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
   const AccessorData positions = readAccessor(
       model_, attribute("POSITION"), {"POSITION", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, file_);
   const std::size_t n = positions.count();
-  std::optional<AccessorData> normals, uvs;
+  std::optional<AccessorData> normals, uvs, colors;
   if (attribute("NORMAL") >= 0)
     normals = readAccessor(model_, attribute("NORMAL"),
                            {"NORMAL", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, file_);
@@ -399,8 +399,16 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
          {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
          true},
         file_);
-  if ((normals && normals->count() != n) || (uvs && uvs->count() != n))
-    failAt(file_, path + ".attributes", "NORMAL or TEXCOORD_0 has a different count than POSITION");
+  if (attribute("COLOR_0") >= 0)
+    colors = readAccessor(
+        model_, attribute("COLOR_0"),
+        {"COLOR_0",
+         {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
+         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+         true},
+        file_);
+  if ((normals && normals->count() != n) || (uvs && uvs->count() != n) || (colors && colors->count() != n))
+    failAt(file_, path + ".attributes", "NORMAL, TEXCOORD_0 or COLOR_0 has a different count than POSITION");
   std::vector<std::uint32_t> tri = triangleIndices(p, n, path);
   std::vector<glm::vec3> local(n), localNormals;
   for (std::size_t i = 0; i < n; ++i)
@@ -417,6 +425,17 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
   }
   const auto base = static_cast<std::uint32_t>(mesh_.positions.size());
   const std::uint32_t slot = materialSlot(p.material, path);
+  // Vertex colours (linear, as glTF's are): white for the primitives of the mesh that have none.
+  if (colors && mesh_.colors.empty()) mesh_.colors.assign(base, glm::vec4(1.0f));
+  if (colors) {
+    const int c = colors->components;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* v = &colors->values[std::size_t(c) * i];
+      mesh_.colors.emplace_back(float(v[0]), float(v[1]), float(v[2]), c == 4 ? float(v[3]) : 1.0f);
+    }
+  } else if (!mesh_.colors.empty()) {
+    mesh_.colors.insert(mesh_.colors.end(), n, glm::vec4(1.0f));
+  }
   for (std::size_t i = 0; i < n; ++i) {
     mesh_.positions.push_back(local[i]);
     mesh_.normals.push_back(localNormals[i]);
@@ -589,6 +608,11 @@ LoadedMesh bake(const GltfAsset& asset, const std::vector<math::Mat4>& worlds) {
     if (!(std::abs(glm::determinant(linear)) > 0.0)) continue;  // a zero scale: nothing to see
     const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
     const auto base = static_cast<std::uint32_t>(out.mesh.positions.size());
+    const bool colored = !mesh.colors.empty() || !out.mesh.colors.empty();  // white where a mesh has none
+    if (colored && out.mesh.colors.empty()) out.mesh.colors.assign(base, glm::vec4(1.0f));
+    if (colored)
+      for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+        out.mesh.colors.push_back(mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[v]);
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
       out.mesh.positions.push_back(glm::vec3(worlds[i] * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0)));
       const glm::dvec3 n = normalMatrix * glm::dvec3(mesh.normals[v]);

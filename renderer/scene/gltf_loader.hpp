@@ -19,8 +19,8 @@
 // absent), TEXCOORD_0 (float or normalized integers); baseColorFactor, and baseColorTexture
 // from a file beside the glTF or an image embedded in it (decoded into LoadedMesh::textures).
 // Animations: translation, rotation and scale channels with STEP, LINEAR and CUBICSPLINE samplers
-// (morph-target weights are skipped with a warning). Not yet: a texture's own sampler, vertex
-// colours.
+// (morph-target weights are skipped with a warning). COLOR_0 (VEC3 or VEC4; float or normalized
+// 8- and 16-bit integers) as vertex colours; a texture's sampler (filters, wrapping).
 //
 // Errors are InputErrors "<file>: <JSON path>: ..." (gltf_accessors.hpp reads every accessor
 // with its own checks): an index out of range, a cycle or a node with two parents, a zero or

@@ -107,7 +107,8 @@ bool isClosed(const Mesh& mesh) {
 
 void validate(const Mesh& mesh, const std::string& what) {
   const std::size_t n = mesh.positions.size();
-  if (mesh.normals.size() != n || mesh.uvs.size() != n) throw InputError(what + ": attribute arrays differ in length");
+  if (mesh.normals.size() != n || mesh.uvs.size() != n || (!mesh.colors.empty() && mesh.colors.size() != n))
+    throw InputError(what + ": attribute arrays differ in length");
   if (mesh.indices.size() % 3 != 0) throw InputError(what + ": index count is not a multiple of 3");
   for (std::uint32_t i : mesh.indices)
     if (i >= n) throw InputError(what + ": vertex index " + std::to_string(i) + " is out of range");
@@ -122,6 +123,8 @@ void validate(const Mesh& mesh, const std::string& what) {
     if (!finite(normal)) throw InputError(what + ": a vertex normal is not finite");
   for (const glm::vec2& uv : mesh.uvs)
     if (!finite(uv)) throw InputError(what + ": a texture coordinate is not finite");
+  for (const glm::vec4& c : mesh.colors)
+    if (!finite(c)) throw InputError(what + ": a vertex colour is not finite");
   if (mesh.materials.empty()) throw InputError(what + ": no material");
   if (mesh.triangleMaterial.size() != mesh.triangleCount())
     throw InputError(what + ": one material per triangle expected");

@@ -10,6 +10,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace orbit::scene {
 
@@ -49,6 +50,8 @@ struct Mesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;               ///< unit length, one per position
   std::vector<glm::vec2> uvs;                   ///< one per position (zero where the source has none)
+  /// Linear RGBA per position, multiplying the material's colour (glTF's COLOR_0); empty: none.
+  std::vector<glm::vec4> colors;
   std::vector<std::uint32_t> indices;           ///< three per triangle
   std::vector<std::uint32_t> triangleMaterial;  ///< index into materials, one per triangle
   std::vector<Material> materials;              ///< at least one

@@ -266,4 +266,50 @@ TEST_F(GltfCli, TextureSamplersFilterAndWrapAsTheFileSays) {
   EXPECT_NE(bad.err.find("strip.gltf: samplers[0].wrapT: 12345 is not a wrap mode"), std::string::npos) << bad.err;
 }
 
+TEST_F(GltfCli, VertexColoursMultiplyTheMaterialAndBlendAcrossTriangles) {
+  // The strip again, untextured, white, its left vertices red and its right ones blue as
+  // normalized 8-bit COLOR_0: red at the left, blue at the right, both halfway. A second node
+  // places the same mesh's copy without colours above it (white). The mask of the coloured
+  // scene is written too: the surface pass draws it with its own pipelines.
+  Builder b;
+  const int pos = b.add<float>({-1.5f, -0.5f, 0, 1.5f, -0.5f, 0, 1.5f, 0.5f, 0, -1.5f, 0.5f, 0}, orbit::testing::kFloat,
+                               "VEC3");
+  const int nrm = b.add<float>({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, orbit::testing::kFloat, "VEC3");
+  const int col = b.add<std::uint8_t>({255, 0, 0, 255, 0, 0, 255, 255, 0, 0, 255, 255, 255, 0, 0, 255},
+                                      orbit::testing::kU8, "VEC4", true);
+  const int idx = b.add<std::uint16_t>({0, 1, 2, 0, 2, 3}, orbit::testing::kU16, "SCALAR");
+  b.doc["meshes"] = {
+      {{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"COLOR_0", col}}}, {"indices", idx}}}}},
+      {{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", idx}}}}}};
+  b.doc["nodes"] = {{{"mesh", 0}}, {{"mesh", 1}, {"translation", {0, 1.2, 0}}}};
+  b.doc["scenes"] = {{{"nodes", {0, 1}}}};
+  temp_.write("colored.gltf", b.text());
+  temp_.write("colored.json", R"({"meshes": [{"mesh": "colored.gltf"}], "background": [0, 0, 0, 1],
+    "lights": [{"direction": [0.6, 0, -1], "intensity": 0.8}],
+    "camera": {"target": [0, 0.6, 0], "distance": 5, "azimuth_deg": 0, "elevation_deg": 0, "fov_deg": 40},
+    "render": {"width": 160, "height": 120, "samples": 1}})");
+  const ProcessResult r = orbit({"render", (dir_ / "colored.json").string(), "-o", (dir_ / "colored.png").string(),
+                                 "--outputs", "color,mask"});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const orbit::image::Image p = orbit::image::readPng((dir_ / "colored.png").string());
+  // 40/(5 tan 20°) = 21.98 pixels per unit; the coloured strip's row is y = 0, 0.6 below the
+  // target: row 60 + 13; the white one's y = 1.2: row 60 - 13.
+  const double perUnit = 60.0 / (5.0 * std::tan(glm::radians(20.0)));
+  const auto at = [&](double x, double y) {
+    return p.pixel(static_cast<std::uint32_t>(80 + x * perUnit), static_cast<std::uint32_t>(60 - (y - 0.6) * perUnit));
+  };
+  const std::uint8_t *left = at(-1.3, 0), *right = at(1.3, 0), *middle = at(0, 0), *white = at(0, 1.2);
+  const auto dump = [](const std::uint8_t* c) {
+    return std::to_string(c[0]) + " " + std::to_string(c[1]) + " " + std::to_string(c[2]);
+  };
+  EXPECT_GT(left[0], std::max(left[1], left[2]) + 80) << "left is not red: " << dump(left);
+  EXPECT_GT(right[2], std::max(right[0], right[1]) + 80) << "right is not blue: " << dump(right);
+  EXPECT_GT(std::min(middle[0], middle[2]), middle[1] + 40) << "the middle is not red and blue: " << dump(middle);
+  EXPECT_LT(std::abs(int(middle[0]) - int(middle[2])), 30) << dump(middle);
+  EXPECT_LT(std::abs(int(white[0]) - int(white[2])), 8) << "the copy without colours is not white";
+  EXPECT_LT(std::abs(int(white[0]) - int(white[1])), 8);
+  EXPECT_GT(white[1], 60);
+}
+
 }  // namespace gltf_cli_test

@@ -307,6 +307,43 @@ TEST(Gltf, ABinaryChunkWithAnEmptyBufferAndAShearedCameraAreRefused) {
 }
 
 /// Each bad file: its one-line error names the file and the JSON path.
+TEST(Gltf, VertexColoursAreReadAsTheSpecificationsTypesSayAndWhiteWhereAPrimitiveHasNone) {
+  Builder b;
+  const int pos = b.add<float>({1, 0, 0, 0, 1, 0, 0, 0, 0}, kFloat, "VEC3");
+  const int rgb16 = b.add<std::uint16_t>({65535, 0, 0, 0, 32768, 0, 0, 0, 13107}, kU16, "VEC3", true);
+  const int rgba = b.add<float>({0.25f, 0.5f, 0.75f, 0.5f, 1, 1, 1, 1, 0, 0, 0, 0}, kFloat, "VEC4");
+  b.doc["accessors"][rgba]["type"] = "VEC4";
+  b.doc["meshes"] = {{{"primitives",
+                       {{{"attributes", {{"POSITION", pos}, {"COLOR_0", rgb16}}}},
+                        {{"attributes", {{"POSITION", pos}}}},
+                        {{"attributes", {{"POSITION", pos}, {"COLOR_0", rgba}}}}}}}};
+  b.doc["nodes"] = {{{"mesh", 0}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  const LoadedMesh m = load(b.text());
+  ASSERT_EQ(m.mesh.colors.size(), 9u);
+  const std::vector<glm::vec4> expected = {{1, 0, 0, 1},           {0, 32768.0f / 65535.0f, 0, 1},
+                                           {0, 0, 0.2f, 1},        {1, 1, 1, 1},
+                                           {1, 1, 1, 1},           {1, 1, 1, 1},
+                                           {0.25f, 0.5f, 0.75f, 0.5f}, {1, 1, 1, 1},
+                                           {0, 0, 0, 0}};
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    EXPECT_LT(glm::length(m.mesh.colors[i] - expected[i]), 1e-6f) << "vertex " << i;
+  // A mesh without COLOR_0 has none; one whose count differs from POSITION's is refused.
+  Builder plain = triangle();
+  plain.doc["nodes"] = {{{"mesh", 0}}};
+  plain.doc["scenes"] = {{{"nodes", {0}}}};
+  EXPECT_TRUE(load(plain.text()).mesh.colors.empty());
+  b.doc["accessors"][rgb16]["count"] = 2;
+  try {
+    load(b.text());
+    FAIL() << "a COLOR_0 of 2 colours for 3 positions was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("meshes[0].primitives[0].attributes: NORMAL, TEXCOORD_0 or COLOR_0"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Gltf, BadFilesAreRefusedNamingTheJsonPath) {
   struct Case {
     const char* name;
