@@ -215,6 +215,8 @@ void addFlythroughCommand(CLI::App& app) {
   addSequenceOptions(*cmd, *a);
   cmd->add_option("--fps", a->fps, "Frames per second of scene time (default 30)");
   cmd->add_option("--interp", a->interp, "Orientation interpolation: slerp, squad or euler:SEQ (default: the scene's)");
+  cmd->add_option("--camera", a->camera,
+                  "Follow a camera of the scene's glTF file (name or index) over its animation instead");
   cmd->footer(
       "Examples:\n"
       "  orbit flythrough -o fly                      # the default scene's path\n"

@@ -36,6 +36,13 @@ render::SurfaceOptions surfaceOptions(const SurfaceArgs& args) {
                                      args.exrCompression);
 }
 
+void refuseCameraOverrides(const render::RenderOverrides& o, const std::string& camera) {
+  if (o.azimuth || o.elevation || o.distance || o.orientation)
+    throw InputError("--camera '" + camera +
+                     "' places the camera: leave out --azimuth, --elevation, "
+                     "--distance and --orientation");
+}
+
 std::string defaultOutputPath(const std::string& sceneArgument) {
   if (sceneArgument.empty()) return "orbit-default.png";
   return std::filesystem::path(sceneArgument).stem().string() + ".png";
@@ -52,11 +59,7 @@ void runRender(const RenderArgs& args) {
   scene::Scene scene = render::loadScene(args.scene);
   render::applyOverrides(scene, args.overrides);
   if (args.camera) {
-    const render::RenderOverrides& o = args.overrides;
-    if (o.azimuth || o.elevation || o.distance || o.orientation)
-      throw InputError("--camera '" + *args.camera +
-                       "' places the camera: leave out --azimuth, --elevation, "
-                       "--distance and --orientation");
+    refuseCameraOverrides(args.overrides, *args.camera);
     render::useGltfCamera(scene, *args.camera, time);
   }
 

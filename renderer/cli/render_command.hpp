@@ -31,6 +31,9 @@ struct RenderArgs {
   bool timings = false;        ///< where the time went, on stderr
 };
 
+/// --camera (a glTF camera) with an option that places the camera otherwise: InputError.
+void refuseCameraOverrides(const render::RenderOverrides& overrides, const std::string& camera);
+
 /// The file `orbit render` writes when -o is not given.
 std::string defaultOutputPath(const std::string& sceneArgument);
 

@@ -28,6 +28,7 @@
 #include "image/exr.hpp"
 #include "image/png.hpp"
 #include "render/frame_writer.hpp"
+#include "render/gltf_camera.hpp"
 #include "render/median.hpp"
 #include "render/pose_files.hpp"
 #include "render/resident_memory.hpp"
@@ -339,6 +340,21 @@ void runFlythrough(const SequenceArgs& args) {
   scene::Scene scene = render::loadScene(args.scene);
   render::applyOverrides(scene, args.overrides);
   const double fps = render::parseNumber(args.fps, "--fps");
+  if (args.camera) {
+    // The glTF camera's node over the animation's clock: it replaces the scene's fly-through.
+    refuseCameraOverrides(args.overrides, *args.camera);
+    if (args.interp) throw InputError("--interp: a glTF camera (--camera) moves as its animation says");
+    if (!(fps > 0.0)) throw InputError("--fps must be a positive number");
+    const render::GltfCameraPath path(scene, *args.camera);
+    runSequence(args, scene, [&](const scene::Scene&, const render::SceneSetup& setup) {
+      const std::vector<double> times = animationClock(setup, fps);
+      render::SequencePlan plan;
+      plan.fovY = path.fovY();
+      for (const double t : times.empty() ? std::vector<double>{0.0} : times) plan.frames.push_back({t, path.at(t)});
+      return plan;
+    });
+    return;
+  }
   // A fly-through does not depend on the meshes: checked before any GPU work.
   if (scene.flythrough) render::flythroughPlan(scene, fps, args.interp);
   runSequence(args, scene, [&](const scene::Scene& s, const render::SceneSetup& setup) {

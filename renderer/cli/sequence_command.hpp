@@ -40,6 +40,7 @@ struct SequenceArgs {
   bool timings = false;               ///< where the time went, on stderr
   std::optional<std::string> frames;  ///< turntable: frame count (default 36, or the animation's)
   std::string fps = "30";             ///< fly-through, and turntable of an animation: frames per second
+  std::optional<std::string> camera;  ///< fly-through: a glTF camera to follow (render/gltf_camera.hpp)
   std::optional<std::string> interp;  ///< fly-through: overrides the scene's interpolation
   ViewsArgs views;                    ///< views: the camera sampling
 };

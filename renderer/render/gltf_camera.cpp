@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -29,28 +30,49 @@ std::string listed(const std::vector<scene::GltfCamera>& cameras) {
 
 }  // namespace
 
-void useGltfCamera(scene::Scene& scene, const std::string& choice, double time) {
+GltfCameraPath::GltfCameraPath(const scene::Scene& scene, const std::string& choice, const std::string& option) {
   const auto entry = std::find_if(scene.meshes.begin(), scene.meshes.end(),
                                   [](const scene::MeshInstance& m) { return scene::isGltfPath(m.source); });
-  if (entry == scene.meshes.end()) throw InputError("--camera '" + choice + "': the scene has no glTF mesh");
-  const scene::GltfAsset asset = scene::loadGltfAsset(entry->source, entry->gltfScene);
-  const scene::GltfAnimation* animation = scene::chooseAnimation(asset, entry->animation, "animation");
-  const std::vector<scene::GltfCamera> cameras = scene::gltfCameras(asset, scene::nodeWorlds(asset, animation, time));
+  if (entry == scene.meshes.end()) throw InputError(option + " '" + choice + "': the scene has no glTF mesh");
+  entry_ = *entry;
+  asset_ = std::make_shared<const scene::GltfAsset>(scene::loadGltfAsset(entry->source, entry->gltfScene));
+  animation_ = scene::chooseAnimation(*asset_, entry->animation, "animation");
+  // Checked at rest: every camera the scene places is perspective and placeable.
+  const std::vector<scene::GltfCamera> cameras = scene::gltfCameras(*asset_, scene::nodeWorlds(*asset_, nullptr, 0.0));
   const auto found = std::find_if(cameras.begin(), cameras.end(), [&choice](const scene::GltfCamera& c) {
     return isIndex(choice) ? c.index == std::stoi(choice) : c.name == choice;
   });
   if (found == cameras.end())
-    throw InputError("--camera '" + choice + "': " + entry->source + " has no camera of that name or number (" +
+    throw InputError(option + " '" + choice + "': " + entry->source + " has no camera of that name or number (" +
                      listed(cameras) + ")");
-  // The file's world into the scene's: p' = s·R·p + t for positions, R·C for the orientation.
-  const math::RigidTransform place = instanceTransform(*entry, time);
+  fovY_ = found->yfov;
+  for (std::size_t n = 0; n < asset_->nodes.size(); ++n)
+    if (asset_->nodes[n].camera == found->index) {
+      node_ = n;
+      break;
+    }
+}
+
+camera::Pose GltfCameraPath::at(double time) const {
+  // The camera's pose in the file's world, then the file's world into the scene's: p' = s·R·p + t
+  // for positions, R·C for the orientation.
+  const std::vector<math::Mat4> worlds = scene::nodeWorlds(*asset_, animation_, time);
+  const camera::Pose local = scene::gltfCameraPose(*asset_, node_, worlds[node_]);
+  const math::RigidTransform place = instanceTransform(entry_, time);
   const math::Quat r = math::normalize(place.rotation);
-  const math::Quat c = math::normalize(r * found->pose.orientation);
-  const math::Vec3 eye = place.scale * math::rotate(r, found->pose.position) + place.translation;
-  scene.camera.orientation = c;
+  camera::Pose pose;
+  pose.orientation = math::normalize(r * local.orientation);
+  pose.position = place.scale * math::rotate(r, local.position) + place.translation;
+  return pose;
+}
+
+void useGltfCamera(scene::Scene& scene, const std::string& choice, double time) {
+  const GltfCameraPath path(scene, choice);
+  const camera::Pose pose = path.at(time);
+  scene.camera.orientation = pose.orientation;
   scene.camera.distance = 1.0;  // the orbit camera sits `distance` behind its target: at the eye
-  scene.camera.target = eye + math::rotate(c, math::Vec3(0.0, 0.0, -1.0));
-  scene.camera.fovDeg = glm::degrees(found->yfov);
+  scene.camera.target = pose.position + math::rotate(pose.orientation, math::Vec3(0.0, 0.0, -1.0));
+  scene.camera.fovDeg = glm::degrees(path.fovY());
 }
 
 }  // namespace orbit::render

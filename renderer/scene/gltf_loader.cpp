@@ -691,6 +691,10 @@ std::vector<GltfCamera> gltfCameras(const GltfAsset& asset, const std::vector<ma
   return cameras;
 }
 
+camera::Pose gltfCameraPose(const GltfAsset& asset, std::size_t node, const math::Mat4& world) {
+  return cameraPose(world, asset.file, asset.nodes.at(node).path);
+}
+
 std::vector<GltfCamera> parseGltfCameras(std::span<const unsigned char> bytes, const std::string& name,
                                          const std::string& folder, std::optional<int> scene) {
   const GltfAsset asset = parseGltfAsset(bytes, name, folder, scene);

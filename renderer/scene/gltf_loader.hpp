@@ -71,6 +71,10 @@ LoadedMesh loadGltf(const std::string& path, std::optional<int> scene = std::nul
 /// InputError.
 std::vector<GltfCamera> gltfCameras(const GltfAsset& asset, const std::vector<math::Mat4>& worlds);
 
+/// The pose of the camera node `node` (into asset.nodes) whose world matrix is `world`. Throws
+/// InputError for a matrix that mirrors, shears or is singular.
+camera::Pose gltfCameraPose(const GltfAsset& asset, std::size_t node, const math::Mat4& world);
+
 /// The perspective cameras the nodes of the scene place, in the order the nodes are met. A
 /// camera that is not perspective, or a node matrix that mirrors, is an InputError.
 std::vector<GltfCamera> loadGltfCameras(const std::string& path, std::optional<int> scene = std::nullopt);

@@ -106,6 +106,34 @@ std::string animatedSquare() {
   return b.glb();
 }
 
+/// The square at rest (node 0) and a camera (node 1, "cam") that the two tracks move.
+std::string animatedCamera() {
+  Builder b;
+  const float h = float(kHalf);
+  const int pos = b.add<float>({-h, -h, 0, h, -h, 0, h, h, 0, -h, h, 0}, orbit::testing::kFloat, "VEC3");
+  const int idx = b.add<std::uint16_t>({0, 1, 2, 0, 2, 3}, orbit::testing::kU16, "SCALAR");
+  b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}}}, {"indices", idx}}}}}};
+  b.doc["cameras"] = {{{"type", "perspective"}, {"name", "cam"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}};
+  b.doc["nodes"] = {{{"mesh", 0}}, {{"camera", 0}, {"translation", {0, 0, 6}}}};
+  b.doc["scenes"] = {{{"nodes", {0, 1}}}};
+  const QuatTrack r = rotationTrack();
+  std::vector<float> rv, tv;
+  for (const Quat& q : r.values) rv.insert(rv.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
+  const Vec3Track t{Interpolation::Linear, {0.0, 0.9}, {{0, 0, 6}, {1, 0.5, 7}}};
+  for (const Vec3& v : t.values) tv.insert(tv.end(), {float(v.x), float(v.y), float(v.z)});
+  const int rIn = b.add<float>(std::vector<float>(r.times.begin(), r.times.end()), orbit::testing::kFloat, "SCALAR");
+  const int rOut = b.add<float>(rv, orbit::testing::kFloat, "VEC4");
+  const int tIn = b.add<float>(std::vector<float>(t.times.begin(), t.times.end()), orbit::testing::kFloat, "SCALAR");
+  const int tOut = b.add<float>(tv, orbit::testing::kFloat, "VEC3");
+  b.doc["animations"] = {
+      {{"samplers",
+        {{{"input", rIn}, {"output", rOut}, {"interpolation", "CUBICSPLINE"}}, {{"input", tIn}, {"output", tOut}}}},
+       {"channels",
+        {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}},
+         {{"sampler", 1}, {"target", {{"node", 1}, {"path", "translation"}}}}}}}};
+  return b.glb();
+}
+
 class GltfCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -153,6 +181,50 @@ TEST_F(GltfCli, FlythroughFramesPutTheSquareWhereTheSpecificationsCubicSplineSay
   }
   EXPECT_GT(checked, 1000u);
   EXPECT_LT(worst, 2e-4) << "the depth maps leave the plane of the specification's pose";
+}
+
+TEST_F(GltfCli, AFlythroughFollowingAnAnimatedCameraExportsTheSpecificationsPoses) {
+  // `orbit flythrough --camera cam`: frame k at t = k/10 is taken from the camera node where
+  // the CUBICSPLINE rotation and the LINEAR translation put it; transforms.json's camera-to-world
+  // matrices (OpenGL camera axes, glTF's own) hold those, to 1e-9. The scene file places the
+  // file moved and turned: the poses are the node's, then the entry's placement.
+  temp_.write("camera.glb", animatedCamera());
+  temp_.write("placed.json", R"({"meshes": [{"mesh": "camera.glb", "position": [1, -2, 0.5],
+    "orientation": {"axis_angle": {"axis": [0, 1, 0], "angle_deg": 90}}}],
+    "render": {"width": 64, "height": 48, "samples": 1}})");
+  const fs::path out = dir_ / "camera-fly";
+  const ProcessResult r = orbit({"flythrough", (dir_ / "placed.json").string(), "-o", out.string(), "--camera", "cam",
+                                 "--fps", "10", "--poses", "nerf", "--quiet"});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json nerf = nlohmann::json::parse(readFile(out / "transforms.json"));
+  ASSERT_EQ(nerf["frames"].size(), 14u);
+  EXPECT_NEAR(nerf["camera_angle_x"].get<double>(), 2 * std::atan(std::tan(0.4) * 64.0 / 48.0), 1e-12);
+  const QuatTrack rotation = stored(rotationTrack());
+  const Vec3Track translation = stored(Vec3Track{Interpolation::Linear, {0.0, 0.9}, {{0, 0, 6}, {1, 0.5, 7}}});
+  const glm::dmat3 place = glm::mat3_cast(axisAngle(90, {0, 1, 0}));
+  const Vec3 shift(1, -2, 0.5);
+  double worst = 0;
+  for (std::size_t k = 0; k < 14; ++k) {
+    const double time = double(k) / 10.0;
+    const glm::dmat3 turn = place * glm::mat3_cast(orbit::testing::specRotation(rotation, time));
+    const Vec3 eye = place * orbit::testing::specVector(translation, time) + shift;
+    const nlohmann::json& m = nerf["frames"][k]["transform_matrix"];
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) worst = std::max(worst, std::abs(m[row][col].get<double>() - turn[col][row]));
+      worst = std::max(worst, std::abs(m[row][3].get<double>() - eye[row]));
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+  // --camera places the camera: with --azimuth it is refused, and a camera the file lacks too.
+  const ProcessResult both = orbit({"flythrough", (dir_ / "placed.json").string(), "-o", (dir_ / "x").string(),
+                                    "--camera", "cam", "--azimuth", "30"});
+  EXPECT_EQ(both.exitStatus, 2);
+  const ProcessResult missing = orbit({"flythrough", (dir_ / "placed.json").string(), "-o", (dir_ / "x").string(),
+                                       "--camera", "side"});
+  EXPECT_EQ(missing.exitStatus, 2);
+  EXPECT_NE(missing.err.find("has no camera of that name or number (it has 0 'cam')"), std::string::npos)
+      << missing.err;
 }
 
 TEST_F(GltfCli, RenderAtATimeAndWithoutTheAnimationAndATurntableOnItsClock) {
