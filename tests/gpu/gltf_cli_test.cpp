@@ -77,6 +77,26 @@ Vec3Track stored(Vec3Track t) {
   return t;
 }
 
+/// Animation 0 of the file: rotationTrack() (CUBICSPLINE) and `translation` (LINEAR) on `node`.
+void animate(Builder& b, int node, const std::string& name, const Vec3Track& translation) {
+  const QuatTrack r = rotationTrack();
+  std::vector<float> rv, tv;
+  for (const Quat& q : r.values) rv.insert(rv.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});  // [x, y, z, w]
+  for (const Vec3& v : translation.values) tv.insert(tv.end(), {float(v.x), float(v.y), float(v.z)});
+  const auto times = [](const std::vector<double>& t) { return std::vector<float>(t.begin(), t.end()); };
+  const int rIn = b.add<float>(times(r.times), orbit::testing::kFloat, "SCALAR");
+  const int rOut = b.add<float>(rv, orbit::testing::kFloat, "VEC4");
+  const int tIn = b.add<float>(times(translation.times), orbit::testing::kFloat, "SCALAR");
+  const int tOut = b.add<float>(tv, orbit::testing::kFloat, "VEC3");
+  b.doc["animations"] = {
+      {{"name", name},
+       {"samplers",
+        {{{"input", rIn}, {"output", rOut}, {"interpolation", "CUBICSPLINE"}}, {{"input", tIn}, {"output", tOut}}}},
+       {"channels",
+        {{{"sampler", 0}, {"target", {{"node", node}, {"path", "rotation"}}}},
+         {{"sampler", 1}, {"target", {{"node", node}, {"path", "translation"}}}}}}}};
+}
+
 /// The square (two triangles, normals +z) under one node animated by both tracks.
 std::string animatedSquare() {
   Builder b;
@@ -87,22 +107,7 @@ std::string animatedSquare() {
   b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", idx}}}}}};
   b.doc["nodes"] = {{{"mesh", 0}}};
   b.doc["scenes"] = {{{"nodes", {0}}}};
-  const QuatTrack r = rotationTrack();
-  const Vec3Track t = translationTrack();
-  std::vector<float> rv, tv;
-  for (const Quat& q : r.values) rv.insert(rv.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
-  for (const Vec3& v : t.values) tv.insert(tv.end(), {float(v.x), float(v.y), float(v.z)});
-  const int rIn = b.add<float>(std::vector<float>(r.times.begin(), r.times.end()), orbit::testing::kFloat, "SCALAR");
-  const int rOut = b.add<float>(rv, orbit::testing::kFloat, "VEC4");
-  const int tIn = b.add<float>(std::vector<float>(t.times.begin(), t.times.end()), orbit::testing::kFloat, "SCALAR");
-  const int tOut = b.add<float>(tv, orbit::testing::kFloat, "VEC3");
-  b.doc["animations"] = {
-      {{"name", "sway"},
-       {"samplers",
-        {{{"input", rIn}, {"output", rOut}, {"interpolation", "CUBICSPLINE"}}, {{"input", tIn}, {"output", tOut}}}},
-       {"channels",
-        {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "rotation"}}}},
-         {{"sampler", 1}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}};
+  animate(b, 0, "sway", translationTrack());
   return b.glb();
 }
 
@@ -116,21 +121,7 @@ std::string animatedCamera() {
   b.doc["cameras"] = {{{"type", "perspective"}, {"name", "cam"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}};
   b.doc["nodes"] = {{{"mesh", 0}}, {{"camera", 0}, {"translation", {0, 0, 6}}}};
   b.doc["scenes"] = {{{"nodes", {0, 1}}}};
-  const QuatTrack r = rotationTrack();
-  std::vector<float> rv, tv;
-  for (const Quat& q : r.values) rv.insert(rv.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
-  const Vec3Track t{Interpolation::Linear, {0.0, 0.9}, {{0, 0, 6}, {1, 0.5, 7}}};
-  for (const Vec3& v : t.values) tv.insert(tv.end(), {float(v.x), float(v.y), float(v.z)});
-  const int rIn = b.add<float>(std::vector<float>(r.times.begin(), r.times.end()), orbit::testing::kFloat, "SCALAR");
-  const int rOut = b.add<float>(rv, orbit::testing::kFloat, "VEC4");
-  const int tIn = b.add<float>(std::vector<float>(t.times.begin(), t.times.end()), orbit::testing::kFloat, "SCALAR");
-  const int tOut = b.add<float>(tv, orbit::testing::kFloat, "VEC3");
-  b.doc["animations"] = {
-      {{"samplers",
-        {{{"input", rIn}, {"output", rOut}, {"interpolation", "CUBICSPLINE"}}, {{"input", tIn}, {"output", tOut}}}},
-       {"channels",
-        {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}},
-         {{"sampler", 1}, {"target", {{"node", 1}, {"path", "translation"}}}}}}}};
+  animate(b, 1, "", Vec3Track{Interpolation::Linear, {0.0, 0.9}, {{0, 0, 6}, {1, 0.5, 7}}});
   return b.glb();
 }
 

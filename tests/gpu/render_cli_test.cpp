@@ -27,6 +27,7 @@
 #include "image/compare.hpp"
 #include "image/png.hpp"
 #include "orbit_process.hpp"
+#include "gltf_builder.hpp"
 #include "temp_dir.hpp"
 
 namespace render_cli_test {
@@ -125,20 +126,7 @@ std::string glb(const TestMesh& m, const std::string& nodes) {
                 {"bufferView": 2, "componentType": 5123, "count": %zu, "type": "SCALAR"}]})",
                 nodes.c_str(), bin.size(), p, p, n, p + n, i, m.positions.size() / 3, m.normals.size() / 3,
                 m.indices.size());
-  std::string chunk = json;
-  while (chunk.size() % 4) chunk += ' ';
-  std::string out = "glTF";
-  const auto u32 = [&out](std::size_t v) {
-    const auto x = static_cast<std::uint32_t>(v);
-    out.append(reinterpret_cast<const char*>(&x), 4);
-  };
-  u32(2);
-  u32(12 + 8 + chunk.size() + 8 + bin.size());
-  u32(chunk.size());
-  out += "JSON" + chunk;
-  u32(bin.size());
-  out.append("BIN\0", 4);
-  return out + bin;
+  return orbit::testing::glbFile(json, bin);
 }
 
 TEST_F(RenderCli, AGltfNodesQuaternionRendersAsTheSceneFilesOrientation) {

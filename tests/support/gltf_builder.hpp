@@ -31,6 +31,25 @@ inline std::string base64(const std::vector<std::uint8_t>& bytes) {
   return out;
 }
 
+/// A binary glTF container: the 12-byte header, the JSON chunk (padded with spaces) and the
+/// BIN chunk (padded with zeros), as the specification lays them out.
+inline std::string glbFile(std::string chunk, std::string bin) {
+  while (chunk.size() % 4) chunk += ' ';
+  while (bin.size() % 4) bin += '\0';
+  std::string out = "glTF";
+  const auto u32 = [&out](std::size_t v) {
+    const auto x = static_cast<std::uint32_t>(v);
+    out.append(reinterpret_cast<const char*>(&x), 4);
+  };
+  u32(2);
+  u32(12 + 8 + chunk.size() + 8 + bin.size());
+  u32(chunk.size());
+  out += "JSON" + chunk;
+  u32(bin.size());
+  out.append("BIN\0", 4);
+  return out + bin;
+}
+
 /// A buffer the test fills, with a view and an accessor for each array appended.
 struct Builder {
   std::vector<std::uint8_t> bytes;
@@ -64,23 +83,9 @@ struct Builder {
   /// The document as a binary glTF (.glb): its JSON chunk, then the buffer as the BIN chunk.
   std::string glb() const {
     json d = doc;
-    std::string bin(bytes.begin(), bytes.end());
-    while (bin.size() % 4) bin += '\0';
-    d["buffers"] = {{{"byteLength", bin.size()}}};
-    std::string chunk = d.dump();
-    while (chunk.size() % 4) chunk += ' ';
-    std::string out = "glTF";
-    const auto u32 = [&out](std::size_t v) {
-      const auto x = static_cast<std::uint32_t>(v);
-      out.append(reinterpret_cast<const char*>(&x), 4);
-    };
-    u32(2);
-    u32(12 + 8 + chunk.size() + 8 + bin.size());
-    u32(chunk.size());
-    out += "JSON" + chunk;
-    u32(bin.size());
-    out.append("BIN\0", 4);
-    return out + bin;
+    const std::string bin(bytes.begin(), bytes.end());
+    d["buffers"] = {{{"byteLength", bin.size() + (4 - bin.size() % 4) % 4}}};
+    return glbFile(d.dump(), bin);
   }
 };
 
