@@ -22,11 +22,16 @@ namespace {
 void requireFiniteWorlds(const orbit::scene::GltfAsset& asset, const orbit::scene::GltfAnimation* animation, double t) {
   for (const orbit::math::Mat4& m : orbit::scene::nodeWorlds(asset, animation, t)) {
     // A deep chain of large scales may overflow to infinity: affine() refuses that (an InputError
-    // when rendering). A finite matrix must pose.
+    // when rendering). A matrix whose entries and determinant are finite must pose.
     bool finite = true;
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) finite = finite && std::isfinite(m[c][r]);
-    if (finite) orbit::math::affine(m);  // must not throw for a finite affine matrix
+    if (!finite || !std::isfinite(glm::determinant(glm::dmat3(m)))) continue;
+    try {
+      orbit::math::affine(m);
+    } catch (const orbit::InputError&) {
+      orbit::fuzz::require(false, "a finite node matrix that affine() refuses");
+    }
   }
 }
 

@@ -2,7 +2,7 @@
 #include "mesh_interface.glsl"
 
 layout(location = 0) in vec4 inPosition;  // world space; w holds the object index bits
-layout(location = 1) in vec4 inNormal;    // world space, unit
+layout(location = 1) in vec4 inNormal;    // world space (unit, or scaled by a glTF node's shear: normalized later)
 layout(location = 2) in vec2 inUv;
 #ifdef VERTEX_COLORS
 layout(location = 3) in vec4 inColor;  // linear (binding 2)

@@ -1,6 +1,7 @@
 #pragma once
 // The compute rotation (shaders/rotate.comp): poses `count` vertices of an input buffer into
-// an output buffer, p' = s R p + t, n' = R n, with one transform, or batched with a transform
+// an output buffer, p' = A p + t, n' = N n (A = s R and N = R for a rigid transform; any affine
+// one for a glTF node: math::AffineTransform), with one transform, or batched with a transform
 // per object (position.w of each input vertex holds its object index as uint bits). Any count
 // works: 0, counts that are no multiple of the workgroup, counts past the dispatch limit
 // (several dispatches) and buffers past maxStorageBufferRange or maxTexelBufferElements (split
@@ -24,9 +25,9 @@
 
 namespace orbit::gpu {
 
-/// A transform as the shaders read it (std430): the rows of [sR | t] for positions, then of
-/// [R | 0] for normals, computed in double and rounded once (see math::posingRows and
-/// shaders/rotate_common.glsl for why a matrix).
+/// A transform as the shaders read it (std430): the rows of [A | t] for positions, then of
+/// [N | 0] for normals ([sR | t] and [R | 0] for a rigid one), computed in double and rounded
+/// once (see math::posingRows and shaders/rotate_common.glsl for why a matrix).
 using GpuTransform = math::PosingRows;
 
 /// Throws InputError for a zero, NaN or infinite quaternion (and bad translation or scale)

@@ -138,6 +138,10 @@ PosingRows posingRows(const AffineTransform& t) {
     rows.position[row][3] = static_cast<float>(t.translation[row]);
     rows.normal[row][3] = 0.0f;
   }
+  for (const auto* block : {&rows.position, &rows.normal})
+    for (const auto& r : *block)
+      for (const float x : r)
+        if (!std::isfinite(x)) throw InputError("transform: an entry does not fit a float (or is not finite)");
   return rows;
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // Posing vertices: p' = s R p + t and n' = R n for a rotation R (unit quaternion), uniform scale
-// s > 0 and translation t. The double-precision form is the oracle that GPU results are judged
-// by; the float form is the fast CPU path (vectorized, split across threads). Convention: see
-// types.hpp; R rotates by q p q*.
+// s > 0 and translation t (a scene entry's RigidTransform), or p' = A p + t and n' = N n for an
+// affine one (a glTF node's world matrix after its entry's placement; AffineTransform). The
+// double-precision form is the oracle that GPU results are judged by; the float form is the
+// fast CPU path (vectorized, split across threads). Convention: see types.hpp; R rotates by
+// q p q*.
 
 #include <cstdint>
 #include <span>
@@ -56,7 +58,7 @@ struct PosedVertex {
 
 /// A general affine placement, p' = A p + t, with the matrix that poses normals, n' = N n: what
 /// a glTF node's world matrix (non-uniform scale, mirrors) composed with a mesh entry's
-/// RigidTransform gives. N is the inverse transpose of A divided by the cube root of its
+/// RigidTransform gives. N is the inverse transpose of A times the cube root of its
 /// determinant's magnitude, so that a rigid A (s R) gets N = R and normals keep their length
 /// under rotation and uniform scale; the shaders normalize them after interpolation anyway.
 struct AffineTransform {

@@ -76,22 +76,14 @@ CameraView cameraView(const camera::Pose& pose, double fovY, double aspect, cons
 
 namespace {
 
-/// The largest factor by which `m` stretches a vector (its largest singular value), by power
-/// iteration on mᵀm, grown by a part in a million so that it never falls short.
+/// A bound on the largest factor by which `m` stretches a vector (its largest singular value):
+/// the square root of Gershgorin's bound on the largest eigenvalue of mᵀm, its largest absolute
+/// row sum. Never below the true value, and equal to it for a scaled rotation (mᵀm = s²I).
 double stretch(const math::Mat3& m) {
   const math::Mat3 g = glm::transpose(m) * m;
-  math::Vec3 v(0.6, 0.7, 0.4);
-  double lambda = 0.0;
-  for (int k = 0; k < 64; ++k) {
-    const math::Vec3 w = g * v;
-    const double n = glm::length(w);
-    if (!(n > 0.0)) return 0.0;
-    lambda = n;
-    v = w / n;
-  }
-  // Power iteration approaches the largest eigenvalue from below; the Frobenius norm bounds it.
-  const double frobenius2 = g[0][0] + g[1][1] + g[2][2];
-  return std::min(std::sqrt(lambda) * (1.0 + 1e-6) + 1e-12, std::sqrt(frobenius2));
+  double largest = 0.0;
+  for (int r = 0; r < 3; ++r) largest = std::max(largest, std::abs(g[0][r]) + std::abs(g[1][r]) + std::abs(g[2][r]));
+  return std::sqrt(largest);
 }
 
 }  // namespace

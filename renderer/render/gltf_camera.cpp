@@ -9,6 +9,7 @@
 #include "base/error.hpp"
 #include "math/quaternion.hpp"
 #include "render/frame_setup.hpp"
+#include "render/scene_posing.hpp"
 #include "scene/gltf_animation.hpp"
 #include "scene/gltf_loader.hpp"
 
@@ -36,7 +37,8 @@ GltfCameraPath::GltfCameraPath(const scene::Scene& scene, const std::string& cho
   if (entry == scene.meshes.end()) throw InputError(option + " '" + choice + "': the scene has no glTF mesh");
   entry_ = *entry;
   asset_ = std::make_shared<const scene::GltfAsset>(scene::loadGltfAsset(entry->source, entry->gltfScene));
-  animation_ = scene::chooseAnimation(*asset_, entry->animation, "animation");
+  animation_ = scene::chooseAnimation(*asset_, entry->animation,
+                                      animationOption(std::size_t(entry - scene.meshes.begin())));
   // Checked at rest: every camera the scene places is perspective and placeable.
   const std::vector<scene::GltfCamera> cameras = scene::gltfCameras(*asset_, scene::nodeWorlds(*asset_, nullptr, 0.0));
   const auto found = std::find_if(cameras.begin(), cameras.end(), [&choice](const scene::GltfCamera& c) {

@@ -9,6 +9,7 @@
 #include "base/input_files.hpp"
 #include "scene/builtin_meshes.hpp"
 #include "scene/default_scene.hpp"
+#include "render/scene_posing.hpp"
 #include "scene/gltf_animation.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/mesh.hpp"
@@ -85,9 +86,9 @@ LoadedMeshes loadMeshes(const scene::Scene& scene, MeshUse use) {
     loaded.meshes.emplace(key, std::move(obj.mesh));
   }
   // Each entry's animation exists (on this thread, so that it wins over a missing device).
-  for (const scene::MeshInstance& instance : scene.meshes)
-    if (const auto g = loaded.gltf.find(scene::meshKey(instance)); g != loaded.gltf.end())
-      scene::chooseAnimation(g->second, instance.animation, "animation");
+  for (std::size_t e = 0; e < scene.meshes.size(); ++e)
+    if (const auto g = loaded.gltf.find(scene::meshKey(scene.meshes[e])); g != loaded.gltf.end())
+      scene::chooseAnimation(g->second, scene.meshes[e].animation, animationOption(e));
   // tinyobjloader repeats a warning for every face group that names a missing material.
   for (std::string& w : warnings)
     if (warned.insert(w).second) loaded.warnings.push_back(std::move(w));

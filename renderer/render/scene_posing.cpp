@@ -5,27 +5,35 @@
 #include <set>
 #include <string>
 
+#include "base/error.hpp"
 #include "render/frame_setup.hpp"
 #include "scene/gltf_animation.hpp"
 
 namespace orbit::render {
 
+std::string animationOption(std::size_t entry) {
+  return "animation (meshes[" + std::to_string(entry) + "], or --animation)";
+}
+
 ScenePosing::ScenePosing(const scene::Scene& scene, const LoadedMeshes& loaded) : entries_(scene.meshes) {
   std::map<std::size_t, int> rigOf;  // entry -> rig
+  std::map<const scene::GltfAsset*, std::shared_ptr<const scene::GltfAsset>> skeletons;
   for (const ScenePart& part : sceneParts(scene, loaded)) {
     Object object{part.entry, -1, part.node};
     if (part.asset) {
       const auto [it, fresh] = rigOf.try_emplace(part.entry, int(rigs_.size()));
       if (fresh) {
-        Rig rig;
-        rig.nodes.file = part.asset->file;
-        rig.nodes.nodes = part.asset->nodes;
-        rig.nodes.cameras = part.asset->cameras;
-        rig.nodes.animations = part.asset->animations;
+        std::shared_ptr<const scene::GltfAsset>& skeleton = skeletons[part.asset];
+        if (!skeleton) {
+          auto copy = std::make_shared<scene::GltfAsset>();
+          copy->file = part.asset->file;
+          copy->nodes = part.asset->nodes;
+          copy->animations = part.asset->animations;
+          skeleton = std::move(copy);
+        }
         const scene::GltfAnimation* chosen =
-            scene::chooseAnimation(*part.asset, scene.meshes[part.entry].animation, "animation");
-        rig.animation = chosen ? int(chosen - part.asset->animations.data()) : -1;
-        rigs_.push_back(std::move(rig));
+            scene::chooseAnimation(*part.asset, scene.meshes[part.entry].animation, animationOption(part.entry));
+        rigs_.push_back({skeleton, chosen ? int(chosen - part.asset->animations.data()) : -1});
       }
       object.rig = it->second;
     }
@@ -34,15 +42,27 @@ ScenePosing::ScenePosing(const scene::Scene& scene, const LoadedMeshes& loaded) 
 }
 
 const scene::GltfAnimation* ScenePosing::animationOf(const Rig& rig) const {
-  return rig.animation < 0 ? nullptr : &rig.nodes.animations[std::size_t(rig.animation)];
+  return rig.animation < 0 ? nullptr : &rig.nodes->animations[std::size_t(rig.animation)];
 }
 
 std::vector<math::AffineTransform> ScenePosing::partTransforms(double time) const {
   std::vector<std::vector<math::Mat4>> worlds(rigs_.size());
-  for (std::size_t r = 0; r < rigs_.size(); ++r) worlds[r] = scene::nodeWorlds(rigs_[r].nodes, animationOf(rigs_[r]), time);
+  for (std::size_t r = 0; r < rigs_.size(); ++r)
+    worlds[r] = scene::nodeWorlds(*rigs_[r].nodes, animationOf(rigs_[r]), time);
   std::vector<math::AffineTransform> out;
-  for (const Object& o : objects_)
-    out.push_back(o.rig < 0 ? math::AffineTransform{} : math::affine(worlds[std::size_t(o.rig)][o.node]));
+  for (const Object& o : objects_) {
+    if (o.rig < 0) {
+      out.emplace_back();
+      continue;
+    }
+    const scene::GltfAsset& asset = *rigs_[std::size_t(o.rig)].nodes;
+    try {
+      out.push_back(math::affine(worlds[std::size_t(o.rig)][o.node]));
+    } catch (const InputError& e) {  // an animation that scales past what a double holds
+      throw InputError(asset.file + ": " + asset.nodes[o.node].path + " at time " + std::to_string(time) + ": " +
+                       e.what());
+    }
+  }
   return out;
 }
 

@@ -8,7 +8,9 @@
 // It keeps what posing needs (the entries, the glTF node graphs and animations) and none of the
 // meshes, so that it outlives the host copies the set-up frees.
 
+#include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "math/vertex_transform.hpp"
@@ -17,6 +19,9 @@
 #include "scene/scene.hpp"
 
 namespace orbit::render {
+
+/// How messages name the animation choice of scene entry `entry`.
+std::string animationOption(std::size_t entry);
 
 /// The time span of the scene's animations: the earliest start and the latest end.
 struct AnimationSpan {
@@ -51,8 +56,9 @@ class ScenePosing {
 
  private:
   struct Rig {
-    scene::GltfAsset nodes;  ///< the file's nodes, cameras and animations; no meshes
-    int animation = -1;      ///< index into nodes.animations, -1: at rest
+    std::shared_ptr<const scene::GltfAsset> nodes;  ///< the file's nodes and animations, no meshes
+                                                    ///< (one copy for every entry of the file)
+    int animation = -1;                             ///< index into nodes->animations, -1: at rest
   };
   struct Object {
     std::size_t entry = 0;

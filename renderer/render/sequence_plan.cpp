@@ -16,10 +16,12 @@ namespace orbit::render {
 
 std::vector<double> clockTimes(double start, double end, double fps, const std::string& what) {
   if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("--fps must be a positive number");
-  // A frame a rounding short of the end counts: glTF stores key times as floats, so 1.3 s is
-  // 1.2999999523 there, and 13 intervals at 10 fps must not become 12.
+  // A frame a float rounding short of the end counts: glTF stores key times as floats, so 1.3 s
+  // is 1.2999999523 there, and 13 intervals at 10 fps must not become 12. The slack is a few
+  // float ULPs of the times, in frames, and never a hundredth of a frame.
   const double exact = (end - start) * fps;
-  const double intervals = std::floor(exact + std::max(1e-9, 1e-6 * exact));
+  const double slack = std::min(0.01, std::max(1e-9, 4.0 * 1.1920929e-7 * std::max(std::abs(start), std::abs(end)) * fps));
+  const double intervals = std::floor(exact + slack);
   if (!(intervals < 1e6))
     throw InputError("--fps " + std::to_string(fps) + " over the " + what + "'s " + std::to_string(end - start) +
                      " s makes more than 1000000 frames");

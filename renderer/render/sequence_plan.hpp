@@ -37,8 +37,8 @@ struct SequencePlan {
 };
 
 /// Frame times on a clock: start + k/fps for k = 0, 1, ... up to the last not past `end`
-/// (floor((end - start)·fps) + 1 frames; a frame short of `end` by less than a millionth of the
-/// span's frames counts, as float key times round). Throws InputError for an fps that is not positive or
+/// (floor((end - start)·fps) + 1 frames; a frame short of `end` by a few float roundings of the
+/// times counts, as glTF's float key times round, up to a hundredth of a frame). Throws InputError for an fps that is not positive or
 /// that makes more than 1000000 frames; `what` names the span in that message.
 std::vector<double> clockTimes(double start, double end, double fps, const std::string& what);
 

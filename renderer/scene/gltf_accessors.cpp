@@ -201,7 +201,7 @@ AccessorData readAccessor(const tinygltf::Model& model, int index, const Accesso
   if (a.sparse.isSparse) applySparse(model, a, components, out, file, path);
   for (std::size_t i = 0; i < out.values.size(); ++i)
     if (!std::isfinite(out.values[i]))
-      failAt(file, path, "element " + std::to_string(i / std::size_t(components)) + " is not finite");
+      failAt(file, path, "element " + std::to_string(i / std::size_t(components)) + " is not finite (read as " + use.what + ")");
   return out;
 }
 

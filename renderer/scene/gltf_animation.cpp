@@ -76,14 +76,8 @@ std::vector<double> extentTimes(const GltfAnimation& animation, int between, std
     const std::vector<double>& times = c.path == GltfPath::Rotation ? c.rotations.times : c.vectors.times;
     keys.insert(times.begin(), times.end());
   }
+  // Every key; between two keys `between` times, or fewer when the keys are many.
   const std::vector<double> sorted(keys.begin(), keys.end());
-  if (sorted.size() > limit) {  // keep every limit-th key, and the last
-    std::vector<double> thinned;
-    const std::size_t step = (sorted.size() + limit - 1) / limit;
-    for (std::size_t k = 0; k < sorted.size(); k += step) thinned.push_back(sorted[k]);
-    thinned.push_back(sorted.back());
-    return thinned;
-  }
   const int inside = sorted.size() > 1 ? std::clamp(int(limit / sorted.size()) - 1, 0, between) : 0;
   std::vector<double> out;
   for (std::size_t k = 0; k < sorted.size(); ++k) {

@@ -28,9 +28,9 @@ std::vector<math::Mat4> nodeWorlds(const GltfAsset& asset, const GltfAnimation* 
 const GltfAnimation* chooseAnimation(const GltfAsset& asset, const std::optional<std::string>& choice,
                                      const std::string& what);
 
-/// Sample times that bound an animation's motion: every key time of every channel, and for each
-/// key interval `between` evenly spaced times inside it (cubic splines overshoot their keys).
-/// At most about `limit` times (fewer in-between times when the keys are many).
-std::vector<double> extentTimes(const GltfAnimation& animation, int between = 4, std::size_t limit = 512);
+/// Sample times that follow an animation's motion: every key time of every channel, and for each
+/// key interval `between` evenly spaced times inside it (cubic splines overshoot their keys),
+/// fewer when that would pass `limit` times in all (never fewer than the keys).
+std::vector<double> extentTimes(const GltfAnimation& animation, int between = 4, std::size_t limit = 4096);
 
 }  // namespace orbit::scene

@@ -44,8 +44,10 @@ bool keepImageUndecoded(tinygltf::Image* image, const int, std::string*, std::st
 }
 
 /// The most vertices and indices a file may give, all primitives and nodes together: a small
-/// file naming one large accessor from a thousand nodes must not allocate gigabytes.
+/// file naming one large accessor from a thousand nodes must not allocate gigabytes. Likewise
+/// the numbers all animation channels together may read (times and value components).
 constexpr std::size_t kMaxVertices = std::size_t{1} << 25, kMaxIndices = std::size_t{1} << 27;
+constexpr std::size_t kMaxKeyNumbers = std::size_t{1} << 24;
 
 tinygltf::Model parseModel(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder) {
   if (bytes.size() > UINT_MAX - 8) throw InputError(name + ": too large for a glTF file");
@@ -482,7 +484,7 @@ void readMeshes(const tinygltf::Model& model, const std::string& folder, GltfAss
 /// One channel's keys: the sampler's input times and output values (glTF's [x, y, z, w]
 /// rotations turned into (w, x, y, z), key values of unit length or normalized with a warning).
 void readChannel(const tinygltf::Model& model, const tinygltf::Animation& a, std::size_t c, const std::string& path,
-                 GltfChannel& out, GltfAsset& asset) {
+                 GltfChannel& out, GltfAsset& asset, std::size_t& keyBudget) {
   const tinygltf::AnimationChannel& channel = a.channels[c];
   if (channel.sampler < 0 || std::size_t(channel.sampler) >= a.samplers.size())
     failAt(asset.file, path + ".sampler", "sampler " + std::to_string(channel.sampler) + " does not exist");
@@ -495,9 +497,17 @@ void readChannel(const tinygltf::Model& model, const tinygltf::Animation& a, std
   } catch (const InputError& e) {
     failAt(asset.file, samplerPath + ".interpolation", e.what());
   }
+  const bool rotation = out.path == GltfPath::Rotation;
+  // Within the budget before anything is read (counts as the accessors declare them).
+  const std::size_t numbers = declaredCount(model, sampler.input) + declaredCount(model, sampler.output) * 4;
+  if (numbers > keyBudget)
+    failAt(asset.file, samplerPath,
+           "the file's animation channels together pass " + std::to_string(kMaxKeyNumbers) + " key numbers");
+  keyBudget -= numbers;
   const AccessorData times = readAccessor(
       model, sampler.input, {samplerPath + ".input", {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, asset.file);
-  const bool rotation = out.path == GltfPath::Rotation;
+  if (!times.values.empty() && times.values.front() < 0.0)
+    failAt(asset.file, samplerPath + ".input", "key times must not be negative");
   const AccessorData values = readAccessor(
       model, sampler.output,
       rotation ? AccessorUse{samplerPath + ".output (a rotation)",
@@ -540,6 +550,7 @@ void readChannel(const tinygltf::Model& model, const tinygltf::Animation& a, std
 /// file node index -> asset node, -1 when outside it). Morph-target weights are not played (a
 /// warning).
 void readAnimations(const tinygltf::Model& model, const std::vector<int>& nodeOf, GltfAsset& asset) {
+  std::size_t keyBudget = kMaxKeyNumbers;
   for (std::size_t i = 0; i < model.animations.size(); ++i) {
     const tinygltf::Animation& a = model.animations[i];
     GltfAnimation animation;
@@ -556,7 +567,11 @@ void readAnimations(const tinygltf::Model& model, const std::vector<int>& nodeOf
       }
       if (property != "translation" && property != "rotation" && property != "scale")
         failAt(asset.file, path + ".target.path", "'" + property + "': expected translation, rotation, scale or weights");
-      if (channel.target_node < 0 || std::size_t(channel.target_node) >= model.nodes.size())
+      if (channel.target_node < 0) {  // optional: an extension (KHR_animation_pointer) says what it moves
+        asset.warnings.push_back(asset.file + ": " + path + ": no target node, not played");
+        continue;
+      }
+      if (std::size_t(channel.target_node) >= model.nodes.size())
         failAt(asset.file, path + ".target.node", "node " + std::to_string(channel.target_node) + " does not exist");
       const int node = nodeOf[std::size_t(channel.target_node)];
       if (node < 0) continue;  // a node of another scene
@@ -568,7 +583,11 @@ void readAnimations(const tinygltf::Model& model, const std::vector<int>& nodeOf
       out.path = property == "translation" ? GltfPath::Translation
                  : property == "rotation"  ? GltfPath::Rotation
                                            : GltfPath::Scale;
-      readChannel(model, a, c, path, out, asset);
+      for (const GltfChannel& other : animation.channels)
+        if (other.node == out.node && other.path == out.path)
+          failAt(asset.file, path + ".target",
+                 "a second channel on " + asset.nodes[out.node].path + "." + property + " (glTF allows one)");
+      readChannel(model, a, c, path, out, asset, keyBudget);
       const std::vector<double>& times = out.path == GltfPath::Rotation ? out.rotations.times : out.vectors.times;
       animation.start = timed ? std::min(animation.start, times.front()) : times.front();
       animation.end = timed ? std::max(animation.end, times.back()) : times.back();

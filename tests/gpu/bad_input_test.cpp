@@ -562,7 +562,7 @@ std::vector<Row> table() {
          t.write("s.json", R"({"meshes": [{"mesh": "m.obj", "animation": "walk"}]})");
        }},
       {"gltf_animation_missing", {"render", "@/a.gltf", "-o", "@/o.png", "--animation", "3"}, kBadInput,
-       {"animation '3': ", "@/a.gltf", " has no animation of that name or number (it has none)"},
+       {"animation (meshes[0], or --animation) '3': ", "@/a.gltf", " has no animation of that name or number (it has none)"},
        file("a.gltf", R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
                           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
                           "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAAAA"}],

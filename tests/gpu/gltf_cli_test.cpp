@@ -240,7 +240,7 @@ TEST_F(GltfCli, RenderAtATimeAndWithoutTheAnimationAndATurntableOnItsClock) {
   const ProcessResult missing = orbit({"render", (dir_ / "scene.json").string(), "-o", (dir_ / "x.png").string(),
                                        "--animation", "jump"});
   EXPECT_EQ(missing.exitStatus, 2);
-  EXPECT_NE(missing.err.find("animation 'jump': " + (dir_ / "square.glb").string() +
+  EXPECT_NE(missing.err.find("animation (meshes[0], or --animation) 'jump': " + (dir_ / "square.glb").string() +
                              " has no animation of that name or number (it has 0 'sway')"),
             std::string::npos)
       << missing.err;
@@ -320,8 +320,8 @@ TEST_F(GltfCli, TextureSamplersFilterAndWrapAsTheFileSays) {
   }
   // At u = 0.5, between the two texels: LINEAR blends them, NEAREST picks one.
   EXPECT_EQ(seen(render({{"magFilter", kLinear}}), 0.0), Seen::Blend);
-  const Seen nearest = seen(render({{"magFilter", kNearest}}), 0.0);
-  EXPECT_TRUE(nearest == Seen::Red || nearest == Seen::Green);
+  // Column 80's centre is x = +0.018, u = 0.518: the green texel's.
+  EXPECT_EQ(seen(render({{"magFilter", kNearest}}), 0.0), Seen::Green);
   // A wrap mode the specification does not have is refused, naming the sampler.
   temp_.write("strip.gltf", texturedStrip({{"wrapT", 12345}}));
   const ProcessResult bad = orbit({"render", (dir_ / "strip.json").string(), "-o", (dir_ / "bad.png").string()});
@@ -331,9 +331,9 @@ TEST_F(GltfCli, TextureSamplersFilterAndWrapAsTheFileSays) {
 
 TEST_F(GltfCli, VertexColoursMultiplyTheMaterialAndBlendAcrossTriangles) {
   // The strip again, untextured, white, its left vertices red and its right ones blue as
-  // normalized 8-bit COLOR_0: red at the left, blue at the right, both halfway. A second node
-  // places the same mesh's copy without colours above it (white). The mask of the coloured
-  // scene is written too: the surface pass draws it with its own pipelines.
+  // normalized 8-bit COLOR_0: red at the left, blue at the right, both halfway. A second
+  // primitive of the same mesh, above it, has no colours: white (the loader fills them in). The
+  // mask is written too: the surface pass draws the coloured mesh with its own pipelines.
   Builder b;
   const int pos = b.add<float>({-1.5f, -0.5f, 0, 1.5f, -0.5f, 0, 1.5f, 0.5f, 0, -1.5f, 0.5f, 0}, orbit::testing::kFloat,
                                "VEC3");
@@ -341,11 +341,14 @@ TEST_F(GltfCli, VertexColoursMultiplyTheMaterialAndBlendAcrossTriangles) {
   const int col = b.add<std::uint8_t>({255, 0, 0, 255, 0, 0, 255, 255, 0, 0, 255, 255, 255, 0, 0, 255},
                                       orbit::testing::kU8, "VEC4", true);
   const int idx = b.add<std::uint16_t>({0, 1, 2, 0, 2, 3}, orbit::testing::kU16, "SCALAR");
+  const int above = b.add<float>({-1.5f, 0.7f, 0, 1.5f, 0.7f, 0, 1.5f, 1.7f, 0, -1.5f, 1.7f, 0},
+                                 orbit::testing::kFloat, "VEC3");
   b.doc["meshes"] = {
-      {{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"COLOR_0", col}}}, {"indices", idx}}}}},
-      {{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", idx}}}}}};
-  b.doc["nodes"] = {{{"mesh", 0}}, {{"mesh", 1}, {"translation", {0, 1.2, 0}}}};
-  b.doc["scenes"] = {{{"nodes", {0, 1}}}};
+      {{"primitives",
+        {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"COLOR_0", col}}}, {"indices", idx}},
+         {{"attributes", {{"POSITION", above}, {"NORMAL", nrm}}}, {"indices", idx}}}}}};
+  b.doc["nodes"] = {{{"mesh", 0}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
   temp_.write("colored.gltf", b.text());
   temp_.write("colored.json", R"({"meshes": [{"mesh": "colored.gltf"}], "background": [0, 0, 0, 1],
     "lights": [{"direction": [0.6, 0, -1], "intensity": 0.8}],

@@ -277,9 +277,20 @@ TEST(GltfAnimation, BadAnimationsAreRefusedNamingTheJsonPath) {
          b.doc["animations"] = {{{"samplers", json::array()}, {"channels", json::array()}}};
          addChannel(b, Vec3Track{Interpolation::Linear, {0.0, 1.0}, {Vec3(0), Vec3(NAN, 0, 0)}}, 0, "translation");
        },
-       "not finite"},
+       "anim.gltf: accessors[4]: element 1 is not finite (read as animations[0].samplers[0].output)"},
       {"rotation as VEC3", [&](Builder& b) { set(b, "/animations/0/channels/0/target/path", "translation"); },
-       "output"},
+       "anim.gltf: accessors[2]: its type is not one animations[0].samplers[0].output may have"},
+      {"negative time", [&](Builder& b) {
+         b.doc["animations"] = {{{"samplers", json::array()}, {"channels", json::array()}}};
+         addChannel(b, Vec3Track{Interpolation::Linear, {-1.0, 1.0}, {Vec3(0), Vec3(1)}}, 0, "translation");
+       },
+       "anim.gltf: animations[0].samplers[0].input: key times must not be negative"},
+      {"two channels on one property", [&](Builder& b) {
+         addChannel(b, QuatTrack{Interpolation::Step, {0.0}, {Quat(1, 0, 0, 0)}}, 0, "rotation");
+       },
+       "anim.gltf: animations[0].channels[1].target: a second channel on nodes[0].rotation"},
+      {"key budget", [&](Builder& b) { set(b, "/accessors/2/count", 5000000); },  // 4 numbers each: 2e7
+       "anim.gltf: animations[0].samplers[0]: the file's animation channels together pass 16777216 key numbers"},
       {"input accessor", [&](Builder& b) { set(b, "/animations/0/samplers/0/input", 40); },
        "anim.gltf: animations[0].samplers[0].input: accessor 40 does not exist"},
   };

@@ -306,7 +306,6 @@ TEST(Gltf, ABinaryChunkWithAnEmptyBufferAndAShearedCameraAreRefused) {
   EXPECT_NEAR(found[0].yfov, 0.8, 1e-15);
 }
 
-/// Each bad file: its one-line error names the file and the JSON path.
 TEST(Gltf, VertexColoursAreReadAsTheSpecificationsTypesSayAndWhiteWhereAPrimitiveHasNone) {
   Builder b;
   const int pos = b.add<float>({1, 0, 0, 0, 1, 0, 0, 0, 0}, kFloat, "VEC3");
@@ -344,6 +343,7 @@ TEST(Gltf, VertexColoursAreReadAsTheSpecificationsTypesSayAndWhiteWhereAPrimitiv
   }
 }
 
+/// Each bad file: its one-line error names the file and the JSON path.
 TEST(Gltf, BadFilesAreRefusedNamingTheJsonPath) {
   struct Case {
     const char* name;

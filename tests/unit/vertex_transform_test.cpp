@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "base/error.hpp"
+#include <glm/gtc/matrix_inverse.hpp>
+
 #include "math/vertex_transform.hpp"
 
 namespace vertex_transform_test {
@@ -88,6 +90,58 @@ TEST(PoseVertices, ReferenceKnownValue) {
   EXPECT_NEAR(p.position.x, 1.0, 1e-15);
   EXPECT_NEAR(p.position.y, 2.0, 1e-15);
   EXPECT_NEAR(p.normal.y, 1.0, 1e-15);
+}
+
+TEST(AffineTransform, NormalsGoByTheInverseTransposeAndRigidOnesKeepTheirRotation) {
+  // N = cbrt|det A| · (A^-1)^T, written with GLM's inverseTranspose here; the posed normal is
+  // perpendicular to every posed tangent, whatever the shear or mirror.
+  std::mt19937 rng(8);
+  std::normal_distribution<double> g;
+  for (int k = 0; k < 20; ++k) {
+    Mat4 m(1.0);
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) m[c][r] = g(rng) + (c == r ? (k % 2 ? -2.0 : 2.0) : 0.0);
+    m[3] = Vec4(g(rng), g(rng), g(rng), 1.0);
+    const AffineTransform a = affine(m);
+    const Mat3 linear(m);
+    const Mat3 expected = glm::inverseTranspose(linear) * std::cbrt(std::abs(glm::determinant(linear)));
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_LT(glm::length(a.normal[c] - expected[c]), 1e-12 * glm::length(expected[c])) << k;
+      EXPECT_EQ(a.linear[c], linear[c]);
+    }
+    EXPECT_EQ(a.translation, Vec3(m[3]));
+    EXPECT_EQ(mirrors(a), glm::determinant(linear) < 0.0);
+    const Vec3 n(0.3, -0.5, 0.8), tangent = glm::cross(n, Vec3(1, 0, 0));
+    EXPECT_LT(std::abs(glm::dot(a.normal * n, a.linear * tangent)), 1e-12 * glm::length(a.linear * tangent)) << k;
+    // compose(a, b) is the matrix product, its normals the product of the normal matrices.
+    const AffineTransform b = affine(RigidTransform{Quat(0.5, 0.5, -0.5, 0.5), Vec3(1, 2, 3), 3.0});
+    const AffineTransform ab = compose(a, b);
+    const Vec3 p(0.7, -1.1, 0.4);
+    EXPECT_LT(glm::length(ab.linear * p + ab.translation - Vec3(m * Vec4(b.linear * p + b.translation, 1.0))), 1e-12);
+    EXPECT_LT(glm::length(ab.normal * n - a.normal * (b.normal * n)), 1e-12);
+  }
+  // A rigid transform's rows are the ones posingRows(RigidTransform) always gave: N = R exactly.
+  const RigidTransform r{Quat(0.8, 0.2, -0.4, 0.4), Vec3(1, 2, 3), 1.5};
+  const AffineTransform ar = affine(r);
+  const Mat3 rotation = glm::mat3_cast(glm::normalize(r.rotation));
+  for (int c = 0; c < 3; ++c) EXPECT_LT(glm::length(ar.normal[c] - rotation[c]), 1e-15);
+  EXPECT_LT(glm::length(affine(Mat4(ar.linear)).normal[0] - rotation[0]), 1e-14);  // the cofactor route agrees
+  // A node scaled to nothing still has a usable normal matrix; a matrix that is not affine or
+  // not finite is refused.
+  Mat4 flat(1.0);
+  flat[2][2] = 0.0;
+  const AffineTransform f = affine(flat);
+  EXPECT_TRUE(std::isfinite(f.normal[2][2]));
+  EXPECT_GT(glm::length(f.normal[2]), 0.0);
+  Mat4 projective(1.0);
+  projective[0][3] = 0.5;
+  EXPECT_THROW(affine(projective), orbit::InputError);
+  Mat4 infinite(1.0);
+  infinite[1][1] = INFINITY;
+  EXPECT_THROW(affine(infinite), orbit::InputError);
+  Mat4 huge(1.0);
+  huge[0][0] = 1e300;
+  EXPECT_THROW(posingRows(affine(huge)), orbit::InputError);  // no float holds it
 }
 
 }  // namespace vertex_transform_test
