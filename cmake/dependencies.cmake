@@ -8,6 +8,7 @@ find_package(TinyGLTF 2.7 REQUIRED CONFIG)         # libtinygltf-dev (glTF 2.0)
 find_package(PNG REQUIRED)                         # libpng-dev
 find_package(OpenEXR 3 REQUIRED CONFIG)            # libopenexr-dev (depth and normal maps)
 find_package(meshoptimizer REQUIRED CONFIG)        # libmeshoptimizer-dev (triangle order)
+find_package(nanoflann 1.4 REQUIRED CONFIG)        # libnanoflann-dev (k-d trees for ICP)
 if(ORBIT_BUILD_TESTS)
   find_package(GTest REQUIRED CONFIG)              # libgtest-dev
 endif()

@@ -23,6 +23,7 @@ ORBIT_PACKAGES=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev libglfw3-dev libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev libpng-dev libopenexr-dev libstb-dev libimgui-dev libmeshoptimizer-dev
+  libnanoflann-dev
   python3 python3-scipy
   parallel colmap xvfb xauth xdotool
 )

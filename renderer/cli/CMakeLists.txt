@@ -8,6 +8,7 @@ add_library(orbit_cli STATIC
   rotate_benchmark.cpp
   render_command.cpp
   sequence_command.cpp
+  align_command.cpp
   cli.cpp)
 target_include_directories(orbit_cli PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_cli

@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "base/error.hpp"
+#include "cli/align_command.hpp"
 #include "cli/devices_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/rotate_benchmark.hpp"
@@ -300,6 +301,36 @@ void addDevicesCommand(CLI::App& app) {
       ->callback([] { emit(devicesReport()); });
 }
 
+void addAlignCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "align", "Register SOURCE onto TARGET (OBJ or x y z [nx ny nz] point files): Horn's method or ICP");
+  auto a = withCallback<AlignArgs>(cmd, [](const AlignArgs& args) { emit(runAlign(args)); });
+  cmd->add_option("SOURCE", a->source, "The points to move: an OBJ file or a text point file")->required();
+  cmd->add_option("TARGET", a->target, "The points to move them onto")->required();
+  cmd->add_option("--method", a->method,
+                  "horn (pairs by index, closed form), icp (point-to-point, default) or icp-plane (the target's "
+                  "normals)");
+  cmd->add_option("--init", a->init, "ICP's first rotation guess, in any form orbit rotation takes (default: none)");
+  cmd->add_option("--init-translation", a->initTranslation, "ICP's first translation guess x,y,z (default 0,0,0)");
+  cmd->add_option("--max-distance", a->maxDistance, "Pairs farther apart are dropped (default: none are)");
+  cmd->add_option("--max-iterations", a->maxIterations, "At most this many ICP steps (default 30)");
+  cmd->add_option("--trim", a->trim, "Drop this fraction of the worst pairs each step, 0 to 1 (default 0)");
+  cmd->add_option("--relative-rmse", a->relativeRmse,
+                  "Converged when the RMSE changes by less than this fraction (default 1e-6)");
+  cmd->add_flag("--scale", a->scale, "Solve for a uniform scale too (horn and icp)");
+  cmd->add_option("-o,--output", a->output, "Write the source, transformed, as an OBJ file");
+  cmd->add_flag("--json", a->json, "Print JSON (the rotation in every form orbit rotation prints)");
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
+  cmd->add_flag("--timings", a->timings, "Per-iteration medians (posing, k-d tree queries, solve) on stderr");
+  cmd->add_option("--posing", a->posing, "Who poses the source each iteration: gpu (default) or cpu (the reference)");
+  cmd->add_option("--device", a->device, "Vulkan device: index or part of its name (orbit devices)");
+  cmd->footer(
+      "Examples:\n"
+      "  orbit align scan.obj model.obj --method icp-plane --max-distance 0.05 -o aligned.obj\n"
+      "  orbit align a.xyz b.xyz --method horn --scale --json\n"
+      "The result maps SOURCE onto TARGET: target = s R source + t.");
+}
+
 void addBenchCommand(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks");
   bench->require_subcommand(1);
@@ -343,6 +374,7 @@ int runCli(int argc, char** argv) {
       "  orbit bench rotate --vertices 16000000\n"
       "Run 'orbit SUBCOMMAND --help' for the options of one subcommand.");
   for (auto add : {addRenderCommand, addTurntableCommand, addFlythroughCommand, addViewsCommand, addViewCommand,
+                   addAlignCommand,
                    addRotationCommand, addSlerpCommand, addDevicesCommand, addBenchCommand})
     add(app);
 

@@ -8,6 +8,8 @@ add_library(orbit_math STATIC
   frame.cpp
   interpolation.cpp
   keyframes.cpp
+  symmetric_eigen.cpp
+  horn.cpp
   vertex_transform.cpp)
 add_library(orbit::math ALIAS orbit_math)
 # Installed (cmake/install.cmake): its headers under include/orbit/math/, so that "math/..." includes

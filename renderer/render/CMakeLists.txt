@@ -5,6 +5,7 @@ add_library(orbit_render STATIC
   rotation_spec.cpp
   overrides.cpp
   gltf_camera.cpp
+  align_posing.cpp
   scene_posing.cpp
   scene_loading.cpp
   frame_setup.cpp
@@ -18,7 +19,7 @@ add_library(orbit_render STATIC
 add_library(orbit::render ALIAS orbit_render)
 target_include_directories(orbit_render PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_render
-  PUBLIC orbit::base orbit::math orbit::camera orbit::scene orbit::image orbit::gpu
+  PUBLIC orbit::base orbit::math orbit::camera orbit::align orbit::scene orbit::image orbit::gpu
   PRIVATE nlohmann_json::nlohmann_json orbit_warnings)
 orbit_layer(orbit_render ALLOWED "every library below it, but no window system, ImGui or CLI11"
             FORBID_INCLUDES "${ORBIT_NO_WINDOW_OR_CLI_INCLUDES}"

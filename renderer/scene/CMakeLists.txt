@@ -6,6 +6,7 @@ add_library(orbit_scene STATIC
   builtin_meshes.cpp
   teapot.cpp
   obj_loader.cpp
+  point_cloud.cpp
   gltf_accessors.cpp
   gltf_loader.cpp
   gltf_animation.cpp

@@ -200,8 +200,10 @@ class TextBuffer : public std::streambuf {
 
 }  // namespace
 
-LoadedMesh loadObj(const std::string& path) {
-  const std::string what = "OBJ '" + path + "'";
+namespace {
+
+/// The file's text, checked to be a readable regular file; noted as an input.
+std::string readObjText(const std::string& path, const std::string& what) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(what + ": no such file");
   if (fs::is_directory(path, ec)) throw InputError(what + " is a directory, not a file");
@@ -215,7 +217,14 @@ LoadedMesh loadObj(const std::string& path) {
   while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0)
     text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
   if (in.bad()) throw InputError(what + ": error while reading the file");
-  return parseObj(std::move(text), fs::path(path).parent_path(), what);
+  return text;
+}
+
+}  // namespace
+
+LoadedMesh loadObj(const std::string& path) {
+  const std::string what = "OBJ '" + path + "'";
+  return parseObj(readObjText(path, what), fs::path(path).parent_path(), what);
 }
 
 namespace {
@@ -402,6 +411,48 @@ LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const
       isClosed(welding.trianglePositions, obj.attrib.vertices.size() / 3);  // welded by the file's v indices
   validate(out.mesh, what);
   return out;
+}
+
+ObjPoints parseObjPoints(std::string text, const std::string& what) {
+  std::vector<std::string> warnings;
+  const ObjData obj = readObj(text, "/nonexistent", what, warnings);  // materials are not needed
+  ObjPoints out;
+  const std::size_t n = obj.attrib.vertices.size() / 3;
+  for (std::size_t i = 0; i < n; ++i)
+    out.positions.emplace_back(obj.attrib.vertices[3 * i], obj.attrib.vertices[3 * i + 1], obj.attrib.vertices[3 * i + 2]);
+  // Each position's normal: the mean of the vn its face corners give it, or, when some has none,
+  // the area-weighted normal of its faces.
+  std::vector<glm::dvec3> sum(n, glm::dvec3(0.0));
+  bool everyCornerHasNormal = true;
+  for (const tinyobj::shape_t& shape : obj.shapes)
+    for (const tinyobj::index_t& i : shape.mesh.indices) {
+      if (i.vertex_index < 0 || std::size_t(i.vertex_index) >= n)
+        throw InputError(what + ": a face names vertex " + std::to_string(i.vertex_index + 1) + " of " +
+                         std::to_string(n));
+      out.triangles.push_back(static_cast<std::uint32_t>(i.vertex_index));
+      if (i.normal_index < 0 || std::size_t(i.normal_index) * 3 + 2 >= obj.attrib.normals.size()) {
+        everyCornerHasNormal = false;
+        continue;
+      }
+      const float* vn = &obj.attrib.normals[std::size_t(i.normal_index) * 3];
+      sum[std::size_t(i.vertex_index)] += glm::dvec3(vn[0], vn[1], vn[2]);
+    }
+  if (out.triangles.empty()) return out;  // a point cloud: no normals
+  if (everyCornerHasNormal) {
+    for (const glm::dvec3& s : sum) {
+      const double len = glm::length(s);
+      out.normals.push_back(len > 0.0 && std::isfinite(len) ? s / len : glm::dvec3(0.0, 0.0, 1.0));
+    }
+  } else {
+    std::vector<glm::vec3> positions(out.positions.begin(), out.positions.end());
+    for (const glm::vec3& nrm : smoothNormals(positions, out.triangles)) out.normals.emplace_back(nrm);
+  }
+  return out;
+}
+
+ObjPoints loadObjPoints(const std::string& path) {
+  const std::string what = "OBJ '" + path + "'";
+  return parseObjPoints(readObjText(path, what), what);
 }
 
 }  // namespace orbit::scene

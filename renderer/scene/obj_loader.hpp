@@ -31,4 +31,16 @@ LoadedMesh loadObj(const std::string& path);
 /// ("OBJ 'bunny.obj'"). Throws InputError as loadObj() does for what is wrong with the text.
 LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const std::string& what);
 
+/// An OBJ file as points, for registration: its `v` positions in file order (so that two files
+/// pair by index), a unit normal each (the mean of the `vn` its face corners give it; when a
+/// corner has none, the area-weighted normal of its faces; none at all for a file without
+/// faces) and its triangles by position index (polygons triangulated). Materials are not read.
+struct ObjPoints {
+  std::vector<glm::dvec3> positions;
+  std::vector<glm::dvec3> normals;       ///< one per position, or empty
+  std::vector<std::uint32_t> triangles;  ///< three position indices each
+};
+ObjPoints loadObjPoints(const std::string& path);
+ObjPoints parseObjPoints(std::string text, const std::string& what);
+
 }  // namespace orbit::scene

@@ -17,3 +17,8 @@ add_test(NAME cli.scipy_oracle
 # COST: the longest test of the normal build, started first so that the short ones fill the
 # other core around it (a fresh clone has no timings from an earlier run to schedule by).
 set_tests_properties(cli.scipy_oracle PROPERTIES LABELS cli COST 30)
+
+# `orbit align --method horn` against scipy's Rotation.align_vectors (tests/cli/align_oracle.py).
+add_test(NAME cli.align_oracle COMMAND "${ORBIT_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/align_oracle.py"
+                                       "$<TARGET_FILE:orbit>")
+set_tests_properties(cli.align_oracle PROPERTIES LABELS cli)

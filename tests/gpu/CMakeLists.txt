@@ -12,10 +12,11 @@ target_compile_definitions(orbit_gpu_tests PRIVATE
 target_compile_options(orbit_gpu_tests PRIVATE -Wno-missing-field-initializers)
 
 orbit_gtest(orbit_gpu_cli_tests gpu gpu_cli_test.cpp render_cli_test.cpp sequence_cli_test.cpp surface_cli_test.cpp
-            gltf_cli_test.cpp
+            gltf_cli_test.cpp align_cli_test.cpp
             bad_input_test.cpp)
 target_link_libraries(orbit_gpu_cli_tests PRIVATE nlohmann_json::nlohmann_json orbit_image)
-target_compile_definitions(orbit_gpu_cli_tests PRIVATE ORBIT_EXECUTABLE="$<TARGET_FILE:orbit>")
+target_compile_definitions(orbit_gpu_cli_tests PRIVATE ORBIT_EXECUTABLE="$<TARGET_FILE:orbit>"
+                           ORBIT_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
 add_dependencies(orbit_gpu_cli_tests orbit)
 if(ORBIT_SANITIZE)
   # A share of the bad-input table under the sanitizers (bad_input_test.cpp says which).

@@ -271,7 +271,7 @@ std::string texturedStrip(const json& sampler) {
   std::copy(texels, texels + 8, texture.rgba.begin());
   const std::vector<std::uint8_t> png = orbit::image::encodePng(texture, {true, 1});
   b.doc["images"] = {{{"uri", "data:image/png;base64," + orbit::testing::base64(png)}}};
-  b.doc["samplers"] = {sampler};
+  b.doc["samplers"] = json::array({sampler});  // not {sampler}: clang makes that the object itself
   b.doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
   b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
   return b.text();

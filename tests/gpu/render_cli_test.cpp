@@ -158,14 +158,14 @@ TEST_F(RenderCli, AGltfNodesQuaternionRendersAsTheSceneFilesOrientation) {
   // Turned on the CPU: R = I + 2w[v]x + 2[v]x², with q = (w, v) unit.
   TestMesh turned = mesh;
   const double w = xyzw[3], x = xyzw[0], y = xyzw[1], z = xyzw[2];
-  const double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+  const double turn[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
                           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
                           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
   for (std::vector<float>* values : {&turned.positions, &turned.normals})
     for (std::size_t i = 0; i < values->size(); i += 3) {
       const double p[3] = {(*values)[i], (*values)[i + 1], (*values)[i + 2]};
       for (int row = 0; row < 3; ++row)
-        (*values)[i + row] = float(r[row][0] * p[0] + r[row][1] * p[1] + r[row][2] * p[2]);
+        (*values)[i + row] = float(turn[row][0] * p[0] + turn[row][1] * p[1] + turn[row][2] * p[2]);
     }
   writeFile(dir_ / "turned.obj", objText(turned));
   std::snprintf(scene, sizeof scene,

@@ -28,8 +28,9 @@ orbit_gtest(orbit_unit_tests unit
   frame_setup_test.cpp
   sequence_plan_test.cpp
   view_sampling_test.cpp
-  surface_outputs_test.cpp)
-target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_camera orbit_scene orbit_image orbit_render orbit_golden
+  surface_outputs_test.cpp
+  registration_test.cpp)
+target_link_libraries(orbit_unit_tests PRIVATE orbit_math orbit_camera orbit_align orbit_scene orbit_image orbit_render orbit_golden
                       PkgConfig::STB)  # an independent PNG decoder for the 16-bit maps
 # The libraries' tests link the libraries, not the window system or the command line.
 orbit_layer(orbit_unit_tests ALLOWED "the libraries up to render" FORBID_LINKS ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

@@ -1,0 +1,187 @@
+#include "align/icp.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "align/nearest.hpp"
+#include "base/error.hpp"
+#include "math/axis_angle.hpp"
+#include "math/quaternion.hpp"
+#include "math/symmetric_eigen.hpp"
+
+namespace orbit::align {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+struct Pair {
+  std::size_t source, target;
+  double distance2;  ///< in double, from the source point transformed on the CPU
+};
+
+/// The pairs of `transform` (nearest neighbours of the posed points, the far ones and the worst
+/// `trim` dropped), with what it took.
+struct Pairing {
+  std::vector<Pair> pairs;
+  double rmse = 0.0, fitness = 0.0;
+  double posingMs = 0.0, queryMs = 0.0;
+};
+
+Pairing pairUp(std::span<const math::Vec3> source, std::span<const math::Vec3> target, const NearestPoints& tree,
+               const math::Similarity& transform, const IcpOptions& options, const Poser& poser,
+               std::vector<math::Vec3>& posed) {
+  Pairing out;
+  auto start = Clock::now();
+  poser(transform, posed);
+  out.posingMs = msSince(start);
+  start = Clock::now();
+  const double max2 = options.maxDistance * options.maxDistance;
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    const NearestPoints::Hit hit = tree.nearest(posed[i]);
+    if (!(hit.distance2 <= max2)) continue;
+    const math::Vec3 d = math::apply(transform, source[i]) - target[hit.index];
+    out.pairs.push_back({i, hit.index, glm::dot(d, d)});
+  }
+  out.queryMs = msSince(start);
+  if (options.trim > 0.0 && !out.pairs.empty()) {
+    const auto keep = out.pairs.size() - static_cast<std::size_t>(std::floor(options.trim * double(out.pairs.size())));
+    // The worst dropped: a stable order (distance, then source index), the same on every run.
+    std::stable_sort(out.pairs.begin(), out.pairs.end(),
+                     [](const Pair& a, const Pair& b) { return a.distance2 < b.distance2; });
+    out.pairs.resize(keep);
+    std::sort(out.pairs.begin(), out.pairs.end(), [](const Pair& a, const Pair& b) { return a.source < b.source; });
+  }
+  double sum = 0.0;
+  for (const Pair& p : out.pairs) sum += p.distance2;
+  out.rmse = out.pairs.empty() ? 0.0 : std::sqrt(sum / double(out.pairs.size()));
+  out.fitness = double(out.pairs.size()) / double(source.size());
+  return out;
+}
+
+/// Point-to-point: Horn's solution from the pairs, the source points as they are (not posed).
+math::Similarity solvePointToPoint(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
+                                   const std::vector<Pair>& pairs, bool scale) {
+  std::vector<math::Vec3> a, b;
+  a.reserve(pairs.size());
+  b.reserve(pairs.size());
+  for (const Pair& p : pairs) {
+    a.push_back(source[p.source]);
+    b.push_back(target[p.target]);
+  }
+  return math::horn(a, b, {}, {scale});
+}
+
+/// Point-to-plane: min Σ ((ΔR p + τ - q)·n)² over a small rotation ω and a translation τ, with
+/// ΔR p ≈ p + ω × p: the normal equations of rows [p × n, n] and residuals (p - q)·n, solved
+/// through the eigen-decomposition (directions the pairs do not constrain, as for a plane seen
+/// alone, are left still); then ΔR = exp(ω) exactly, a unit quaternion, composed after `current`.
+math::Similarity solvePointToPlane(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
+                                   std::span<const math::Vec3> normals, const std::vector<Pair>& pairs,
+                                   const math::Similarity& current) {
+  math::SquareMatrix<6> ata{};
+  std::array<double, 6> atb{};
+  for (const Pair& pair : pairs) {
+    const math::Vec3 p = math::apply(current, source[pair.source]), q = target[pair.target], n = normals[pair.target];
+    const math::Vec3 c = glm::cross(p, n);
+    const double row[6] = {c.x, c.y, c.z, n.x, n.y, n.z};
+    const double r = glm::dot(p - q, n);
+    for (int i = 0; i < 6; ++i) {
+      for (int j = i; j < 6; ++j) ata[i][j] += row[i] * row[j];
+      atb[i] -= row[i] * r;
+    }
+  }
+  const math::SymmetricEigen<6> e = math::symmetricEigen(ata);
+  std::array<double, 6> x{};
+  for (int k = 0; k < 6; ++k) {
+    if (!(e.values[k] > 1e-12 * e.values[0])) continue;
+    double along = 0.0;
+    for (int i = 0; i < 6; ++i) along += e.vectors[k][i] * atb[i];
+    for (int i = 0; i < 6; ++i) x[i] += along / e.values[k] * e.vectors[k][i];
+  }
+  math::Similarity step;
+  step.rotation = math::normalize(math::toQuat(math::RotationVector{math::Vec3(x[0], x[1], x[2])}));
+  step.translation = math::Vec3(x[3], x[4], x[5]);
+  return math::compose(step, current);
+}
+
+void checkOptions(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
+                  std::span<const math::Vec3> normals, const IcpOptions& o) {
+  if (source.size() < 3 || target.size() < 3)
+    throw InputError("ICP needs at least 3 source and 3 target points, got " + std::to_string(source.size()) +
+                     " and " + std::to_string(target.size()));
+  if (!(o.trim >= 0.0 && o.trim < 1.0)) throw InputError("--trim must be in [0, 1)");
+  if (!(o.maxDistance > 0.0)) throw InputError("--max-distance must be positive");
+  if (o.criteria.maxIterations < 1) throw InputError("--max-iterations must be at least 1");
+  if (o.method == Method::PointToPlane) {
+    if (o.scale) throw InputError("--scale: point-to-plane ICP solves for a rotation and a translation only");
+    if (normals.size() != target.size())
+      throw InputError("point-to-plane ICP needs the target's normals (an OBJ with faces or vn, or x y z nx ny nz lines)");
+  }
+}
+
+}  // namespace
+
+IcpResult icp(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
+              std::span<const math::Vec3> targetNormals, const IcpOptions& options, const Poser& poser,
+              const IterationObserver& observer) {
+  checkOptions(source, target, targetNormals, options);
+  const NearestPoints tree(target);
+  std::vector<math::Vec3> posed(source.size());
+  IcpResult result;
+  result.transform = options.initial;
+  Pairing now = pairUp(source, target, tree, result.transform, options, poser, posed);
+  const std::size_t needed = options.method == Method::PointToPlane ? 6 : 3;
+  // Below a trillionth of the target's size an RMSE is rounding: a change there is no change.
+  math::Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (const math::Vec3& p : target) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const double rounding = 1e-12 * glm::length(hi - lo);
+  result.stopped = "maximum iterations";
+  for (int k = 0; k < options.criteria.maxIterations; ++k) {
+    if (now.pairs.size() < needed) {
+      result.stopped = "too few pairs";
+      break;
+    }
+    const auto start = Clock::now();
+    math::Similarity next;
+    try {
+      next = options.method == Method::PointToPoint
+                 ? solvePointToPoint(source, target, now.pairs, options.scale)
+                 : solvePointToPlane(source, target, targetNormals, now.pairs, result.transform);
+    } catch (const InputError&) {  // the pairs have collapsed onto a line or a point
+      result.stopped = "too few pairs";
+      break;
+    }
+    Iteration it{now.rmse, now.fitness, now.pairs.size(), now.posingMs, now.queryMs, msSince(start)};
+    result.history.push_back(it);
+    result.transform = next;
+    ++result.iterations;
+    Pairing after = pairUp(source, target, tree, result.transform, options, poser, posed);
+    if (observer) observer(result.iterations, it);
+    const bool still =
+        std::abs(after.rmse - now.rmse) <= std::max(options.criteria.relativeRmse * after.rmse, rounding) &&
+        std::abs(after.fitness - now.fitness) <= options.criteria.relativeFitness;
+    now = std::move(after);
+    if (still) {
+      result.stopped = "converged";
+      break;
+    }
+  }
+  result.rmse = now.rmse;
+  result.fitness = now.fitness;
+  return result;
+}
+
+Poser cpuPoser(std::span<const math::Vec3> source) {
+  return [source](const math::Similarity& x, std::vector<math::Vec3>& out) {
+    out.resize(source.size());
+    for (std::size_t i = 0; i < source.size(); ++i) out[i] = math::apply(x, source[i]);
+  };
+}
+
+}  // namespace orbit::align

@@ -1,0 +1,83 @@
+#pragma once
+// Iterative closest point, as Open3D's pipelines/registration has it: an estimation strategy
+// (point-to-point, solved by Horn's quaternion method, math/horn.hpp; or point-to-plane, the
+// linearized small-angle step turned back into a unit quaternion by the exponential map), plain
+// criteria and a plain result (transform, RMSE, fitness, iterations, why it stopped).
+//
+// Each iteration: the source is posed by the current transform (by `Poser`: the GPU's compute
+// pass in `orbit align`, or the CPU's float path), each posed point is paired with its nearest
+// target point (align/nearest.hpp), pairs farther than maxDistance are dropped and then the
+// worst `trim` fraction of the rest; the RMSE and fitness of those pairs are measured, and the
+// next transform is solved from them. The residuals and the solve use the source points
+// themselves in double, transformed on the CPU: the posed points only choose the pairs, so that
+// two posers whose floats differ in the last bit give the same answer whenever they pick the
+// same neighbours. It stops when the RMSE and the fitness both change by less than their
+// relative thresholds, or after maxIterations solves.
+//
+// Convention (DESIGN.md): the transform maps SOURCE onto TARGET, target ≈ s·R·source + t.
+
+#include <functional>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "math/horn.hpp"
+#include "math/types.hpp"
+
+namespace orbit::align {
+
+enum class Method { PointToPoint, PointToPlane };
+
+struct Criteria {
+  int maxIterations = 30;
+  double relativeRmse = 1e-6;     ///< stop when |ΔRMSE| <= this · RMSE (or a trillionth of the
+                                  ///< target's size, where an RMSE is rounding) ...
+  double relativeFitness = 1e-6;  ///< ... and |Δfitness| <= this
+};
+
+struct IcpOptions {
+  Method method = Method::PointToPoint;
+  math::Similarity initial;  ///< the first guess
+  double maxDistance = std::numeric_limits<double>::infinity();  ///< pairs farther are dropped
+  double trim = 0.0;    ///< in [0, 1): the fraction of the worst remaining pairs dropped
+  bool scale = false;   ///< point-to-point only: solve for a uniform scale too
+  Criteria criteria;
+};
+
+/// What one iteration measured: the pairs of the transform it started from, and its time.
+struct Iteration {
+  double rmse = 0.0;
+  double fitness = 0.0;  ///< pairs kept / source points
+  std::size_t pairs = 0;
+  double posingMs = 0.0, queryMs = 0.0, solveMs = 0.0;
+};
+
+struct IcpResult {
+  math::Similarity transform;
+  double rmse = 0.0;     ///< of the pairs of the final transform
+  double fitness = 0.0;  ///< their share of the source points
+  int iterations = 0;    ///< transforms solved
+  std::string stopped;   ///< "converged", "maximum iterations" or "too few pairs"
+  std::vector<Iteration> history;
+};
+
+/// Writes the source points posed by `transform` into `out` (resized to the source's count); in
+/// float precision or better.
+using Poser = std::function<void(const math::Similarity& transform, std::vector<math::Vec3>& out)>;
+
+/// Called after each iteration (a progress line).
+using IterationObserver = std::function<void(int iteration, const Iteration&)>;
+
+/// Registers `source` onto `target`. `targetNormals` (unit, one per target point) are needed for
+/// point-to-plane. Throws InputError for bad options (trim outside [0, 1), a max distance that is
+/// not positive, scale with point-to-plane, no normals for point-to-plane, fewer than 3 points).
+IcpResult icp(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
+              std::span<const math::Vec3> targetNormals, const IcpOptions& options, const Poser& poser,
+              const IterationObserver& observer = {});
+
+/// The CPU's double-precision poser of `source` (the reference the GPU is checked against uses
+/// float; this one is for callers that have no GPU at hand).
+Poser cpuPoser(std::span<const math::Vec3> source);
+
+}  // namespace orbit::align

@@ -1,0 +1,196 @@
+#include "cli/align_command.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "align/icp.hpp"
+#include "base/error.hpp"
+#include "base/input_files.hpp"
+#include "base/output_file.hpp"
+#include "cli/rotation_commands.hpp"
+#include "gpu/context.hpp"
+#include "math/horn.hpp"
+#include "math/quaternion.hpp"
+#include "render/align_posing.hpp"
+#include "render/median.hpp"
+#include "render/rotation_spec.hpp"
+#include "scene/point_cloud.hpp"
+
+namespace orbit::cli {
+
+namespace {
+
+struct Solved {
+  std::string method;
+  math::Similarity transform;
+  double rmse = 0.0, fitness = 1.0;
+  int iterations = 0;
+  std::string stopped = "closed form";
+  std::vector<align::Iteration> history;
+};
+
+math::Vec3 parseVector(const std::string& text, const std::string& option) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) v.push_back(render::parseNumber(part, option));
+  if (v.size() != 3) throw InputError(option + " '" + text + "': expected x,y,z");
+  return {v[0], v[1], v[2]};
+}
+
+align::IcpOptions icpOptions(const AlignArgs& a) {
+  align::IcpOptions o;
+  o.method = a.method == "icp-plane" ? align::Method::PointToPlane : align::Method::PointToPoint;
+  if (a.init) o.initial.rotation = math::normalize(render::parseRotationSpec(*a.init));
+  if (a.initTranslation) o.initial.translation = parseVector(*a.initTranslation, "--init-translation");
+  if (a.maxDistance) o.maxDistance = render::parseNumber(*a.maxDistance, "--max-distance");
+  o.criteria.maxIterations =
+      static_cast<int>(render::parseWholeNumber(a.maxIterations, "--max-iterations", 1, 100'000));
+  o.trim = render::parseNumber(a.trim, "--trim");
+  o.criteria.relativeRmse = render::parseNumber(a.relativeRmse, "--relative-rmse");
+  if (!(o.criteria.relativeRmse >= 0.0)) throw InputError("--relative-rmse must be zero or positive");
+  o.scale = a.scale;
+  return o;
+}
+
+/// One line a few times a second on a terminal: the iteration, RMSE and fitness.
+align::IterationObserver progressLine(bool quiet) {
+  if (quiet || !isatty(STDERR_FILENO)) return {};
+  return [](int k, const align::Iteration& it) {
+    std::fprintf(stderr, "\r  iteration %d: rmse %.6g, fitness %.4f   ", k, it.rmse, it.fitness);
+    std::fflush(stderr);
+  };
+}
+
+Solved solve(const AlignArgs& a, const scene::PointCloud& source, const scene::PointCloud& target) {
+  Solved out;
+  out.method = a.method;
+  if (a.method == "horn") {
+    if (a.init || a.initTranslation || a.maxDistance || a.trim != "0" || a.maxIterations != "30")
+      throw InputError("--method horn pairs points by index and solves once: --init, --init-translation, "
+                       "--max-distance, --trim and --max-iterations are for icp and icp-plane");
+    out.transform = math::horn(source.points, target.points, {}, {a.scale});
+    double sum = 0.0;
+    for (std::size_t i = 0; i < source.points.size(); ++i) {
+      const math::Vec3 d = math::apply(out.transform, source.points[i]) - target.points[i];
+      sum += glm::dot(d, d);
+    }
+    out.rmse = std::sqrt(sum / double(source.points.size()));
+    return out;
+  }
+  const align::IcpOptions options = icpOptions(a);
+  std::unique_ptr<gpu::Context> context;
+  std::unique_ptr<render::GpuPointPoser> gpuPoser;
+  align::Poser poser;
+  if (a.posing == "gpu") {
+    context = std::make_unique<gpu::Context>(gpu::contextOptionsFromEnvironment(a.device));
+    gpuPoser = std::make_unique<render::GpuPointPoser>(*context, source.points);
+    poser = gpuPoser->poser();
+  } else {
+    poser = render::cpuFloatPoser(source.points);
+  }
+  const align::IterationObserver observer = progressLine(a.quiet);
+  const align::IcpResult r = align::icp(source.points, target.points, target.normals, options, poser, observer);
+  if (observer) std::fprintf(stderr, "\n");
+  out.transform = r.transform;
+  out.rmse = r.rmse;
+  out.fitness = r.fitness;
+  out.iterations = r.iterations;
+  out.stopped = r.stopped;
+  out.history = r.history;
+  return out;
+}
+
+std::string report(const Solved& s, std::size_t sourcePoints, bool json) {
+  const math::Quat q = math::canonical(s.transform.rotation);
+  nlohmann::json j;
+  j["method"] = s.method;
+  j["rotation"] = nlohmann::json::parse(rotationReport(q, std::nullopt));
+  j["translation"] = {s.transform.translation.x, s.transform.translation.y, s.transform.translation.z};
+  j["scale"] = s.transform.scale;
+  j["rmse"] = s.rmse;
+  j["fitness"] = s.fitness;
+  j["source_points"] = sourcePoints;
+  j["iterations"] = s.iterations;
+  j["stopped"] = s.stopped;
+  if (json) return j.dump(2) + "\n";
+  char text[1024];
+  const auto& aa = j["rotation"]["axis_angle"];
+  std::snprintf(text, sizeof text,
+                "rotation     quat_wxyz [%.12g, %.12g, %.12g, %.12g]\n"
+                "             axis [%.12g, %.12g, %.12g], angle %.12g deg\n"
+                "translation  [%.12g, %.12g, %.12g]\nscale        %.12g\n"
+                "rmse         %.6g\nfitness      %.6g\niterations   %d (%s)\n"
+                "(12 digits; --json prints every digit and every form of the rotation)\n",
+                q.w, q.x, q.y, q.z, aa["axis"][0].get<double>(), aa["axis"][1].get<double>(),
+                aa["axis"][2].get<double>(), aa["angle_deg"].get<double>(), s.transform.translation.x,
+                s.transform.translation.y, s.transform.translation.z, s.transform.scale, s.rmse, s.fitness,
+                s.iterations, s.stopped.c_str());
+  return text;
+}
+
+/// The source transformed, as OBJ text: its points (and normals, turned), and its faces.
+std::string alignedObj(const scene::PointCloud& source, const math::Similarity& x) {
+  std::string out = "# orbit align: the source, transformed onto the target\n";
+  char line[128];
+  for (const math::Vec3& p : source.points) {
+    const math::Vec3 q = math::apply(x, p);
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", q.x, q.y, q.z);
+    out += line;
+  }
+  for (const math::Vec3& n : source.normals) {
+    const math::Vec3 m = math::rotate(x.rotation, n);
+    std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", m.x, m.y, m.z);
+    out += line;
+  }
+  const bool normals = !source.normals.empty();
+  for (std::size_t t = 0; t + 2 < source.triangles.size(); t += 3) {
+    out += "f";
+    for (int k = 0; k < 3; ++k) {
+      const std::string i = std::to_string(source.triangles[t + std::size_t(k)] + 1);
+      out += " " + (normals ? i + "//" + i : i);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void printTimings(const Solved& s) {
+  if (s.history.empty()) return;
+  std::vector<double> posing, queries, solving;
+  for (const align::Iteration& it : s.history) {
+    posing.push_back(it.posingMs);
+    queries.push_back(it.queryMs);
+    solving.push_back(it.solveMs);
+  }
+  std::fprintf(stderr, "per iteration, medians (ms): posing %.2f, k-d tree queries %.2f, solve %.2f; %d iterations\n",
+               render::median(posing), render::median(queries), render::median(solving), s.iterations);
+}
+
+}  // namespace
+
+std::string runAlign(const AlignArgs& args) {
+  if (args.method != "horn" && args.method != "icp" && args.method != "icp-plane")
+    throw InputError("--method '" + args.method + "': expected horn, icp or icp-plane");
+  if (args.posing != "gpu" && args.posing != "cpu")
+    throw InputError("--posing '" + args.posing + "': expected gpu or cpu");
+  base::noteInputFile(args.source);
+  base::noteInputFile(args.target);
+  if (!args.output.empty()) base::resolveOutput(args.output);  // before any work
+  const scene::PointCloud source = scene::loadPointCloud(args.source);
+  const scene::PointCloud target = scene::loadPointCloud(args.target);
+  if (!args.output.empty()) base::resolveOutput(args.output);  // again: the inputs are known now
+  const Solved solved = solve(args, source, target);
+  if (args.timings) printTimings(solved);
+  if (!args.output.empty()) base::writeTextOutput(args.output, alignedObj(source, solved.transform));
+  return report(solved, source.points.size(), args.json);
+}
+
+}  // namespace orbit::cli

@@ -1,0 +1,228 @@
+// Registration (issue 17): the symmetric eigensolver (math/symmetric_eigen.hpp) against matrices
+// built from known eigenpairs; Horn's method (math/horn.hpp) recovering random rigid and similar
+// transforms of noiseless points to 1e-12, with weights, coplanar points, a mirrored target (still
+// det +1), and the degenerate inputs it refuses; ICP (align/icp.hpp) from within 30° on the
+// Stanford bunny moved by a known transform, with noise and partial overlap, point-to-plane in
+// fewer iterations than point-to-point. The expected transforms are the ones the test applied.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "align/icp.hpp"
+#include "base/error.hpp"
+#include "math/horn.hpp"
+#include "math/quaternion.hpp"
+#include "math/symmetric_eigen.hpp"
+#include "scene/point_cloud.hpp"
+
+namespace registration_test {
+
+using orbit::InputError;
+using orbit::math::Quat;
+using orbit::math::Similarity;
+using orbit::math::Vec3;
+
+/// The angle of the rotation that takes a to b, radians: 2 atan2(|v|, |w|) of a* b, accurate
+/// for tiny angles (an arccos of the dot product is not: acos(1 - 1e-16) is 1.5e-8).
+double angleBetween(const Quat& a, const Quat& b) {
+  const Quat r = orbit::math::multiply(orbit::math::conjugate(glm::normalize(a)), glm::normalize(b));
+  return 2.0 * std::atan2(glm::length(Vec3(r.x, r.y, r.z)), std::abs(r.w));
+}
+
+Quat randomRotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  return glm::normalize(Quat(g(rng), g(rng), g(rng), g(rng)));
+}
+
+std::vector<Vec3> randomPoints(std::mt19937_64& rng, std::size_t n, double spread = 1.0) {
+  std::normal_distribution<double> g;
+  std::vector<Vec3> p(n);
+  for (Vec3& x : p) x = spread * Vec3(g(rng), g(rng), g(rng));
+  return p;
+}
+
+std::vector<Vec3> moved(const std::vector<Vec3>& p, const Similarity& x) {
+  std::vector<Vec3> out;
+  for (const Vec3& v : p) out.push_back(orbit::math::apply(x, v));
+  return out;
+}
+
+TEST(SymmetricEigen, RecoversTheEigenpairsAMatrixWasBuiltFrom) {
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 50; ++trial) {
+    // A = Q diag(λ) Qᵀ with Q orthonormal (Gram-Schmidt of random columns), λ spread over
+    // magnitudes and signs, two of them equal every fifth trial.
+    constexpr std::size_t N = 4;
+    std::array<std::array<double, N>, N> q{};
+    for (std::size_t c = 0; c < N; ++c) {
+      std::array<double, N> v;
+      for (double& x : v) x = g(rng);
+      for (std::size_t p = 0; p < c; ++p) {
+        double d = 0;
+        for (std::size_t i = 0; i < N; ++i) d += v[i] * q[p][i];
+        for (std::size_t i = 0; i < N; ++i) v[i] -= d * q[p][i];
+      }
+      double n = 0;
+      for (double x : v) n += x * x;
+      for (std::size_t i = 0; i < N; ++i) q[c][i] = v[i] / std::sqrt(n);
+    }
+    std::array<double, N> lambda{7.5, -3.25, 1e-3, -20.0};
+    if (trial % 5 == 0) lambda[1] = lambda[2] = 2.0;
+    orbit::math::SquareMatrix<N> a{};
+    for (std::size_t r = 0; r < N; ++r)
+      for (std::size_t c = 0; c < N; ++c)
+        for (std::size_t k = 0; k < N; ++k) a[r][c] += q[k][r] * lambda[k] * q[k][c];
+    const orbit::math::SymmetricEigen<N> e = orbit::math::symmetricEigen(a);
+    std::array<double, N> sorted = lambda;
+    std::sort(sorted.rbegin(), sorted.rend());
+    for (std::size_t k = 0; k < N; ++k) {
+      EXPECT_NEAR(e.values[k], sorted[k], 1e-12 * 20.0) << trial;
+      // A v = λ v, |v| = 1.
+      double norm = 0, residual = 0;
+      for (std::size_t r = 0; r < N; ++r) {
+        double av = 0;
+        for (std::size_t c = 0; c < N; ++c) av += a[r][c] * e.vectors[k][c];
+        residual = std::max(residual, std::abs(av - e.values[k] * e.vectors[k][r]));
+        norm += e.vectors[k][r] * e.vectors[k][r];
+      }
+      EXPECT_LT(residual, 1e-12 * 20.0) << trial;
+      EXPECT_NEAR(norm, 1.0, 1e-14) << trial;
+    }
+  }
+}
+
+TEST(Horn, RecoversRandomRigidAndSimilarTransformsOfNoiselessPoints) {
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 40; ++trial) {
+    const std::vector<Vec3> source = randomPoints(rng, 5 + trial);
+    Similarity truth{randomRotation(rng), Vec3(g(rng), g(rng), g(rng)) * 10.0, 1.0};
+    const bool scale = trial % 2 == 1;
+    if (scale) truth.scale = std::exp(g(rng));
+    const Similarity found = orbit::math::horn(source, moved(source, truth), {}, {scale});
+    EXPECT_LT(angleBetween(found.rotation, truth.rotation), 1e-12) << trial;
+    EXPECT_LT(glm::length(found.translation - truth.translation), 1e-12 * 10.0) << trial;
+    EXPECT_NEAR(found.scale, truth.scale, 1e-12 * truth.scale) << trial;
+    EXPECT_GE(found.rotation.w, 0.0);  // canonical
+  }
+}
+
+TEST(Horn, WeightsCoplanarPointsAndAMirroredTarget) {
+  std::mt19937_64 rng(3);
+  // Coplanar (z = 0): still exact.
+  std::vector<Vec3> plane = randomPoints(rng, 12);
+  for (Vec3& p : plane) p.z = 0.0;
+  const Similarity truth{randomRotation(rng), Vec3(1, -2, 3), 1.0};
+  EXPECT_LT(angleBetween(orbit::math::horn(plane, moved(plane, truth)).rotation, truth.rotation), 1e-12);
+  // Weights: a point moved off by a large error with weight 0 changes nothing.
+  std::vector<Vec3> source = randomPoints(rng, 10), target = moved(source, truth);
+  target[3] += Vec3(50, 0, 0);
+  std::vector<double> w(10, 1.0);
+  w[3] = 0.0;
+  EXPECT_LT(angleBetween(orbit::math::horn(source, target, w).rotation, truth.rotation), 1e-12);
+  EXPECT_GT(angleBetween(orbit::math::horn(source, target).rotation, truth.rotation), 1e-3);
+  // A mirrored target: the best orthogonal fit would be a reflection; Horn's is a rotation.
+  std::vector<Vec3> mirrored = source;
+  for (Vec3& p : mirrored) p.x = -p.x;
+  const Similarity m = orbit::math::horn(source, mirrored);
+  EXPECT_NEAR(glm::determinant(glm::mat3_cast(m.rotation)), 1.0, 1e-12);
+  EXPECT_NEAR(glm::length(m.rotation), 1.0, 1e-15);
+}
+
+TEST(Horn, DegenerateInputsAreRefusedWithOneLine) {
+  std::mt19937_64 rng(4);
+  const std::vector<Vec3> good = randomPoints(rng, 6);
+  const auto refused = [](std::vector<Vec3> a, std::vector<Vec3> b, const std::string& what) {
+    try {
+      orbit::math::horn(a, b);
+      ADD_FAILURE() << "accepted: " << what;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    }
+  };
+  refused({Vec3(0), Vec3(1, 1, 1), Vec3(2, 2, 2), Vec3(-3, -3, -3)}, {Vec3(0), Vec3(1), Vec3(2), Vec3(3)},
+          "collinear or fewer than 3 distinct points");
+  refused({Vec3(1, 2, 3), Vec3(1, 2, 3), Vec3(4, 5, 6)}, {Vec3(0), Vec3(1), Vec3(0, 1, 0)}, "collinear");
+  refused(good, std::vector<Vec3>(good.begin(), good.end() - 1), "pairs points by index: 6 source and 5 target");
+  std::vector<Vec3> nan = good;
+  nan[2].y = NAN;
+  refused(nan, good, "point 2 is not finite");
+  refused({}, {}, "weights sum to zero");
+}
+
+TEST(Icp, ConvergesOnTheBunnyFromWithin30DegreesWithAndWithoutNoiseAndPartialOverlap) {
+  const std::filesystem::path path = std::filesystem::path(ORBIT_SHARED_MODELS) / "stanford-bunny.obj";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << ORBIT_SHARED_MODELS << " lacks the Stanford bunny";
+  const orbit::scene::PointCloud cloud = orbit::scene::loadPointCloud(path.string());
+  // The target: every vertex, with its normal. The source: every 4th vertex, moved by the
+  // inverse of `truth` (a 23° turn and a shift of a tenth of the bunny), either as it is or cut
+  // to the 80% with x above the 20th percentile (partial overlap) with Gaussian noise of 0.1% of
+  // the bunny's size (0.155) on each coordinate.
+  const std::vector<Vec3>& target = cloud.points;
+  std::vector<double> xs;
+  for (const Vec3& p : cloud.points) xs.push_back(p.x);
+  std::nth_element(xs.begin(), xs.begin() + long(xs.size() / 5), xs.end());
+  const double cut = xs[xs.size() / 5], size = 0.155;
+  const Quat turn = orbit::math::normalize(Quat(std::cos(0.2), 0.3 * std::sin(0.2), 0.8 * std::sin(0.2), -0.52 * std::sin(0.2)));
+  const Similarity truth{turn, Vec3(0.01, -0.02, 0.015), 1.0};
+  const Quat back = orbit::math::conjugate(turn);
+  const Similarity inverse{back, -orbit::math::rotate(back, truth.translation), 1.0};
+  for (const bool noisy : {false, true}) {
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> noise(0.0, 1e-3 * size);
+    std::vector<Vec3> source;
+    for (std::size_t i = 0; i < cloud.points.size(); i += 4) {
+      if (noisy && cloud.points[i].x <= cut) continue;
+      const Vec3 offset = noisy ? Vec3(noise(rng), noise(rng), noise(rng)) : Vec3(0.0);
+      source.push_back(orbit::math::apply(inverse, cloud.points[i] + offset));
+    }
+    int iterations[2] = {0, 0};
+    for (const auto method : {orbit::align::Method::PointToPoint, orbit::align::Method::PointToPlane}) {
+      orbit::align::IcpOptions o;
+      o.method = method;
+      o.maxDistance = 0.5 * size;
+      o.criteria.maxIterations = 200;
+      const orbit::align::IcpResult r =
+          orbit::align::icp(source, target, cloud.normals, o, orbit::align::cpuPoser(source));
+      const std::string what = std::string(noisy ? "noisy, partial" : "exact") +
+                               (method == orbit::align::Method::PointToPoint ? " point-to-point" : " point-to-plane");
+      // Without noise the source is a subset of the target: ICP reaches it to rounding. With
+      // noise of σ = 0.1% of the size on ~7,000 points the least-squares pose is uncertain by
+      // about σ/√n ≈ 2e-6 in translation and as much over the bunny's radius in angle; 0.05° and
+      // 0.02% of the size leave room for the pairing's own bias (a noisy point's nearest target
+      // vertex is not its own).
+      EXPECT_LT(angleBetween(r.transform.rotation, truth.rotation), orbit::math::radians(noisy ? 0.05 : 1e-6)) << what;
+      EXPECT_LT(glm::length(r.transform.translation - truth.translation), (noisy ? 2e-4 : 1e-8) * size) << what;
+      EXPECT_EQ(r.stopped, "converged") << what;
+      EXPECT_GT(r.fitness, 0.999) << what;
+      iterations[method == orbit::align::Method::PointToPlane] = r.iterations;
+    }
+    EXPECT_LT(iterations[1], iterations[0]) << (noisy ? "noisy: " : "exact: ") << "point-to-plane took "
+                                            << iterations[1] << " iterations, point-to-point " << iterations[0];
+  }
+}
+
+TEST(Icp, BadOptionsAreRefused) {
+  std::mt19937_64 rng(6);
+  const std::vector<Vec3> p = randomPoints(rng, 20);
+  const auto poser = orbit::align::cpuPoser(p);
+  orbit::align::IcpOptions o;
+  o.trim = 1.0;
+  EXPECT_THROW(orbit::align::icp(p, p, {}, o, poser), InputError);
+  o = {};
+  o.maxDistance = 0.0;
+  EXPECT_THROW(orbit::align::icp(p, p, {}, o, poser), InputError);
+  o = {};
+  o.method = orbit::align::Method::PointToPlane;
+  EXPECT_THROW(orbit::align::icp(p, p, {}, o, poser), InputError);  // no normals
+  EXPECT_THROW(orbit::align::icp({p.data(), 2}, p, {}, {}, poser), InputError);
+}
+
+}  // namespace registration_test
