@@ -5,7 +5,7 @@
 add_library(orbit_align STATIC icp.cpp nearest.cpp)
 add_library(orbit::align ALIAS orbit_align)
 target_include_directories(orbit_align PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
-target_link_libraries(orbit_align PUBLIC orbit::math PRIVATE nanoflann::nanoflann orbit_warnings)
+target_link_libraries(orbit_align PUBLIC orbit::math PRIVATE nanoflann::nanoflann Threads::Threads orbit_warnings)
 orbit_layer(orbit_align ALLOWED "math and nanoflann: no Vulkan, GLFW, ImGui or CLI11"
             FORBID_INCLUDES "${ORBIT_NO_GPU_INCLUDES}"
             FORBID_LINKS Vulkan::Vulkan ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

@@ -34,21 +34,21 @@ struct Pairing {
 };
 
 Pairing pairUp(std::span<const math::Vec3> source, std::span<const math::Vec3> target, const NearestPoints& tree,
-               const math::Similarity& transform, const IcpOptions& options, const Poser& poser,
-               std::vector<math::Vec3>& posed) {
+               std::span<const std::uint32_t> order, const math::Similarity& transform, const IcpOptions& options,
+               const Poser& poser, std::vector<math::Vec3>& posed) {
   Pairing out;
   auto start = Clock::now();
   poser(transform, posed);
   out.posingMs = msSince(start);
   start = Clock::now();
   const double max2 = options.maxDistance * options.maxDistance;
-  for (std::size_t i = 0; i < source.size(); ++i) {
-    const NearestPoints::Hit hit = tree.nearest(posed[i]);
-    if (!(hit.distance2 <= max2)) continue;
-    const math::Vec3 d = math::apply(transform, source[i]) - target[hit.index];
-    out.pairs.push_back({i, hit.index, glm::dot(d, d)});
-  }
+  const std::vector<NearestPoints::Hit> hits = tree.nearest(posed, order, max2);
   out.queryMs = msSince(start);
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    if (!(hits[i].distance2 <= max2)) continue;
+    const math::Vec3 d = math::apply(transform, source[i]) - target[hits[i].index];
+    out.pairs.push_back({i, hits[i].index, glm::dot(d, d)});
+  }
   if (options.trim > 0.0 && !out.pairs.empty()) {
     const auto keep = out.pairs.size() - static_cast<std::size_t>(std::floor(options.trim * double(out.pairs.size())));
     // The worst dropped: a stable order (distance, then source index), the same on every run.
@@ -132,10 +132,12 @@ IcpResult icp(std::span<const math::Vec3> source, std::span<const math::Vec3> ta
               const IterationObserver& observer) {
   checkOptions(source, target, targetNormals, options);
   const NearestPoints tree(target);
+  // A rigid motion keeps neighbours together: the source's own spatial order serves every pose.
+  const std::vector<std::uint32_t> order = spatialOrder(source);
   std::vector<math::Vec3> posed(source.size());
   IcpResult result;
   result.transform = options.initial;
-  Pairing now = pairUp(source, target, tree, result.transform, options, poser, posed);
+  Pairing now = pairUp(source, target, tree, order, result.transform, options, poser, posed);
   const std::size_t needed = options.method == Method::PointToPlane ? 6 : 3;
   // Below a trillionth of the target's size an RMSE is rounding: a change there is no change.
   math::Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
@@ -161,7 +163,7 @@ IcpResult icp(std::span<const math::Vec3> source, std::span<const math::Vec3> ta
     result.history.push_back(it);
     result.transform = next;
     ++result.iterations;
-    Pairing after = pairUp(source, target, tree, result.transform, options, poser, posed);
+    Pairing after = pairUp(source, target, tree, order, result.transform, options, poser, posed);
     if (observer) observer(result.iterations, it);
     const bool still =
         std::abs(after.rmse - now.rmse) <= std::max(options.criteria.relativeRmse * after.rmse, rounding) &&
