@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "align/nearest.hpp"
@@ -127,56 +128,82 @@ void checkOptions(std::span<const math::Vec3> source, std::span<const math::Vec3
 
 }  // namespace
 
+struct IcpRun::State {
+  std::span<const math::Vec3> source, target, normals;
+  IcpOptions options;
+  Poser poser;
+  NearestPoints tree;
+  std::vector<std::uint32_t> order;  // the source's spatial order (a rigid motion keeps it)
+  std::vector<math::Vec3> posed;
+  Pairing now;
+  double rounding = 0.0;  // below this an RMSE is rounding: a trillionth of the target's size
+  State(std::span<const math::Vec3> s, std::span<const math::Vec3> t, std::span<const math::Vec3> n,
+        const IcpOptions& o, Poser p)
+      : source(s), target(t), normals(n), options(o), poser(std::move(p)), tree(t), order(spatialOrder(s)),
+        posed(s.size()) {
+    math::Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (const math::Vec3& q : t) lo = glm::min(lo, q), hi = glm::max(hi, q);
+    rounding = 1e-12 * glm::length(hi - lo);
+  }
+  Pairing pair(const math::Similarity& x) { return pairUp(source, target, tree, order, x, options, poser, posed); }
+};
+
+IcpRun::IcpRun(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
+               std::span<const math::Vec3> targetNormals, const IcpOptions& options, Poser poser) {
+  checkOptions(source, target, targetNormals, options);
+  state_ = std::make_unique<State>(source, target, targetNormals, options, std::move(poser));
+  result_.transform = options.initial;
+  state_->now = state_->pair(result_.transform);
+  result_.rmse = state_->now.rmse;
+  result_.fitness = state_->now.fitness;
+}
+
+IcpRun::~IcpRun() = default;
+
+bool IcpRun::step(const IterationObserver& observer) {
+  if (stopped()) return false;
+  State& s = *state_;
+  const std::size_t needed = s.options.method == Method::PointToPlane ? 6 : 3;
+  if (s.now.pairs.size() < needed) {
+    result_.stopped = "too few pairs";
+    return false;
+  }
+  const auto start = Clock::now();
+  math::Similarity next;
+  try {
+    next = s.options.method == Method::PointToPoint
+               ? solvePointToPoint(s.source, s.target, s.now.pairs, s.options.scale)
+               : solvePointToPlane(s.source, s.target, s.normals, s.now.pairs, result_.transform);
+  } catch (const InputError&) {  // the pairs have collapsed onto a line or a point
+    result_.stopped = "too few pairs";
+    return false;
+  }
+  const Iteration it{s.now.rmse, s.now.fitness, s.now.pairs.size(), s.now.posingMs, s.now.queryMs, msSince(start)};
+  result_.history.push_back(it);
+  result_.transform = next;
+  ++result_.iterations;
+  Pairing after = s.pair(result_.transform);
+  if (observer) observer(result_.iterations, it);
+  const bool still =
+      std::abs(after.rmse - s.now.rmse) <= std::max(s.options.criteria.relativeRmse * after.rmse, s.rounding) &&
+      std::abs(after.fitness - s.now.fitness) <= s.options.criteria.relativeFitness;
+  s.now = std::move(after);
+  result_.rmse = s.now.rmse;
+  result_.fitness = s.now.fitness;
+  if (still)
+    result_.stopped = "converged";
+  else if (result_.iterations >= s.options.criteria.maxIterations)
+    result_.stopped = "maximum iterations";
+  return true;
+}
+
 IcpResult icp(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
               std::span<const math::Vec3> targetNormals, const IcpOptions& options, const Poser& poser,
               const IterationObserver& observer) {
-  checkOptions(source, target, targetNormals, options);
-  const NearestPoints tree(target);
-  // A rigid motion keeps neighbours together: the source's own spatial order serves every pose.
-  const std::vector<std::uint32_t> order = spatialOrder(source);
-  std::vector<math::Vec3> posed(source.size());
-  IcpResult result;
-  result.transform = options.initial;
-  Pairing now = pairUp(source, target, tree, order, result.transform, options, poser, posed);
-  const std::size_t needed = options.method == Method::PointToPlane ? 6 : 3;
-  // Below a trillionth of the target's size an RMSE is rounding: a change there is no change.
-  math::Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  for (const math::Vec3& p : target) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  const double rounding = 1e-12 * glm::length(hi - lo);
-  result.stopped = "maximum iterations";
-  for (int k = 0; k < options.criteria.maxIterations; ++k) {
-    if (now.pairs.size() < needed) {
-      result.stopped = "too few pairs";
-      break;
-    }
-    const auto start = Clock::now();
-    math::Similarity next;
-    try {
-      next = options.method == Method::PointToPoint
-                 ? solvePointToPoint(source, target, now.pairs, options.scale)
-                 : solvePointToPlane(source, target, targetNormals, now.pairs, result.transform);
-    } catch (const InputError&) {  // the pairs have collapsed onto a line or a point
-      result.stopped = "too few pairs";
-      break;
-    }
-    Iteration it{now.rmse, now.fitness, now.pairs.size(), now.posingMs, now.queryMs, msSince(start)};
-    result.history.push_back(it);
-    result.transform = next;
-    ++result.iterations;
-    Pairing after = pairUp(source, target, tree, order, result.transform, options, poser, posed);
-    if (observer) observer(result.iterations, it);
-    const bool still =
-        std::abs(after.rmse - now.rmse) <= std::max(options.criteria.relativeRmse * after.rmse, rounding) &&
-        std::abs(after.fitness - now.fitness) <= options.criteria.relativeFitness;
-    now = std::move(after);
-    if (still) {
-      result.stopped = "converged";
-      break;
-    }
+  IcpRun run(source, target, targetNormals, options, poser);
+  while (run.step(observer)) {
   }
-  result.rmse = now.rmse;
-  result.fitness = now.fitness;
-  return result;
+  return run.result();
 }
 
 Poser cpuPoser(std::span<const math::Vec3> source) {

@@ -17,6 +17,7 @@
 // Convention (DESIGN.md): the transform maps SOURCE onto TARGET, target ≈ s·R·source + t.
 
 #include <functional>
+#include <memory>
 #include <limits>
 #include <span>
 #include <string>
@@ -68,6 +69,29 @@ using Poser = std::function<void(const math::Similarity& transform, std::vector<
 
 /// Called after each iteration (a progress line).
 using IterationObserver = std::function<void(int iteration, const Iteration&)>;
+
+/// ICP one iteration at a time (the viewer steps it with a key): the same iterations icp() runs.
+/// The spans must outlive it. Throws as icp() does.
+class IcpRun {
+ public:
+  IcpRun(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
+         std::span<const math::Vec3> targetNormals, const IcpOptions& options, Poser poser);
+  ~IcpRun();
+  IcpRun(const IcpRun&) = delete;
+  IcpRun& operator=(const IcpRun&) = delete;
+
+  /// Solves one more transform from the current pairs, pairs again, and checks the criteria.
+  /// Returns false (and does nothing) once it has stopped.
+  bool step(const IterationObserver& observer = {});
+  bool stopped() const { return !result_.stopped.empty(); }
+  /// The transform so far, with the RMSE and fitness of its pairs; `stopped` empty while running.
+  const IcpResult& result() const { return result_; }
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  IcpResult result_;
+};
 
 /// Registers `source` onto `target`. `targetNormals` (unit, one per target point) are needed for
 /// point-to-plane. Throws InputError for bad options (trim outside [0, 1), a max distance that is
