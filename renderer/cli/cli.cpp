@@ -257,12 +257,16 @@ void addViewCommand(CLI::App& app) {
                   "Replay input from FILE: drag X0 Y0 X1 Y1 [left|right|middle] [steps N] [shift], "
                   "scroll DY, key NAME, wait FRAMES, screenshot PATH, quit");
   cmd->add_flag("--timings", a->timings, "Print the frames drawn and frames/s at the end, on stderr");
+  cmd->add_option("--align", a->align, "Show SOURCE and TARGET (OBJ files) and register one onto the other: N steps ICP")
+      ->expected(2);
+  cmd->add_option("--align-method", a->alignMethod, "With --align: icp (point-to-point, default) or icp-plane");
   cmd->footer(
       "Keys and mouse:\n"
       "  left drag  arcball (Shift: about the nearest camera axis)   right/middle drag  pan\n"
       "  scroll     zoom        T  turntable/arcball    F  frame all      R  reset\n"
       "  Space      play/pause the fly-through (or the glTF animation)   1-9  fly to a bookmark, Ctrl+1-9  save one\n"
       "  E          next Euler sequence in the readout  H  readout on/off  P  screenshot\n"
+      "  N          one more ICP iteration (--align)    V  lit, depth, normals, ids\n"
       "  Esc, Q     quit\n"
       "Example:\n"
       "  orbit view ../shared/models/stanford-bunny.obj --size 1280x720");

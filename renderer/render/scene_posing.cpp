@@ -75,6 +75,15 @@ std::vector<math::AffineTransform> ScenePosing::transforms(double time) const {
   return out;
 }
 
+void ScenePosing::setPlacement(std::size_t entry, const math::RigidTransform& placement) {
+  scene::MeshInstance& e = entries_.at(entry);
+  const math::RigidTransform p = math::checked(placement);
+  e.orientation = p.rotation;
+  e.position = p.translation;
+  e.scale = p.scale;
+  e.spin.reset();
+}
+
 std::optional<AnimationSpan> ScenePosing::animationSpan() const {
   std::optional<AnimationSpan> span;
   for (const Rig& rig : rigs_) {

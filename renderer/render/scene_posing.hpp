@@ -48,6 +48,10 @@ class ScenePosing {
   std::vector<double> extentTimes() const;
 
   std::size_t objectCount() const { return objects_.size(); }
+
+  /// Places scene entry `entry` at `placement` from now on (no spin): the viewer moves the source
+  /// of `orbit view --align` as registration finds it.
+  void setPlacement(std::size_t entry, const math::RigidTransform& placement);
   /// The scene entry (index into scene.meshes) object `object` belongs to.
   std::size_t entryOf(std::size_t object) const { return objects_.at(object).entry; }
   /// Each object's transform within its entry (its node's world matrix; the identity for a

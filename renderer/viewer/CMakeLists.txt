@@ -7,7 +7,8 @@ add_library(orbit_viewer STATIC
   frame_quality.cpp
   window.cpp
   overlay.cpp
-  view_command.cpp)
+  view_command.cpp
+  align_mode.cpp)
 add_library(orbit::viewer ALIAS orbit_viewer)
 target_include_directories(orbit_viewer PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_viewer PUBLIC orbit::render PRIVATE glfw PkgConfig::IMGUI orbit_warnings)

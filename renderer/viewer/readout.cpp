@@ -44,6 +44,7 @@ std::vector<std::string> readoutLines(const ReadoutState& s) {
   if (s.showing != "lit") lines.push_back("showing " + s.showing + " (V: next)");
   lines.push_back(format("frame %.1f ms (%.0f frames/s)", s.frameMs, s.frameMs > 0.0 ? 1000.0 / s.frameMs : 0.0, 0.0));
   if (!s.quality.empty()) lines.push_back("drawn with " + s.quality);
+  lines.insert(lines.end(), s.extra.begin(), s.extra.end());
   return lines;
 }
 

@@ -22,6 +22,7 @@ struct ReadoutState {
   double frameMs = 0.0;
   std::string showing = "lit";  ///< what the picture shows (V)
   std::string quality;          ///< how the frame was drawn, e.g. "4 samples", "1 sample at 75 % size while moving"
+  std::vector<std::string> extra;  ///< lines a mode adds at the end (orbit view --align's registration)
 };
 
 /// True when the middle Euler angle of `orientation` in `sequence` is within `marginDeg` of

@@ -19,6 +19,8 @@
 #include "render/scene_loading.hpp"
 #include "render/scene_setup.hpp"
 #include "render/sequence_plan.hpp"
+#include "base/error.hpp"
+#include "viewer/align_mode.hpp"
 #include "viewer/frame_quality.hpp"
 #include "viewer/overlay.hpp"
 #include "viewer/readout.hpp"
@@ -168,10 +170,13 @@ bool waitUntilShown(const Window& window) {
 class ViewLoop {
  public:
   ViewLoop(const ViewArgs& args, const scene::Scene& scene, const render::SceneSetup& setup, Window& window,
-           std::optional<ScriptPlayer>& player, std::optional<camera::FlythroughPath> flythrough)
+           std::optional<ScriptPlayer>& player, std::optional<camera::FlythroughPath> flythrough,
+           std::optional<Alignment>& alignment)
       : args_(args),
         scene_(scene),
         setup_(setup),
+        posing_(setup.posing),
+        alignment_(alignment),
         window_(window),
         player_(player),
         requested_(window.framebufferSize()),
@@ -203,6 +208,7 @@ class ViewLoop {
       }
       advance();
       if (player_ && input_.quitRequested()) break;  // a script's quit ends the loop at once
+      alignRequested();
       if (input_.takeScreenshotRequest()) screenshot(nextScreenshotName());
       // Scripts draw every frame (their waits count frames); real input only what changed.
       const bool refresh = window_.takeRefreshRequest();
@@ -242,6 +248,16 @@ class ViewLoop {
     return true;
   }
 
+  /// The ICP steps N asked for (orbit view --align): the source moves where each puts it.
+  void alignRequested() {
+    const int steps = input_.takeStepRequests();
+    if (!alignment_ || steps == 0) return;
+    for (int k = 0; k < steps && alignment_->step(); ++k) {
+    }
+    posing_.setPlacement(Alignment::kSourceEntry, alignment_->placement());
+    recreated_ = true;  // the picture changed though the camera did not: draw it
+  }
+
   /// Moves input and the scene's time on: a script by one command and exactly 1/30 s, real
   /// input by the time since the last frame.
   void advance() {
@@ -260,7 +276,7 @@ class ViewLoop {
     const double aspect = double(renderers_.full->extent().width) / double(renderers_.full->extent().height);
     const render::CameraView view =
         render::cameraView(input_.pose(), math::radians(scene_.camera.fovDeg), aspect, setup_.swept);
-    gpu::FrameParams params = render::frameParams(scene_, setup_.posing, view, input_.sceneTime());
+    gpu::FrameParams params = render::frameParams(scene_, posing_, view, input_.sceneTime());
     static_assert(static_cast<int>(gpu::Shown::Mask) == static_cast<int>(Showing::Mask));  // the same order
     params.shown = static_cast<gpu::Shown>(input_.showing());
     if (params.shown != gpu::Shown::Lit) params.clear = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // as the maps' background
@@ -284,8 +300,9 @@ class ViewLoop {
     drawing.draw(frame());
     const auto drawEnd = Clock::now();
     timings_.lastQuality = kind == FrameDraw::Cheap ? movingQuality() : fullQuality_;
-    overlay_->build(input_.readoutVisible() ? readoutLines(readoutState(input_, frameMs_, timings_.lastQuality))
-                                            : std::vector<std::string>{});
+    ReadoutState readout = readoutState(input_, frameMs_, timings_.lastQuality);
+    if (alignment_) readout.extra = alignment_->lines();
+    overlay_->build(input_.readoutVisible() ? readoutLines(readout) : std::vector<std::string>{});
     const auto presentStart = Clock::now();
     stale_ = !presenter_.present(drawing.colorImage(), drawing.extent(),
                                  [this](VkCommandBuffer cmd) { overlay_->record(cmd); });
@@ -301,6 +318,8 @@ class ViewLoop {
   const ViewArgs& args_;
   const scene::Scene& scene_;
   const render::SceneSetup& setup_;
+  render::ScenePosing posing_;  // setup_'s, with the source of --align moved as ICP goes
+  std::optional<Alignment>& alignment_;
   Window& window_;
   std::optional<ScriptPlayer>& player_;
   VkExtent2D requested_;  // what the swapchain was last made for
@@ -322,8 +341,13 @@ class ViewLoop {
 }  // namespace
 
 void runView(const ViewArgs& args) {
-  scene::Scene scene = render::loadScene(args.scene);
+  if (!args.align.empty() && !args.scene.empty())
+    throw InputError("--align SOURCE TARGET makes the scene: leave out SCENE ('" + args.scene + "')");
+  scene::Scene scene = args.align.empty() ? render::loadScene(args.scene)
+                                          : alignmentScene(args.align.at(0), args.align.at(1));
   render::applyOverrides(scene, args.overrides);
+  std::optional<Alignment> alignment;
+  if (!args.align.empty()) alignment.emplace(args.align[0], args.align[1], args.alignMethod);
   std::optional<ScriptPlayer> player;
   if (args.script) player.emplace(loadScript(*args.script));
   std::optional<camera::FlythroughPath> flythrough;
@@ -351,7 +375,7 @@ void runView(const ViewArgs& args) {
   const bool shown = waitUntilShown(window);
   base::throwIfInterrupted("; the viewer closed");
   if (!shown) return;  // closed before it was ever shown
-  ViewLoop loop(args, scene, setup, window, player, std::move(flythrough));
+  ViewLoop loop(args, scene, setup, window, player, std::move(flythrough), alignment);
   loop.run();
   render::printWarnings(setup);
   base::throwIfInterrupted("; the viewer closed");

@@ -8,6 +8,7 @@
 // first such name not taken, in the working directory.
 
 #include <optional>
+#include <vector>
 #include <string>
 
 #include "cli/render_command.hpp"
@@ -20,6 +21,9 @@ struct ViewArgs {
   render::RenderOverrides overrides;
   std::string device;
   bool timings = false;  ///< frames drawn and frames/s on stderr at the end
+  /// --align SOURCE TARGET (two OBJ files): the viewer shows both, N steps ICP.
+  std::vector<std::string> align;
+  std::string alignMethod = "icp";  ///< icp or icp-plane
 };
 
 void runView(const ViewArgs& args);

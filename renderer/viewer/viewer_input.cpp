@@ -34,6 +34,7 @@ std::optional<Key> keyFromName(const std::string& name) {
   if (n == "h") return Key::H;
   if (n == "p") return Key::P;
   if (n == "v") return Key::V;
+  if (n == "n") return Key::N;
   if (n == "escape" || n == "esc") return Key::Escape;
   if (n == "q") return Key::Q;
   if (n.size() == 1 && n[0] >= '1' && n[0] <= '9')
@@ -156,6 +157,9 @@ void ViewerInput::key(Key key, Modifiers modifiers) {
     case Key::V:
       showing_ = static_cast<Showing>((static_cast<int>(showing_) + 1) % 4);
       break;
+    case Key::N:
+      ++steps_;
+      break;
     case Key::Escape:
     case Key::Q:
       quit_ = true;
@@ -207,6 +211,8 @@ camera::Pose ViewerInput::pose() const {
 }
 
 const math::EulerSequence& ViewerInput::eulerSequence() const { return math::allEulerSequences()[euler_]; }
+
+int ViewerInput::takeStepRequests() { return std::exchange(steps_, 0); }
 
 bool ViewerInput::takeScreenshotRequest() { return std::exchange(screenshot_, false); }
 

@@ -40,6 +40,7 @@ enum class Key {
   H,
   P,
   V,
+  N,
   Escape,
   Q,
   Digit1,
@@ -97,6 +98,9 @@ class ViewerInput {
   Showing showing() const { return showing_; }
   /// True once after P: the caller writes a screenshot.
   bool takeScreenshotRequest();
+  /// How many times N was pressed since the last call: the caller runs as many registration
+  /// steps (orbit view --align).
+  int takeStepRequests();
   bool quitRequested() const { return quit_; }
 
  private:
@@ -124,6 +128,7 @@ class ViewerInput {
   bool readout_ = true;
   Showing showing_ = Showing::Lit;
   bool screenshot_ = false;
+  int steps_ = 0;
   bool quit_ = false;
 };
 

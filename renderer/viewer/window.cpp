@@ -39,6 +39,8 @@ std::optional<Key> keyFromGlfw(int key) {
       return Key::P;
     case GLFW_KEY_V:
       return Key::V;
+    case GLFW_KEY_N:
+      return Key::N;
     case GLFW_KEY_ESCAPE:
       return Key::Escape;
     case GLFW_KEY_Q:

@@ -314,6 +314,64 @@ TEST_F(Viewer, TheVKeyShowsTheNormalsAndIdsThatRenderWrites) {
   expectSame(orbit::image::readPng(lit.string()), out, "lit after four presses");
 }
 
+TEST_F(Viewer, AlignStepsIcpWithNUntilTheSourceLiesOnTheTarget) {
+  // --align SOURCE TARGET: the target (a lopsided octahedron the test writes, grey) and the
+  // source (the same mesh turned 20° and moved, orange). Each N is one ICP iteration: the pictures change while it runs and stop changing once it has
+  // converged, and by then the source covers the target (the two silhouettes are one).
+  std::string target = "# a lopsided octahedron\n", source = "# the same, moved\n";
+  const glm::dvec3 v[6] = {{1.2, 0, 0}, {-0.8, 0, 0}, {0, 1.5, 0.3}, {0, -0.6, 0}, {0, 0, 0.9}, {0, 0, -1.1}};
+  const glm::dquat turn = glm::angleAxis(0.35, glm::normalize(glm::dvec3(1, 2, 0.5)));
+  char line[128];
+  for (const glm::dvec3& p : v) {
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", p.x, p.y, p.z);
+    target += line;
+    const glm::dvec3 q = turn * p + glm::dvec3(0.3, -0.1, 0.2);
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", q.x, q.y, q.z);
+    source += line;
+  }
+  const std::string faces = "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n";
+  temp_.write("target.obj", target + faces);
+  temp_.write("source.obj", source + faces);
+  // A script runs its keys and screenshots up to the next wait in one frame: a wait after the
+  // keys lets the frame's steps happen before the screenshot.
+  std::string text = "screenshot " + (dir_ / "start.png").string() + "\n";
+  for (int k = 0; k < 40; ++k) text += "key n\n";
+  text += "wait 1\nscreenshot " + (dir_ / "forty.png").string() + "\n";
+  for (int k = 0; k < 20; ++k) text += "key n\n";
+  text += "wait 1\nscreenshot " + (dir_ / "sixty.png").string() + "\nquit\n";
+  const ProcessResult r = orbit({"view", "--align", (dir_ / "source.obj").string(), (dir_ / "target.obj").string(),
+                                 "--size", kSize, "--script", script(text).string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const orbit::image::Image start = orbit::image::readPng((dir_ / "start.png").string());
+  const orbit::image::Image forty = orbit::image::readPng((dir_ / "forty.png").string());
+  const orbit::image::Image sixty = orbit::image::readPng((dir_ / "sixty.png").string());
+  EXPECT_NE(start, forty);
+  EXPECT_EQ(forty, sixty) << "ICP still moved the source after 40 iterations";
+  // Pixels that are not the background, and of those the orange ones (red well above blue).
+  const auto count = [](const orbit::image::Image& im, bool orangeOnly) {
+    std::size_t n = 0;
+    const std::uint8_t* bg = im.pixel(0, 0);
+    for (std::uint32_t y = 0; y < im.height; ++y)
+      for (std::uint32_t x = 0; x < im.width; ++x) {
+        const std::uint8_t* p = im.pixel(x, y);
+        const bool background = p[0] == bg[0] && p[1] == bg[1] && p[2] == bg[2];
+        if (!background && (!orangeOnly || p[0] > p[2] + 60)) ++n;
+      }
+    return n;
+  };
+  // Apart, the two shapes cover more of the picture than together.
+  EXPECT_LT(count(forty, false), count(start, false) * 9 / 10);
+  EXPECT_GT(count(forty, true), 0u);  // the source is still drawn (it z-fights with the target)
+  // Bad use: SCENE with --align, a file that is not an OBJ.
+  const ProcessResult both = orbit({"view", "scene.json", "--align", "a.obj", "b.obj"});
+  EXPECT_EQ(both.exitStatus, 2);
+  EXPECT_NE(both.err.find("--align SOURCE TARGET makes the scene: leave out SCENE"), std::string::npos) << both.err;
+  const ProcessResult points = orbit({"view", "--align", "a.xyz", (dir_ / "target.obj").string()});
+  EXPECT_EQ(points.exitStatus, 2);
+  EXPECT_NE(points.err.find("the viewer shows OBJ meshes"), std::string::npos) << points.err;
+}
+
 TEST_F(Viewer, BadScriptLinesAreNamedBeforeAnyWindowOpens) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"wait 1\n\njump 3\n", ":3: unknown command 'jump'"},
