@@ -6,9 +6,11 @@ densified), each point with its triangle's normal: the target as it is, the sour
 independent sample moved by the inverse of a known transform (a 25 degree turn and a shift of a
 tenth of the bunny) with Gaussian noise of 0.05% of its size. Then, interleaved, `--repeat` times:
   orbit align SOURCE TARGET --method icp|icp-plane --max-distance D --max-iterations N --json --timings
-and Open3D's registration_icp with the same correspondence distance, iteration cap and
-(relative) RMSE and fitness thresholds, the same start (the identity), TransformationEstimation
-PointToPoint or PointToPlane. Prints, per method, the median wall time of each (orbit: the whole
+and Open3D's registration_icp with the same correspondence distance, iteration cap and threshold
+numbers (1e-6), the same start (the identity), TransformationEstimation PointToPoint or
+PointToPlane. Open3D compares its thresholds with absolute changes, orbit its RMSE's with a
+change relative to the RMSE (about 4e-10 absolute here): orbit's test is the stricter, so
+Open3D stops no later than orbit and the comparison errs in its favour. Prints, per method, the median wall time of each (orbit: the whole
 process, file reading included; Open3D: registration_icp alone, the clouds already in memory),
 the RMSE and fitness each reached, their iterations, and orbit's per-iteration split (posing on
 the GPU, k-d tree queries, solve). Targets: the same RMSE (within 1%) in no more time.

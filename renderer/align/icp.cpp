@@ -43,12 +43,15 @@ Pairing pairUp(std::span<const math::Vec3> source, std::span<const math::Vec3> t
   out.posingMs = msSince(start);
   start = Clock::now();
   const double max2 = options.maxDistance * options.maxDistance;
-  const std::vector<NearestPoints::Hit> hits = tree.nearest(posed, order, max2);
+  // The search a little past the limit (the tree and the posed points are floats); the limit
+  // itself is applied to the distance in double, the same whoever posed.
+  const std::vector<NearestPoints::Hit> hits = tree.nearest(posed, order, max2 * (1.0 + 1e-4));
   out.queryMs = msSince(start);
   for (std::size_t i = 0; i < source.size(); ++i) {
-    if (!(hits[i].distance2 <= max2)) continue;
+    if (!std::isfinite(hits[i].distance2)) continue;
     const math::Vec3 d = math::apply(transform, source[i]) - target[hits[i].index];
-    out.pairs.push_back({i, hits[i].index, glm::dot(d, d)});
+    const double d2 = glm::dot(d, d);
+    if (d2 <= max2) out.pairs.push_back({i, hits[i].index, d2});
   }
   if (options.trim > 0.0 && !out.pairs.empty()) {
     const auto keep = out.pairs.size() - static_cast<std::size_t>(std::floor(options.trim * double(out.pairs.size())));
@@ -85,11 +88,21 @@ math::Similarity solvePointToPoint(std::span<const math::Vec3> source, std::span
 math::Similarity solvePointToPlane(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
                                    std::span<const math::Vec3> normals, const std::vector<Pair>& pairs,
                                    const math::Similarity& current) {
+  // About the pairs' centroid c (better conditioned than the world's origin for clouds far from
+  // it): p' = c + ΔR (p - c) + τ. Targets whose normal is unknown (zero) take no part.
+  math::Vec3 centre(0.0);
+  std::size_t used = 0;
+  for (const Pair& pair : pairs)
+    if (glm::dot(normals[pair.target], normals[pair.target]) > 0.5) centre += math::apply(current, source[pair.source]), ++used;
+  if (used < 6) throw InputError("fewer than 6 pairs with target normals");
+  centre /= double(used);
   math::SquareMatrix<6> ata{};
   std::array<double, 6> atb{};
   for (const Pair& pair : pairs) {
-    const math::Vec3 p = math::apply(current, source[pair.source]), q = target[pair.target], n = normals[pair.target];
-    const math::Vec3 c = glm::cross(p, n);
+    const math::Vec3 n = normals[pair.target];
+    if (glm::dot(n, n) <= 0.5) continue;
+    const math::Vec3 p = math::apply(current, source[pair.source]), q = target[pair.target];
+    const math::Vec3 c = glm::cross(p - centre, n);
     const double row[6] = {c.x, c.y, c.z, n.x, n.y, n.z};
     const double r = glm::dot(p - q, n);
     for (int i = 0; i < 6; ++i) {
@@ -107,12 +120,18 @@ math::Similarity solvePointToPlane(std::span<const math::Vec3> source, std::span
   }
   math::Similarity step;
   step.rotation = math::normalize(math::toQuat(math::RotationVector{math::Vec3(x[0], x[1], x[2])}));
-  step.translation = math::Vec3(x[3], x[4], x[5]);
+  step.translation = centre - math::rotate(step.rotation, centre) + math::Vec3(x[3], x[4], x[5]);
   return math::compose(step, current);
 }
 
 void checkOptions(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
                   std::span<const math::Vec3> normals, const IcpOptions& o) {
+  if (source.size() >= (std::size_t{1} << 32) || target.size() >= (std::size_t{1} << 32))
+    throw InputError("ICP takes fewer than 2^32 points a set");
+  for (const auto* set : {&source, &target})
+    for (const math::Vec3& p : *set)
+      if (!(std::abs(p.x) <= 3.4e38 && std::abs(p.y) <= 3.4e38 && std::abs(p.z) <= 3.4e38))
+        throw InputError("ICP works in float: a coordinate is not finite or past 3.4e38");
   if (source.size() < 3 || target.size() < 3)
     throw InputError("ICP needs at least 3 source and 3 target points, got " + std::to_string(source.size()) +
                      " and " + std::to_string(target.size()));
@@ -174,8 +193,8 @@ bool IcpRun::step(const IterationObserver& observer) {
     next = s.options.method == Method::PointToPoint
                ? solvePointToPoint(s.source, s.target, s.now.pairs, s.options.scale)
                : solvePointToPlane(s.source, s.target, s.normals, s.now.pairs, result_.transform);
-  } catch (const InputError&) {  // the pairs have collapsed onto a line or a point
-    result_.stopped = "too few pairs";
+  } catch (const InputError& e) {  // the pairs have collapsed onto a line or a point, or worse
+    result_.stopped = std::string("degenerate pairs: ") + e.what();
     return false;
   }
   const Iteration it{s.now.rmse, s.now.fitness, s.now.pairs.size(), s.now.posingMs, s.now.queryMs, msSince(start)};

@@ -59,7 +59,8 @@ struct IcpResult {
   double rmse = 0.0;     ///< of the pairs of the final transform
   double fitness = 0.0;  ///< their share of the source points
   int iterations = 0;    ///< transforms solved
-  std::string stopped;   ///< "converged", "maximum iterations" or "too few pairs"
+  std::string stopped;   ///< "converged", "maximum iterations", "too few pairs" (under 3, or 6 for
+                         ///< point-to-plane, within the maximum distance) or "degenerate pairs: why"
   std::vector<Iteration> history;
 };
 

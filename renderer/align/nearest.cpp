@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <thread>
 
 #include <glm/vec3.hpp>
@@ -94,6 +95,8 @@ std::vector<std::uint32_t> spatialOrder(std::span<const math::Vec3> points) {
 
 std::vector<NearestPoints::Hit> NearestPoints::nearest(std::span<const math::Vec3> queries,
                                                        std::span<const std::uint32_t> order, double limit2) const {
+  if (!order.empty() && order.size() != queries.size())
+    throw std::invalid_argument("NearestPoints::nearest: the order is not one index a query");
   std::vector<Hit> hits(queries.size());
   const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   // Below ~4,000 queries a thread costs more to start than it saves.
@@ -108,6 +111,7 @@ std::vector<NearestPoints::Hit> NearestPoints::nearest(std::span<const math::Vec
   std::size_t begin = 0;
   for (; begin + per < queries.size(); begin += per) workers.emplace_back(run, begin, begin + per);
   run(begin, queries.size());
+  workers.clear();  // joined before `hits` is returned
   return hits;
 }
 

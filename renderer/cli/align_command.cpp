@@ -52,9 +52,9 @@ align::IcpOptions icpOptions(const AlignArgs& a) {
   if (a.initTranslation) o.initial.translation = parseVector(*a.initTranslation, "--init-translation");
   if (a.maxDistance) o.maxDistance = render::parseNumber(*a.maxDistance, "--max-distance");
   o.criteria.maxIterations =
-      static_cast<int>(render::parseWholeNumber(a.maxIterations, "--max-iterations", 1, 100'000));
-  o.trim = render::parseNumber(a.trim, "--trim");
-  o.criteria.relativeRmse = render::parseNumber(a.relativeRmse, "--relative-rmse");
+      static_cast<int>(render::parseWholeNumber(a.maxIterations.value_or("30"), "--max-iterations", 1, 100'000));
+  o.trim = render::parseNumber(a.trim.value_or("0"), "--trim");
+  o.criteria.relativeRmse = render::parseNumber(a.relativeRmse.value_or("1e-6"), "--relative-rmse");
   if (!(o.criteria.relativeRmse >= 0.0)) throw InputError("--relative-rmse must be zero or positive");
   o.scale = a.scale;
   return o;
@@ -73,9 +73,11 @@ Solved solve(const AlignArgs& a, const scene::PointCloud& source, const scene::P
   Solved out;
   out.method = a.method;
   if (a.method == "horn") {
-    if (a.init || a.initTranslation || a.maxDistance || a.trim != "0" || a.maxIterations != "30")
+    if (a.init || a.initTranslation || a.maxDistance || a.trim || a.maxIterations || a.relativeRmse || a.posing ||
+        a.device)
       throw InputError("--method horn pairs points by index and solves once: --init, --init-translation, "
-                       "--max-distance, --trim and --max-iterations are for icp and icp-plane");
+                       "--max-distance, --trim, --max-iterations, --relative-rmse, --posing and --device are for "
+                       "icp and icp-plane");
     out.transform = math::horn(source.points, target.points, {}, {a.scale});
     double sum = 0.0;
     for (std::size_t i = 0; i < source.points.size(); ++i) {
@@ -89,16 +91,24 @@ Solved solve(const AlignArgs& a, const scene::PointCloud& source, const scene::P
   std::unique_ptr<gpu::Context> context;
   std::unique_ptr<render::GpuPointPoser> gpuPoser;
   align::Poser poser;
-  if (a.posing == "gpu") {
-    context = std::make_unique<gpu::Context>(gpu::contextOptionsFromEnvironment(a.device));
+  if (a.posing.value_or("gpu") == "gpu") {
+    context = std::make_unique<gpu::Context>(gpu::contextOptionsFromEnvironment(a.device.value_or("")));
     gpuPoser = std::make_unique<render::GpuPointPoser>(*context, source.points);
     poser = gpuPoser->poser();
   } else {
     poser = render::cpuFloatPoser(source.points);
   }
   const align::IterationObserver observer = progressLine(a.quiet);
-  const align::IcpResult r = align::icp(source.points, target.points, target.normals, options, poser, observer);
-  if (observer) std::fprintf(stderr, "\n");
+  align::IcpResult r;
+  {
+    // A progress line is ended however ICP ends, so that an error starts a line of its own.
+    const std::unique_ptr<void, void (*)(void*)> endLine(observer ? &r : nullptr,
+                                                         [](void*) { std::fprintf(stderr, "\n"); });
+    r = align::icp(source.points, target.points, target.normals, options, poser, observer);
+  }
+  if (r.iterations == 0)
+    throw InputError("ICP found no transform: " + r.stopped +
+                     (a.maxDistance ? " (is --max-distance " + *a.maxDistance + " too small?)" : std::string()));
   out.transform = r.transform;
   out.rmse = r.rmse;
   out.fitness = r.fitness;
@@ -179,8 +189,8 @@ void printTimings(const Solved& s) {
 std::string runAlign(const AlignArgs& args) {
   if (args.method != "horn" && args.method != "icp" && args.method != "icp-plane")
     throw InputError("--method '" + args.method + "': expected horn, icp or icp-plane");
-  if (args.posing != "gpu" && args.posing != "cpu")
-    throw InputError("--posing '" + args.posing + "': expected gpu or cpu");
+  if (args.posing && *args.posing != "gpu" && *args.posing != "cpu")
+    throw InputError("--posing '" + *args.posing + "': expected gpu or cpu");
   base::noteInputFile(args.source);
   base::noteInputFile(args.target);
   if (!args.output.empty()) base::resolveOutput(args.output);  // before any work

@@ -18,16 +18,16 @@ struct AlignArgs {
   std::optional<std::string> init;      ///< a rotation SPEC (orbit rotation's forms)
   std::optional<std::string> initTranslation;  ///< x,y,z
   std::optional<std::string> maxDistance;
-  std::string maxIterations = "30";
-  std::string trim = "0";
-  std::string relativeRmse = "1e-6";
+  std::optional<std::string> maxIterations;  ///< default 30
+  std::optional<std::string> trim;           ///< default 0
+  std::optional<std::string> relativeRmse;   ///< default 1e-6
   bool scale = false;
   std::string output;                   ///< empty: none
   bool json = false;
   bool quiet = false;                   ///< no progress line
   bool timings = false;                 ///< per-iteration medians on stderr
-  std::string posing = "gpu";
-  std::string device;
+  std::optional<std::string> posing;  ///< gpu (default) or cpu
+  std::optional<std::string> device;
 };
 
 /// Runs it (writing -o's file) and returns what it prints. Throws InputError for bad input.

@@ -20,7 +20,9 @@ void requireSpread(std::span<const Vec3> points, std::span<const double> w, cons
       for (int c = 0; c < 3; ++c) scatter[r][c] += w[i] * d[r] * d[c];
   }
   const SymmetricEigen<3> e = symmetricEigen(scatter);
-  if (!(e.values[1] > 1e-20 * e.values[0]) || !(e.values[0] > 0.0))
+  // Rounding leaves a line's second eigenvalue near 1e-17 of the first: 1e-10 is far above that
+  // and far below any spread a scan has.
+  if (!(e.values[1] > 1e-10 * e.values[0]) || !(e.values[0] > 0.0))
     throw InputError(std::string("the ") + which +
                      " points are collinear or fewer than 3 distinct points: the rotation about their line is "
                      "undetermined");

@@ -12,8 +12,8 @@
 //   - t = b̄ - s R ā.
 // A quaternion is always a proper rotation: a configuration whose best orthogonal fit would be a
 // reflection (a mirrored target) still gets the best rotation, det +1. Coplanar points are exact;
-// collinear ones, or fewer than three distinct points, leave the rotation about their line
-// undetermined and are refused.
+// collinear ones (the centred scatter's second eigenvalue at most 1e-10 of its first), or fewer
+// than three distinct points, leave the rotation about their line undetermined and are refused.
 
 #include <span>
 #include <string>

@@ -438,14 +438,19 @@ ObjPoints parseObjPoints(std::string text, const std::string& what) {
       sum[std::size_t(i.vertex_index)] += glm::dvec3(vn[0], vn[1], vn[2]);
     }
   if (out.triangles.empty()) return out;  // a point cloud: no normals
-  if (everyCornerHasNormal) {
-    for (const glm::dvec3& s : sum) {
-      const double len = glm::length(s);
-      out.normals.push_back(len > 0.0 && std::isfinite(len) ? s / len : glm::dvec3(0.0, 0.0, 1.0));
+  if (!everyCornerHasNormal) {  // area-weighted: the faces' cross products summed at their corners
+    std::fill(sum.begin(), sum.end(), glm::dvec3(0.0));
+    for (std::size_t t = 0; t + 2 < out.triangles.size(); t += 3) {
+      const glm::dvec3 &a = out.positions[out.triangles[t]], &b = out.positions[out.triangles[t + 1]],
+                       &c = out.positions[out.triangles[t + 2]];
+      const glm::dvec3 n = glm::cross(b - a, c - a);
+      for (int k = 0; k < 3; ++k) sum[out.triangles[t + std::size_t(k)]] += n;
     }
-  } else {
-    std::vector<glm::vec3> positions(out.positions.begin(), out.positions.end());
-    for (const glm::vec3& nrm : smoothNormals(positions, out.triangles)) out.normals.emplace_back(nrm);
+  }
+  // Unit, or zero where it cannot be told (a vertex of no face, vn 0 0 0, faces that cancel).
+  for (const glm::dvec3& s : sum) {
+    const double len = glm::length(s);
+    out.normals.push_back(len > 0.0 && std::isfinite(len) ? s / len : glm::dvec3(0.0));
   }
   return out;
 }

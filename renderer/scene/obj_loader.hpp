@@ -32,12 +32,13 @@ LoadedMesh loadObj(const std::string& path);
 LoadedMesh parseObj(std::string text, const std::filesystem::path& folder, const std::string& what);
 
 /// An OBJ file as points, for registration: its `v` positions in file order (so that two files
-/// pair by index), a unit normal each (the mean of the `vn` its face corners give it; when a
-/// corner has none, the area-weighted normal of its faces; none at all for a file without
-/// faces) and its triangles by position index (polygons triangulated). Materials are not read.
+/// pair by index), a normal each (the mean of the `vn` its face corners give it; when a corner
+/// has none, the area-weighted normal of its faces; unit, or zero where it cannot be told; none
+/// at all for a file without faces) and its triangles by position index (polygons
+/// triangulated). Materials are not read.
 struct ObjPoints {
   std::vector<glm::dvec3> positions;
-  std::vector<glm::dvec3> normals;       ///< one per position, or empty
+  std::vector<glm::dvec3> normals;       ///< one per position (unit or zero), or empty
   std::vector<std::uint32_t> triangles;  ///< three position indices each
 };
 ObjPoints loadObjPoints(const std::string& path);

@@ -32,7 +32,8 @@ std::vector<double> numbersOf(std::string_view line, const std::string& where) {
     const auto [ptr, ec] = std::from_chars(line.data() + i, line.data() + end, v);
     if (ec != std::errc() || ptr != line.data() + end)
       throw InputError(where + ": '" + std::string(line.substr(i, end - i)) + "' is not a number");
-    if (!std::isfinite(v)) throw InputError(where + ": '" + std::string(line.substr(i, end - i)) + "' is not finite");
+    if (!(std::abs(v) <= 3.4028234663852886e38))  // registration works in float too
+      throw InputError(where + ": '" + std::string(line.substr(i, end - i)) + "' is not finite or past a float's range");
     out.push_back(v);
     i = end;
   }
@@ -74,6 +75,11 @@ PointCloud loadPointCloud(const std::string& path) {
   if (isObjPath(path)) {
     ObjPoints obj = loadObjPoints(path);
     if (obj.positions.empty()) throw InputError("OBJ '" + path + "': no vertices");
+    for (std::size_t i = 0; i < obj.positions.size(); ++i)
+      for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(obj.positions[i][k]))  // tinyobjloader reads floats: 1e39 is inf
+          throw InputError("OBJ '" + path + "': vertex " + std::to_string(i + 1) +
+                           " is not finite or past a float's range");
     return {std::move(obj.positions), std::move(obj.normals), std::move(obj.triangles)};
   }
   return parsePointText(readUserText(path, "point file", true), path);

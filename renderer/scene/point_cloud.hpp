@@ -2,7 +2,10 @@
 // Point sets for registration (`orbit align`): an OBJ file's vertices (scene/obj_loader.hpp's
 // loadObjPoints: file order, normals from its vn or its faces, its triangles), or a text file of
 // one point a line, `x y z` or `x y z nx ny nz` (blank lines and lines starting with # skipped;
-// every point with normals or none). Coordinates are read in double.
+// every point with normals or none). Text coordinates are read in double, OBJ ones (by
+// tinyobjloader) in float; either must fit a float (registration's k-d tree and posing use
+// floats). An OBJ vertex whose normal cannot be told (no face, no vn, or faces that cancel) gets
+// the zero vector: point-to-plane ICP leaves such target points out.
 
 #include <cstdint>
 #include <string>

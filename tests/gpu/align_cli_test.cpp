@@ -128,7 +128,11 @@ TEST_F(AlignCli, BadInputIsOneLineAndExitStatusTwo) {
       {{"align", d + "four.xyz", d + "four.xyz", "--method", "icp-plane"}, "point-to-plane ICP needs the target's normals"},
       {{"align", d + "four.xyz", d + "four.xyz", "--trim", "1"}, "--trim must be in [0, 1)"},
       {{"align", d + "missing.xyz", d + "four.xyz"}, d + "missing.xyz"},
-      {{"align", d + "four.xyz", d + "four.xyz", "-o", d + "four.xyz"}, "four.xyz"},
+      {{"align", d + "four.xyz", d + "four.xyz", "-o", d + "four.xyz"}, "four.xyz: it is an input of this command"},
+      {{"align", d + "four.xyz", d + "four.xyz", "--max-distance", "1e-30", "--init", "axis-angle:0,0,1,40"},
+       "ICP found no transform: too few pairs (is --max-distance 1e-30 too small?)"},
+      {{"align", d + "four.xyz", d + "four.xyz", "--method", "horn", "--max-iterations", "30"},
+       "--method horn pairs points by index and solves once"},
   };
   for (const auto& c : cases) {
     const ProcessResult r = orbit(c.args);

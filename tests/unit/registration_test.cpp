@@ -130,9 +130,22 @@ TEST(Horn, WeightsCoplanarPointsAndAMirroredTarget) {
   // A mirrored target: the best orthogonal fit would be a reflection; Horn's is a rotation.
   std::vector<Vec3> mirrored = source;
   for (Vec3& p : mirrored) p.x = -p.x;
+  // Its rotation is the best one: no other of 2,000 random rotations (each with its best
+  // translation, the centroids') leaves a smaller residual.
   const Similarity m = orbit::math::horn(source, mirrored);
-  EXPECT_NEAR(glm::determinant(glm::mat3_cast(m.rotation)), 1.0, 1e-12);
-  EXPECT_NEAR(glm::length(m.rotation), 1.0, 1e-15);
+  const auto residual = [&](const Quat& q) {
+    Vec3 a0(0.0), b0(0.0);
+    for (std::size_t i = 0; i < source.size(); ++i) a0 += source[i], b0 += mirrored[i];
+    a0 /= double(source.size()), b0 /= double(source.size());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < source.size(); ++i) {
+      const Vec3 d = orbit::math::rotate(q, source[i] - a0) - (mirrored[i] - b0);
+      sum += glm::dot(d, d);
+    }
+    return sum;
+  };
+  const double best = residual(m.rotation);
+  for (int k = 0; k < 2000; ++k) EXPECT_GE(residual(randomRotation(rng)), best - 1e-12) << k;
 }
 
 TEST(Horn, DegenerateInputsAreRefusedWithOneLine) {
@@ -150,6 +163,16 @@ TEST(Horn, DegenerateInputsAreRefusedWithOneLine) {
   refused({Vec3(0), Vec3(1, 1, 1), Vec3(2, 2, 2), Vec3(-3, -3, -3)}, {Vec3(0), Vec3(1), Vec3(2), Vec3(3)},
           "collinear or fewer than 3 distinct points");
   refused({Vec3(1, 2, 3), Vec3(1, 2, 3), Vec3(4, 5, 6)}, {Vec3(0), Vec3(1), Vec3(0, 1, 0)}, "collinear");
+  // Points on a line in a direction no axis has: rounding leaves the scatter's second
+  // eigenvalue near 1e-17 of the first, still a line.
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int k = 0; k < 50; ++k) {
+    const Vec3 direction = glm::normalize(randomPoints(rng, 1).front()), start = randomPoints(rng, 1).front();
+    std::vector<Vec3> line;
+    for (int i = 0; i < 8; ++i) line.push_back(start + u(rng) * direction);
+    refused(line, good.size() >= 8 ? std::vector<Vec3>(good.begin(), good.begin() + 8) : randomPoints(rng, 8),
+            "collinear");
+  }
   refused(good, std::vector<Vec3>(good.begin(), good.end() - 1), "pairs points by index: 6 source and 5 target");
   std::vector<Vec3> nan = good;
   nan[2].y = NAN;
@@ -207,6 +230,49 @@ TEST(Icp, ConvergesOnTheBunnyFromWithin30DegreesWithAndWithoutNoiseAndPartialOve
     EXPECT_LT(iterations[1], iterations[0]) << (noisy ? "noisy: " : "exact: ") << "point-to-plane took "
                                             << iterations[1] << " iterations, point-to-point " << iterations[0];
   }
+}
+
+TEST(Icp, TrimmingAndTheMaximumDistanceIgnoreOutliersAndPartialOverlap) {
+  const std::filesystem::path path = std::filesystem::path(ORBIT_SHARED_MODELS) / "stanford-bunny.obj";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << ORBIT_SHARED_MODELS << " lacks the Stanford bunny";
+  const orbit::scene::PointCloud cloud = orbit::scene::loadPointCloud(path.string());
+  // Both sets partial: the target the vertices with x below the 80th percentile, the source every
+  // 3rd vertex with x above the 20th, moved by the inverse of a 15° turn; and 5% of the source
+  // replaced by outliers 0.3 away: about 30% of the source has no partner. Trimmed (35%)
+  // point-to-point ICP finds the transform; without
+  // trimming or a maximum distance the outliers and the parts without partners pull it off.
+  std::vector<double> xs;
+  for (const Vec3& p : cloud.points) xs.push_back(p.x);
+  std::sort(xs.begin(), xs.end());
+  const double low = xs[xs.size() / 5], high = xs[xs.size() * 4 / 5];
+  const Quat turn = glm::angleAxis(orbit::math::radians(15.0), glm::normalize(Vec3(0.2, 1.0, 0.3)));
+  const Similarity truth{turn, Vec3(0.005, 0.01, -0.004), 1.0};
+  const Quat back = orbit::math::conjugate(turn);
+  const Similarity inverse{back, -orbit::math::rotate(back, truth.translation), 1.0};
+  std::vector<Vec3> target, source;
+  for (const Vec3& p : cloud.points)
+    if (p.x < high) target.push_back(p);
+  for (std::size_t i = 0; i < cloud.points.size(); i += 3)
+    if (cloud.points[i].x > low)
+      source.push_back(orbit::math::apply(inverse, cloud.points[i] + (i % 60 == 0 ? Vec3(0.0, 0.3, 0.0) : Vec3(0.0))));
+  orbit::align::IcpOptions trimmed;
+  trimmed.trim = 0.35;
+  trimmed.criteria.maxIterations = 200;
+  const orbit::align::IcpResult t = orbit::align::icp(source, target, {}, trimmed, orbit::align::cpuPoser(source));
+  EXPECT_LT(angleBetween(t.transform.rotation, truth.rotation), orbit::math::radians(0.01)) << t.stopped;
+  EXPECT_NEAR(t.fitness, 0.65, 0.01);  // the kept pairs' share
+  orbit::align::IcpOptions plain = trimmed;
+  plain.trim = 0.0;
+  const orbit::align::IcpResult p = orbit::align::icp(source, target, {}, plain, orbit::align::cpuPoser(source));
+  EXPECT_GT(angleBetween(p.transform.rotation, truth.rotation), orbit::math::radians(0.5))
+      << "the outliers should have pulled the untrimmed registration off";
+  // A maximum distance too small for any pair: nothing is solved.
+  orbit::align::IcpOptions tiny = trimmed;
+  tiny.maxDistance = 1e-9;
+  const orbit::align::IcpResult none = orbit::align::icp(source, target, {}, tiny, orbit::align::cpuPoser(source));
+  EXPECT_EQ(none.iterations, 0);
+  EXPECT_EQ(none.stopped, "too few pairs");
+  EXPECT_EQ(none.fitness, 0.0);
 }
 
 TEST(Icp, BadOptionsAreRefused) {
