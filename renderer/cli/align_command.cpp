@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <future>
+#include <optional>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -194,8 +196,19 @@ std::string runAlign(const AlignArgs& args) {
   base::noteInputFile(args.source);
   base::noteInputFile(args.target);
   if (!args.output.empty()) base::resolveOutput(args.output);  // before any work
-  const scene::PointCloud source = scene::loadPointCloud(args.source);
-  const scene::PointCloud target = scene::loadPointCloud(args.target);
+  // The target parsed on a second thread while this one parses the source (two text files of
+  // 100,000 lines take a tenth of a second each).
+  std::future<scene::PointCloud> pending =
+      std::async(std::launch::async, [&args] { return scene::loadPointCloud(args.target); });
+  std::optional<scene::PointCloud> loadedSource;
+  try {
+    loadedSource = scene::loadPointCloud(args.source);
+  } catch (...) {
+    pending.wait();  // the source's error wins; the thread is done before it is reported
+    throw;
+  }
+  const scene::PointCloud source = std::move(*loadedSource);
+  const scene::PointCloud target = pending.get();
   if (!args.output.empty()) base::resolveOutput(args.output);  // again: the inputs are known now
   const Solved solved = solve(args, source, target);
   if (args.timings) printTimings(solved);
