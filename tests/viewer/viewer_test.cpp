@@ -135,6 +135,13 @@ std::string xdotool(const std::vector<std::string>& env, std::vector<std::string
   return r.out;
 }
 
+/// Q to the viewer's window. The viewer closes the window on the key's press, so xdotool's
+/// release then meets no window (BadWindow, exit 1) whenever the viewer is quick: its status is
+/// not the viewer's, and the caller checks the viewer's exit instead.
+void pressQ(const std::vector<std::string>& env, const std::string& window) {
+  runProcess({"/usr/bin/xdotool", "key", "--window", window, "q"}, std::nullopt, env);
+}
+
 /// Waits up to `seconds` for the process to exit; returns its exit status (-1: killed by us).
 int waitForExit(pid_t pid, double seconds) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -168,7 +175,7 @@ TEST_F(Viewer, RealXEventsDragTheSameWay) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   xdotool(env_, {"key", "--window", window, "p"});
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  xdotool(env_, {"key", "--window", window, "q"});
+  pressQ(env_, window);
   ASSERT_EQ(waitForExit(pid, 30.0), 0) << orbit::testing::readFile(dir_ / "stderr.txt");
   EXPECT_EQ(orbit::testing::readFile(dir_ / "stderr.txt"), "");
   ASSERT_TRUE(fs::exists(dir_ / "orbit-view-0001.png"));
@@ -192,7 +199,7 @@ TEST_F(Viewer, SurvivesAResizeStormUnmappingAndQuittingMidFlythrough) {
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   xdotool(env_, {"windowmap", window});
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  xdotool(env_, {"key", "--window", window, "q"});
+  pressQ(env_, window);
   EXPECT_EQ(waitForExit(pid, 30.0), 0) << orbit::testing::readFile(dir_ / "stderr.txt");
   EXPECT_EQ(orbit::testing::readFile(dir_ / "stderr.txt"), "");
 }
@@ -208,7 +215,7 @@ TEST_F(Viewer, AnIdleWindowDrawsNothing) {
   const std::string id = xdotool(env_, {"search", "--sync", "--onlyvisible", "--name", "orbit view"});
   const std::string window = id.substr(0, id.find('\n'));
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  xdotool(env_, {"key", "--window", window, "q"});
+  pressQ(env_, window);
   ASSERT_EQ(waitForExit(pid, 30.0), 0) << orbit::testing::readFile(err);
   const std::string text = orbit::testing::readFile(err);
   unsigned frames = 0;
