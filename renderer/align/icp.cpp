@@ -1,25 +1,23 @@
 #include "align/icp.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
 #include "align/nearest.hpp"
 #include "base/error.hpp"
+#include "base/stopwatch.hpp"
 #include "math/axis_angle.hpp"
+#include "math/matrix.hpp"
 #include "math/quaternion.hpp"
 #include "math/symmetric_eigen.hpp"
 
 namespace orbit::align {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using base::Clock;
+const auto msSince = base::millisecondsSince;
 
 struct Pair {
   std::size_t source, target;
@@ -34,9 +32,19 @@ struct Pairing {
   double posingMs = 0.0, queryMs = 0.0;
 };
 
+/// `moved[i]` = the transform of source[i] in double (a matrix product: a third of the
+/// quaternion sandwich's work).
+void moveAll(std::span<const math::Vec3> source, const math::Similarity& x, std::vector<math::Vec3>& moved) {
+  const math::Mat3 m = x.scale * math::toMat3(x.rotation);
+  moved.resize(source.size());
+  for (std::size_t i = 0; i < source.size(); ++i) moved[i] = m * source[i] + x.translation;
+}
+
+/// The pairs of `transform`; `posed` and `moved` are its source points, as the poser gives them
+/// and in double.
 Pairing pairUp(std::span<const math::Vec3> source, std::span<const math::Vec3> target, const NearestPoints& tree,
                std::span<const std::uint32_t> order, const math::Similarity& transform, const IcpOptions& options,
-               const Poser& poser, std::vector<math::Vec3>& posed) {
+               const Poser& poser, std::vector<math::Vec3>& posed, std::vector<math::Vec3>& moved) {
   Pairing out;
   auto start = Clock::now();
   poser(transform, posed);
@@ -47,9 +55,10 @@ Pairing pairUp(std::span<const math::Vec3> source, std::span<const math::Vec3> t
   // itself is applied to the distance in double, the same whoever posed.
   const std::vector<NearestPoints::Hit> hits = tree.nearest(posed, order, max2 * (1.0 + 1e-4));
   out.queryMs = msSince(start);
+  moveAll(source, transform, moved);
   for (std::size_t i = 0; i < source.size(); ++i) {
     if (!std::isfinite(hits[i].distance2)) continue;
-    const math::Vec3 d = math::apply(transform, source[i]) - target[hits[i].index];
+    const math::Vec3 d = moved[i] - target[hits[i].index];
     const double d2 = glm::dot(d, d);
     if (d2 <= max2) out.pairs.push_back({i, hits[i].index, d2});
   }
@@ -85,7 +94,7 @@ math::Similarity solvePointToPoint(std::span<const math::Vec3> source, std::span
 /// ΔR p ≈ p + ω × p: the normal equations of rows [p × n, n] and residuals (p - q)·n, solved
 /// through the eigen-decomposition (directions the pairs do not constrain, as for a plane seen
 /// alone, are left still); then ΔR = exp(ω) exactly, a unit quaternion, composed after `current`.
-math::Similarity solvePointToPlane(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
+math::Similarity solvePointToPlane(std::span<const math::Vec3> moved, std::span<const math::Vec3> target,
                                    std::span<const math::Vec3> normals, const std::vector<Pair>& pairs,
                                    const math::Similarity& current) {
   // About the pairs' centroid c (better conditioned than the world's origin for clouds far from
@@ -93,7 +102,7 @@ math::Similarity solvePointToPlane(std::span<const math::Vec3> source, std::span
   math::Vec3 centre(0.0);
   std::size_t used = 0;
   for (const Pair& pair : pairs)
-    if (glm::dot(normals[pair.target], normals[pair.target]) > 0.5) centre += math::apply(current, source[pair.source]), ++used;
+    if (glm::dot(normals[pair.target], normals[pair.target]) > 0.5) centre += moved[pair.source], ++used;
   if (used < 6) throw InputError("fewer than 6 pairs with target normals");
   centre /= double(used);
   math::SquareMatrix<6> ata{};
@@ -101,7 +110,7 @@ math::Similarity solvePointToPlane(std::span<const math::Vec3> source, std::span
   for (const Pair& pair : pairs) {
     const math::Vec3 n = normals[pair.target];
     if (glm::dot(n, n) <= 0.5) continue;
-    const math::Vec3 p = math::apply(current, source[pair.source]), q = target[pair.target];
+    const math::Vec3 p = moved[pair.source], q = target[pair.target];
     const math::Vec3 c = glm::cross(p - centre, n);
     const double row[6] = {c.x, c.y, c.z, n.x, n.y, n.z};
     const double r = glm::dot(p - q, n);
@@ -133,15 +142,16 @@ void checkOptions(std::span<const math::Vec3> source, std::span<const math::Vec3
       if (!(std::abs(p.x) <= 3.4e38 && std::abs(p.y) <= 3.4e38 && std::abs(p.z) <= 3.4e38))
         throw InputError("ICP works in float: a coordinate is not finite or past 3.4e38");
   if (source.size() < 3 || target.size() < 3)
-    throw InputError("ICP needs at least 3 source and 3 target points, got " + std::to_string(source.size()) +
-                     " and " + std::to_string(target.size()));
+    throw InputError("ICP needs at least 3 source and 3 target points, got " + std::to_string(source.size()) + " and " +
+                     std::to_string(target.size()));
   if (!(o.trim >= 0.0 && o.trim < 1.0)) throw InputError("--trim must be in [0, 1)");
   if (!(o.maxDistance > 0.0)) throw InputError("--max-distance must be positive");
   if (o.criteria.maxIterations < 1) throw InputError("--max-iterations must be at least 1");
   if (o.method == Method::PointToPlane) {
     if (o.scale) throw InputError("--scale: point-to-plane ICP solves for a rotation and a translation only");
     if (normals.size() != target.size())
-      throw InputError("point-to-plane ICP needs the target's normals (an OBJ with faces or vn, or x y z nx ny nz lines)");
+      throw InputError(
+          "point-to-plane ICP needs the target's normals (an OBJ with faces or vn, or x y z nx ny nz lines)");
   }
 }
 
@@ -151,28 +161,41 @@ struct IcpRun::State {
   std::span<const math::Vec3> source, target, normals;
   IcpOptions options;
   Poser poser;
-  NearestPoints tree;
-  std::vector<std::uint32_t> order;  // the source's spatial order (a rigid motion keeps it)
-  std::vector<math::Vec3> posed;
+  std::unique_ptr<const NearestPoints> tree;
+  std::vector<std::uint32_t> order;      // the source's spatial order (a rigid motion keeps it)
+  std::vector<math::Vec3> posed, moved;  // the source under the current transform: posed, in double
   Pairing now;
   double rounding = 0.0;  // below this an RMSE is rounding: a trillionth of the target's size
   State(std::span<const math::Vec3> s, std::span<const math::Vec3> t, std::span<const math::Vec3> n,
-        const IcpOptions& o, Poser p)
-      : source(s), target(t), normals(n), options(o), poser(std::move(p)), tree(t), order(spatialOrder(s)),
+        const IcpOptions& o, Poser p, std::unique_ptr<const NearestPoints> built)
+      : source(s),
+        target(t),
+        normals(n),
+        options(o),
+        poser(std::move(p)),
+        tree(built ? std::move(built) : std::make_unique<const NearestPoints>(t)),
+        order(spatialOrder(s)),
         posed(s.size()) {
     math::Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
     for (const math::Vec3& q : t) lo = glm::min(lo, q), hi = glm::max(hi, q);
     rounding = 1e-12 * glm::length(hi - lo);
   }
-  Pairing pair(const math::Similarity& x) { return pairUp(source, target, tree, order, x, options, poser, posed); }
+  Pairing pair(const math::Similarity& x) {
+    return pairUp(source, target, *tree, order, x, options, poser, posed, moved);
+  }
 };
 
 IcpRun::IcpRun(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
-               std::span<const math::Vec3> targetNormals, const IcpOptions& options, Poser poser) {
+               std::span<const math::Vec3> targetNormals, const IcpOptions& options, Poser poser,
+               std::unique_ptr<const NearestPoints> tree) {
   checkOptions(source, target, targetNormals, options);
-  state_ = std::make_unique<State>(source, target, targetNormals, options, std::move(poser));
+  auto start = Clock::now();
+  state_ = std::make_unique<State>(source, target, targetNormals, options, std::move(poser), std::move(tree));
+  result_.setUpMs = msSince(start);
+  start = Clock::now();
   result_.transform = options.initial;
   state_->now = state_->pair(result_.transform);
+  result_.firstPairingMs = msSince(start);
   result_.rmse = state_->now.rmse;
   result_.fitness = state_->now.fitness;
 }
@@ -192,7 +215,7 @@ bool IcpRun::step(const IterationObserver& observer) {
   try {
     next = s.options.method == Method::PointToPoint
                ? solvePointToPoint(s.source, s.target, s.now.pairs, s.options.scale)
-               : solvePointToPlane(s.source, s.target, s.normals, s.now.pairs, result_.transform);
+               : solvePointToPlane(s.moved, s.target, s.normals, s.now.pairs, result_.transform);
   } catch (const InputError& e) {  // the pairs have collapsed onto a line or a point, or worse
     result_.stopped = std::string("degenerate pairs: ") + e.what();
     return false;
@@ -218,8 +241,8 @@ bool IcpRun::step(const IterationObserver& observer) {
 
 IcpResult icp(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
               std::span<const math::Vec3> targetNormals, const IcpOptions& options, const Poser& poser,
-              const IterationObserver& observer) {
-  IcpRun run(source, target, targetNormals, options, poser);
+              const IterationObserver& observer, std::unique_ptr<const NearestPoints> tree) {
+  IcpRun run(source, target, targetNormals, options, poser, std::move(tree));
   while (run.step(observer)) {
   }
   return run.result();

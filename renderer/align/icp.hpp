@@ -17,12 +17,13 @@
 // Convention (DESIGN.md): the transform maps SOURCE onto TARGET, target ≈ s·R·source + t.
 
 #include <functional>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "align/nearest.hpp"
 #include "math/horn.hpp"
 #include "math/types.hpp"
 
@@ -39,10 +40,10 @@ struct Criteria {
 
 struct IcpOptions {
   Method method = Method::PointToPoint;
-  math::Similarity initial;  ///< the first guess
+  math::Similarity initial;                                      ///< the first guess
   double maxDistance = std::numeric_limits<double>::infinity();  ///< pairs farther are dropped
-  double trim = 0.0;    ///< in [0, 1): the fraction of the worst remaining pairs dropped
-  bool scale = false;   ///< point-to-point only: solve for a uniform scale too
+  double trim = 0.0;   ///< in [0, 1): the fraction of the worst remaining pairs dropped
+  bool scale = false;  ///< point-to-point only: solve for a uniform scale too
   Criteria criteria;
 };
 
@@ -62,6 +63,8 @@ struct IcpResult {
   std::string stopped;   ///< "converged", "maximum iterations", "too few pairs" (under 3, or 6 for
                          ///< point-to-plane, within the maximum distance) or "degenerate pairs: why"
   std::vector<Iteration> history;
+  double setUpMs = 0.0;         ///< the k-d tree (unless it came built) and the source's spatial order
+  double firstPairingMs = 0.0;  ///< pairing the initial guess (posing and queries)
 };
 
 /// Writes the source points posed by `transform` into `out` (resized to the source's count); in
@@ -75,8 +78,11 @@ using IterationObserver = std::function<void(int iteration, const Iteration&)>;
 /// The spans must outlive it. Throws as icp() does.
 class IcpRun {
  public:
+  /// `tree`, if given, is NearestPoints(target) made beforehand (on a thread of its own while
+  /// the GPU is set up); without it the run builds its own.
   IcpRun(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
-         std::span<const math::Vec3> targetNormals, const IcpOptions& options, Poser poser);
+         std::span<const math::Vec3> targetNormals, const IcpOptions& options, Poser poser,
+         std::unique_ptr<const NearestPoints> tree = nullptr);
   ~IcpRun();
   IcpRun(const IcpRun&) = delete;
   IcpRun& operator=(const IcpRun&) = delete;
@@ -99,7 +105,7 @@ class IcpRun {
 /// not positive, scale with point-to-plane, no normals for point-to-plane, fewer than 3 points).
 IcpResult icp(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
               std::span<const math::Vec3> targetNormals, const IcpOptions& options, const Poser& poser,
-              const IterationObserver& observer = {});
+              const IterationObserver& observer = {}, std::unique_ptr<const NearestPoints> tree = nullptr);
 
 /// The CPU's double-precision poser of `source` (the reference the GPU is checked against uses
 /// float; this one is for callers that have no GPU at hand).

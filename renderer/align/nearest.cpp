@@ -1,6 +1,7 @@
 #include "align/nearest.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -58,7 +59,8 @@ struct NearestWithin {
 }  // namespace
 
 struct NearestPoints::Tree {
-  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Cloud, float>, Cloud, 3, std::size_t>;
+  using Index =
+      nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Cloud, float>, Cloud, 3, std::size_t>;
   Cloud cloud;
   Index index;
   explicit Tree(std::span<const math::Vec3> points)
@@ -98,19 +100,23 @@ std::vector<NearestPoints::Hit> NearestPoints::nearest(std::span<const math::Vec
   if (!order.empty() && order.size() != queries.size())
     throw std::invalid_argument("NearestPoints::nearest: the order is not one index a query");
   std::vector<Hit> hits(queries.size());
-  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-  // Below ~4,000 queries a thread costs more to start than it saves.
-  const std::size_t per = std::max<std::size_t>(4096, (queries.size() + threads - 1) / threads);
-  const auto run = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::size_t i = order.empty() ? k : order[k];
-      hits[i] = nearest(queries[i], limit2);
-    }
+  // Blocks of queries handed out as threads come free: some blocks (points far from the target)
+  // take several times as long as others.
+  constexpr std::size_t kBlock = 2048;
+  std::atomic<std::size_t> next{0};
+  const auto run = [&] {
+    for (std::size_t begin; (begin = next.fetch_add(kBlock)) < queries.size();)
+      for (std::size_t k = begin; k < std::min(begin + kBlock, queries.size()); ++k) {
+        const std::size_t i = order.empty() ? k : order[k];
+        hits[i] = nearest(queries[i], limit2);
+      }
   };
+  // Below a few blocks a thread costs more to start than it saves.
+  const std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()),
+                                                    (queries.size() + 2 * kBlock - 1) / (2 * kBlock));
   std::vector<std::jthread> workers;
-  std::size_t begin = 0;
-  for (; begin + per < queries.size(); begin += per) workers.emplace_back(run, begin, begin + per);
-  run(begin, queries.size());
+  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(run);
+  run();
   workers.clear();  // joined before `hits` is returned
   return hits;
 }

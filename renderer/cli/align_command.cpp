@@ -3,11 +3,11 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <future>
-#include <optional>
 #include <cstdio>
+#include <future>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -17,6 +17,7 @@
 #include "base/error.hpp"
 #include "base/input_files.hpp"
 #include "base/output_file.hpp"
+#include "base/stopwatch.hpp"
 #include "cli/rotation_commands.hpp"
 #include "gpu/context.hpp"
 #include "math/horn.hpp"
@@ -24,6 +25,7 @@
 #include "render/align_posing.hpp"
 #include "render/median.hpp"
 #include "render/rotation_spec.hpp"
+#include "render/scene_setup.hpp"
 #include "scene/point_cloud.hpp"
 
 namespace orbit::cli {
@@ -37,6 +39,7 @@ struct Solved {
   int iterations = 0;
   std::string stopped = "closed form";
   std::vector<align::Iteration> history;
+  render::StageTimings stages;  ///< for --timings
 };
 
 math::Vec3 parseVector(const std::string& text, const std::string& option) {
@@ -71,43 +74,84 @@ align::IterationObserver progressLine(bool quiet) {
   };
 }
 
-Solved solve(const AlignArgs& a, const scene::PointCloud& source, const scene::PointCloud& target) {
+using PendingContext = std::future<std::unique_ptr<gpu::Context>>;
+
+/// ICP on the GPU makes its Vulkan device while the files are read (a tenth of a second each on
+/// lavapipe, mostly on threads of its own).
+PendingContext startContext(const AlignArgs& a) {
+  if (a.method == "horn" || a.posing.value_or("gpu") != "gpu") return {};
+  return std::async(std::launch::async, [device = a.device.value_or("")] {
+    return std::make_unique<gpu::Context>(gpu::contextOptionsFromEnvironment(device));
+  });
+}
+
+Solved solveHorn(const AlignArgs& a, const scene::PointCloud& source, const scene::PointCloud& target) {
+  if (a.init || a.initTranslation || a.maxDistance || a.trim || a.maxIterations || a.relativeRmse || a.posing ||
+      a.device)
+    throw InputError(
+        "--method horn pairs points by index and solves once: --init, --init-translation, "
+        "--max-distance, --trim, --max-iterations, --relative-rmse, --posing and --device are for "
+        "icp and icp-plane");
   Solved out;
   out.method = a.method;
-  if (a.method == "horn") {
-    if (a.init || a.initTranslation || a.maxDistance || a.trim || a.maxIterations || a.relativeRmse || a.posing ||
-        a.device)
-      throw InputError("--method horn pairs points by index and solves once: --init, --init-translation, "
-                       "--max-distance, --trim, --max-iterations, --relative-rmse, --posing and --device are for "
-                       "icp and icp-plane");
-    out.transform = math::horn(source.points, target.points, {}, {a.scale});
-    double sum = 0.0;
-    for (std::size_t i = 0; i < source.points.size(); ++i) {
-      const math::Vec3 d = math::apply(out.transform, source.points[i]) - target.points[i];
-      sum += glm::dot(d, d);
-    }
-    out.rmse = std::sqrt(sum / double(source.points.size()));
-    return out;
+  out.transform = math::horn(source.points, target.points, {}, {a.scale});
+  double sum = 0.0;
+  for (std::size_t i = 0; i < source.points.size(); ++i) {
+    const math::Vec3 d = math::apply(out.transform, source.points[i]) - target.points[i];
+    sum += glm::dot(d, d);
   }
-  const align::IcpOptions options = icpOptions(a);
+  out.rmse = std::sqrt(sum / double(source.points.size()));
+  return out;
+}
+
+/// What poses the source each iteration, with what it needs kept alive.
+struct Posing {
   std::unique_ptr<gpu::Context> context;
   std::unique_ptr<render::GpuPointPoser> gpuPoser;
   align::Poser poser;
-  if (a.posing.value_or("gpu") == "gpu") {
-    context = std::make_unique<gpu::Context>(gpu::contextOptionsFromEnvironment(a.device.value_or("")));
-    gpuPoser = std::make_unique<render::GpuPointPoser>(*context, source.points);
-    poser = gpuPoser->poser();
-  } else {
-    poser = render::cpuFloatPoser(source.points);
+};
+
+Posing setUpPosing(const scene::PointCloud& source, PendingContext& pendingContext) {
+  Posing p;
+  if (!pendingContext.valid()) {
+    p.poser = render::cpuFloatPoser(source.points);
+    return p;
   }
+  p.context = pendingContext.get();
+  p.gpuPoser = std::make_unique<render::GpuPointPoser>(*p.context, source.points);
+  p.poser = p.gpuPoser->poser();
+  return p;
+}
+
+Solved solveIcp(const AlignArgs& a, const scene::PointCloud& source, const scene::PointCloud& target,
+                PendingContext& pendingContext) {
+  const align::IcpOptions options = icpOptions(a);
+  Solved out;
+  out.method = a.method;
+  // The target's k-d tree is built on a second thread while this one sets up the posing.
+  std::future<std::unique_ptr<const align::NearestPoints>> tree =
+      std::async(std::launch::async, [&target] { return std::make_unique<const align::NearestPoints>(target.points); });
+  auto start = base::Clock::now();
+  const bool onGpu = pendingContext.valid();
+  const Posing posing = setUpPosing(source, pendingContext);
+  out.stages.emplace_back(onGpu ? "device (begun while reading), posing set-up" : "posing set-up",
+                          base::millisecondsSince(start));
+  start = base::Clock::now();
+  std::unique_ptr<const align::NearestPoints> built = tree.get();
+  out.stages.emplace_back("k-d tree (begun beside the posing set-up)", base::millisecondsSince(start));
   const align::IterationObserver observer = progressLine(a.quiet);
   align::IcpResult r;
   {
     // A progress line is ended however ICP ends, so that an error starts a line of its own.
     const std::unique_ptr<void, void (*)(void*)> endLine(observer ? &r : nullptr,
                                                          [](void*) { std::fprintf(stderr, "\n"); });
-    r = align::icp(source.points, target.points, target.normals, options, poser, observer);
+    start = base::Clock::now();
+    r = align::icp(source.points, target.points, target.normals, options, posing.poser, observer, std::move(built));
   }
+  const double icpMs = base::millisecondsSince(start);
+  out.stages.emplace_back("the source's spatial order", r.setUpMs);
+  out.stages.emplace_back("pairing the initial guess", r.firstPairingMs);
+  out.stages.emplace_back("iterations (" + std::to_string(r.iterations) + ")", icpMs - r.setUpMs - r.firstPairingMs);
   if (r.iterations == 0)
     throw InputError("ICP found no transform: " + r.stopped +
                      (a.maxDistance ? " (is --max-distance " + *a.maxDistance + " too small?)" : std::string()));
@@ -175,6 +219,7 @@ std::string alignedObj(const scene::PointCloud& source, const math::Similarity& 
 }
 
 void printTimings(const Solved& s) {
+  render::printTimings(s.stages);
   if (s.history.empty()) return;
   std::vector<double> posing, queries, solving;
   for (const align::Iteration& it : s.history) {
@@ -198,6 +243,8 @@ std::string runAlign(const AlignArgs& args) {
   if (!args.output.empty()) base::resolveOutput(args.output);  // before any work
   // The target parsed on a second thread while this one parses the source (two text files of
   // 100,000 lines take a tenth of a second each).
+  const auto start = base::Clock::now();
+  PendingContext context = startContext(args);
   std::future<scene::PointCloud> pending =
       std::async(std::launch::async, [&args] { return scene::loadPointCloud(args.target); });
   std::optional<scene::PointCloud> loadedSource;
@@ -209,8 +256,10 @@ std::string runAlign(const AlignArgs& args) {
   }
   const scene::PointCloud source = std::move(*loadedSource);
   const scene::PointCloud target = pending.get();
+  const double readMs = base::millisecondsSince(start);
   if (!args.output.empty()) base::resolveOutput(args.output);  // again: the inputs are known now
-  const Solved solved = solve(args, source, target);
+  Solved solved = args.method == "horn" ? solveHorn(args, source, target) : solveIcp(args, source, target, context);
+  solved.stages.insert(solved.stages.begin(), {"reading the two files", readMs});
   if (args.timings) printTimings(solved);
   if (!args.output.empty()) base::writeTextOutput(args.output, alignedObj(source, solved.transform));
   return report(solved, source.points.size(), args.json);

@@ -257,7 +257,8 @@ void addViewCommand(CLI::App& app) {
                   "Replay input from FILE: drag X0 Y0 X1 Y1 [left|right|middle] [steps N] [shift], "
                   "scroll DY, key NAME, wait FRAMES, screenshot PATH, quit");
   cmd->add_flag("--timings", a->timings, "Print the frames drawn and frames/s at the end, on stderr");
-  cmd->add_option("--align", a->align, "Show SOURCE and TARGET (OBJ files) and register one onto the other: N steps ICP")
+  cmd->add_option("--align", a->align,
+                  "Show SOURCE and TARGET (OBJ files) and register one onto the other: N steps ICP")
       ->expected(2);
   cmd->add_option("--align-method", a->alignMethod, "With --align: icp (point-to-point, default) or icp-plane");
   cmd->footer(
@@ -325,7 +326,8 @@ void addAlignCommand(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "Write the source, transformed, as an OBJ file");
   cmd->add_flag("--json", a->json, "Print JSON (the rotation in every form orbit rotation prints)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
-  cmd->add_flag("--timings", a->timings, "Per-iteration medians (posing, k-d tree queries, solve) on stderr");
+  cmd->add_flag("--timings", a->timings,
+                "Where the time went, and per-iteration medians (posing, k-d tree queries, solve), on stderr");
   cmd->add_option("--posing", a->posing, "Who poses the source each iteration: gpu (default) or cpu (the reference)");
   cmd->add_option("--device", a->device, "Vulkan device: index or part of its name (orbit devices)");
   cmd->footer(
@@ -378,8 +380,7 @@ int runCli(int argc, char** argv) {
       "  orbit bench rotate --vertices 16000000\n"
       "Run 'orbit SUBCOMMAND --help' for the options of one subcommand.");
   for (auto add : {addRenderCommand, addTurntableCommand, addFlythroughCommand, addViewsCommand, addViewCommand,
-                   addAlignCommand,
-                   addRotationCommand, addSlerpCommand, addDevicesCommand, addBenchCommand})
+                   addAlignCommand, addRotationCommand, addSlerpCommand, addDevicesCommand, addBenchCommand})
     add(app);
 
   try {

@@ -1,6 +1,7 @@
 #include "scene/point_cloud.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -19,11 +20,18 @@ bool isObjPath(const std::string& path) {
   return ext == ".obj";
 }
 
-/// The numbers of one line, separated by spaces or tabs (at most 7: one more than allowed).
-std::vector<double> numbersOf(std::string_view line, const std::string& where) {
-  std::vector<double> out;
+/// Up to 7 numbers of one line (one more than allowed), separated by spaces or tabs.
+struct LineNumbers {
+  std::array<double, 7> v{};
+  std::size_t count = 0;
+};
+
+/// `where` names the line in an error; it is only built when one is thrown.
+template <class Where>
+LineNumbers numbersOf(std::string_view line, const Where& where) {
+  LineNumbers out;
   std::size_t i = 0;
-  while (i < line.size() && out.size() < 7) {
+  while (i < line.size() && out.count < out.v.size()) {
     while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
     if (i == line.size()) break;
     std::size_t end = i;
@@ -31,10 +39,11 @@ std::vector<double> numbersOf(std::string_view line, const std::string& where) {
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(line.data() + i, line.data() + end, v);
     if (ec != std::errc() || ptr != line.data() + end)
-      throw InputError(where + ": '" + std::string(line.substr(i, end - i)) + "' is not a number");
+      throw InputError(where() + ": '" + std::string(line.substr(i, end - i)) + "' is not a number");
     if (!(std::abs(v) <= 3.4028234663852886e38))  // registration works in float too
-      throw InputError(where + ": '" + std::string(line.substr(i, end - i)) + "' is not finite or past a float's range");
-    out.push_back(v);
+      throw InputError(where() + ": '" + std::string(line.substr(i, end - i)) +
+                       "' is not finite or past a float's range");
+    out.v[out.count++] = v;
     i = end;
   }
   return out;
@@ -42,33 +51,54 @@ std::vector<double> numbersOf(std::string_view line, const std::string& where) {
 
 }  // namespace
 
-PointCloud parsePointText(const std::string& text, const std::string& what) {
-  PointCloud out;
-  std::size_t lineNumber = 0;
-  for (std::size_t start = 0; start < text.size();) {
-    const std::size_t end = std::min(text.find('\n', start), text.size());
-    const std::string_view line(text.data() + start, end - start);
-    start = end + 1;
-    ++lineNumber;
+namespace {
+
+/// Point lines, one at a time.
+class PointLines {
+ public:
+  explicit PointLines(const std::string& what) : what_(what) {}
+  void add(std::string_view line) {
+    ++lineNumber_;
     const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string_view::npos || line[first] == '#') continue;
-    const std::string where = what + ": line " + std::to_string(lineNumber);
-    const std::vector<double> v = numbersOf(line, where);
-    if (v.size() != 3 && v.size() != 6)
-      throw InputError(where + ": expected x y z or x y z nx ny nz, got " + std::to_string(v.size()) + " numbers");
-    const bool withNormal = v.size() == 6;
-    if (!out.points.empty() && withNormal != !out.normals.empty())
-      throw InputError(where + ": every point has a normal or none does");
-    out.points.emplace_back(v[0], v[1], v[2]);
+    if (first == std::string_view::npos || line[first] == '#') return;
+    const auto where = [this] { return what_ + ": line " + std::to_string(lineNumber_); };
+    const LineNumbers numbers = numbersOf(line, where);
+    const auto& v = numbers.v;
+    if (numbers.count != 3 && numbers.count != 6)
+      throw InputError(where() + ": expected x y z or x y z nx ny nz, got " + std::to_string(numbers.count) +
+                       " numbers");
+    const bool withNormal = numbers.count == 6;
+    if (!out_.points.empty() && withNormal != !out_.normals.empty())
+      throw InputError(where() + ": every point has a normal or none does");
+    out_.points.emplace_back(v[0], v[1], v[2]);
     if (withNormal) {
       const math::Vec3 n(v[3], v[4], v[5]);
       const double len = glm::length(n);
-      if (!(len > 0.0)) throw InputError(where + ": the normal is zero");
-      out.normals.push_back(n / len);
+      if (!(len > 0.0)) throw InputError(where() + ": the normal is zero");
+      out_.normals.push_back(n / len);
     }
   }
-  if (out.points.empty()) throw InputError(what + ": no points");
-  return out;
+  PointCloud finish() {
+    if (out_.points.empty()) throw InputError(what_ + ": no points");
+    return std::move(out_);
+  }
+
+ private:
+  const std::string& what_;
+  std::size_t lineNumber_ = 0;
+  PointCloud out_;
+};
+
+}  // namespace
+
+PointCloud parsePointText(const std::string& text, const std::string& what) {
+  PointLines lines(what);
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    lines.add(std::string_view(text.data() + start, end - start));
+    start = end + 1;
+  }
+  return lines.finish();
 }
 
 PointCloud loadPointCloud(const std::string& path) {
@@ -82,7 +112,9 @@ PointCloud loadPointCloud(const std::string& path) {
                            " is not finite or past a float's range");
     return {std::move(obj.positions), std::move(obj.normals), std::move(obj.triangles)};
   }
-  return parsePointText(readUserText(path, "point file", true), path);
+  PointLines lines(path);
+  forEachUserLine(path, "point file", [&lines](std::string_view line) { lines.add(line); });
+  return lines.finish();
 }
 
 }  // namespace orbit::scene

@@ -3,22 +3,30 @@
 // transforms of noiseless points to 1e-12, with weights, coplanar points, a mirrored target (still
 // det +1), and the degenerate inputs it refuses; ICP (align/icp.hpp) from within 30° on the
 // Stanford bunny moved by a known transform, with noise and partial overlap, point-to-plane in
-// fewer iterations than point-to-point. The expected transforms are the ones the test applied.
+// fewer iterations than point-to-point; the k-d tree (align/nearest.hpp) against a brute-force
+// scan; point files read across block boundaries. The expected transforms are the ones the test
+// applied.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "align/icp.hpp"
+#include "align/nearest.hpp"
 #include "base/error.hpp"
 #include "math/horn.hpp"
 #include "math/quaternion.hpp"
 #include "math/symmetric_eigen.hpp"
 #include "scene/point_cloud.hpp"
+#include "temp_dir.hpp"
 
 namespace registration_test {
 
@@ -180,6 +188,52 @@ TEST(Horn, DegenerateInputsAreRefusedWithOneLine) {
   refused({}, {}, "weights sum to zero");
 }
 
+// The k-d tree's answers against a brute-force search: every query's nearest point within the
+// limit, from many threads in blocks in Morton order, equal to a scan of all points (distances
+// compared in double; the tree works in float, so a tie within float rounding may pick either).
+TEST(NearestPoints, EqualsABruteForceScanWithAndWithoutALimitAndOrder) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Vec3> points(2000), queries(6000);                  // queries: several blocks a thread
+  for (Vec3& p : points) p = Vec3(u(rng), u(rng), 0.2 * u(rng));  // a slab: neighbours near and far
+  for (Vec3& q : queries) q = 1.3 * Vec3(u(rng), u(rng), u(rng));
+  const orbit::align::NearestPoints tree(points);
+  const std::vector<std::uint32_t> order = orbit::align::spatialOrder(queries);
+  ASSERT_EQ(order.size(), queries.size());
+  std::vector<bool> seen(queries.size());
+  for (const std::uint32_t i : order) seen.at(i) = true;
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), true), std::ptrdiff_t(queries.size())) << "not a permutation";
+  for (const double limit : {std::numeric_limits<double>::infinity(), 0.3}) {
+    const auto hits = tree.nearest(queries, order, limit * limit);
+    const auto plain = tree.nearest(queries, {}, limit * limit);
+    std::size_t found = 0;
+    for (std::size_t i = 0; i < queries.size(); ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const Vec3& p : points) best = std::min(best, glm::dot(queries[i] - p, queries[i] - p));
+      EXPECT_EQ(hits[i].index, plain[i].index) << i;
+      if (best > limit * limit * (1 + 1e-5)) {
+        EXPECT_FALSE(std::isfinite(hits[i].distance2)) << "query " << i << " found a point past the limit";
+        continue;
+      }
+      if (best < limit * limit * (1 - 1e-5)) {
+        ASSERT_TRUE(std::isfinite(hits[i].distance2)) << "query " << i;
+      }
+      if (!std::isfinite(hits[i].distance2)) continue;
+      ++found;
+      // Coordinates below 1.3·√3 in float are each off by at most 1.3e-7·√3; so a distance d by
+      // 2.7e-7, and d² by 2·d·2.7e-7 and a little.
+      const double tolerance = 6e-7 * std::sqrt(best) + 1e-13;
+      const Vec3 d = queries[i] - points[hits[i].index];
+      EXPECT_NEAR(glm::dot(d, d), best, tolerance) << "query " << i;
+      EXPECT_NEAR(hits[i].distance2, best, tolerance) << "query " << i;
+    }
+    EXPECT_GT(found, queries.size() / 4);
+    if (std::isfinite(limit)) {
+      EXPECT_LT(found, queries.size());  // the limit left some out
+    }
+  }
+}
+
 TEST(Icp, ConvergesOnTheBunnyFromWithin30DegreesWithAndWithoutNoiseAndPartialOverlap) {
   const std::filesystem::path path = std::filesystem::path(ORBIT_SHARED_MODELS) / "stanford-bunny.obj";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << ORBIT_SHARED_MODELS << " lacks the Stanford bunny";
@@ -193,7 +247,8 @@ TEST(Icp, ConvergesOnTheBunnyFromWithin30DegreesWithAndWithoutNoiseAndPartialOve
   for (const Vec3& p : cloud.points) xs.push_back(p.x);
   std::nth_element(xs.begin(), xs.begin() + long(xs.size() / 5), xs.end());
   const double cut = xs[xs.size() / 5], size = 0.155;
-  const Quat turn = orbit::math::normalize(Quat(std::cos(0.2), 0.3 * std::sin(0.2), 0.8 * std::sin(0.2), -0.52 * std::sin(0.2)));
+  const Quat turn =
+      orbit::math::normalize(Quat(std::cos(0.2), 0.3 * std::sin(0.2), 0.8 * std::sin(0.2), -0.52 * std::sin(0.2)));
   const Similarity truth{turn, Vec3(0.01, -0.02, 0.015), 1.0};
   const Quat back = orbit::math::conjugate(turn);
   const Similarity inverse{back, -orbit::math::rotate(back, truth.translation), 1.0};
@@ -289,6 +344,42 @@ TEST(Icp, BadOptionsAreRefused) {
   o.method = orbit::align::Method::PointToPlane;
   EXPECT_THROW(orbit::align::icp(p, p, {}, o, poser), InputError);  // no normals
   EXPECT_THROW(orbit::align::icp({p.data(), 2}, p, {}, {}, poser), InputError);
+}
+
+// Point files are read in 64 KiB blocks: lines that straddle two blocks (or several, a long
+// comment), CRLF endings, a last line without its newline, and an error's line number far into
+// the file, against the numbers the test wrote.
+TEST(PointFile, LinesAcrossReadingBlocksAreReadWhole) {
+  const orbit::testing::TempDir dir;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  std::string text = "# " + std::string(200'000, 'c') + "\n";  // a comment longer than three blocks
+  std::vector<Vec3> expected(30'000), normals(expected.size());
+  char line[160];
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    expected[i] = Vec3(u(rng), u(rng), u(rng));
+    normals[i] = glm::normalize(Vec3(u(rng), u(rng), u(rng)) + Vec3(0.0, 0.0, 30.0));
+    std::snprintf(line, sizeof line, "%.17g\t%.17g %.17g  %.17g %.17g %.17g%s", expected[i].x, expected[i].y,
+                  expected[i].z, normals[i].x, normals[i].y, normals[i].z, i % 3 == 0 ? "\r\n" : "\n");
+    text += line;
+  }
+  text.pop_back();  // the last line ends without a newline
+  ASSERT_GT(text.size(), std::size_t{20} << 16);
+  const orbit::scene::PointCloud cloud = orbit::scene::loadPointCloud(dir.write("points.xyz", text).string());
+  ASSERT_EQ(cloud.points.size(), expected.size());
+  ASSERT_EQ(cloud.normals.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    ASSERT_EQ(cloud.points[i], expected[i]) << "point " << i;  // %.17g round-trips exactly
+    ASSERT_NEAR(glm::distance(cloud.normals[i], normals[i]), 0.0, 1e-15) << "normal " << i;
+  }
+  text += "\n1 2 three\n";
+  try {
+    orbit::scene::loadPointCloud(dir.write("bad.xyz", text).string());
+    FAIL() << "a bad line was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.xyz: line 30002: 'three' is not a number"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace registration_test
