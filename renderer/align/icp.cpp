@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include "align/nearest.hpp"
 #include "base/error.hpp"
@@ -189,6 +190,8 @@ IcpRun::IcpRun(std::span<const math::Vec3> source, std::span<const math::Vec3> t
                std::span<const math::Vec3> targetNormals, const IcpOptions& options, Poser poser,
                std::unique_ptr<const NearestPoints> tree) {
   checkOptions(source, target, targetNormals, options);
+  if (tree && tree->size() != target.size())
+    throw std::invalid_argument("IcpRun: the k-d tree given is not one of the target's points");
   auto start = Clock::now();
   state_ = std::make_unique<State>(source, target, targetNormals, options, std::move(poser), std::move(tree));
   result_.setUpMs = msSince(start);

@@ -74,6 +74,8 @@ struct NearestPoints::Tree {
 NearestPoints::NearestPoints(std::span<const math::Vec3> points) : tree_(std::make_unique<Tree>(points)) {}
 NearestPoints::~NearestPoints() = default;
 
+std::size_t NearestPoints::size() const { return tree_->cloud.points.size(); }
+
 NearestPoints::Hit NearestPoints::nearest(const math::Vec3& query, double limit2) const {
   const float q[3] = {float(query.x), float(query.y), float(query.z)};
   // The limit a little past itself in float, so that a pair exactly at it is still found.

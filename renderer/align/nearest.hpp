@@ -23,6 +23,8 @@ class NearestPoints {
   NearestPoints(const NearestPoints&) = delete;
   NearestPoints& operator=(const NearestPoints&) = delete;
 
+  std::size_t size() const;  ///< the number of points
+
   struct Hit {
     std::size_t index = 0;
     double distance2 = 0.0;  ///< squared distance

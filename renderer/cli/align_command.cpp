@@ -4,11 +4,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <future>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -77,21 +79,28 @@ align::IterationObserver progressLine(bool quiet) {
 using PendingContext = std::future<std::unique_ptr<gpu::Context>>;
 
 /// ICP on the GPU makes its Vulkan device while the files are read (a tenth of a second each on
-/// lavapipe, mostly on threads of its own).
+/// lavapipe, mostly on threads of its own); not when a file is missing or not a regular one,
+/// whose error then comes at once, alone.
 PendingContext startContext(const AlignArgs& a) {
   if (a.method == "horn" || a.posing.value_or("gpu") != "gpu") return {};
+  std::error_code ec;
+  for (const std::string* path : {&a.source, &a.target})
+    if (!std::filesystem::is_regular_file(*path, ec)) return {};
   return std::async(std::launch::async, [device = a.device.value_or("")] {
     return std::make_unique<gpu::Context>(gpu::contextOptionsFromEnvironment(device));
   });
 }
 
-Solved solveHorn(const AlignArgs& a, const scene::PointCloud& source, const scene::PointCloud& target) {
+void refuseIcpOptions(const AlignArgs& a) {
   if (a.init || a.initTranslation || a.maxDistance || a.trim || a.maxIterations || a.relativeRmse || a.posing ||
       a.device)
     throw InputError(
         "--method horn pairs points by index and solves once: --init, --init-translation, "
         "--max-distance, --trim, --max-iterations, --relative-rmse, --posing and --device are for "
         "icp and icp-plane");
+}
+
+Solved solveHorn(const AlignArgs& a, const scene::PointCloud& source, const scene::PointCloud& target) {
   Solved out;
   out.method = a.method;
   out.transform = math::horn(source.points, target.points, {}, {a.scale});
@@ -111,30 +120,33 @@ struct Posing {
   align::Poser poser;
 };
 
-Posing setUpPosing(const scene::PointCloud& source, PendingContext& pendingContext) {
+Posing setUpPosing(const AlignArgs& a, const scene::PointCloud& source, PendingContext& pendingContext) {
   Posing p;
-  if (!pendingContext.valid()) {
+  if (a.posing.value_or("gpu") != "gpu") {
     p.poser = render::cpuFloatPoser(source.points);
     return p;
   }
-  p.context = pendingContext.get();
+  p.context = pendingContext.valid()
+                  ? pendingContext.get()
+                  : std::make_unique<gpu::Context>(gpu::contextOptionsFromEnvironment(a.device.value_or("")));
   p.gpuPoser = std::make_unique<render::GpuPointPoser>(*p.context, source.points);
   p.poser = p.gpuPoser->poser();
   return p;
 }
 
-Solved solveIcp(const AlignArgs& a, const scene::PointCloud& source, const scene::PointCloud& target,
-                PendingContext& pendingContext) {
-  const align::IcpOptions options = icpOptions(a);
+Solved solveIcp(const AlignArgs& a, const align::IcpOptions& options, const scene::PointCloud& source,
+                const scene::PointCloud& target, PendingContext& pendingContext) {
   Solved out;
   out.method = a.method;
   // The target's k-d tree is built on a second thread while this one sets up the posing.
   std::future<std::unique_ptr<const align::NearestPoints>> tree =
       std::async(std::launch::async, [&target] { return std::make_unique<const align::NearestPoints>(target.points); });
   auto start = base::Clock::now();
-  const bool onGpu = pendingContext.valid();
-  const Posing posing = setUpPosing(source, pendingContext);
-  out.stages.emplace_back(onGpu ? "device (begun while reading), posing set-up" : "posing set-up",
+  const bool early = pendingContext.valid();
+  const Posing posing = setUpPosing(a, source, pendingContext);
+  out.stages.emplace_back(early            ? "device (begun while reading), posing set-up"
+                          : posing.context ? "device and posing set-up"
+                                           : "posing set-up",
                           base::millisecondsSince(start));
   start = base::Clock::now();
   std::unique_ptr<const align::NearestPoints> built = tree.get();
@@ -241,6 +253,11 @@ std::string runAlign(const AlignArgs& args) {
   base::noteInputFile(args.source);
   base::noteInputFile(args.target);
   if (!args.output.empty()) base::resolveOutput(args.output);  // before any work
+  std::optional<align::IcpOptions> options;                    // parsed before any work too
+  if (args.method == "horn")
+    refuseIcpOptions(args);
+  else
+    options = icpOptions(args);
   // The target parsed on a second thread while this one parses the source (two text files of
   // 100,000 lines take a tenth of a second each).
   const auto start = base::Clock::now();
@@ -258,7 +275,7 @@ std::string runAlign(const AlignArgs& args) {
   const scene::PointCloud target = pending.get();
   const double readMs = base::millisecondsSince(start);
   if (!args.output.empty()) base::resolveOutput(args.output);  // again: the inputs are known now
-  Solved solved = args.method == "horn" ? solveHorn(args, source, target) : solveIcp(args, source, target, context);
+  Solved solved = options ? solveIcp(args, *options, source, target, context) : solveHorn(args, source, target);
   solved.stages.insert(solved.stages.begin(), {"reading the two files", readMs});
   if (args.timings) printTimings(solved);
   if (!args.output.empty()) base::writeTextOutput(args.output, alignedObj(source, solved.transform));

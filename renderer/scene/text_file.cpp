@@ -1,12 +1,12 @@
 #include "scene/text_file.hpp"
 
-#include <array>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
+#include <vector>
 
 #include "base/error.hpp"
 #include "base/input_files.hpp"
@@ -37,8 +37,11 @@ std::ifstream openUserFile(const std::string& path, const std::string& kind, boo
 
 /// Reads up to kBlock bytes into `block`; the count read. Throws on a read error.
 std::size_t readBlock(std::ifstream& in, char* block, const std::string& path, const std::string& kind) {
+  errno = 0;
   in.read(block, static_cast<std::streamsize>(kBlock));
-  if (in.bad()) throw InputError(path + ": error while reading the " + kind);
+  if (in.bad())
+    throw InputError(path + ": error while reading the " + kind +
+                     (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
   return static_cast<std::size_t>(in.gcount());
 }
 
@@ -54,7 +57,7 @@ std::string readUserText(const std::string& path, const std::string& kind, bool 
   std::string text;
   std::error_code ec;  // room for the size the file has now (it may still change), if it has one
   if (const std::uintmax_t size = std::filesystem::file_size(path, ec); !ec) text.reserve(size);
-  std::array<char, kBlock> block;
+  std::vector<char> block(kBlock);  // on the heap: this may run on a thread with a small stack
   for (std::size_t got = kBlock; got == kBlock;) {
     got = readBlock(in, block.data(), path, kind);
     text.append(block.data(), got);
@@ -66,8 +69,8 @@ std::string readUserText(const std::string& path, const std::string& kind, bool 
 void forEachUserLine(const std::string& path, const std::string& kind,
                      const std::function<void(std::string_view)>& line) {
   std::ifstream in = openUserFile(path, kind, true);
-  std::string carried;  // a line begun in one block and ended in a later one
-  std::array<char, kBlock> block;
+  std::string carried;              // a line begun in one block and ended in a later one
+  std::vector<char> block(kBlock);  // on the heap: this may run on a thread with a small stack
   bool first = true;
   for (std::size_t got = kBlock; got == kBlock;) {
     got = readBlock(in, block.data(), path, kind);

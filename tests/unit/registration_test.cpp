@@ -194,7 +194,7 @@ TEST(Horn, DegenerateInputsAreRefusedWithOneLine) {
 TEST(NearestPoints, EqualsABruteForceScanWithAndWithoutALimitAndOrder) {
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<Vec3> points(2000), queries(6000);                  // queries: several blocks a thread
+  std::vector<Vec3> points(600), queries(24000);                  // queries: many blocks a thread
   for (Vec3& p : points) p = Vec3(u(rng), u(rng), 0.2 * u(rng));  // a slab: neighbours near and far
   for (Vec3& q : queries) q = 1.3 * Vec3(u(rng), u(rng), u(rng));
   const orbit::align::NearestPoints tree(points);
@@ -380,6 +380,25 @@ TEST(PointFile, LinesAcrossReadingBlocksAreReadWhole) {
     EXPECT_NE(std::string(e.what()).find("bad.xyz: line 30002: 'three' is not a number"), std::string::npos)
         << e.what();
   }
+  // What is not a UTF-8 file of points is refused before any line is read.
+  const auto refused = [](const std::string& path) {
+    try {
+      orbit::scene::loadPointCloud(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(read)");
+  };
+  EXPECT_NE(refused(dir.write("utf16.xyz", std::string("\xFF\xFE"
+                                                       "1\0 \0"
+                                                       "2\0 \0"
+                                                       "3\0",
+                                                       12))
+                        .string())
+                .find("is UTF-16"),
+            std::string::npos);
+  EXPECT_NE(refused(dir.path().string()).find("is a directory"), std::string::npos);
+  EXPECT_NE(refused(dir.file("missing.xyz")).find("does not exist"), std::string::npos);
 }
 
 }  // namespace registration_test
