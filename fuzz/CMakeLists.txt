@@ -1,5 +1,5 @@
-# Fuzz targets (docs/testing.md, "Fuzzing"): the rotation SPEC parser, scene files, the OBJ path and the
-# viewer's scripts. Each NAME_fuzz.cpp defines LLVMFuzzerTestOneInput; its seed corpus of real
+# Fuzz targets (docs/testing.md, "Fuzzing"): the rotation SPEC parser, scene files, the OBJ path, glTF
+# files, the viewer's scripts and align's point files. Each NAME_fuzz.cpp defines LLVMFuzzerTestOneInput; its seed corpus of real
 # files is fuzz/corpus/NAME, and every input that ever broke it is kept in fuzz/regressions/NAME.
 #
 # With clang in the sanitizer build (-DORBIT_SANITIZE=ON, as scripts/test.sh builds it) each target is a libFuzzer binary: CTest's
@@ -18,16 +18,17 @@ check_cxx_source_compiles([[
 unset(CMAKE_REQUIRED_LINK_OPTIONS)
 
 set(ORBIT_FUZZ_SECONDS 15 CACHE STRING "How long each fuzz.NAME.smoke test fuzzes, in seconds")
-set(fuzz_targets rotation_spec scene_json obj gltf view_script)
+set(fuzz_targets rotation_spec scene_json obj gltf view_script point_text)
 # Room for grow_mutator.hpp's deep nests and repeated spans (libFuzzer's default is the largest
 # seed, here about 4 KiB).
 set(fuzz_max_len_scene_json -max_len=131072)
 set(fuzz_max_len_obj -max_len=65536)  # OBJ parsing is slower per byte
 set(fuzz_max_len_gltf -max_len=16384)
+set(fuzz_max_len_point_text -max_len=16384)  # room for thousands of points: the threaded paths
 
 if(ORBIT_SANITIZE AND ORBIT_HAVE_LIBFUZZER)
   # Coverage feedback from the code the targets reach (libFuzzer's main is linked below).
-  foreach(library orbit_math orbit_camera orbit_scene orbit_render orbit_viewer)
+  foreach(library orbit_math orbit_camera orbit_align orbit_scene orbit_render orbit_viewer)
     target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
 endif()

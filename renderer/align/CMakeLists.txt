@@ -1,8 +1,8 @@
-# orbit_align: registration of point sets, ICP point-to-point and point-to-plane, on math's
-# Horn solver and nanoflann's k-d tree (libnanoflann-dev, header only). No Vulkan, no GLFW, no
-# CLI (checked at build): the posing of each iteration comes in as a function, so that render/
-# can hand it the GPU's compute pass.
-add_library(orbit_align STATIC icp.cpp nearest.cpp)
+# orbit_align: registration of point sets, ICP point-to-point and point-to-plane (and normals
+# fitted to bare points for it), on math's Horn solver and nanoflann's k-d tree
+# (libnanoflann-dev, header only). No Vulkan, no GLFW, no CLI (checked at build): the posing of
+# each iteration comes in as a function, so that render/ can hand it the GPU's compute pass.
+add_library(orbit_align STATIC icp.cpp nearest.cpp normals.cpp)
 add_library(orbit::align ALIAS orbit_align)
 target_include_directories(orbit_align PUBLIC "${PROJECT_SOURCE_DIR}/renderer")
 target_link_libraries(orbit_align PUBLIC orbit::math PRIVATE nanoflann::nanoflann Threads::Threads orbit_warnings)

@@ -1,16 +1,17 @@
 #include "align/nearest.hpp"
 
 #include <algorithm>
-#include <atomic>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <thread>
 
 #include <glm/vec3.hpp>
 #include <nanoflann.hpp>
+
+#include "align/parallel.hpp"
 
 namespace orbit::align {
 namespace {
@@ -85,6 +86,17 @@ NearestPoints::Hit NearestPoints::nearest(const math::Vec3& query, double limit2
   return {result.index, double(result.best)};
 }
 
+void NearestPoints::nearestK(const math::Vec3& query, std::size_t k, std::vector<std::size_t>& out) const {
+  if (k > kMaxNeighbours) throw std::invalid_argument("NearestPoints::nearestK: k past kMaxNeighbours");
+  const float q[3] = {float(query.x), float(query.y), float(query.z)};
+  out.resize(std::min(k, size()));
+  std::array<float, kMaxNeighbours> distances;
+  nanoflann::KNNResultSet<float, std::size_t, std::size_t> result(out.size());
+  result.init(out.data(), distances.data());
+  tree_->index.findNeighbors(result, q, nanoflann::SearchParams());
+  out.resize(result.size());
+}
+
 std::vector<std::uint32_t> spatialOrder(std::span<const math::Vec3> points) {
   math::Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (const math::Vec3& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -102,24 +114,10 @@ std::vector<NearestPoints::Hit> NearestPoints::nearest(std::span<const math::Vec
   if (!order.empty() && order.size() != queries.size())
     throw std::invalid_argument("NearestPoints::nearest: the order is not one index a query");
   std::vector<Hit> hits(queries.size());
-  // Blocks of queries handed out as threads come free: some blocks (points far from the target)
-  // take several times as long as others.
-  constexpr std::size_t kBlock = 2048;
-  std::atomic<std::size_t> next{0};
-  const auto run = [&] {
-    for (std::size_t begin; (begin = next.fetch_add(kBlock)) < queries.size();)
-      for (std::size_t k = begin; k < std::min(begin + kBlock, queries.size()); ++k) {
-        const std::size_t i = order.empty() ? k : order[k];
-        hits[i] = nearest(queries[i], limit2);
-      }
-  };
-  // Below a few blocks a thread costs more to start than it saves.
-  const std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()),
-                                                    (queries.size() + 2 * kBlock - 1) / (2 * kBlock));
-  std::vector<std::jthread> workers;
-  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(run);
-  run();
-  workers.clear();  // joined before `hits` is returned
+  inParallelBlocks(queries.size(), [&](std::size_t k) {
+    const std::size_t i = order.empty() ? k : order[k];
+    hits[i] = nearest(queries[i], limit2);
+  });
   return hits;
 }
 

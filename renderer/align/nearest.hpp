@@ -1,5 +1,6 @@
 #pragma once
-// Nearest neighbours among a fixed point set, for ICP's pairing: nanoflann's k-d tree
+// Nearest neighbours among a fixed point set, for ICP's pairing (and the k nearest, for fitting
+// normals, align/normals.hpp): nanoflann's k-d tree
 // (Debian's libnanoflann-dev) over the points, built once; the points and queries in float (the
 // pairs' distances are measured again in double by ICP). Queries go fastest in spatial order:
 // spatialOrder() gives one (bench/align_notes.md).
@@ -32,6 +33,11 @@ class NearestPoints {
   /// The point nearest `query` (ties: the tree's choice, the same every run), if one is within
   /// sqrt(limit2): else distance2 is +inf. The limit prunes the search.
   Hit nearest(const math::Vec3& query, double limit2 = std::numeric_limits<double>::infinity()) const;
+  /// The indices of the k points nearest `query` (all of them if there are fewer), nearest
+  /// first, into `out`; k at most kMaxNeighbours.
+  void nearestK(const math::Vec3& query, std::size_t k, std::vector<std::size_t>& out) const;
+  static constexpr std::size_t kMaxNeighbours = 100;
+
   /// The nearest point of each query, visited in `order` (indices into queries; empty: as they
   /// come), split over the hardware's threads (the tree is read-only while they run): the same
   /// answers as one nearest() each.

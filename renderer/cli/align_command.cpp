@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "align/icp.hpp"
+#include "align/normals.hpp"
 #include "base/error.hpp"
 #include "base/input_files.hpp"
 #include "base/output_file.hpp"
@@ -42,6 +43,7 @@ struct Solved {
   std::string stopped = "closed form";
   std::vector<align::Iteration> history;
   render::StageTimings stages;  ///< for --timings
+  std::string targetNormals;    ///< icp-plane: where the target's normals came from
 };
 
 math::Vec3 parseVector(const std::string& text, const std::string& option) {
@@ -93,11 +95,26 @@ PendingContext startContext(const AlignArgs& a) {
 
 void refuseIcpOptions(const AlignArgs& a) {
   if (a.init || a.initTranslation || a.maxDistance || a.trim || a.maxIterations || a.relativeRmse || a.posing ||
-      a.device)
+      a.device || a.estimateNormals)
     throw InputError(
         "--method horn pairs points by index and solves once: --init, --init-translation, "
-        "--max-distance, --trim, --max-iterations, --relative-rmse, --posing and --device are for "
-        "icp and icp-plane");
+        "--max-distance, --trim, --max-iterations, --relative-rmse, --estimate-normals, --posing and "
+        "--device are for icp and icp-plane");
+}
+
+/// What ICP is told, and how many neighbours the target's normals are fitted to (0: read).
+struct IcpSettings {
+  align::IcpOptions options;
+  std::size_t normalNeighbours = 0;
+};
+
+IcpSettings icpSettings(const AlignArgs& a) {
+  IcpSettings s{icpOptions(a)};
+  if (!a.estimateNormals) return s;
+  if (s.options.method != align::Method::PointToPlane) throw InputError("--estimate-normals is for --method icp-plane");
+  s.normalNeighbours = static_cast<std::size_t>(
+      render::parseWholeNumber(*a.estimateNormals, "--estimate-normals", 3, align::NearestPoints::kMaxNeighbours));
+  return s;
 }
 
 Solved solveHorn(const AlignArgs& a, const scene::PointCloud& source, const scene::PointCloud& target) {
@@ -134,7 +151,7 @@ Posing setUpPosing(const AlignArgs& a, const scene::PointCloud& source, PendingC
   return p;
 }
 
-Solved solveIcp(const AlignArgs& a, const align::IcpOptions& options, const scene::PointCloud& source,
+Solved solveIcp(const AlignArgs& a, const IcpSettings& settings, const scene::PointCloud& source,
                 const scene::PointCloud& target, PendingContext& pendingContext) {
   Solved out;
   out.method = a.method;
@@ -151,6 +168,16 @@ Solved solveIcp(const AlignArgs& a, const align::IcpOptions& options, const scen
   start = base::Clock::now();
   std::unique_ptr<const align::NearestPoints> built = tree.get();
   out.stages.emplace_back("k-d tree (begun beside the posing set-up)", base::millisecondsSince(start));
+  std::vector<math::Vec3> estimated;
+  if (settings.normalNeighbours > 0) {
+    start = base::Clock::now();
+    estimated = align::estimateNormals(target.points, *built, settings.normalNeighbours);
+    out.targetNormals = "estimated from " + std::to_string(settings.normalNeighbours) + " neighbours";
+    out.stages.emplace_back("target normals estimated", base::millisecondsSince(start));
+  } else if (settings.options.method == align::Method::PointToPlane) {
+    out.targetNormals = "from the file";
+  }
+  const std::span<const math::Vec3> normals = settings.normalNeighbours > 0 ? estimated : target.normals;
   const align::IterationObserver observer = progressLine(a.quiet);
   align::IcpResult r;
   {
@@ -158,7 +185,7 @@ Solved solveIcp(const AlignArgs& a, const align::IcpOptions& options, const scen
     const std::unique_ptr<void, void (*)(void*)> endLine(observer ? &r : nullptr,
                                                          [](void*) { std::fprintf(stderr, "\n"); });
     start = base::Clock::now();
-    r = align::icp(source.points, target.points, target.normals, options, posing.poser, observer, std::move(built));
+    r = align::icp(source.points, target.points, normals, settings.options, posing.poser, observer, std::move(built));
   }
   const double icpMs = base::millisecondsSince(start);
   out.stages.emplace_back("the source's spatial order", r.setUpMs);
@@ -188,6 +215,7 @@ std::string report(const Solved& s, std::size_t sourcePoints, bool json) {
   j["source_points"] = sourcePoints;
   j["iterations"] = s.iterations;
   j["stopped"] = s.stopped;
+  if (!s.targetNormals.empty()) j["target_normals"] = s.targetNormals;
   if (json) return j.dump(2) + "\n";
   char text[1024];
   const auto& aa = j["rotation"]["axis_angle"];
@@ -253,11 +281,11 @@ std::string runAlign(const AlignArgs& args) {
   base::noteInputFile(args.source);
   base::noteInputFile(args.target);
   if (!args.output.empty()) base::resolveOutput(args.output);  // before any work
-  std::optional<align::IcpOptions> options;                    // parsed before any work too
+  std::optional<IcpSettings> settings;                         // parsed before any work too
   if (args.method == "horn")
     refuseIcpOptions(args);
   else
-    options = icpOptions(args);
+    settings = icpSettings(args);
   // The target parsed on a second thread while this one parses the source (two text files of
   // 100,000 lines take a tenth of a second each).
   const auto start = base::Clock::now();
@@ -275,7 +303,7 @@ std::string runAlign(const AlignArgs& args) {
   const scene::PointCloud target = pending.get();
   const double readMs = base::millisecondsSince(start);
   if (!args.output.empty()) base::resolveOutput(args.output);  // again: the inputs are known now
-  Solved solved = options ? solveIcp(args, *options, source, target, context) : solveHorn(args, source, target);
+  Solved solved = settings ? solveIcp(args, *settings, source, target, context) : solveHorn(args, source, target);
   solved.stages.insert(solved.stages.begin(), {"reading the two files", readMs});
   if (args.timings) printTimings(solved);
   if (!args.output.empty()) base::writeTextOutput(args.output, alignedObj(source, solved.transform));

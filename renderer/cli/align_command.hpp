@@ -14,18 +14,19 @@ namespace orbit::cli {
 
 struct AlignArgs {
   std::string source, target;
-  std::string method = "icp";           ///< horn, icp or icp-plane
-  std::optional<std::string> init;      ///< a rotation SPEC (orbit rotation's forms)
+  std::string method = "icp";                  ///< horn, icp or icp-plane
+  std::optional<std::string> init;             ///< a rotation SPEC (orbit rotation's forms)
   std::optional<std::string> initTranslation;  ///< x,y,z
   std::optional<std::string> maxDistance;
-  std::optional<std::string> maxIterations;  ///< default 30
-  std::optional<std::string> trim;           ///< default 0
-  std::optional<std::string> relativeRmse;   ///< default 1e-6
+  std::optional<std::string> maxIterations;    ///< default 30
+  std::optional<std::string> trim;             ///< default 0
+  std::optional<std::string> relativeRmse;     ///< default 1e-6
+  std::optional<std::string> estimateNormals;  ///< icp-plane: K, the target's normals from K neighbours
   bool scale = false;
-  std::string output;                   ///< empty: none
+  std::string output;  ///< empty: none
   bool json = false;
-  bool quiet = false;                   ///< no progress line
-  bool timings = false;                 ///< per-iteration medians on stderr
+  bool quiet = false;                 ///< no progress line
+  bool timings = false;               ///< per-iteration medians on stderr
   std::optional<std::string> posing;  ///< gpu (default) or cpu
   std::optional<std::string> device;
 };

@@ -322,6 +322,8 @@ void addAlignCommand(CLI::App& app) {
   cmd->add_option("--trim", a->trim, "Drop this fraction of the worst pairs each step, 0 to 1 (default 0)");
   cmd->add_option("--relative-rmse", a->relativeRmse,
                   "Converged when the RMSE changes by less than this fraction (default 1e-6)");
+  cmd->add_option("--estimate-normals", a->estimateNormals,
+                  "icp-plane: the target's normals fitted to its K nearest points (3 to 100), not read");
   cmd->add_flag("--scale", a->scale, "Solve for a uniform scale too (horn and icp)");
   cmd->add_option("-o,--output", a->output, "Write the source, transformed, as an OBJ file");
   cmd->add_flag("--json", a->json, "Print JSON (the rotation in every form orbit rotation prints)");

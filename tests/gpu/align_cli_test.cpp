@@ -1,7 +1,8 @@
 // `orbit align` as a user runs it: ICP of the bunny (an OBJ the test writes from the shared
 // model's vertices, moved by a known transform) onto the shared model, posed on the GPU and on
 // the CPU: both print the same result, digit for digit, and it is the transform the test applied;
-// `-o` writes the source moved onto the target; the text point format; and bad input.
+// `-o` writes the source moved onto the target; the target as bare points with its normals
+// estimated; the text point format; and bad input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,25 +64,44 @@ TEST_F(AlignCli, IcpOfTheBunnyOnTheGpuAndTheCpuPrintsTheSameTransformAndItIsTheO
       source += line;
     }
   temp_.write("scan.xyz", source);
-  std::string printed[2];
-  for (int k = 0; k < 2; ++k) {
-    const ProcessResult r = orbit({"align", (dir_ / "scan.xyz").string(), kBunny.string(), "--method", "icp-plane",
-                                   "--json", "--posing", k == 0 ? "gpu" : "cpu", "--max-distance", "0.05"});
+  // The target once more as bare points, x y z a line (float digits, as tinyobjloader reads the
+  // OBJ), its normals then fitted to 10 neighbours by orbit.
+  std::string bare;
+  for (const glm::dvec3& p : bunnyVertices()) {
+    std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", float(p.x), float(p.y), float(p.z));
+    bare += line;
+  }
+  temp_.write("bunny.xyz", bare);
+  std::string printed[3];
+  for (int k = 0; k < 3; ++k) {
+    std::vector<std::string> args = {
+        "align",    (dir_ / "scan.xyz").string(), kBunny.string(),  "--method", "icp-plane", "--json",
+        "--posing", k == 1 ? "cpu" : "gpu",       "--max-distance", "0.05"};
+    if (k == 2) {
+      args[2] = (dir_ / "bunny.xyz").string();
+      args.insert(args.end(), {"--estimate-normals", "10"});
+    }
+    const ProcessResult r = orbit(args);
     ASSERT_EQ(r.exitStatus, 0) << r.err;
     EXPECT_EQ(r.err, "");
     printed[k] = r.out;
   }
   EXPECT_EQ(printed[0], printed[1]) << "the GPU's posing and the CPU's gave different answers";
-  const nlohmann::json j = nlohmann::json::parse(printed[0]);
-  const std::vector<double> q = j["rotation"]["quat_wxyz"];
-  const glm::dquat found(q[0], q[1], q[2], q[3]);
-  EXPECT_LT(std::abs(std::abs(glm::dot(found, turn)) - 1.0), 1e-12);
-  const std::vector<double> t = j["translation"];
-  EXPECT_LT(glm::length(glm::dvec3(t[0], t[1], t[2]) - shift), 1e-8);
-  EXPECT_EQ(j["stopped"], "converged");
-  EXPECT_LT(j["rmse"].get<double>(), 1e-7);  // the source's 17 digits, the target's float vertices
-  EXPECT_GT(j["fitness"].get<double>(), 0.999);
-  for (const char* key : {"matrix", "axis_angle", "rotvec"}) EXPECT_TRUE(j["rotation"].contains(key)) << key;
+  for (int k : {0, 2}) {
+    const nlohmann::json j = nlohmann::json::parse(printed[k]);
+    const std::vector<double> q = j["rotation"]["quat_wxyz"];
+    const glm::dquat found(q[0], q[1], q[2], q[3]);
+    // The source is a subset of the target: whatever the normals, the pairs' residuals vanish
+    // only at the transform applied.
+    EXPECT_LT(std::abs(std::abs(glm::dot(found, turn)) - 1.0), 1e-12) << k;
+    const std::vector<double> t = j["translation"];
+    EXPECT_LT(glm::length(glm::dvec3(t[0], t[1], t[2]) - shift), 1e-8) << k;
+    EXPECT_EQ(j["stopped"], "converged") << k;
+    EXPECT_LT(j["rmse"].get<double>(), 1e-7) << k;  // the source's 17 digits, the target's float vertices
+    EXPECT_GT(j["fitness"].get<double>(), 0.999) << k;
+    EXPECT_EQ(j["target_normals"], k == 0 ? "from the file" : "estimated from 10 neighbours");
+    for (const char* key : {"matrix", "axis_angle", "rotvec"}) EXPECT_TRUE(j["rotation"].contains(key)) << key;
+  }
 }
 
 TEST_F(AlignCli, HornOnPointFilesWritesTheSourceMovedOntoTheTarget) {
@@ -122,10 +142,12 @@ TEST_F(AlignCli, BadInputIsOneLineAndExitStatusTwo) {
       {{"align", d + "empty.xyz", d + "four.xyz"}, d + "empty.xyz: no points"},
       {{"align", d + "nan.xyz", d + "four.xyz"}, d + "nan.xyz: line 2: 'nan' is not finite"},
       {{"align", d + "three.xyz", d + "four.xyz", "--method", "horn"}, "pairs points by index: 3 source and 4 target"},
-      {{"align", d + "four.xyz", d + "four.xyz", "--method", "kabsch"}, "--method 'kabsch': expected horn, icp or icp-plane"},
+      {{"align", d + "four.xyz", d + "four.xyz", "--method", "kabsch"},
+       "--method 'kabsch': expected horn, icp or icp-plane"},
       {{"align", d + "line.xyz", d + "line.xyz", "--method", "horn"}, "collinear or fewer than 3 distinct points"},
       {{"align", d + "five.xyz", d + "four.xyz"}, "five.xyz: line 5: expected x y z or x y z nx ny nz, got 4 numbers"},
-      {{"align", d + "four.xyz", d + "four.xyz", "--method", "icp-plane"}, "point-to-plane ICP needs the target's normals"},
+      {{"align", d + "four.xyz", d + "four.xyz", "--method", "icp-plane"},
+       "point-to-plane ICP needs the target's normals"},
       {{"align", d + "four.xyz", d + "four.xyz", "--trim", "1"}, "--trim must be in [0, 1)"},
       {{"align", d + "missing.xyz", d + "four.xyz"}, d + "missing.xyz"},
       {{"align", d + "four.xyz", d + "four.xyz", "-o", d + "four.xyz"}, "four.xyz: it is an input of this command"},
@@ -133,6 +155,10 @@ TEST_F(AlignCli, BadInputIsOneLineAndExitStatusTwo) {
        "ICP found no transform: too few pairs (is --max-distance 1e-30 too small?)"},
       {{"align", d + "four.xyz", d + "four.xyz", "--method", "horn", "--max-iterations", "30"},
        "--method horn pairs points by index and solves once"},
+      {{"align", d + "four.xyz", d + "four.xyz", "--method", "icp-plane", "--estimate-normals", "2"},
+       "--estimate-normals '2' must be a whole number from 3 to 100"},
+      {{"align", d + "four.xyz", d + "four.xyz", "--estimate-normals", "10"},
+       "--estimate-normals is for --method icp-plane"},
   };
   for (const auto& c : cases) {
     const ProcessResult r = orbit(c.args);

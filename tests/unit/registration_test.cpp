@@ -21,6 +21,7 @@
 
 #include "align/icp.hpp"
 #include "align/nearest.hpp"
+#include "align/normals.hpp"
 #include "base/error.hpp"
 #include "math/horn.hpp"
 #include "math/quaternion.hpp"
@@ -234,6 +235,43 @@ TEST(NearestPoints, EqualsABruteForceScanWithAndWithoutALimitAndOrder) {
   }
 }
 
+// Normals fitted to neighbourhoods: exact on a plane in any orientation, within the cap's own
+// tilt on a sphere, zero where the neighbours lie on a line or on one point.
+TEST(EstimatedNormals, AreThePlanesNormalUpToSignAndZeroWhereNoPlaneIsSpanned) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Quat turn = randomRotation(rng);
+  std::vector<Vec3> plane(5000);
+  for (Vec3& p : plane) p = orbit::math::rotate(turn, Vec3(u(rng), u(rng), 0.0)) + Vec3(3.0, -2.0, 1.0);
+  const Vec3 n = orbit::math::rotate(turn, Vec3(0.0, 0.0, 1.0));
+  for (const Vec3& m : orbit::align::estimateNormals(plane, orbit::align::NearestPoints(plane), 8))
+    ASSERT_NEAR(std::abs(glm::dot(m, n)), 1.0, 1e-12) << "a plane's normal";
+  // A unit sphere sampled at 20,000 points: 12 neighbours lie within about r = 0.05 of a point.
+  // The plane that fits them is normal to the radius at their middle, which lies off the point by
+  // up to r (radians) where the point is at the edge of its neighbourhood: 0.1 bounds the worst;
+  // a typical middle, of 12 points spread round the point, is off by about r/√12 ≈ 0.015.
+  std::normal_distribution<double> g;
+  std::vector<Vec3> sphere(20000);
+  for (Vec3& p : sphere) p = glm::normalize(Vec3(g(rng), g(rng), g(rng)));
+  const std::vector<Vec3> fitted = orbit::align::estimateNormals(sphere, orbit::align::NearestPoints(sphere), 12);
+  std::vector<double> tilt;
+  for (std::size_t i = 0; i < sphere.size(); ++i) {
+    ASSERT_NEAR(glm::length(fitted[i]), 1.0, 1e-12);
+    tilt.push_back(std::acos(std::min(1.0, std::abs(glm::dot(fitted[i], sphere[i])))));
+  }
+  std::sort(tilt.begin(), tilt.end());
+  EXPECT_LT(tilt.back(), 0.1) << "the worst normal on a sphere, radians";
+  EXPECT_LT(tilt[tilt.size() / 2], 0.015) << "the median normal on a sphere, radians";
+  std::vector<Vec3> line(300);
+  for (std::size_t i = 0; i < line.size(); ++i) line[i] = Vec3(1.0, 2.0, 3.0) + double(i) * Vec3(0.3, -0.1, 0.2);
+  for (const Vec3& m : orbit::align::estimateNormals(line, orbit::align::NearestPoints(line), 5))
+    ASSERT_EQ(m, Vec3(0.0)) << "points on a line span no plane";
+  const std::vector<Vec3> same(10, Vec3(0.5));
+  for (const Vec3& m : orbit::align::estimateNormals(same, orbit::align::NearestPoints(same), 4))
+    ASSERT_EQ(m, Vec3(0.0)) << "one point spans no plane";
+  EXPECT_THROW(orbit::align::estimateNormals(same, orbit::align::NearestPoints(same), 2), std::invalid_argument);
+}
+
 TEST(Icp, ConvergesOnTheBunnyFromWithin30DegreesWithAndWithoutNoiseAndPartialOverlap) {
   const std::filesystem::path path = std::filesystem::path(ORBIT_SHARED_MODELS) / "stanford-bunny.obj";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << ORBIT_SHARED_MODELS << " lacks the Stanford bunny";
@@ -261,16 +299,21 @@ TEST(Icp, ConvergesOnTheBunnyFromWithin30DegreesWithAndWithoutNoiseAndPartialOve
       const Vec3 offset = noisy ? Vec3(noise(rng), noise(rng), noise(rng)) : Vec3(0.0);
       source.push_back(orbit::math::apply(inverse, cloud.points[i] + offset));
     }
-    int iterations[2] = {0, 0};
-    for (const auto method : {orbit::align::Method::PointToPoint, orbit::align::Method::PointToPlane}) {
+    int iterations[3] = {0, 0, 0};
+    // Point-to-point, point-to-plane with the file's normals, and with normals fitted to each
+    // target vertex's 10 nearest (align/normals.hpp; their signs arbitrary).
+    for (const int variant : {0, 1, 2}) {
       orbit::align::IcpOptions o;
-      o.method = method;
+      o.method = variant == 0 ? orbit::align::Method::PointToPoint : orbit::align::Method::PointToPlane;
       o.maxDistance = 0.5 * size;
       o.criteria.maxIterations = 200;
-      const orbit::align::IcpResult r =
-          orbit::align::icp(source, target, cloud.normals, o, orbit::align::cpuPoser(source));
-      const std::string what = std::string(noisy ? "noisy, partial" : "exact") +
-                               (method == orbit::align::Method::PointToPoint ? " point-to-point" : " point-to-plane");
+      const std::vector<Vec3> normals =
+          variant == 2 ? orbit::align::estimateNormals(target, orbit::align::NearestPoints(target), 10) : cloud.normals;
+      const orbit::align::IcpResult r = orbit::align::icp(source, target, normals, o, orbit::align::cpuPoser(source));
+      const std::string what =
+          std::string(noisy ? "noisy, partial" : "exact") + (variant == 0   ? " point-to-point"
+                                                             : variant == 1 ? " point-to-plane"
+                                                                            : " point-to-plane, estimated normals");
       // Without noise the source is a subset of the target: ICP reaches it to rounding. With
       // noise of σ = 0.1% of the size on ~7,000 points the least-squares pose is uncertain by
       // about σ/√n ≈ 2e-6 in translation and as much over the bunny's radius in angle; 0.05° and
@@ -280,8 +323,11 @@ TEST(Icp, ConvergesOnTheBunnyFromWithin30DegreesWithAndWithoutNoiseAndPartialOve
       EXPECT_LT(glm::length(r.transform.translation - truth.translation), (noisy ? 2e-4 : 1e-8) * size) << what;
       EXPECT_EQ(r.stopped, "converged") << what;
       EXPECT_GT(r.fitness, 0.999) << what;
-      iterations[method == orbit::align::Method::PointToPlane] = r.iterations;
+      iterations[variant] = r.iterations;
     }
+    EXPECT_LT(iterations[2], iterations[0])
+        << (noisy ? "noisy: " : "exact: ") << "point-to-plane (estimated normals) took " << iterations[2]
+        << " iterations, point-to-point " << iterations[0];
     EXPECT_LT(iterations[1], iterations[0]) << (noisy ? "noisy: " : "exact: ") << "point-to-plane took "
                                             << iterations[1] << " iterations, point-to-point " << iterations[0];
   }
