@@ -27,8 +27,10 @@ set(fuzz_max_len_gltf -max_len=16384)
 set(fuzz_max_len_point_text -max_len=16384)  # room for thousands of points: the threaded paths
 
 if(ORBIT_SANITIZE AND ORBIT_HAVE_LIBFUZZER)
-  # Coverage feedback from the code the targets reach (libFuzzer's main is linked below).
-  foreach(library orbit_math orbit_camera orbit_align orbit_scene orbit_render orbit_viewer)
+  # Coverage feedback from the code the targets reach (libFuzzer's main is linked below); not
+  # orbit_align, whose k-d tree searches the coverage hooks make 15x slower in the ICP tests,
+  # while point_text's coverage is its parser's, in orbit_scene.
+  foreach(library orbit_math orbit_camera orbit_scene orbit_render orbit_viewer)
     target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
 endif()
