@@ -24,7 +24,7 @@ set(fuzz_targets rotation_spec scene_json obj gltf view_script point_text)
 set(fuzz_max_len_scene_json -max_len=131072)
 set(fuzz_max_len_obj -max_len=65536)  # OBJ parsing is slower per byte
 set(fuzz_max_len_gltf -max_len=16384)
-set(fuzz_max_len_point_text -max_len=16384)  # room for thousands of points: the threaded paths
+set(fuzz_max_len_point_text -max_len=32768)  # room for 5,000 points: the threaded paths
 
 if(ORBIT_SANITIZE AND ORBIT_HAVE_LIBFUZZER)
   # Coverage feedback from the code the targets reach (libFuzzer's main is linked below); not

@@ -152,7 +152,8 @@ void checkOptions(std::span<const math::Vec3> source, std::span<const math::Vec3
     if (o.scale) throw InputError("--scale: point-to-plane ICP solves for a rotation and a translation only");
     if (normals.size() != target.size())
       throw InputError(
-          "point-to-plane ICP needs the target's normals (an OBJ with faces or vn, x y z nx ny nz lines, or --estimate-normals K)");
+          "point-to-plane ICP needs the target's normals (an OBJ with faces or vn, x y z nx ny nz lines, or "
+          "--estimate-normals K)");
   }
 }
 

@@ -90,6 +90,7 @@ void NearestPoints::nearestK(const math::Vec3& query, std::size_t k, std::vector
   if (k > kMaxNeighbours) throw std::invalid_argument("NearestPoints::nearestK: k past kMaxNeighbours");
   const float q[3] = {float(query.x), float(query.y), float(query.z)};
   out.resize(std::min(k, size()));
+  if (out.empty()) return;  // nanoflann's result set needs room for one
   std::array<float, kMaxNeighbours> distances;
   nanoflann::KNNResultSet<float, std::size_t, std::size_t> result(out.size());
   result.init(out.data(), distances.data());

@@ -33,8 +33,9 @@ class NearestPoints {
   /// The point nearest `query` (ties: the tree's choice, the same every run), if one is within
   /// sqrt(limit2): else distance2 is +inf. The limit prunes the search.
   Hit nearest(const math::Vec3& query, double limit2 = std::numeric_limits<double>::infinity()) const;
-  /// The indices of the k points nearest `query` (all of them if there are fewer), nearest
-  /// first, into `out`; k at most kMaxNeighbours.
+  /// The indices of the k points nearest `query` (all of them if there are fewer, and fewer if
+  /// some are so far that their squared distance overflows a float), nearest first, into `out`;
+  /// k at most kMaxNeighbours.
   void nearestK(const math::Vec3& query, std::size_t k, std::vector<std::size_t>& out) const;
   static constexpr std::size_t kMaxNeighbours = 100;
 

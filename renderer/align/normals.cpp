@@ -3,25 +3,18 @@
 #include <stdexcept>
 
 #include "align/parallel.hpp"
-#include "math/symmetric_eigen.hpp"
+#include "math/scatter.hpp"
 
 namespace orbit::align {
 namespace {
 
-/// The normal of the plane through `points[neighbours]`, or zero when they span no plane.
-math::Vec3 fittedNormal(std::span<const math::Vec3> points, const std::vector<std::size_t>& neighbours) {
+/// The normal of the least-squares plane through `near`, or zero when they span no plane.
+math::Vec3 fittedNormal(std::span<const math::Vec3> near) {
   math::Vec3 centre(0.0);
-  for (const std::size_t j : neighbours) centre += points[j];
-  centre /= double(neighbours.size());
-  math::SquareMatrix<3> scatter{};
-  for (const std::size_t j : neighbours) {
-    const math::Vec3 d = points[j] - centre;
-    for (int r = 0; r < 3; ++r)
-      for (int c = r; c < 3; ++c) scatter[r][c] += d[r] * d[c];
-  }
-  const math::SymmetricEigen<3> e = math::symmetricEigen(scatter);
-  // A plane needs two directions of spread; below a trillionth of the first, the second is rounding.
-  if (!(e.values[1] > 1e-12 * e.values[0])) return math::Vec3(0.0);
+  for (const math::Vec3& p : near) centre += p;
+  centre /= double(near.size());
+  const math::SymmetricEigen<3> e = math::scatterEigen(near, {}, centre);
+  if (!math::spansPlane(e)) return math::Vec3(0.0);
   return {e.vectors[2][0], e.vectors[2][1], e.vectors[2][2]};
 }
 
@@ -34,8 +27,11 @@ std::vector<math::Vec3> estimateNormals(std::span<const math::Vec3> points, cons
   std::vector<math::Vec3> normals(points.size());
   inParallelBlocks(points.size(), [&](std::size_t i) {
     thread_local std::vector<std::size_t> neighbours;
+    thread_local std::vector<math::Vec3> near;
     tree.nearestK(points[i], k, neighbours);
-    normals[i] = fittedNormal(points, neighbours);
+    near.clear();
+    for (const std::size_t j : neighbours) near.push_back(points[j]);
+    normals[i] = fittedNormal(near);
   });
   return normals;
 }

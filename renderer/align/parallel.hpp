@@ -11,8 +11,10 @@
 
 namespace orbit::align {
 
-/// Calls `work(i)` once for each i in [0, count), on this thread and up to one more a core;
-/// returns when all are done. `work` must be safe to call from several threads at once.
+/// Calls `work(i)` once for each i in [0, count), on this thread and others, as many in all as
+/// the hardware has threads (fewer for small counts); returns when all are done. `work` must be
+/// safe to call from several threads at once, and must not throw (an exception on another thread
+/// ends the process).
 template <class Work>
 void inParallelBlocks(std::size_t count, const Work& work) {
   constexpr std::size_t kBlock = 2048;

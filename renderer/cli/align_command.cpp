@@ -151,6 +151,50 @@ Posing setUpPosing(const AlignArgs& a, const scene::PointCloud& source, PendingC
   return p;
 }
 
+/// The target's normals for point-to-plane: fitted when asked (kept in `estimated`), else the
+/// file's; `out` notes which.
+std::span<const math::Vec3> targetNormals(const IcpSettings& settings, const scene::PointCloud& target,
+                                          const align::NearestPoints& tree, std::vector<math::Vec3>& estimated,
+                                          Solved& out) {
+  if (settings.normalNeighbours == 0) {
+    if (settings.options.method == align::Method::PointToPlane) out.targetNormals = "from the file";
+    return target.normals;
+  }
+  const auto start = base::Clock::now();
+  estimated = align::estimateNormals(target.points, tree, settings.normalNeighbours);
+  out.targetNormals = "estimated from " + std::to_string(settings.normalNeighbours) + " neighbours";
+  out.stages.emplace_back("target normals estimated", base::millisecondsSince(start));
+  return estimated;
+}
+
+/// ICP itself, with its progress line on a terminal; its result and stages into `out`.
+void runIcp(const AlignArgs& a, const align::IcpOptions& options, const scene::PointCloud& source,
+            const scene::PointCloud& target, std::span<const math::Vec3> normals, const align::Poser& poser,
+            std::unique_ptr<const align::NearestPoints> tree, Solved& out) {
+  const align::IterationObserver observer = progressLine(a.quiet);
+  align::IcpResult r;
+  const auto start = base::Clock::now();
+  {
+    // A progress line is ended however ICP ends, so that an error starts a line of its own.
+    const std::unique_ptr<void, void (*)(void*)> endLine(observer ? &r : nullptr,
+                                                         [](void*) { std::fprintf(stderr, "\n"); });
+    r = align::icp(source.points, target.points, normals, options, poser, observer, std::move(tree));
+  }
+  const double icpMs = base::millisecondsSince(start);
+  out.stages.emplace_back("the source's spatial order", r.setUpMs);
+  out.stages.emplace_back("pairing the initial guess", r.firstPairingMs);
+  out.stages.emplace_back("iterations (" + std::to_string(r.iterations) + ")", icpMs - r.setUpMs - r.firstPairingMs);
+  if (r.iterations == 0)
+    throw InputError("ICP found no transform: " + r.stopped +
+                     (a.maxDistance ? " (is --max-distance " + *a.maxDistance + " too small?)" : std::string()));
+  out.transform = r.transform;
+  out.rmse = r.rmse;
+  out.fitness = r.fitness;
+  out.iterations = r.iterations;
+  out.stopped = r.stopped;
+  out.history = r.history;
+}
+
 Solved solveIcp(const AlignArgs& a, const IcpSettings& settings, const scene::PointCloud& source,
                 const scene::PointCloud& target, PendingContext& pendingContext) {
   Solved out;
@@ -169,37 +213,8 @@ Solved solveIcp(const AlignArgs& a, const IcpSettings& settings, const scene::Po
   std::unique_ptr<const align::NearestPoints> built = tree.get();
   out.stages.emplace_back("k-d tree (begun beside the posing set-up)", base::millisecondsSince(start));
   std::vector<math::Vec3> estimated;
-  if (settings.normalNeighbours > 0) {
-    start = base::Clock::now();
-    estimated = align::estimateNormals(target.points, *built, settings.normalNeighbours);
-    out.targetNormals = "estimated from " + std::to_string(settings.normalNeighbours) + " neighbours";
-    out.stages.emplace_back("target normals estimated", base::millisecondsSince(start));
-  } else if (settings.options.method == align::Method::PointToPlane) {
-    out.targetNormals = "from the file";
-  }
-  const std::span<const math::Vec3> normals = settings.normalNeighbours > 0 ? estimated : target.normals;
-  const align::IterationObserver observer = progressLine(a.quiet);
-  align::IcpResult r;
-  {
-    // A progress line is ended however ICP ends, so that an error starts a line of its own.
-    const std::unique_ptr<void, void (*)(void*)> endLine(observer ? &r : nullptr,
-                                                         [](void*) { std::fprintf(stderr, "\n"); });
-    start = base::Clock::now();
-    r = align::icp(source.points, target.points, normals, settings.options, posing.poser, observer, std::move(built));
-  }
-  const double icpMs = base::millisecondsSince(start);
-  out.stages.emplace_back("the source's spatial order", r.setUpMs);
-  out.stages.emplace_back("pairing the initial guess", r.firstPairingMs);
-  out.stages.emplace_back("iterations (" + std::to_string(r.iterations) + ")", icpMs - r.setUpMs - r.firstPairingMs);
-  if (r.iterations == 0)
-    throw InputError("ICP found no transform: " + r.stopped +
-                     (a.maxDistance ? " (is --max-distance " + *a.maxDistance + " too small?)" : std::string()));
-  out.transform = r.transform;
-  out.rmse = r.rmse;
-  out.fitness = r.fitness;
-  out.iterations = r.iterations;
-  out.stopped = r.stopped;
-  out.history = r.history;
+  const std::span<const math::Vec3> normals = targetNormals(settings, target, *built, estimated, out);
+  runIcp(a, settings.options, source, target, normals, posing.poser, std::move(built), out);
   return out;
 }
 

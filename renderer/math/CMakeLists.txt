@@ -9,6 +9,7 @@ add_library(orbit_math STATIC
   interpolation.cpp
   keyframes.cpp
   symmetric_eigen.cpp
+  scatter.cpp
   horn.cpp
   vertex_transform.cpp)
 add_library(orbit::math ALIAS orbit_math)

@@ -5,24 +5,15 @@
 
 #include "base/error.hpp"
 #include "math/quaternion.hpp"
+#include "math/scatter.hpp"
 #include "math/symmetric_eigen.hpp"
 
 namespace orbit::math {
 namespace {
 
-/// The centred points' scatter Σ w (p - c)(p - c)ᵀ has rank 3 or 2 (spread in a volume or a
-/// plane) when the rotation is determined; rank 1 or 0 (a line, a point) when it is not.
+/// Horn's rotation is determined only when each set spreads in a plane at least (math/scatter.hpp).
 void requireSpread(std::span<const Vec3> points, std::span<const double> w, const Vec3& centre, const char* which) {
-  SquareMatrix<3> scatter{};
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3 d = points[i] - centre;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) scatter[r][c] += w[i] * d[r] * d[c];
-  }
-  const SymmetricEigen<3> e = symmetricEigen(scatter);
-  // Rounding leaves a line's second eigenvalue near 1e-17 of the first: 1e-10 is far above that
-  // and far below any spread a scan has.
-  if (!(e.values[1] > 1e-10 * e.values[0]) || !(e.values[0] > 0.0))
+  if (!spansPlane(scatterEigen(points, w, centre)))
     throw InputError(std::string("the ") + which +
                      " points are collinear or fewer than 3 distinct points: the rotation about their line is "
                      "undetermined");
@@ -48,7 +39,8 @@ Similarity horn(std::span<const Vec3> source, std::span<const Vec3> target, std:
   double total = 0.0;
   Vec3 a0(0.0), b0(0.0);
   for (std::size_t i = 0; i < source.size(); ++i) {
-    if (!(std::isfinite(w[i]) && w[i] >= 0.0)) throw InputError("weight " + std::to_string(i) + " is not finite and >= 0");
+    if (!(std::isfinite(w[i]) && w[i] >= 0.0))
+      throw InputError("weight " + std::to_string(i) + " is not finite and >= 0");
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(source[i][k]) || !std::isfinite(target[i][k]))
         throw InputError("point " + std::to_string(i) + " is not finite");
@@ -70,8 +62,8 @@ Similarity horn(std::span<const Vec3> source, std::span<const Vec3> target, std:
       for (int c = 0; c < 3; ++c) s[r][c] += w[i] * a[r] * b[c];
     aa += w[i] * glm::dot(a, a);
   }
-  const double sxx = s[0][0], sxy = s[0][1], sxz = s[0][2], syx = s[1][0], syy = s[1][1], syz = s[1][2],
-               szx = s[2][0], szy = s[2][1], szz = s[2][2];
+  const double sxx = s[0][0], sxy = s[0][1], sxz = s[0][2], syx = s[1][0], syy = s[1][1], syz = s[1][2], szx = s[2][0],
+               szy = s[2][1], szz = s[2][2];
   const SquareMatrix<4> n{{{sxx + syy + szz, syz - szy, szx - sxz, sxy - syx},
                            {syz - szy, sxx - syy - szz, sxy + syx, szx + sxz},
                            {szx - sxz, sxy + syx, -sxx + syy - szz, syz + szy},

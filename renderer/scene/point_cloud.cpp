@@ -72,10 +72,11 @@ class PointLines {
       throw InputError(where() + ": every point has a normal or none does");
     out_.points.emplace_back(v[0], v[1], v[2]);
     if (withNormal) {
-      const math::Vec3 n(v[3], v[4], v[5]);
-      const double len = glm::length(n);
-      if (!(len > 0.0)) throw InputError(where() + ": the normal is zero");
-      out_.normals.push_back(n / len);
+      // Scaled to its largest component first: the length of (0, 0, 1e-160) is not representable.
+      const double largest = std::max({std::abs(v[3]), std::abs(v[4]), std::abs(v[5])});
+      if (!(largest > 0.0)) throw InputError(where() + ": the normal is zero");
+      const math::Vec3 n = math::Vec3(v[3], v[4], v[5]) / largest;
+      out_.normals.push_back(n / glm::length(n));
     }
   }
   PointCloud finish() {

@@ -190,8 +190,9 @@ TEST(Horn, DegenerateInputsAreRefusedWithOneLine) {
 }
 
 // The k-d tree's answers against a brute-force search: every query's nearest point within the
-// limit, from many threads in blocks in Morton order, equal to a scan of all points (distances
-// compared in double; the tree works in float, so a tie within float rounding may pick either).
+// limit, from many threads in blocks in Morton order, and the k nearest, equal to a scan of all
+// points (distances compared in double; the tree works in float, so a tie within float rounding
+// may pick either).
 TEST(NearestPoints, EqualsABruteForceScanWithAndWithoutALimitAndOrder) {
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -233,6 +234,27 @@ TEST(NearestPoints, EqualsABruteForceScanWithAndWithoutALimitAndOrder) {
       EXPECT_LT(found, queries.size());  // the limit left some out
     }
   }
+  // The k nearest, nearest first: their distances are the scan's k smallest (within the float
+  // rounding above); k past the point count gives every point once; k = 0 none.
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < 500; ++i) {
+    std::vector<double> all;
+    for (const Vec3& p : points) all.push_back(glm::dot(queries[i] - p, queries[i] - p));
+    std::sort(all.begin(), all.end());
+    tree.nearestK(queries[i], 7, near);
+    ASSERT_EQ(near.size(), 7u);
+    for (std::size_t r = 0; r < near.size(); ++r) {
+      const Vec3 d = queries[i] - points[near[r]];
+      EXPECT_NEAR(glm::dot(d, d), all[r], 6e-7 * std::sqrt(all[r]) + 1e-13) << "query " << i << ", rank " << r;
+    }
+  }
+  const std::vector<Vec3> five(points.begin(), points.begin() + 5);
+  const orbit::align::NearestPoints small(five);
+  small.nearestK(Vec3(0.0), 9, near);
+  std::sort(near.begin(), near.end());
+  EXPECT_EQ(near, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  small.nearestK(Vec3(0.0), 0, near);
+  EXPECT_TRUE(near.empty());
 }
 
 // Normals fitted to neighbourhoods: exact on a plane in any orientation, within the cap's own
@@ -246,10 +268,11 @@ TEST(EstimatedNormals, AreThePlanesNormalUpToSignAndZeroWhereNoPlaneIsSpanned) {
   const Vec3 n = orbit::math::rotate(turn, Vec3(0.0, 0.0, 1.0));
   for (const Vec3& m : orbit::align::estimateNormals(plane, orbit::align::NearestPoints(plane), 8))
     ASSERT_NEAR(std::abs(glm::dot(m, n)), 1.0, 1e-12) << "a plane's normal";
-  // A unit sphere sampled at 20,000 points: 12 neighbours lie within about r = 0.05 of a point.
-  // The plane that fits them is normal to the radius at their middle, which lies off the point by
-  // up to r (radians) where the point is at the edge of its neighbourhood: 0.1 bounds the worst;
-  // a typical middle, of 12 points spread round the point, is off by about r/√12 ≈ 0.015.
+  // A unit sphere sampled at 20,000 points: a point's 12 nearest lie within about r = 0.05 of it.
+  // The plane that fits them is normal to the radius through their middle, which lies off the
+  // point by at most r (radians), the neighbourhood's own radius: 0.1 bounds the worst with room.
+  // Random neighbours, spread round the point, put their middle off it by about r/√12 ≈ 0.015
+  // at most typically, and the median well below (0.006 here): 0.015 bounds the median.
   std::normal_distribution<double> g;
   std::vector<Vec3> sphere(20000);
   for (Vec3& p : sphere) p = glm::normalize(Vec3(g(rng), g(rng), g(rng)));
@@ -426,6 +449,13 @@ TEST(PointFile, LinesAcrossReadingBlocksAreReadWhole) {
     EXPECT_NE(std::string(e.what()).find("bad.xyz: line 30002: 'three' is not a number"), std::string::npos)
         << e.what();
   }
+  // Normals of any magnitude come out unit, those whose squares underflow too.
+  const orbit::scene::PointCloud tiny = orbit::scene::loadPointCloud(
+      dir.write("tiny.xyz", "0 0 0 0 0 1e-160\n1 0 0 -1e-300 0 0\n0 1 0 1e30 1e30 0\n").string());
+  ASSERT_EQ(tiny.normals.size(), 3u);
+  EXPECT_EQ(tiny.normals[0], Vec3(0.0, 0.0, 1.0));
+  EXPECT_EQ(tiny.normals[1], Vec3(-1.0, 0.0, 0.0));
+  EXPECT_NEAR(glm::distance(tiny.normals[2], Vec3(std::sqrt(0.5), std::sqrt(0.5), 0.0)), 0.0, 1e-15);
   // What is not a UTF-8 file of points is refused before any line is read.
   const auto refused = [](const std::string& path) {
     try {
