@@ -228,8 +228,10 @@ TextureSampling textureSampling(const tinygltf::Model& model, int sampler, const
   const auto filter = [&](int f, const char* key, bool minifying) {
     switch (f) {
       case -1:
-      case TINYGLTF_TEXTURE_FILTER_LINEAR: return Filter::Linear;
-      case TINYGLTF_TEXTURE_FILTER_NEAREST: return Filter::Nearest;
+      case TINYGLTF_TEXTURE_FILTER_LINEAR:
+        return Filter::Linear;
+      case TINYGLTF_TEXTURE_FILTER_NEAREST:
+        return Filter::Nearest;
       case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
       case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
         if (minifying) return Filter::Nearest;
@@ -243,9 +245,12 @@ TextureSampling textureSampling(const tinygltf::Model& model, int sampler, const
   };
   const auto wrap = [&](int w, const char* key) {
     switch (w) {
-      case TINYGLTF_TEXTURE_WRAP_REPEAT: return Wrap::Repeat;
-      case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::ClampToEdge;
-      case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::MirroredRepeat;
+      case TINYGLTF_TEXTURE_WRAP_REPEAT:
+        return Wrap::Repeat;
+      case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+        return Wrap::ClampToEdge;
+      case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+        return Wrap::MirroredRepeat;
     }
     failAt(file, path + "." + key, std::to_string(w) + " is not a wrap mode (33071, 33648 or 10497)");
   };
@@ -276,6 +281,8 @@ class MeshBuilder {
  private:
   void addPrimitive(const tinygltf::Primitive& p, const std::string& path);
   std::uint32_t materialSlot(int material, const std::string& path);
+  /// n of the TEXCOORD_n that `material`'s base colour texture reads.
+  int texCoordSet(int material) const;
   std::vector<std::uint32_t> triangleIndices(const tinygltf::Primitive& p, std::size_t vertices,
                                              const std::string& path) const;
 
@@ -333,6 +340,16 @@ std::uint32_t MeshBuilder::materialSlot(int material, const std::string& path) {
   const auto slot = static_cast<std::uint32_t>(mesh_.materials.size() - 1);
   materials_.emplace(material, slot);
   return slot;
+}
+
+int MeshBuilder::texCoordSet(int material) const {
+  if (material < 0) return 0;  // materialSlot has checked that it exists
+  const tinygltf::TextureInfo& t = model_.materials[std::size_t(material)].pbrMetallicRoughness.baseColorTexture;
+  if (t.index < 0) return 0;
+  if (t.texCoord < 0 || t.texCoord > 255)
+    failAt(file_, "materials[" + std::to_string(material) + "].pbrMetallicRoughness.baseColorTexture.texCoord",
+           "must be a set number from 0 to 255");
+  return t.texCoord;
 }
 
 std::vector<std::uint32_t> MeshBuilder::triangleIndices(const tinygltf::Primitive& p, std::size_t vertices,
@@ -393,10 +410,13 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
   if (attribute("NORMAL") >= 0)
     normals = readAccessor(model_, attribute("NORMAL"),
                            {"NORMAL", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, file_);
-  if (attribute("TEXCOORD_0") >= 0)
+  const std::uint32_t slot = materialSlot(p.material, path);
+  // The set of texture coordinates the base colour texture names (TEXCOORD_0 unless it says).
+  const std::string uvSet = "TEXCOORD_" + std::to_string(texCoordSet(p.material));
+  if (attribute(uvSet.c_str()) >= 0)
     uvs = readAccessor(
-        model_, attribute("TEXCOORD_0"),
-        {"TEXCOORD_0",
+        model_, attribute(uvSet.c_str()),
+        {uvSet,
          {TINYGLTF_TYPE_VEC2},
          {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
          true},
@@ -410,7 +430,7 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
          true},
         file_);
   if ((normals && normals->count() != n) || (uvs && uvs->count() != n) || (colors && colors->count() != n))
-    failAt(file_, path + ".attributes", "NORMAL, TEXCOORD_0 or COLOR_0 has a different count than POSITION");
+    failAt(file_, path + ".attributes", "NORMAL, " + uvSet + " or COLOR_0 has a different count than POSITION");
   std::vector<std::uint32_t> tri = triangleIndices(p, n, path);
   std::vector<glm::vec3> local(n), localNormals;
   for (std::size_t i = 0; i < n; ++i)
@@ -426,7 +446,6 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
     localNormals = smoothNormals(local, tri);  // from the file's winding, before any turn
   }
   const auto base = static_cast<std::uint32_t>(mesh_.positions.size());
-  const std::uint32_t slot = materialSlot(p.material, path);
   // Vertex colours (linear, as glTF's are): white for the primitives of the mesh that have none.
   if (colors && mesh_.colors.empty()) mesh_.colors.assign(base, glm::vec4(1.0f));
   if (colors) {
@@ -489,8 +508,8 @@ void readChannel(const tinygltf::Model& model, const tinygltf::Animation& a, std
   if (channel.sampler < 0 || std::size_t(channel.sampler) >= a.samplers.size())
     failAt(asset.file, path + ".sampler", "sampler " + std::to_string(channel.sampler) + " does not exist");
   const tinygltf::AnimationSampler& sampler = a.samplers[std::size_t(channel.sampler)];
-  const std::string samplerPath = path.substr(0, path.find(".channels")) + ".samplers[" +
-                                  std::to_string(channel.sampler) + "]";
+  const std::string samplerPath =
+      path.substr(0, path.find(".channels")) + ".samplers[" + std::to_string(channel.sampler) + "]";
   math::Interpolation interpolation = math::Interpolation::Linear;
   try {
     interpolation = math::parseInterpolation(sampler.interpolation.empty() ? "LINEAR" : sampler.interpolation);
@@ -504,8 +523,9 @@ void readChannel(const tinygltf::Model& model, const tinygltf::Animation& a, std
     failAt(asset.file, samplerPath,
            "the file's animation channels together pass " + std::to_string(kMaxKeyNumbers) + " key numbers");
   keyBudget -= numbers;
-  const AccessorData times = readAccessor(
-      model, sampler.input, {samplerPath + ".input", {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, asset.file);
+  const AccessorData times =
+      readAccessor(model, sampler.input,
+                   {samplerPath + ".input", {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, asset.file);
   if (!times.values.empty() && times.values.front() < 0.0)
     failAt(asset.file, samplerPath + ".input", "key times must not be negative");
   const AccessorData values = readAccessor(
@@ -566,7 +586,8 @@ void readAnimations(const tinygltf::Model& model, const std::vector<int>& nodeOf
         continue;
       }
       if (property != "translation" && property != "rotation" && property != "scale")
-        failAt(asset.file, path + ".target.path", "'" + property + "': expected translation, rotation, scale or weights");
+        failAt(asset.file, path + ".target.path",
+               "'" + property + "': expected translation, rotation, scale or weights");
       if (channel.target_node < 0) {  // optional: an extension (KHR_animation_pointer) says what it moves
         asset.warnings.push_back(asset.file + ": " + path + ": no target node, not played");
         continue;
@@ -620,8 +641,8 @@ LoadedMesh bake(const GltfAsset& asset, const std::vector<math::Mat4>& worlds) {
     if (m < 0) continue;
     const Mesh& mesh = asset.meshes[std::size_t(m)];
     if (mesh.positions.size() > kMaxVertices - vertices)
-      failAt(asset.file, asset.nodes[i].path, "the scene's nodes together place more than " +
-                                                  std::to_string(kMaxVertices) + " vertices");
+      failAt(asset.file, asset.nodes[i].path,
+             "the scene's nodes together place more than " + std::to_string(kMaxVertices) + " vertices");
     vertices += mesh.positions.size();
     const glm::dmat3 linear(worlds[i]);
     if (!(std::abs(glm::determinant(linear)) > 0.0)) continue;  // a zero scale: nothing to see

@@ -20,9 +20,9 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.hpp"
+#include "gltf_builder.hpp"
 #include "image/png.hpp"
 #include "scene/gltf_loader.hpp"
-#include "gltf_builder.hpp"
 #include "temp_dir.hpp"
 
 namespace {
@@ -222,6 +222,47 @@ TEST(Gltf, MaterialsGiveSrgbColoursAndTextureFilesWhoseUrisAreDecoded) {
   }
 }
 
+// A base colour texture that names TEXCOORD_1 is sampled by that set, not TEXCOORD_0; a set
+// the primitive lacks leaves the coordinates zero, as for a primitive with none; a negative set
+// is refused with its JSON path.
+TEST(Gltf, TheBaseColourTextureReadsTheTexCoordSetItNames) {
+  for (const int set : {1, 0, 2, -1}) {
+    Builder b = triangle();
+    const int uv0 = b.add<float>({0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f}, kFloat, "VEC2");
+    const int uv1 = b.add<float>({0.9f, 0.8f, 0.7f, 0.6f, 0.25f, 0.75f}, kFloat, "VEC2");
+    b.doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = uv0;
+    b.doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_1"] = uv1;
+    b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+    b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"texCoord", set}}}}}}};
+    b.doc["textures"] = {{{"source", 0}}};
+    b.doc["images"] = {{{"uri", "t.png"}}};
+    b.doc["nodes"] = {{{"mesh", 0}}};
+    b.doc["scenes"] = {{{"nodes", {0}}}};
+    const orbit::testing::TempDir dir;
+    dir.write("t.png", "read later");
+    const std::string path = dir.write("m.gltf", b.text()).string();
+    if (set < 0) {
+      try {
+        orbit::scene::loadGltf(path);
+        ADD_FAILURE() << "a negative set was read";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("materials[0].pbrMetallicRoughness.baseColorTexture.texCoord"),
+                  std::string::npos)
+            << e.what();
+      }
+      continue;
+    }
+    const LoadedMesh m = orbit::scene::loadGltf(path);
+    ASSERT_EQ(m.mesh.uvs.size(), 3u);
+    const float expected[3][6] = {{0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f}, {0.9f, 0.8f, 0.7f, 0.6f, 0.25f, 0.75f}, {}};
+    for (int i = 0; i < 3; ++i) {  // v flipped to OBJ's rule; the missing set gives (0, 0)
+      EXPECT_FLOAT_EQ(m.mesh.uvs[i].x, expected[set][2 * i]) << "set " << set << ", vertex " << i;
+      EXPECT_FLOAT_EQ(m.mesh.uvs[i].y, set == 2 ? 0.0f : 1.0f - expected[set][2 * i + 1])
+          << "set " << set << ", vertex " << i;
+    }
+  }
+}
+
 TEST(Gltf, EmbeddedImagesAreDecodedFromDataUrisAndBufferViews) {
   // A 2x2 PNG: red, green / blue, white.
   orbit::image::Image picture(2, 2);
@@ -320,11 +361,9 @@ TEST(Gltf, VertexColoursAreReadAsTheSpecificationsTypesSayAndWhiteWhereAPrimitiv
   b.doc["scenes"] = {{{"nodes", {0}}}};
   const LoadedMesh m = load(b.text());
   ASSERT_EQ(m.mesh.colors.size(), 9u);
-  const std::vector<glm::vec4> expected = {{1, 0, 0, 1},           {0, 32768.0f / 65535.0f, 0, 1},
-                                           {0, 0, 0.2f, 1},        {1, 1, 1, 1},
-                                           {1, 1, 1, 1},           {1, 1, 1, 1},
-                                           {0.25f, 0.5f, 0.75f, 0.5f}, {1, 1, 1, 1},
-                                           {0, 0, 0, 0}};
+  const std::vector<glm::vec4> expected = {
+      {1, 0, 0, 1}, {0, 32768.0f / 65535.0f, 0, 1}, {0, 0, 0.2f, 1}, {1, 1, 1, 1}, {1, 1, 1, 1},
+      {1, 1, 1, 1}, {0.25f, 0.5f, 0.75f, 0.5f},     {1, 1, 1, 1},    {0, 0, 0, 0}};
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_LT(glm::length(m.mesh.colors[i] - expected[i]), 1e-6f) << "vertex " << i;
   // A mesh without COLOR_0 has none; one whose count differs from POSITION's is refused.
