@@ -301,9 +301,11 @@ void addSlerpCommand(CLI::App& app) {
 }
 
 void addDevicesCommand(CLI::App& app) {
-  app.add_subcommand("devices", "List the Vulkan devices with type, driver and API version")
-      ->footer("Example:\n  orbit devices\nThe default device is marked; choose another with --device or ORBIT_DEVICE.")
-      ->callback([] { emit(devicesReport()); });
+  CLI::App* cmd = app.add_subcommand("devices", "List the Vulkan devices with type, driver and API version");
+  auto json = std::make_shared<bool>(false);
+  cmd->add_flag("--json", *json, "Print JSON: each device's index, name, type, Vulkan version, driver, default");
+  cmd->footer("Example:\n  orbit devices\nThe default device is marked; choose another with --device or ORBIT_DEVICE.")
+      ->callback([json] { emit(devicesReport(*json)); });
 }
 
 void addAlignCommand(CLI::App& app) {

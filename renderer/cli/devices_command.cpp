@@ -1,6 +1,9 @@
 #include "cli/devices_command.hpp"
 
 #include <cstdio>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "gpu/instance.hpp"
 #include "gpu/physical_device.hpp"
@@ -8,15 +11,9 @@
 
 namespace orbit::cli {
 
-std::string devicesReport() {
-  const gpu::Instance instance(gpu::validationRequestedByEnvironment());
-  const std::vector<gpu::DeviceInfo> devices = gpu::enumerateDevices(instance.get());
-  const gpu::DeviceInfo* chosen = nullptr;
-  try {
-    chosen = &gpu::selectDevice(devices, "");
-  } catch (const gpu::GpuError&) {
-    // Listed all the same; none is marked as the default.
-  }
+namespace {
+
+std::string table(const std::vector<gpu::DeviceInfo>& devices, const gpu::DeviceInfo* chosen) {
   std::string out;
   char line[512];
   std::snprintf(line, sizeof line, "%-5s %-40s %-15s %-9s %s\n", "index", "name", "type", "Vulkan", "driver");
@@ -32,6 +29,33 @@ std::string devicesReport() {
       "Pick one with --device INDEX|NAME or ORBIT_DEVICE; the default prefers a discrete GPU, then an "
       "integrated one, then a virtual one, then a CPU implementation.\n";
   return out;
+}
+
+std::string json(const std::vector<gpu::DeviceInfo>& devices, const gpu::DeviceInfo* chosen) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const gpu::DeviceInfo& d : devices)
+    list.push_back({{"index", d.index},
+                    {"name", d.name},
+                    {"type", gpu::deviceTypeName(d.type)},
+                    {"vulkan", gpu::versionString(d.apiVersion)},
+                    {"driver", d.driver},
+                    {"default", &d == chosen},
+                    {"unusable", d.unusable.empty() ? nlohmann::json() : nlohmann::json(d.unusable)}});
+  return nlohmann::json{{"devices", list}}.dump(2) + "\n";
+}
+
+}  // namespace
+
+std::string devicesReport(bool asJson) {
+  const gpu::Instance instance(gpu::validationRequestedByEnvironment());
+  const std::vector<gpu::DeviceInfo> devices = gpu::enumerateDevices(instance.get());
+  const gpu::DeviceInfo* chosen = nullptr;
+  try {
+    chosen = &gpu::selectDevice(devices, "");
+  } catch (const gpu::GpuError&) {
+    // Listed all the same; none is marked as the default.
+  }
+  return asJson ? json(devices, chosen) : table(devices, chosen);
 }
 
 }  // namespace orbit::cli

@@ -6,8 +6,9 @@
 
 namespace orbit::cli {
 
-/// The table `orbit devices` prints. Creates a Vulkan instance (ORBIT_VALIDATION honoured);
-/// throws GpuError when there is no driver or no device.
-std::string devicesReport();
+/// What `orbit devices` prints: a table, or with `asJson` {"devices": [{index, name, type,
+/// vulkan, driver, default, unusable (null or why)}]}. Creates a Vulkan instance
+/// (ORBIT_VALIDATION honoured); throws GpuError when there is no driver or no device.
+std::string devicesReport(bool asJson = false);
 
 }  // namespace orbit::cli

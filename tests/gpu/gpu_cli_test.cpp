@@ -41,6 +41,26 @@ TEST(GpuCli, DevicesListsTheDefaultDeviceSilently) {
   EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("(default)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Vulkan"), std::string::npos) << r.out;
+  // --json: the same devices, one marked default, as the table's rows say.
+  const ProcessResult j = orbit({"devices", "--json"}, kValidation);
+  ASSERT_EQ(j.exitStatus, 0) << j.err;
+  EXPECT_EQ(j.err, "");
+  const nlohmann::json devices = nlohmann::json::parse(j.out).at("devices");
+  ASSERT_FALSE(devices.empty());
+  int defaults = 0;
+  for (const auto& d : devices) {
+    const std::string row = std::to_string(d.at("index").get<int>()) + " ";
+    const std::size_t at = r.out.find("\n" + row);
+    ASSERT_NE(at, std::string::npos) << "no table row for device " << d.at("index");
+    const std::string line = r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
+    EXPECT_NE(line.find(d.at("name").get<std::string>()), std::string::npos) << line;
+    EXPECT_NE(line.find(d.at("driver").get<std::string>()), std::string::npos) << line;
+    EXPECT_NE(line.find(d.at("vulkan").get<std::string>()), std::string::npos) << line;
+    EXPECT_EQ(d.at("default").get<bool>(), line.find("(default)") != std::string::npos) << line;
+    EXPECT_EQ(d.at("unusable").is_null(), line.find("(unusable") == std::string::npos) << line;
+    defaults += d.at("default").get<bool>();
+  }
+  EXPECT_EQ(defaults, 1);
 }
 
 TEST(GpuCli, BenchRotateReportsEveryPathWithinTheErrorBudget) {
