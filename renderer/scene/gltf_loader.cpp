@@ -261,6 +261,19 @@ TextureSampling textureSampling(const tinygltf::Model& model, int sampler, const
   return out;
 }
 
+/// A primitive's accessors, read and checked against one another.
+struct PrimitiveData {
+  AccessorData positions;
+  std::optional<AccessorData> normals, uvs, colors;
+  std::size_t count() const { return positions.count(); }
+};
+
+/// The accessor of a primitive's attribute `name`, or -1.
+int attributeIndex(const tinygltf::Primitive& p, const std::string& name) {
+  const auto it = p.attributes.find(name);
+  return it == p.attributes.end() ? -1 : it->second;
+}
+
 /// Builds one glTF mesh, in its nodes' space: its primitives appended one by one, its materials
 /// once each (embedded images decoded into the asset's textures).
 class MeshBuilder {
@@ -280,6 +293,11 @@ class MeshBuilder {
 
  private:
   void addPrimitive(const tinygltf::Primitive& p, const std::string& path);
+  /// Refuses modes other than TRIANGLES and primitives past the file's vertex budget.
+  void checkModeAndBudget(const tinygltf::Primitive& p, const std::string& path);
+  PrimitiveData readAttributes(const tinygltf::Primitive& p, const std::string& path);
+  /// `colors`, or white where the mesh has colours and this primitive none, for `n` vertices.
+  void appendColors(const std::optional<AccessorData>& colors, std::size_t n);
   std::uint32_t materialSlot(int material, const std::string& path);
   /// n of the TEXCOORD_n that `material`'s base colour texture reads.
   int texCoordSet(int material) const;
@@ -382,20 +400,17 @@ std::vector<std::uint32_t> MeshBuilder::triangleIndices(const tinygltf::Primitiv
   return indices;
 }
 
-void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& path) {
+void MeshBuilder::checkModeAndBudget(const tinygltf::Primitive& p, const std::string& path) {
+  const int position = attributeIndex(p, "POSITION");
   static const char* const kModes[] = {"POINTS",    "LINES",          "LINE_LOOP",   "LINE_STRIP",
                                        "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
   if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES)
     failAt(file_, path + ".mode",
            std::string(p.mode >= 0 && p.mode <= 6 ? kModes[p.mode] : "an unknown mode") +
                " is not supported: only TRIANGLES");
-  const auto attribute = [&p](const char* name) {
-    const auto it = p.attributes.find(name);
-    return it == p.attributes.end() ? -1 : it->second;
-  };
-  if (attribute("POSITION") < 0) failAt(file_, path + ".attributes", "has no POSITION");
+  if (position < 0) failAt(file_, path + ".attributes", "has no POSITION");
   // Within the budget before anything is read (counts as the accessors declare them).
-  const std::size_t vertices = declaredCount(model_, attribute("POSITION"));
+  const std::size_t vertices = declaredCount(model_, position);
   const std::size_t indexCount = p.indices >= 0 ? declaredCount(model_, p.indices) : vertices;
   if (vertices > vertexBudget_ || indexCount > indexBudget_)
     failAt(file_, path,
@@ -403,51 +418,33 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
                std::to_string(kMaxIndices) + " indices");
   vertexBudget_ -= vertices;
   indexBudget_ -= indexCount;
-  const AccessorData positions = readAccessor(
-      model_, attribute("POSITION"), {"POSITION", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, file_);
-  const std::size_t n = positions.count();
-  std::optional<AccessorData> normals, uvs, colors;
+}
+
+PrimitiveData MeshBuilder::readAttributes(const tinygltf::Primitive& p, const std::string& path) {
+  const auto attribute = [&p](const std::string& name) { return attributeIndex(p, name); };
+  constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const std::vector<int> floatOrNormalized = {kFloat, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
+  PrimitiveData d;
+  d.positions = readAccessor(model_, attribute("POSITION"), {"POSITION", {TINYGLTF_TYPE_VEC3}, {kFloat}}, file_);
   if (attribute("NORMAL") >= 0)
-    normals = readAccessor(model_, attribute("NORMAL"),
-                           {"NORMAL", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}}, file_);
-  const std::uint32_t slot = materialSlot(p.material, path);
+    d.normals = readAccessor(model_, attribute("NORMAL"), {"NORMAL", {TINYGLTF_TYPE_VEC3}, {kFloat}}, file_);
   // The set of texture coordinates the base colour texture names (TEXCOORD_0 unless it says).
   const std::string uvSet = "TEXCOORD_" + std::to_string(texCoordSet(p.material));
-  if (attribute(uvSet.c_str()) >= 0)
-    uvs = readAccessor(
-        model_, attribute(uvSet.c_str()),
-        {uvSet,
-         {TINYGLTF_TYPE_VEC2},
-         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-         true},
-        file_);
+  if (attribute(uvSet) >= 0)
+    d.uvs = readAccessor(model_, attribute(uvSet), {uvSet, {TINYGLTF_TYPE_VEC2}, floatOrNormalized, true}, file_);
   if (attribute("COLOR_0") >= 0)
-    colors = readAccessor(
-        model_, attribute("COLOR_0"),
-        {"COLOR_0",
-         {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
-         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-         true},
-        file_);
-  if ((normals && normals->count() != n) || (uvs && uvs->count() != n) || (colors && colors->count() != n))
+    d.colors = readAccessor(model_, attribute("COLOR_0"),
+                            {"COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, floatOrNormalized, true}, file_);
+  const std::size_t n = d.count();
+  if ((d.normals && d.normals->count() != n) || (d.uvs && d.uvs->count() != n) || (d.colors && d.colors->count() != n))
     failAt(file_, path + ".attributes", "NORMAL, " + uvSet + " or COLOR_0 has a different count than POSITION");
-  std::vector<std::uint32_t> tri = triangleIndices(p, n, path);
-  std::vector<glm::vec3> local(n), localNormals;
-  for (std::size_t i = 0; i < n; ++i)
-    local[i] = glm::vec3(float(positions.values[3 * i]), float(positions.values[3 * i + 1]),
-                         float(positions.values[3 * i + 2]));
-  if (normals) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const glm::dvec3 v(normals->values[3 * i], normals->values[3 * i + 1], normals->values[3 * i + 2]);
-      const double len = glm::length(v);
-      localNormals.push_back(len > 0.0 ? glm::vec3(v / len) : glm::vec3(0.0f, 0.0f, 1.0f));
-    }
-  } else {
-    localNormals = smoothNormals(local, tri);  // from the file's winding, before any turn
-  }
-  const auto base = static_cast<std::uint32_t>(mesh_.positions.size());
+  return d;
+}
+
+void MeshBuilder::appendColors(const std::optional<AccessorData>& colors, std::size_t n) {
   // Vertex colours (linear, as glTF's are): white for the primitives of the mesh that have none.
-  if (colors && mesh_.colors.empty()) mesh_.colors.assign(base, glm::vec4(1.0f));
+  if (colors && mesh_.colors.empty()) mesh_.colors.assign(mesh_.positions.size(), glm::vec4(1.0f));
   if (colors) {
     const int c = colors->components;
     for (std::size_t i = 0; i < n; ++i) {
@@ -457,12 +454,36 @@ void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& 
   } else if (!mesh_.colors.empty()) {
     mesh_.colors.insert(mesh_.colors.end(), n, glm::vec4(1.0f));
   }
+}
+
+void MeshBuilder::addPrimitive(const tinygltf::Primitive& p, const std::string& path) {
+  checkModeAndBudget(p, path);
+  const std::uint32_t slot = materialSlot(p.material, path);  // before the attributes: they need its texCoord
+  const PrimitiveData d = readAttributes(p, path);
+  const std::size_t n = d.count();
+  std::vector<std::uint32_t> tri = triangleIndices(p, n, path);
+  std::vector<glm::vec3> local(n), localNormals;
+  for (std::size_t i = 0; i < n; ++i)
+    local[i] = glm::vec3(float(d.positions.values[3 * i]), float(d.positions.values[3 * i + 1]),
+                         float(d.positions.values[3 * i + 2]));
+  if (d.normals) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* v = &d.normals->values[3 * i];
+      const glm::dvec3 normal(v[0], v[1], v[2]);
+      const double len = glm::length(normal);
+      localNormals.push_back(len > 0.0 ? glm::vec3(normal / len) : glm::vec3(0.0f, 0.0f, 1.0f));
+    }
+  } else {
+    localNormals = smoothNormals(local, tri);  // from the file's winding, before any turn
+  }
+  const auto base = static_cast<std::uint32_t>(mesh_.positions.size());
+  appendColors(d.colors, n);
   for (std::size_t i = 0; i < n; ++i) {
     mesh_.positions.push_back(local[i]);
     mesh_.normals.push_back(localNormals[i]);
     // glTF's v = 0 is the image's top, OBJ's its bottom (the renderer's rule): flipped here.
-    mesh_.uvs.push_back(uvs ? glm::vec2(float(uvs->values[2 * i]), float(1.0 - uvs->values[2 * i + 1]))
-                            : glm::vec2(0.0f));
+    mesh_.uvs.push_back(d.uvs ? glm::vec2(float(d.uvs->values[2 * i]), float(1.0 - d.uvs->values[2 * i + 1]))
+                              : glm::vec2(0.0f));
   }
   for (const std::uint32_t i : tri) mesh_.indices.push_back(base + i);
   mesh_.triangleMaterial.insert(mesh_.triangleMaterial.end(), tri.size() / 3, slot);
