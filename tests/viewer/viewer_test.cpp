@@ -205,8 +205,11 @@ TEST_F(Viewer, SurvivesAResizeStormUnmappingAndQuittingMidFlythrough) {
 }
 
 TEST_F(Viewer, AnIdleWindowDrawsNothing) {
-  // Issue 13: draw only when something changed. Shown, left alone for 1.5 s, then quit:
-  // --timings counts the frames drawn, and the one shown was the full-quality frame.
+  // Issue 13: draw only when something changed. Shown, left alone for 2 s, then quit:
+  // --timings counts the frames drawn, and the one shown was the full-quality frame. The
+  // viewer's clock starts with its loop, after the renderers are set up, which the window's
+  // appearance precedes (0.65 s of it once under the sanitizers): at least 1 s of the loop is
+  // asked for, so that the frame count covers a real idle stretch.
   if (!fs::exists("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (scripts/setup.sh installs it)";
   const fs::path err = dir_ / "stderr.txt";
   const std::string command =
@@ -214,14 +217,14 @@ TEST_F(Viewer, AnIdleWindowDrawsNothing) {
   const pid_t pid = orbit::testing::spawnInBackground({"/bin/sh", "-c", command}, env_);
   const std::string id = xdotool(env_, {"search", "--sync", "--onlyvisible", "--name", "orbit view"});
   const std::string window = id.substr(0, id.find('\n'));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
   pressQ(env_, window);
   ASSERT_EQ(waitForExit(pid, 30.0), 0) << orbit::testing::readFile(err);
   const std::string text = orbit::testing::readFile(err);
   unsigned frames = 0;
   double seconds = 0.0;
   ASSERT_EQ(std::sscanf(text.c_str(), "orbit: %u frames in %lf s", &frames, &seconds), 2) << text;
-  EXPECT_GE(seconds, 1.5) << text;
+  EXPECT_GE(seconds, 1.0) << text;
   EXPECT_GE(frames, 1u) << text;
   EXPECT_LE(frames, 3u) << "an idle window kept drawing: " << text;  // the first frame, and an expose or two
   EXPECT_NE(text.find("last frame drawn with 4 samples"), std::string::npos) << text;
