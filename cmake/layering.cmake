@@ -1,4 +1,4 @@
-# Layering rules of DESIGN.md, enforced by the build, one call per target:
+# Layering rules of docs/design.md, enforced by the build, one call per target:
 #
 #   orbit_layer(<target> ALLOWED <what it may use, in words>
 #               [FORBID_INCLUDES <regex of #include paths>]

@@ -1,4 +1,4 @@
-# CTest labels (DESIGN.md, "Tests"): unit, gpu, cli, viewer.
+# CTest labels (docs/design.md, "Tests"): unit, gpu, cli, viewer.
 include(GoogleTest)
 
 # orbit_gtest(<name> <label> [SERIAL] <sources>...): a GoogleTest binary whose cases become

@@ -14,7 +14,7 @@
 // same neighbours. It stops when the RMSE and the fitness both change by less than their
 // relative thresholds, or after maxIterations solves.
 //
-// Convention (DESIGN.md): the transform maps SOURCE onto TARGET, target ≈ s·R·source + t.
+// Convention (docs/design.md): the transform maps SOURCE onto TARGET, target ≈ s·R·source + t.
 
 #include <functional>
 #include <limits>

@@ -1,4 +1,4 @@
-# orbit_base: what every layer may use (DESIGN.md): the error types, the one output writer,
+# orbit_base: what every layer may use (docs/design.md): the error types, the one output writer,
 # the inputs it must never overwrite, and stopping on signals. The standard library and POSIX
 # only: no other folder of ours, no third-party header (checked at build).
 add_library(orbit_base STATIC

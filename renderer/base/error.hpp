@@ -1,5 +1,5 @@
 #pragma once
-// The project's error policy (DESIGN.md, "Errors"): failures are exceptions whose message says
+// The project's error policy (docs/design.md, "Errors"): failures are exceptions whose message says
 // what and where; `main` catches them once and picks the exit status by type:
 //   InputError   bad input from a user (arguments, rotation specs, files, scenes)      exit 2
 //   Interrupted  SIGINT, SIGTERM or SIGHUP stopped the work at a frame boundary       exit 128 + signal

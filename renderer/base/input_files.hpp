@@ -1,6 +1,6 @@
 #pragma once
 // The files this process reads as input, remembered by identity (device and inode), so that no
-// output can replace one (DESIGN.md: "Inputs are never written"): `orbit render -o scene.json
+// output can replace one (docs/design.md: "Inputs are never written"): `orbit render -o scene.json
 // scene.json`, a turntable whose frames would land on a texture, a symbolic link whose target is
 // the OBJ. Loaders note every file they open; the output writer (output_file.hpp) refuses a
 // target that is one of them. Thread-safe: meshes load on a thread of their own.

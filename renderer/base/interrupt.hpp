@@ -1,5 +1,5 @@
 #pragma once
-// Stopping on SIGINT, SIGTERM and SIGHUP at a frame boundary (DESIGN.md: "SIGINT/SIGTERM stop at
+// Stopping on SIGINT, SIGTERM and SIGHUP at a frame boundary (docs/design.md: "SIGINT/SIGTERM stop at
 // a frame boundary, leave whole frames only, and exit 130/143").
 //
 // installInterruptHandlers() (called once by `main`) makes the first such signal only record

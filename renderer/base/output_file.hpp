@@ -1,6 +1,6 @@
 #pragma once
 // The one writer of every output file (PNGs, frame sequences, pose files, screenshots), which
-// looks at what it is writing to before it writes (DESIGN.md, "The `orbit` command"):
+// looks at what it is writing to before it writes (docs/design.md, "The `orbit` command"):
 //
 //   "-"                        standard output (binary, then flushed)
 //   /dev/stdout, /dev/stderr,  that descriptor of this process, written as it is (appending

@@ -1,5 +1,5 @@
 #pragma once
-// Shoemake's arcball (Graphics Gems IV, 1994; "ARCBALL", Graphics Interface 1992), as DESIGN.md
+// Shoemake's arcball (Graphics Gems IV, 1994; "ARCBALL", Graphics Interface 1992), as docs/design.md
 // states it (binding):
 //   - a screen point (pixels, x right, y down, origin at the top-left corner) maps onto a ball
 //     of radius min(width, height) / 2 centred in the viewport; ball coordinates are x right,

@@ -1,5 +1,5 @@
 #pragma once
-// Camera geometry of DESIGN.md ("Scenes", "Camera geometry"; binding):
+// Camera geometry of docs/design.md ("Scenes", "Camera geometry"; binding):
 //   - a camera orientation is its camera-to-world rotation C: the camera looks along C·(0,0,-1)
 //     with C·(0,1,0) up; an orbit camera sits at target + C·(0, 0, distance);
 //   - azimuth a and elevation e (radians here) mean C = U · Ry(a) · Rx(-e), where U is the

@@ -1,6 +1,6 @@
 #pragma once
 // Keyframed camera paths. Each key has a time, a position and a camera-to-world orientation C
-// (DESIGN.md's camera convention); between keys:
+// (docs/design.md's camera convention); between keys:
 //   - orientation by slerp (constant angular velocity within each segment), squad (continuous
 //     angular velocity through the keys: C1) or naive Euler-angle lerp in a named sequence (kept
 //     for comparison; its path depends on the sequence, as the course notes show);

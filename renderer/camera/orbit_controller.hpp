@@ -3,7 +3,7 @@
 // coordinates, scroll amounts and pixel offsets go in; a Pose (camera_geometry.hpp) or a
 // Bookmark comes out. No window, no Vulkan.
 //
-// Conventions (DESIGN.md, binding): the camera-to-world rotation C looks along C·(0,0,-1) with
+// Conventions (docs/design.md, binding): the camera-to-world rotation C looks along C·(0,0,-1) with
 // C·(0,1,0) up and sits at target + C·(0, 0, distance). Two modes:
 //   - Free: the arcball (arcball.hpp). A drag turns the model on screen by q in view space, so
 //     the camera orbits the target by q*: C' = C0 · q*, C0 the orientation at the press. The

@@ -1,5 +1,5 @@
 #pragma once
-// Camera poses for reconstruction tools, from this project's convention (DESIGN.md: C is the
+// Camera poses for reconstruction tools, from this project's convention (docs/design.md: C is the
 // camera-to-world rotation, the camera looks down its -Z with +Y up, "OpenGL axes") into:
 //   - COLMAP's text model: cameras.txt with one PINHOLE camera (fx fy cx cy in pixels, COLMAP's
 //     pixel coordinates: (0, 0) is the top-left corner of the image, so the image centre is
@@ -31,7 +31,7 @@ struct Intrinsics {
   double cx = 0.0, cy = 0.0;  ///< principal point (the image centre)
 };
 
-/// The intrinsics of DESIGN.md's camera: vertical field of view fovY (radians), square pixels,
+/// The intrinsics of docs/design.md's camera: vertical field of view fovY (radians), square pixels,
 /// principal point at the image centre: fy = (h / 2) / tan(fovY / 2) = fx, c = (w/2, h/2).
 Intrinsics pinholeIntrinsics(std::uint32_t width, std::uint32_t height, double fovY);
 

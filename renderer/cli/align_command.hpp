@@ -1,5 +1,5 @@
 #pragma once
-// `orbit align SOURCE TARGET`: registration (DESIGN.md: target ≈ s·R·source + t). SOURCE and
+// `orbit align SOURCE TARGET`: registration (docs/design.md: target ≈ s·R·source + t). SOURCE and
 // TARGET are OBJ files or text point files (scene/point_cloud.hpp). `--method horn` pairs the
 // points by index and solves once (math/horn.hpp); `icp` and `icp-plane` iterate
 // (align/icp.hpp), posing the source on the GPU each iteration (`--posing cpu`: the CPU's float

@@ -112,7 +112,7 @@ void runSlerp(const SlerpArgs& args) {
   emit(slerpReport(a, b, t, args.longWay ? math::Path::Long : math::Path::Short));
 }
 
-/// The render and camera options every rendering command shares (DESIGN.md).
+/// The render and camera options every rendering command shares (docs/design.md).
 /// With `camera` false (orbit views, which places its own cameras), the picture's options only.
 void addRenderOptions(CLI::App& cmd, render::RenderOverrides& o, bool camera = true) {
   cmd.add_option("--size", o.size, "Image size WxH, e.g. 1024x768");

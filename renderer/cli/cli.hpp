@@ -1,6 +1,6 @@
 #pragma once
 // The `orbit` command line: parses arguments (CLI11), dispatches to a subcommand, and applies
-// the exit-status rule of DESIGN.md once: 0 success, 2 bad input, 1 runtime failure, 128 +
+// the exit-status rule of docs/design.md once: 0 success, 2 bad input, 1 runtime failure, 128 +
 // signal when SIGINT, SIGTERM or SIGHUP stopped the work, with a one-line message on stderr for
 // every failure.
 

@@ -1,7 +1,7 @@
 #pragma once
 // JSON as the CLI prints it: one top-level key a line, values compact with ", " between items,
 // numbers in the shortest form that reads back as the same double (so no digit is lost; this
-// is what DESIGN.md's "%.17g" asks for, without the noise digits).
+// is what docs/design.md's "%.17g" asks for, without the noise digits).
 
 #include <string>
 

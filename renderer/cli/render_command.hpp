@@ -1,6 +1,6 @@
 #pragma once
 // `orbit render [SCENE]`: one picture of a scene, offscreen, to a PNG file (or stdout with -o -).
-// Options given on the command line override the scene (DESIGN.md, "The orbit command").
+// Options given on the command line override the scene (docs/design.md, "The orbit command").
 
 #include <optional>
 #include <string>

@@ -11,7 +11,7 @@
 
 namespace orbit::cli {
 
-/// The JSON object of DESIGN.md for rotation q: quat_wxyz (w >= 0), matrix (row by row),
+/// The JSON object of docs/design.md for rotation q: quat_wxyz (w >= 0), matrix (row by row),
 /// axis_angle (degrees), rotvec (radians) and, when a sequence is given, euler (degrees).
 std::string rotationReport(const math::Quat& q, const std::optional<math::EulerSequence>& euler);
 

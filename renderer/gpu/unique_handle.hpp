@@ -1,5 +1,5 @@
 #pragma once
-// RAII ownership of Vulkan handles (DESIGN.md: every handle owned by an RAII object). A
+// RAII ownership of Vulkan handles (docs/design.md: every handle owned by an RAII object). A
 // DeviceObject destroys its handle with the device that made it; move-only.
 
 #include <utility>

@@ -1,5 +1,5 @@
 #pragma once
-// Vulkan failures become exceptions that say which call failed and how (DESIGN.md, "Errors"):
+// Vulkan failures become exceptions that say which call failed and how (docs/design.md, "Errors"):
 // a GpuError is a runtime failure, exit status 1.
 
 #include <stdexcept>

@@ -1,5 +1,5 @@
 #pragma once
-// An 8-bit RGBA image in memory: row 0 is the top of the picture (DESIGN.md, "Conventions"),
+// An 8-bit RGBA image in memory: row 0 is the top of the picture (docs/design.md, "Conventions"),
 // rows tightly packed, channels in R, G, B, A order, colour values sRGB-encoded, alpha linear
 // (255 = opaque). The renderer reads its offscreen target back into one of these; PNG writing,
 // reading and comparison work on it.

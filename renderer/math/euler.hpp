@@ -1,5 +1,5 @@
 #pragma once
-// Euler angles in all 24 conventions. Naming as in scipy (DESIGN.md): three letters from x, y,
+// Euler angles in all 24 conventions. Naming as in scipy (docs/design.md): three letters from x, y,
 // z, no two neighbours equal; lowercase = extrinsic (about the fixed world axes, applied left
 // to right), uppercase = intrinsic (about the moving local axes, each after the previous one).
 // With column vectors:

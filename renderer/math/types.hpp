@@ -1,6 +1,6 @@
 #pragma once
 // Value types of the rotation library, and the conventions every math header follows
-// (DESIGN.md, "Conventions"; binding):
+// (docs/design.md, "Conventions"; binding):
 //   - right-handed world, column vectors: v' = R v; matrices are GLM's (column-major, so
 //     m[c][r] is row r, column c); anything a person reads is written row by row;
 //   - quaternions q = (w, x, y, z), scalar first. glm::dquat's constructor takes w first but

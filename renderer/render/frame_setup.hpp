@@ -1,7 +1,7 @@
 #pragma once
 // From a scene and its loaded meshes to what one frame needs: each instance's transform at time
 // t (orientation, then spin; scale; position), the world bounds they occupy, the camera that
-// DESIGN.md's camera geometry puts there ("auto" target and distance from those bounds), and the
+// docs/design.md's camera geometry puts there ("auto" target and distance from those bounds), and the
 // lights in linear colour (a headlight when the scene has none).
 
 #include <span>

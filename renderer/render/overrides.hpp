@@ -1,6 +1,6 @@
 #pragma once
 // The render and camera options every rendering command (render, turntable, flythrough, view)
-// takes on the command line, and how they override the scene (DESIGN.md, "The orbit command").
+// takes on the command line, and how they override the scene (docs/design.md, "The orbit command").
 
 #include <optional>
 #include <string>

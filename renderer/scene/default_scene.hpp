@@ -1,6 +1,6 @@
 #pragma once
 // The built-in default scene: what every command uses when it is given no scene, so that the
-// project runs with no files at all (DESIGN.md, "The orbit command"). It is a scene file
+// project runs with no files at all (docs/design.md, "The orbit command"). It is a scene file
 // compiled into the binary and parsed like any other (scene_json.hpp), using only built-in
 // meshes: the teapot in the middle, a tilted torus, a turned cube and a small sphere around it,
 // each in its own colour and each posed with a different rotation form, under a key and a fill

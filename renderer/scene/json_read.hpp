@@ -1,6 +1,6 @@
 #pragma once
 // Checked reading of scene JSON: every accessor names the JSON path of the value it refuses, in
-// one line, as DESIGN.md asks ("Unknown keys, wrong types and out-of-range values are errors
+// one line, as docs/design.md asks ("Unknown keys, wrong types and out-of-range values are errors
 // that name the JSON path"): `meshes[2].scale: must be a number, got "big"`. Paths are written
 // `a.b[3].c`; the document itself is "top level".
 

@@ -1,7 +1,7 @@
 #pragma once
 // Triangle meshes as the renderer consumes them: indexed triangles with a position, a normal
 // and a texture coordinate per vertex, and a material per triangle. Units and axes are those of
-// the file or generator (right-handed, counter-clockwise front faces, as DESIGN.md's world).
+// the file or generator (right-handed, counter-clockwise front faces, as docs/design.md's world).
 
 #include <cstdint>
 #include <span>

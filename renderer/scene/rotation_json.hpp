@@ -1,5 +1,5 @@
 #pragma once
-// Rotations in scene files (DESIGN.md, "Scenes"), written in the forms `orbit rotation` prints:
+// Rotations in scene files (docs/design.md, "Scenes"), written in the forms `orbit rotation` prints:
 //   {"quat_wxyz": [w, x, y, z]}                            scalar first; normalized; zero refused
 //   {"matrix": [[r00, r01, r02], [r10, ...], [r20, ...]]}  row by row, for column vectors
 //                                                          (v' = R v); a matrix close to a

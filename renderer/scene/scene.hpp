@@ -1,6 +1,6 @@
 #pragma once
-// A scene as plain data: what a scene file (DESIGN.md, "Scenes") says, with every default
-// filled in and every path resolved, before any mesh is loaded. Conventions: DESIGN.md
+// A scene as plain data: what a scene file (docs/design.md, "Scenes") says, with every default
+// filled in and every path resolved, before any mesh is loaded. Conventions: docs/design.md
 // (quaternions (w, x, y, z), rotations of column vectors, angles in degrees where the name says
 // so, colours sRGB in 0..1). Parsing lives in scene_json.hpp.
 

@@ -1,6 +1,6 @@
 #pragma once
-// Scene files (DESIGN.md, "Scenes"): JSON to the plain-data Scene of scene.hpp. Conventions are
-// DESIGN.md's: rotations in any form of rotation_json.hpp, angles in degrees (keys end in _deg),
+// Scene files (docs/design.md, "Scenes"): JSON to the plain-data Scene of scene.hpp. Conventions are
+// docs/design.md's: rotations in any form of rotation_json.hpp, angles in degrees (keys end in _deg),
 // colours sRGB in 0..1, paths relative to the scene file.
 //
 // The keys, all optional except meshes and each mesh's "mesh" (defaults: scene.hpp):
@@ -18,7 +18,7 @@
 //               "catmull-rom"), keys[] (at least 2) {t (strictly increasing), position,
 //               orientation (rotation or {"look_at": p})}; every key needs all three
 //
-// Choices where DESIGN.md leaves room:
+// Choices where docs/design.md leaves room:
 //   - An OBJ path is resolved against baseDir (kept as is when absolute) and must name an
 //     existing regular file here, so the error can name the JSON path; the loader reads it.
 //   - camera.orientation {"look_at": p} makes p the camera's target (the orbit camera always

@@ -1,5 +1,5 @@
 #pragma once
-// The viewer's window: GLFW (DESIGN.md: GLFW and ImGui appear only in viewer/, checked by the
+// The viewer's window: GLFW (docs/design.md: GLFW and ImGui appear only in viewer/, checked by the
 // build). The callbacks are thin adapters that turn GLFW's events into ViewerInput calls.
 
 #include <string>

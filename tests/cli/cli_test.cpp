@@ -1,5 +1,5 @@
 // The `orbit rotation` and `orbit slerp` processes: JSON on stdout for good input; for bad
-// input exit status 2, exactly one line on stderr and nothing on stdout (DESIGN.md).
+// input exit status 2, exactly one line on stderr and nothing on stdout (docs/design.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

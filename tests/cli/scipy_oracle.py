@@ -8,7 +8,7 @@ sequences, gimbal-lock and near-lock cases, slerp pairs) and compares every prin
 scipy (Debian's python3-scipy 1.10.1, hence /usr/bin/python3). Only the standard library, numpy
 and scipy are used.
 
-Conventions bridged here (DESIGN.md, "Conventions"):
+Conventions bridged here (docs/design.md, "Conventions"):
   - orbit prints quaternions scalar first [w, x, y, z]; scipy's as_quat/from_quat are scalar
     last [x, y, z, w]. q and -q are the same rotation: quaternions are compared up to sign.
   - matrices are printed row by row, as numpy indexes them (m[row][col]).

@@ -185,7 +185,7 @@ std::vector<std::string> renderWith(const std::string& option, const std::string
 
 // ---- The scene keys of the wrong type ----
 
-// Every key of DESIGN.md's scene example (scene_json.hpp lists them all), each with a valid
+// Every key of docs/design.md's scene example (scene_json.hpp lists them all), each with a valid
 // value. camera.orientation is left out: it may not be combined with azimuth_deg and elevation_deg.
 const char* const kFullScene = R"({
   "meshes": [{"mesh": "builtin:cube", "position": [0, 0, 0],

@@ -1,6 +1,6 @@
 #pragma once
 // One GPU context for a whole gpu test binary, with the Khronos validation layer on; every
-// test fails if the layer said anything while it ran (DESIGN.md: the validation layer is on in
+// test fails if the layer said anything while it ran (docs/design.md: the validation layer is on in
 // tests, and silent). Under the sanitizer build the driver stays loaded to the end, so that
 // LeakSanitizer sees its global state (tests/support/keep_modules_loaded.cpp).
 

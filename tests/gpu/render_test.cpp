@@ -1,5 +1,5 @@
 // The raster pass end to end, in-process on lavapipe with the validation layer on (silent):
-// orientation against DESIGN.md's camera geometry, golden images of the default and example
+// orientation against docs/design.md's camera geometry, golden images of the default and example
 // scenes, GPU-posed against CPU-posed vertices, determinism, and the real meshes of ../shared.
 #include <gtest/gtest.h>
 
@@ -34,7 +34,7 @@ class Render : public GpuTest {};
 
 // ---------------------------------------------------------------------------------------------
 // Orientation. Three markers of distinct colours: red cube at +X, green sphere at +Y, blue torus
-// at +Z. Where each should land is worked out here from DESIGN.md's formulas alone: the camera
+// at +Z. Where each should land is worked out here from docs/design.md's formulas alone: the camera
 // at d·(sin a cos e, sin e, cos a cos e) looking at the origin with the horizon level, right
 // vector (cos a, 0, -sin a), up = right × forward; a point lands right of centre when it lies
 // along +right and above centre when along +up.
@@ -122,7 +122,7 @@ TEST_F(Render, MarkersLandWhereTheCameraGeometryPutsThem) {
 }
 
 TEST_F(Render, ZUpFramesTheMarkersAsBlendersFrontView) {
-  // DESIGN.md: with up +Z, azimuth 0 and elevation 0 put the camera on -Y looking toward +Y:
+  // docs/design.md: with up +Z, azimuth 0 and elevation 0 put the camera on -Y looking toward +Y:
   // +X to the right, +Z up. Azimuth 90 (counter-clockwise seen from above, +Z) moves it to +X.
   scene::Scene s = markerScene();
   s.camera.up = Vec3(0, 0, 1);

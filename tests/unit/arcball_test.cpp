@@ -1,4 +1,4 @@
-// Shoemake's arcball against arcball.hpp and DESIGN.md ("Conventions", binding): the screen to
+// Shoemake's arcball against arcball.hpp and docs/design.md ("Conventions", binding): the screen to
 // ball mapping, the double-angle drag, a drag that depends only on its endpoints, constraint
 // axes, and unit length over many drags. Expected values come from the formulas as stated
 // (worked by hand or recomputed here), never from the code under test.
@@ -37,7 +37,7 @@ Vec3 vectorPart(const Quat& q) { return {q.x, q.y, q.z}; }
 /// The rotation angle in [0, π] of a unit quaternion, from its components.
 double rotationAngle(const Quat& q) { return 2.0 * std::atan2(glm::length(vectorPart(q)), std::abs(q.w)); }
 
-/// DESIGN.md's ball mapping written out again: pixel -> ball, radius min(w, h) / 2, y up.
+/// docs/design.md's ball mapping written out again: pixel -> ball, radius min(w, h) / 2, y up.
 Vec3 designBallPoint(double w, double h, double x, double y) {
   const double r = std::min(w, h) / 2.0;
   const Vec3 p{(x - w / 2.0) / r, (h / 2.0 - y) / r, 0.0};

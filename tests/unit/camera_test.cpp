@@ -1,4 +1,4 @@
-// Camera geometry against DESIGN.md's statements, each checked from its own formula rather than
+// Camera geometry against docs/design.md's statements, each checked from its own formula rather than
 // from the code under test: the orbit position formula, Blender's front view for +Z up, the
 // image sides of world +X and +Y, Vulkan's depth range, and fitting.
 #include <cmath>
@@ -60,7 +60,7 @@ TEST(CameraGeometry, UpFrameTakesYOntoUp) {
 }
 
 TEST(CameraGeometry, ImageSidesFromAFrontCamera) {
-  // DESIGN.md: from +Z looking at the origin with +Y up, world +X lands in the right half of
+  // docs/design.md: from +Z looking at the origin with +Y up, world +X lands in the right half of
   // the image and +Y in the top half; Vulkan's NDC has y growing downward.
   const Pose pose = orbitPose({0, 0, 0}, 5.0, orbitOrientation(0.0, 0.0));
   const Vec3 x = project(pose, {1, 0, 0});

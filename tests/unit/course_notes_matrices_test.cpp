@@ -5,7 +5,7 @@
 // compared with what the library computes.
 //
 // The notes write most of their matrices for row vectors (v' = v M); the project uses column
-// vectors (v' = R v, DESIGN.md "Conventions"). So the notes' Euler product, axis/angle matrix
+// vectors (v' = R v, docs/design.md "Conventions"). So the notes' Euler product, axis/angle matrix
 // and quaternion matrix must equal the TRANSPOSES of ours, and every such test also checks that
 // the untransposed comparison fails: a library that adopted the notes' row-vector layout would
 // fail these tests. Two slides write their matrices for column vectors instead (the direct

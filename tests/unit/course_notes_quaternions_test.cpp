@@ -93,7 +93,7 @@ TEST(CourseNotes, ProductFormulaIsOurMultiply) {
   }
 }
 
-// "Quaternion Multiplication": a product of rotations does the right one first (DESIGN.md:
+// "Quaternion Multiplication": a product of rotations does the right one first (docs/design.md:
 // multiply(a, b) applies b, then a), for vectors and for our matrices; in the notes' row form
 // the matrices therefore compose the other way round, M(ab) = M(b) M(a).
 TEST(CourseNotes, ProductAppliesRightFactorFirst) {

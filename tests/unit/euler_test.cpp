@@ -1,5 +1,5 @@
 // Euler angles in all 24 conventions: naming, composition order, ranges, round trips, and the
-// gimbal-lock rule of DESIGN.md.
+// gimbal-lock rule of docs/design.md.
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -61,7 +61,7 @@ TEST(EulerSequence, RefusesWhatIsNotASequence) {
 }
 
 TEST(EulerAngles, ComposeInTheDesignOrder) {
-  // DESIGN.md: extrinsic xyz (a, b, c) = Rz(c) Ry(b) Rx(a); intrinsic XYZ (a, b, c) = Rx(a) Ry(b) Rz(c).
+  // docs/design.md: extrinsic xyz (a, b, c) = Rz(c) Ry(b) Rx(a); intrinsic XYZ (a, b, c) = Rx(a) Ry(b) Rz(c).
   RandomRotations rnd;
   for (int i = 0; i < 200; ++i) {
     const double a = rnd.uniform(-kPi, kPi), b = rnd.uniform(-kPi, kPi), c = rnd.uniform(-kPi, kPi);

@@ -39,7 +39,7 @@ Quat about(const Vec3& axis, double angle) {
   return Quat(std::cos(angle / 2.0), a.x * s, a.y * s, a.z * s);
 }
 
-/// Intrinsic XYZ (a, b, c) = Rx(a) Ry(b) Rz(c), by DESIGN.md, multiplied with glm's operator.
+/// Intrinsic XYZ (a, b, c) = Rx(a) Ry(b) Rz(c), by docs/design.md, multiplied with glm's operator.
 Quat intrinsicXYZ(double a, double b, double c) { return about(kX, a) * about(kY, b) * about(kZ, c); }
 
 OrientationMethod method(const std::string& text) { return OrientationMethod::parse(text); }

@@ -1,6 +1,6 @@
 // From scene data to a frame, without a GPU: spin composes after the orientation, posing is
 // scale-rotate-translate, the scene's extent holds every posed vertex, and "auto" framing puts
-// the camera where DESIGN.md's geometry and the fit rule say.
+// the camera where docs/design.md's geometry and the fit rule say.
 #include <cmath>
 
 #include <gtest/gtest.h>

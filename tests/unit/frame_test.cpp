@@ -1,6 +1,6 @@
 // Orthonormal frames and look-at orientations (frame.hpp). Expectations are geometric: the
 // frame's columns are its axes, a camera looks along its forward with its up in the plane of
-// forward and up, and DESIGN.md's orbit geometry C = Ry(a) Rx(-e) holds. Tolerances are a few
+// forward and up, and docs/design.md's orbit geometry C = Ry(a) Rx(-e) holds. Tolerances are a few
 // units of double rounding (2.2e-16) unless a test says why it needs more.
 
 #include <cmath>
@@ -105,7 +105,7 @@ TEST(LookAt, FromPlusZTowardsTheOriginIsTheIdentity) {
   EXPECT_LT(rotationDiff(lookRotation(Vec3(0, 0, -1), Vec3(0, 7, 0)), Quat(1, 0, 0, 0)), 1e-16);
 }
 
-// DESIGN.md's orbit camera: at target + d (sin a cos e, sin e, cos a cos e), looking at the
+// docs/design.md's orbit camera: at target + d (sin a cos e, sin e, cos a cos e), looking at the
 // target with up +Y, the camera is turned by Ry(a) Rx(-e). The right vector is the normalized
 // (forward × up), of length cos e, so rounding in forward (the difference target - eye) grows
 // as 1 / cos e: up to 57 times at |e| < 89°.

@@ -1,4 +1,4 @@
-// The orbit controller against orbit_controller.hpp and DESIGN.md ("Conventions", "Camera
+// The orbit controller against orbit_controller.hpp and docs/design.md ("Conventions", "Camera
 // geometry"): free (arcball) drags as C' = C0·q*, turntable yaw/pitch with its pitch limit and
 // no roll, zoom, pan, frame-all, and bookmarks with their pure interpolation. Expected values
 // are worked out from those statements, not read back from the code under test.
@@ -71,7 +71,7 @@ TEST(OrbitFree, DragRightOrbitsTheCameraToTheModelsLeft) {
 }
 
 TEST(OrbitFree, CameraTurnsByTheConjugateOfTheDragOnTheRight) {
-  // C' = C0 · q*, with q = (p0·p1, p0×p1) from DESIGN.md's ball, for any start orientation.
+  // C' = C0 · q*, with q = (p0·p1, p0×p1) from docs/design.md's ball, for any start orientation.
   orbit::testing::RandomRotations rnd(23u);
   std::mt19937 rng(29u);
   std::uniform_real_distribution<double> x(0.0, 800.0), y(0.0, 600.0);

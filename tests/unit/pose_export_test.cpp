@@ -1,4 +1,4 @@
-// Pose export against pose_export.hpp and DESIGN.md ("Conventions": exported poses): pinhole
+// Pose export against pose_export.hpp and docs/design.md ("Conventions": exported poses): pinhole
 // intrinsics, COLMAP's world-to-camera pose checked by projecting known points with COLMAP's
 // own camera model (x right, y down, z forward, (0, 0) the top-left corner), NeRF's
 // camera-to-world matrix, and the text files read back with simple parsers of their own.
@@ -92,7 +92,7 @@ TEST(PoseExport, PinholeIntrinsicsFromTheVerticalFieldOfView) {
 }
 
 TEST(ColmapPose, FrontCameraSeesTheWorldTheRightWayUp) {
-  // DESIGN.md: from +Z looking at the origin with +Y up, world +X is in the right half of the
+  // docs/design.md: from +Z looking at the origin with +Y up, world +X is in the right half of the
   // image and +Y in the top half. COLMAP's v grows downward, so "top" is v < cy.
   const Intrinsics k = pinholeIntrinsics(640, 480, math::radians(45.0));
   const ColmapPose p = colmapPose(orbitPose({0.0, 0.0, 0.0}, 5.0, orbitOrientation(0.0, 0.0)));

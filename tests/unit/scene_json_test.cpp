@@ -1,5 +1,5 @@
 // Scene files: every rotation form against quaternions built here by hand from the conventions
-// of DESIGN.md, `orbit rotation` output pasted in, DESIGN.md's example scene, the defaults, the
+// of docs/design.md, `orbit rotation` output pasted in, docs/design.md's example scene, the defaults, the
 // example scenes of scenes/, the default scene, and every class of bad input with the JSON path
 // (and file) its message must name.
 #include <gtest/gtest.h>
@@ -41,7 +41,7 @@ namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-// --- Independent references, written from DESIGN.md's conventions ----------------------------
+// --- Independent references, written from docs/design.md's conventions ----------------------------
 
 /// Hamilton product, written out: a * b applies b first.
 Quat hamilton(const Quat& a, const Quat& b) {
@@ -61,7 +61,7 @@ Vec3 basis(char letter) {
   return c == 'x' ? Vec3(1, 0, 0) : c == 'y' ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
 }
 
-/// Euler angles per DESIGN.md: extrinsic "ijk" (a, b, c) = R_k(c) R_j(b) R_i(a), intrinsic
+/// Euler angles per docs/design.md: extrinsic "ijk" (a, b, c) = R_k(c) R_j(b) R_i(a), intrinsic
 /// "IJK" (a, b, c) = R_i(a) R_j(b) R_k(c).
 Quat eulerByHand(const std::string& seq, std::array<double, 3> deg) {
   const bool intrinsic = std::isupper(static_cast<unsigned char>(seq[0])) != 0;
@@ -181,7 +181,7 @@ TEST(RotationJson, EulerAllTwentyFourSequences) {
     }
   }
   EXPECT_EQ(seen.size(), 24u);
-  // DESIGN.md's two examples, spelled out: extrinsic xyz (a, b, c) = Rz(c) Ry(b) Rx(a) differs
+  // docs/design.md's two examples, spelled out: extrinsic xyz (a, b, c) = Rz(c) Ry(b) Rx(a) differs
   // from intrinsic XYZ (a, b, c) = Rx(a) Ry(b) Rz(c), and equals intrinsic ZYX (c, b, a).
   const Quat ext = parseRotation(json::parse(R"({"euler": {"seq": "xyz", "angles_deg": [90, 90, 0]}})"), "r");
   const Quat intr = parseRotation(json::parse(R"({"euler": {"seq": "XYZ", "angles_deg": [90, 90, 0]}})"), "r");
@@ -287,7 +287,7 @@ TEST(RotationJson, BadRotationsNameTheirPath) {
 
 // --- Scenes ----------------------------------------------------------------------------------
 
-// DESIGN.md's example, verbatim.
+// docs/design.md's example, verbatim.
 constexpr const char* kDesignExample = R"({
   "meshes": [
     {"mesh": "models/bunny.obj", "position": [0, 0, 0],

@@ -58,7 +58,7 @@ TEST(TurntablePlan, PositiveStepsMoveTheCameraCounterClockwiseSeenFromAbove) {
   s.camera.azimuthDeg = 0.0;
   s.camera.elevationDeg = 0.0;
   const SequencePlan plan = turntablePlan(s, unitExtent(Vec3(0.0)), 4);
-  // Azimuth 0 is on +Z; a quarter turn about +Y takes +Z to +X (DESIGN.md: positive azimuth
+  // Azimuth 0 is on +Z; a quarter turn about +Y takes +Z to +X (docs/design.md: positive azimuth
   // moves toward +X).
   EXPECT_GT(plan.frames[0].pose.position.z, 0.0);
   EXPECT_GT(plan.frames[1].pose.position.x, 0.0);

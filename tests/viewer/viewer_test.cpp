@@ -1,5 +1,5 @@
 // `orbit view` under a private Xvfb: a scripted arcball drag gives the picture `orbit render`
-// gives for the orientation DESIGN.md's arcball rule predicts (worked out here, independently of
+// gives for the orientation docs/design.md's arcball rule predicts (worked out here, independently of
 // the camera library); the same drag as real X events (xdotool) does the same; a resize storm,
 // unmapping and mapping the window and quitting in the middle of a fly-through neither crash
 // nor wake the validation layer; fly-through screenshots at known times equal `orbit flythrough`
@@ -79,7 +79,7 @@ class Viewer : public ::testing::Test {
   std::vector<std::string> env_;
 };
 
-/// DESIGN.md's arcball rule for a drag from the viewport's centre a quarter of its width to the
+/// docs/design.md's arcball rule for a drag from the viewport's centre a quarter of its width to the
 /// right, on the default scene's camera (azimuth 30°, elevation 20°, +Y up: C0 = Ry(30°)·Rx(-20°)):
 /// ball radius min(w, h)/2, p0 = (0, 0, 1), p1 = (dx / r, 0, sqrt(1 - (dx / r)²)),
 /// q = (p0·p1, p0×p1), and the camera turns to C0 · q*.
