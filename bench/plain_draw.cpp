@@ -20,7 +20,7 @@
 #include "gpu/buffer.hpp"
 #include "gpu/commands.hpp"
 #include "gpu/context.hpp"
-#include "gpu/image.hpp"
+#include "gpu/device_image.hpp"
 #include "gpu/vulkan_error.hpp"
 #include "plain_frag.h"
 #include "plain_vert.h"
@@ -228,10 +228,11 @@ int run(const Options& o) {
   const PlainMesh mesh = loadFramed(o);
   const gpu::Context context(gpu::contextOptionsFromEnvironment(""));
   const auto samples = static_cast<VkSampleCountFlagBits>(o.samples);
-  const gpu::Image color(context, {o.width, o.height, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                                   samples, VK_IMAGE_ASPECT_COLOR_BIT});
-  const gpu::Image depth(context, {o.width, o.height, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                   samples, VK_IMAGE_ASPECT_DEPTH_BIT});
+  const gpu::DeviceImage color(context, {o.width, o.height, VK_FORMAT_R8G8B8A8_UNORM,
+                                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, samples, VK_IMAGE_ASPECT_COLOR_BIT});
+  const gpu::DeviceImage depth(
+      context, {o.width, o.height, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples,
+                VK_IMAGE_ASPECT_DEPTH_BIT});
   const gpu::UniqueRenderPass pass = makeRenderPass(context, samples);
   const VkImageView views[2] = {color.view(), depth.view()};
   VkFramebufferCreateInfo fbInfo{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};

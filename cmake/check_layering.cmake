@@ -1,14 +1,26 @@
-# cmake -DDIR=<folder> -DSTAMP=<file> -DREGEX=<forbidden include paths> -DALLOWED=<words>
-#       -P check_layering.cmake
+# cmake -DDIR=<folder> -DSTAMP=<file> -DREGEX=<forbidden include paths> [-DOURS=<a|b|...>]
+#       -DALLOWED=<words> -P check_layering.cmake
+# An include whose path matches REGEX, ignoring case, is refused, unless it names one of the
+# folders OURS as our includes do ("folder/..." in the folder's own case).
 file(GLOB_RECURSE files "${DIR}/*.hpp" "${DIR}/*.cpp")
+set(include "^[ \t]*#[ \t]*include[ \t]*")
+string(TOLOWER "${include}[<\"]${REGEX}" refused)
+set(ours_message "")
+if(OURS)
+  set(ours_include "${include}\"(${OURS})/")
+  string(REPLACE "|" "/ " ours_message ", and of our folders only ${OURS}/")
+endif()
 set(bad "")
 foreach(f IN LISTS files)
-  file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]${REGEX}")
+  file(STRINGS "${f}" lines REGEX "${include}[<\"]")
   foreach(line IN LISTS lines)
-    string(APPEND bad "\n  ${f}: ${line}")
+    string(TOLOWER "${line}" lower)
+    if(lower MATCHES "${refused}" AND NOT (OURS AND line MATCHES "${ours_include}"))
+      string(APPEND bad "\n  ${f}: ${line}")
+    endif()
   endforeach()
 endforeach()
 if(bad)
-  message(FATAL_ERROR "layering: this library may include ${ALLOWED}; found:${bad}")
+  message(FATAL_ERROR "layering: this library may include ${ALLOWED}${ours_message}; found:${bad}")
 endif()
 file(TOUCH "${STAMP}")

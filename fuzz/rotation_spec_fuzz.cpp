@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "base/error.hpp"
+#include "base/number_text.hpp"
 #include "fuzz_checks.hpp"
 #include "render/rotation_spec.hpp"
 
@@ -17,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const orbit::InputError&) {
   }
   try {
-    const double value = orbit::render::parseNumber(text, "the number");
+    const double value = orbit::base::parseNumber(text, "the number");
     orbit::fuzz::require(std::isfinite(value), "parseNumber returned a non-finite number");
   } catch (const orbit::InputError&) {
   }

@@ -1,6 +1,6 @@
 #version 450
-// A post-process edge filter on the resolved one-sample picture (issue 13: antialiasing at one
-// sample), in the manner of FXAA's fast variant. Where the luma around a pixel varies more than
+// A post-process edge filter on the resolved one-sample picture (antialiasing at one sample), in
+// the manner of FXAA's fast variant. Where the luma around a pixel varies more than
 // a threshold, the pixel is replaced by a blend of the picture sampled along the edge: the edge's
 // direction is the luma gradient turned a quarter, its length bounded by kSpan pixels. Pixels
 // without an edge are not written: the readback copy already holds their bytes exactly.

@@ -1,18 +1,13 @@
 #pragma once
-// Iterative closest point, as Open3D's pipelines/registration has it: an estimation strategy
-// (point-to-point, solved by Horn's quaternion method, math/horn.hpp; or point-to-plane, the
-// linearized small-angle step turned back into a unit quaternion by the exponential map), plain
-// criteria and a plain result (transform, RMSE, fitness, iterations, why it stopped).
-//
-// Each iteration: the source is posed by the current transform (by `Poser`: the GPU's compute
-// pass in `orbit align`, or the CPU's float path), each posed point is paired with its nearest
-// target point (align/nearest.hpp), pairs farther than maxDistance are dropped and then the
-// worst `trim` fraction of the rest; the RMSE and fitness of those pairs are measured, and the
-// next transform is solved from them. The residuals and the solve use the source points
-// themselves in double, transformed on the CPU: the posed points only choose the pairs, so that
-// two posers whose floats differ in the last bit give the same answer whenever they pick the
-// same neighbours. It stops when the RMSE and the fitness both change by less than their
-// relative thresholds, or after maxIterations solves.
+// Iterative closest point, as Open3D's pipelines/registration has it, from the steps of
+// registration: each iteration the source is posed by the current transform (by `Poser`: the
+// GPU's compute pass in `orbit align`, or the CPU's float path); each posed point is paired with
+// its nearest target point (align/correspondences.hpp); the pairs are filtered by the maximum
+// distance and the trim (align/correspondence_filter.hpp); their RMSE and fitness are measured,
+// and the estimation (align/estimation.hpp: point-to-point or point-to-plane) solves the next
+// transform from them. The posed points only choose the pairs: distances and the solve use the
+// source points themselves in double. It stops when the fit has settled or after maxIterations
+// solves (align/convergence.hpp).
 //
 // Convention (docs/design.md): the transform maps SOURCE onto TARGET, target ≈ s·R·source + t.
 
@@ -23,20 +18,13 @@
 #include <string>
 #include <vector>
 
+#include "align/convergence.hpp"
+#include "align/estimation.hpp"
 #include "align/nearest.hpp"
 #include "math/horn.hpp"
 #include "math/types.hpp"
 
 namespace orbit::align {
-
-enum class Method { PointToPoint, PointToPlane };
-
-struct Criteria {
-  int maxIterations = 30;
-  double relativeRmse = 1e-6;     ///< stop when |ΔRMSE| <= this · RMSE (or a trillionth of the
-                                  ///< target's size, where an RMSE is rounding) ...
-  double relativeFitness = 1e-6;  ///< ... and |Δfitness| <= this
-};
 
 struct IcpOptions {
   Method method = Method::PointToPoint;
@@ -60,8 +48,8 @@ struct IcpResult {
   double rmse = 0.0;     ///< of the pairs of the final transform
   double fitness = 0.0;  ///< their share of the source points
   int iterations = 0;    ///< transforms solved
-  std::string stopped;   ///< "converged", "maximum iterations", "too few pairs" (under 3, or 6 for
-                         ///< point-to-plane, within the maximum distance) or "degenerate pairs: why"
+  std::string stopped;   ///< "converged", "maximum iterations", "too few pairs" (fewer than the
+                         ///< estimation's minimumPairs() pass the filter) or "degenerate pairs: why"
   std::vector<Iteration> history;
   double setUpMs = 0.0;         ///< the k-d tree (unless it came built) and the source's spatial order
   double firstPairingMs = 0.0;  ///< pairing the initial guess (posing and queries)
@@ -101,8 +89,10 @@ class IcpRun {
 };
 
 /// Registers `source` onto `target`. `targetNormals` (unit, one per target point) are needed for
-/// point-to-plane. Throws InputError for bad options (trim outside [0, 1), a max distance that is
-/// not positive, scale with point-to-plane, no normals for point-to-plane, fewer than 3 points).
+/// point-to-plane. Throws OptionError (align/option_error.hpp) for bad options (trim outside
+/// [0, 1), a max distance that is not positive, fewer than 1 iteration, scale with point-to-plane,
+/// no normals for point-to-plane) and InputError for bad point sets (fewer than 3 points, a
+/// coordinate past float's range).
 IcpResult icp(std::span<const math::Vec3> source, std::span<const math::Vec3> target,
               std::span<const math::Vec3> targetNormals, const IcpOptions& options, const Poser& poser,
               const IterationObserver& observer = {}, std::unique_ptr<const NearestPoints> tree = nullptr);

@@ -3,6 +3,7 @@
 # math only: no Vulkan, no GLFW (checked at build).
 add_library(orbit_camera STATIC
   camera_geometry.cpp
+  node_pose.cpp
   arcball.cpp
   orbit_controller.cpp
   flythrough_path.cpp
@@ -15,5 +16,6 @@ target_include_directories(orbit_camera PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOUR
                                            "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/orbit>")
 target_link_libraries(orbit_camera PUBLIC orbit::math PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:orbit_warnings>)
 orbit_layer(orbit_camera ALLOWED "no Vulkan, GLFW, ImGui or CLI11"
+            USES base math
             FORBID_INCLUDES "${ORBIT_NO_GPU_INCLUDES}"
             FORBID_LINKS Vulkan::Vulkan ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

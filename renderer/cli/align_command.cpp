@@ -17,7 +17,9 @@
 
 #include "align/icp.hpp"
 #include "align/normals.hpp"
+#include "align/option_error.hpp"
 #include "base/error.hpp"
+#include "base/number_text.hpp"
 #include "base/input_files.hpp"
 #include "base/output_file.hpp"
 #include "base/stopwatch.hpp"
@@ -49,7 +51,7 @@ struct Solved {
 math::Vec3 parseVector(const std::string& text, const std::string& option) {
   std::vector<double> v;
   std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');) v.push_back(render::parseNumber(part, option));
+  for (std::string part; std::getline(in, part, ',');) v.push_back(base::parseNumber(part, option));
   if (v.size() != 3) throw InputError(option + " '" + text + "': expected x,y,z");
   return {v[0], v[1], v[2]};
 }
@@ -59,11 +61,11 @@ align::IcpOptions icpOptions(const AlignArgs& a) {
   o.method = a.method == "icp-plane" ? align::Method::PointToPlane : align::Method::PointToPoint;
   if (a.init) o.initial.rotation = math::normalize(render::parseRotationSpec(*a.init));
   if (a.initTranslation) o.initial.translation = parseVector(*a.initTranslation, "--init-translation");
-  if (a.maxDistance) o.maxDistance = render::parseNumber(*a.maxDistance, "--max-distance");
+  if (a.maxDistance) o.maxDistance = base::parseNumber(*a.maxDistance, "--max-distance");
   o.criteria.maxIterations =
-      static_cast<int>(render::parseWholeNumber(a.maxIterations.value_or("30"), "--max-iterations", 1, 100'000));
-  o.trim = render::parseNumber(a.trim.value_or("0"), "--trim");
-  o.criteria.relativeRmse = render::parseNumber(a.relativeRmse.value_or("1e-6"), "--relative-rmse");
+      static_cast<int>(base::parseWholeNumber(a.maxIterations.value_or("30"), "--max-iterations", 1, 100'000));
+  o.trim = base::parseNumber(a.trim.value_or("0"), "--trim");
+  o.criteria.relativeRmse = base::parseNumber(a.relativeRmse.value_or("1e-6"), "--relative-rmse");
   if (!(o.criteria.relativeRmse >= 0.0)) throw InputError("--relative-rmse must be zero or positive");
   o.scale = a.scale;
   return o;
@@ -80,8 +82,8 @@ align::IterationObserver progressLine(bool quiet) {
 
 using PendingContext = std::future<std::unique_ptr<gpu::Context>>;
 
-/// ICP on the GPU makes its Vulkan device while the files are read (a tenth of a second each on
-/// lavapipe, mostly on threads of its own); not when a file is missing or not a regular one,
+/// ICP on the GPU makes its Vulkan device while the files are read (both take long enough to be
+/// worth overlapping: bench/align_notes.md); not when a file is missing or not a regular one,
 /// whose error then comes at once, alone.
 PendingContext startContext(const AlignArgs& a) {
   if (a.method == "horn" || a.posing.value_or("gpu") != "gpu") return {};
@@ -113,7 +115,7 @@ IcpSettings icpSettings(const AlignArgs& a) {
   if (!a.estimateNormals) return s;
   if (s.options.method != align::Method::PointToPlane) throw InputError("--estimate-normals is for --method icp-plane");
   s.normalNeighbours = static_cast<std::size_t>(
-      render::parseWholeNumber(*a.estimateNormals, "--estimate-normals", 3, align::NearestPoints::kMaxNeighbours));
+      base::parseWholeNumber(*a.estimateNormals, "--estimate-normals", 3, align::NearestPoints::kMaxNeighbours));
   return s;
 }
 
@@ -167,6 +169,19 @@ std::span<const math::Vec3> targetNormals(const IcpSettings& settings, const sce
   return estimated;
 }
 
+/// An option ICP refused, as the command line spells it.
+InputError flagged(const align::OptionError& e) {
+  switch (e.option()) {
+    case align::Option::Trim: return InputError("--trim " + e.rule());
+    case align::Option::MaxDistance: return InputError("--max-distance " + e.rule());
+    case align::Option::MaxIterations: return InputError("--max-iterations " + e.rule());
+    case align::Option::Scale: return InputError("--scale: " + e.rule());
+    case align::Option::TargetNormals:
+      return InputError(e.rule() + " (an OBJ with faces or vn, x y z nx ny nz lines, or --estimate-normals K)");
+  }
+  return e;
+}
+
 /// ICP itself, with its progress line on a terminal; its result and stages into `out`.
 void runIcp(const AlignArgs& a, const align::IcpOptions& options, const scene::PointCloud& source,
             const scene::PointCloud& target, std::span<const math::Vec3> normals, const align::Poser& poser,
@@ -178,7 +193,11 @@ void runIcp(const AlignArgs& a, const align::IcpOptions& options, const scene::P
     // A progress line is ended however ICP ends, so that an error starts a line of its own.
     const std::unique_ptr<void, void (*)(void*)> endLine(observer ? &r : nullptr,
                                                          [](void*) { std::fprintf(stderr, "\n"); });
-    r = align::icp(source.points, target.points, normals, options, poser, observer, std::move(tree));
+    try {
+      r = align::icp(source.points, target.points, normals, options, poser, observer, std::move(tree));
+    } catch (const align::OptionError& e) {
+      throw flagged(e);
+    }
   }
   const double icpMs = base::millisecondsSince(start);
   out.stages.emplace_back("the source's spatial order", r.setUpMs);
@@ -301,8 +320,7 @@ std::string runAlign(const AlignArgs& args) {
     refuseIcpOptions(args);
   else
     settings = icpSettings(args);
-  // The target parsed on a second thread while this one parses the source (two text files of
-  // 100,000 lines take a tenth of a second each).
+  // The target parsed on a second thread while this one parses the source.
   const auto start = base::Clock::now();
   PendingContext context = startContext(args);
   std::future<scene::PointCloud> pending =

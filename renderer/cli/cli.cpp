@@ -14,15 +14,16 @@
 #include <CLI/CLI.hpp>
 
 #include "base/error.hpp"
+#include "base/number_text.hpp"
 #include "cli/align_command.hpp"
 #include "cli/devices_command.hpp"
+#include "cli/json_output.hpp"
 #include "cli/render_command.hpp"
 #include "cli/rotate_benchmark.hpp"
 #include "cli/rotation_commands.hpp"
 #include "cli/sequence_command.hpp"
 #include "gpu/context.hpp"
-#include "render/rotation_spec.hpp"
-#include "viewer/view_command.hpp"
+#include "cli/view_command.hpp"
 
 namespace orbit::cli {
 namespace {
@@ -57,25 +58,6 @@ std::string oneLine(std::string s) {
 
 void fail(const std::string& message) { std::fprintf(stderr, "orbit: %s\n", oneLine(message).c_str()); }
 
-/// Writes the whole text to stdout or throws: a full disk or closed pipe is a runtime failure.
-void emit(const std::string& text) {
-  errno = 0;
-  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
-    throw std::runtime_error(std::string("cannot write to standard output: ") +
-                             std::strerror(errno != 0 ? errno : EIO));
-}
-
-struct RotationArgs {
-  std::string spec;
-  std::string to;
-};
-
-struct SlerpArgs {
-  std::vector<std::string> specs;
-  std::string t;
-  bool longWay = false;
-};
-
 struct BenchRotateArgs {
   std::string vertices = "4000000";
   std::string repeat = "10";
@@ -85,36 +67,16 @@ struct BenchRotateArgs {
 
 void runBenchRotate(const BenchRotateArgs& args) {
   RotateBenchmarkOptions options;
-  options.vertices = render::parseWholeNumber(args.vertices, "--vertices", 1, 4'000'000'000ull);
-  options.repeat = static_cast<unsigned>(render::parseWholeNumber(args.repeat, "--repeat", 1, 10'000));
+  options.vertices = base::parseWholeNumber(args.vertices, "--vertices", 1, 4'000'000'000ull);
+  options.repeat = static_cast<unsigned>(base::parseWholeNumber(args.repeat, "--repeat", 1, 10'000));
   const gpu::Context context(gpu::contextOptionsFromEnvironment(args.device));
   const RotateBenchmarkResult result = runRotateBenchmark(context, options);
   emit(args.json ? formatJson(result) : formatTable(result));
 }
 
-void runRotation(const RotationArgs& args) {
-  const math::Quat q = render::parseRotationSpec(args.spec);
-  std::optional<math::EulerSequence> seq;
-  if (!args.to.empty()) {
-    try {
-      seq = parseTarget(args.to);
-    } catch (const InputError& e) {
-      throw InputError(std::string("bad --to: ") + e.what());
-    }
-  }
-  emit(rotationReport(q, seq));
-}
-
-void runSlerp(const SlerpArgs& args) {
-  const math::Quat a = render::parseRotationSpec(args.specs.at(0));
-  const math::Quat b = render::parseRotationSpec(args.specs.at(1));
-  const double t = render::parseNumber(args.t, "--t");
-  emit(slerpReport(a, b, t, args.longWay ? math::Path::Long : math::Path::Short));
-}
-
 /// The render and camera options every rendering command shares (docs/design.md).
 /// With `camera` false (orbit views, which places its own cameras), the picture's options only.
-void addRenderOptions(CLI::App& cmd, render::RenderOverrides& o, bool camera = true) {
+void addRenderOptions(CLI::App& cmd, RenderOverrides& o, bool camera = true) {
   cmd.add_option("--size", o.size, "Image size WxH, e.g. 1024x768");
   cmd.add_option("--samples", o.samples, "Samples per pixel: 1 or 4 (MSAA)");
   cmd.add_option("--aa", o.aa, "Antialiasing: none, msaa4 (the default) or edge (one sample and an edge filter)");
@@ -249,7 +211,7 @@ void addViewsCommand(CLI::App& app) {
 
 void addViewCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("view", "Open the orbit-camera viewer: a window on Vulkan with arcball input");
-  auto a = withCallback<viewer::ViewArgs>(cmd, viewer::runView);
+  auto a = withCallback<ViewArgs>(cmd, runView);
   cmd->add_option("SCENE", a->scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
   addRenderOptions(*cmd, a->overrides);
   cmd->add_option("--device", a->device, "Vulkan device: index or part of its name (orbit devices)");

@@ -1,5 +1,10 @@
 #include "cli/json_output.hpp"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
 namespace orbit::cli {
 namespace {
 
@@ -43,6 +48,13 @@ std::string formatJson(const Json& j) {
     appendCompact(out, value);
   }
   return out + "}\n";
+}
+
+void emit(const std::string& text) {
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+    throw std::runtime_error(std::string("cannot write to standard output: ") +
+                             std::strerror(errno != 0 ? errno : EIO));
 }
 
 }  // namespace orbit::cli

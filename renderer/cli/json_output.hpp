@@ -14,4 +14,7 @@ using Json = nlohmann::ordered_json;
 /// The text of j followed by a newline, laid out as above.
 std::string formatJson(const Json& j);
 
+/// Writes the whole text to stdout or throws: a full disk or closed pipe is a runtime failure.
+void emit(const std::string& text);
+
 }  // namespace orbit::cli

@@ -5,24 +5,15 @@
 #include <optional>
 #include <string>
 
-#include "render/overrides.hpp"
-#include "render/surface_outputs.hpp"
+#include "cli/output_options.hpp"
+#include "cli/render_overrides.hpp"
 
 namespace orbit::cli {
-
-/// The outputs beside the colour picture, as typed (render/surface_outputs.hpp).
-struct SurfaceArgs {
-  std::string outputs = "color";
-  render::Choice depth, normals, depthPngScale, exrCompression;  ///< empty when not given
-};
-
-/// Checks and converts them. Throws InputError.
-render::SurfaceOptions surfaceOptions(const SurfaceArgs& args);
 
 struct RenderArgs {
   std::string scene;   ///< empty: the built-in default scene
   std::string output;  ///< empty: <scene name>.png in the working directory; "-": stdout
-  render::RenderOverrides overrides;
+  RenderOverrides overrides;
   SurfaceArgs surface;
   std::string device;
   std::string posing = "gpu";  ///< "gpu" (the compute shader) or "cpu" (the float reference)
@@ -31,14 +22,11 @@ struct RenderArgs {
   bool timings = false;        ///< where the time went, on stderr
 };
 
-/// --camera (a glTF camera) with an option that places the camera otherwise: InputError.
-void refuseCameraOverrides(const render::RenderOverrides& overrides, const std::string& camera);
-
 /// The file `orbit render` writes when -o is not given.
 std::string defaultOutputPath(const std::string& sceneArgument);
 
-/// Renders and writes the PNG atomically. Warnings (a missing .mtl, an unreadable texture)
-/// go to stderr, once each. Throws InputError (bad input) or runtime errors.
+/// Checks the options, loads the scene and places its camera, then render::renderStill
+/// (render/still_render.hpp) renders and writes. Throws InputError (bad input) or runtime errors.
 void runRender(const RenderArgs& args);
 
 }  // namespace orbit::cli

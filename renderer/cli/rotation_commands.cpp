@@ -1,10 +1,12 @@
 #include "cli/rotation_commands.hpp"
 
 #include "base/error.hpp"
+#include "base/number_text.hpp"
 #include "cli/json_output.hpp"
 #include "math/axis_angle.hpp"
 #include "math/matrix.hpp"
 #include "math/quaternion.hpp"
+#include "render/rotation_spec.hpp"
 
 namespace orbit::cli {
 namespace {
@@ -50,6 +52,26 @@ math::EulerSequence parseTarget(const std::string& to) {
   const std::string prefix = "euler:";
   if (to.rfind(prefix, 0) != 0) throw InputError("--to '" + to + "': expected euler:SEQ, e.g. euler:xyz or euler:ZYX");
   return math::EulerSequence::parse(to.substr(prefix.size()));
+}
+
+void runRotation(const RotationArgs& args) {
+  const math::Quat q = render::parseRotationSpec(args.spec);
+  std::optional<math::EulerSequence> seq;
+  if (!args.to.empty()) {
+    try {
+      seq = parseTarget(args.to);
+    } catch (const InputError& e) {
+      throw InputError(std::string("bad --to: ") + e.what());
+    }
+  }
+  emit(rotationReport(q, seq));
+}
+
+void runSlerp(const SlerpArgs& args) {
+  const math::Quat a = render::parseRotationSpec(args.specs.at(0));
+  const math::Quat b = render::parseRotationSpec(args.specs.at(1));
+  const double t = base::parseNumber(args.t, "--t");
+  emit(slerpReport(a, b, t, args.longWay ? math::Path::Long : math::Path::Short));
 }
 
 }  // namespace orbit::cli

@@ -1,18 +1,13 @@
 #pragma once
-// `orbit turntable` and `orbit flythrough`: image sequences, DIR/frame_0000.png onward, with the
-// camera pose of every frame (pose_files.hpp). The device, geometry, pipelines and buffers are
-// made once per command; each frame's PNG is encoded while the next one renders.
-//   --frames-range A:B renders frames A..B-1 only, with the names and poses of the whole run, so
-//   a job array can split one sequence over many processes or machines.
-//   --resume skips frames already written whole (a complete PNG of the right size). Frames are
-//   written atomically, so a killed run leaves whole frames or none; a kill that allows no
-//   clean-up (SIGKILL) can leave a hidden temporary file, which --resume removes for the frames
-//   of its own range.
+// `orbit turntable`, `orbit flythrough` and `orbit views`: their options as typed, parsed and
+// checked here (the flag named in each message), then run by render/sequence_runner.hpp, which
+// says what a sequence writes.
 
 #include <optional>
 #include <string>
 
-#include "cli/render_command.hpp"
+#include "cli/output_options.hpp"
+#include "cli/render_overrides.hpp"
 
 namespace orbit::cli {
 
@@ -30,7 +25,7 @@ struct ViewsArgs {
 struct SequenceArgs {
   std::string scene;   ///< empty: the built-in default scene
   std::string output;  ///< the directory (created when missing)
-  render::RenderOverrides overrides;
+  RenderOverrides overrides;
   SurfaceArgs surface;
   std::string device;
   std::string poses = "colmap,nerf";

@@ -13,14 +13,20 @@ add_library(orbit_gpu STATIC
   rotate_pass.cpp
   memory.cpp
   memory_file.cpp
-  image.cpp
-  texture.cpp
+  device_image.cpp
+  device_texture.cpp
   render_pass.cpp
   offscreen_target.cpp
   surface_target.cpp
   mesh_pipeline.cpp
+  pipeline_cache.cpp
   scene_geometry.cpp
+  material_bindings.cpp
+  geometry_poser.cpp
+  submission_plan.cpp
+  draw_recorder.cpp
   edge_filter_pass.cpp
+  frame_readback.cpp
   offscreen_renderer.cpp
   swapchain.cpp
   presenter.cpp)
@@ -31,5 +37,6 @@ target_link_libraries(orbit_gpu PUBLIC orbit::math orbit::scene orbit::image Vul
 # Vulkan structs are written {sType} with the rest zero-initialized, the API's idiom.
 target_compile_options(orbit_gpu PRIVATE -Wno-missing-field-initializers)
 orbit_layer(orbit_gpu ALLOWED "Vulkan, but no window system, ImGui or CLI11 (the viewer makes the surface)"
+            USES base math image scene shaders
             FORBID_INCLUDES "${ORBIT_NO_WINDOW_OR_CLI_INCLUDES}"
             FORBID_LINKS ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

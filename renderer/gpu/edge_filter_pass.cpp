@@ -3,7 +3,7 @@
 #include <array>
 
 #include "gpu/embedded_shaders.hpp"
-#include "gpu/image.hpp"
+#include "gpu/device_image.hpp"
 #include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {

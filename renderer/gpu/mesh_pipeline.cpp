@@ -1,5 +1,8 @@
 #include "gpu/mesh_pipeline.hpp"
 
+#include <array>
+#include <span>
+
 #include "gpu/compute_pipeline.hpp"
 #include "gpu/embedded_shaders.hpp"
 #include "gpu/vulkan_error.hpp"
@@ -53,69 +56,106 @@ VkPipelineVertexInputStateCreateInfo vertexInputState(bool colored) {
   return vertexInput;
 }
 
-}  // namespace
+// constant_id 0: LIGHTS, 1: TEXTURED, 2: RAY_DISTANCE (VkBool32s), 3: SHOW, 4: COLORED, in both
+// stages; each constant four bytes of SpecializationConstants, in that order.
+using SpecializationConstants = std::array<std::uint32_t, 5>;
+constexpr VkSpecializationMapEntry kSpecializationEntries[5] = {
+    {0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}};
 
-// About 70 lines, on purpose: one create-info a fixed-function stage, each filled where it is
-// declared, so that the whole pipeline reads top to bottom as Vulkan describes it; split into
-// helpers, the same structs would only be passed around (they point at one another).
-MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
-                           VkSampleCountFlagBits samples, const MeshVariant& variant) {
-  VkDevice device = context.device();
-  const UniqueShaderModule vert =
-      makeShaderModule(context, variant.colored ? shaders::meshColoredVertex() : shaders::meshVertex());
-  const UniqueShaderModule frag = makeShaderModule(context, variant.show != 0 ? shaders::surfaceViewFragment()
-                                                            : variant.surface ? shaders::surfaceFragment()
-                                                                              : shaders::meshFragment());
-  VkPipelineShaderStageCreateInfo stages[2]{};
-  stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vert.get();
-  stages[0].pName = "main";
-  stages[1] = stages[0];
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = frag.get();
-  // constant_id 0: LIGHTS, 1: TEXTURED, 2: RAY_DISTANCE (VkBool32s), 3: SHOW, 4: COLORED, in
-  // both stages.
-  const std::uint32_t constants[5] = {variant.lights, variant.textured ? VK_TRUE : VK_FALSE,
-                                      variant.rayDistance ? VK_TRUE : VK_FALSE, variant.show,
-                                      variant.colored ? VK_TRUE : VK_FALSE};
-  const VkSpecializationMapEntry entries[5] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}};
-  const VkSpecializationInfo specialization{5, entries, sizeof constants, constants};
-  stages[0].pSpecializationInfo = &specialization;
-  stages[1].pSpecializationInfo = &specialization;
+SpecializationConstants specializationConstants(const MeshVariant& variant) {
+  return {variant.lights, variant.textured ? VK_TRUE : VK_FALSE, variant.rayDistance ? VK_TRUE : VK_FALSE,
+          static_cast<std::uint32_t>(variant.shown), variant.colored ? VK_TRUE : VK_FALSE};
+}
 
-  const VkPipelineVertexInputStateCreateInfo vertexInput = vertexInputState(variant.colored);
+/// The SPIR-V of the variant's stages: the colored vertex shader reads binding 2; the fragment
+/// shader lights the surface, writes the surface pass's maps or shows them.
+std::span<const std::uint32_t> vertexCode(const MeshVariant& variant) {
+  return variant.colored ? shaders::meshColoredVertex() : shaders::meshVertex();
+}
+std::span<const std::uint32_t> fragmentCode(const MeshVariant& variant) {
+  return variant.shown != Shown::Lit ? shaders::surfaceViewFragment()
+         : variant.surface           ? shaders::surfaceFragment()
+                                     : shaders::meshFragment();
+}
 
-  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  viewport.viewportCount = 1;
-  viewport.scissorCount = 1;
+VkPipelineShaderStageCreateInfo shaderStage(VkShaderStageFlagBits stage, VkShaderModule module,
+                                            const VkSpecializationInfo& specialization) {
+  VkPipelineShaderStageCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  info.stage = stage;
+  info.module = module;
+  info.pName = "main";
+  info.pSpecializationInfo = &specialization;
+  return info;
+}
+
+VkPipelineRasterizationStateCreateInfo rasterizationState(VkCullModeFlags cull) {
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = variant.cull;
+  raster.cullMode = cull;
   // Counter-clockwise as seen in the upright image: the projection flips y into Vulkan's clip
   // space, and Vulkan's facing rule is stated in framebuffer coordinates (y down) with the sign
   // that makes this the counter-clockwise of the picture.
   raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   raster.lineWidth = 1.0f;
-  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = samples;
+  return raster;
+}
+
+VkPipelineDepthStencilStateCreateInfo depthState() {
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = VK_TRUE;
   depth.depthWriteEnable = VK_TRUE;
   depth.depthCompareOp = VK_COMPARE_OP_LESS;
-  VkPipelineColorBlendAttachmentState blendAttachments[2]{};
-  for (auto& attachment : blendAttachments)
-    attachment.colorWriteMask =
-        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  return depth;
+}
+
+// Every colour attachment written whole, without blending.
+constexpr VkColorComponentFlags kAllComponents =
+    VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+constexpr VkPipelineColorBlendAttachmentState kBlendAttachments[2] = {{.colorWriteMask = kAllComponents},
+                                                                      {.colorWriteMask = kAllComponents}};
+
+VkPipelineColorBlendStateCreateInfo blendState(bool surface) {
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = variant.surface ? 2 : 1;  // surface: normal and depth, object id
-  blend.pAttachments = blendAttachments;
-  const VkDynamicState dynamicStates[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  blend.attachmentCount = surface ? 2 : 1;  // surface: normal and depth, object id
+  blend.pAttachments = kBlendAttachments;
+  return blend;
+}
+
+constexpr VkDynamicState kDynamicStates[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+
+VkPipelineDynamicStateCreateInfo dynamicState() {
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dynamic.dynamicStateCount = 2;
-  dynamic.pDynamicStates = dynamicStates;
+  dynamic.pDynamicStates = kDynamicStates;
+  return dynamic;
+}
+
+}  // namespace
+
+// Each fixed-function stage's create-info is made by the step named for it; those that point at
+// data point at constants above or at this function's locals, which outlive the creation.
+MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkRenderPass renderPass,
+                           VkSampleCountFlagBits samples, const MeshVariant& variant) {
+  const UniqueShaderModule vert = makeShaderModule(context, vertexCode(variant));
+  const UniqueShaderModule frag = makeShaderModule(context, fragmentCode(variant));
+  const SpecializationConstants constants = specializationConstants(variant);
+  const VkSpecializationInfo specialization{5, kSpecializationEntries, sizeof constants, constants.data()};
+  const VkPipelineShaderStageCreateInfo stages[2] = {
+      shaderStage(VK_SHADER_STAGE_VERTEX_BIT, vert.get(), specialization),
+      shaderStage(VK_SHADER_STAGE_FRAGMENT_BIT, frag.get(), specialization)};
+
+  const VkPipelineVertexInputStateCreateInfo vertexInput = vertexInputState(variant.colored);
+  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+  const VkPipelineRasterizationStateCreateInfo raster = rasterizationState(variant.cull);
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = samples;
+  const VkPipelineDepthStencilStateCreateInfo depth = depthState();
+  const VkPipelineColorBlendStateCreateInfo blend = blendState(variant.surface);
+  const VkPipelineDynamicStateCreateInfo dynamic = dynamicState();
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   info.stageCount = 2;
@@ -132,8 +172,9 @@ MeshPipeline::MeshPipeline(const Context& context, const MeshLayout& layout, VkR
   info.renderPass = renderPass;
   info.subpass = 0;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  check(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline), "vkCreateGraphicsPipelines");
-  pipeline_ = UniquePipeline(device, pipeline);
+  check(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+        "vkCreateGraphicsPipelines");
+  pipeline_ = UniquePipeline(context.device(), pipeline);
 }
 
 }  // namespace orbit::gpu

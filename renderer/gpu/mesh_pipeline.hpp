@@ -1,9 +1,9 @@
 #pragma once
 // The graphics pipeline of shaders/mesh.vert and mesh.frag and its layout. Vertex input:
 // binding 0 the posed vertices (math::PackedVertex, world space), binding 1 the texture
-// coordinates (vec2), binding 2 the vertex colours (vec4, colored variants only); triangles, counter-clockwise front faces, depth test and write (less), no
-// blending; back faces culled for closed meshes only (open ones show their insides). Viewport
-// and scissor are dynamic.
+// coordinates (vec2), binding 2 the vertex colours (vec4, colored variants only); triangles,
+// counter-clockwise front faces, depth test and write (less), no blending; back faces culled
+// for closed meshes only (open ones show their insides). Viewport and scissor are dynamic.
 
 #include <compare>
 #include <cstdint>
@@ -13,6 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include "gpu/context.hpp"
+#include "gpu/shown.hpp"
 #include "gpu/unique_handle.hpp"
 #include "scene/scene.hpp"
 
@@ -54,9 +55,9 @@ struct MeshVariant {
   /// colour attachments, one sample; lights and texture unused.
   bool surface = false;
   bool rayDistance = false;  ///< surface pass: depth along the ray, not the optical axis
-  /// Not 0: the picture's pass shows the surface instead of lighting it (shaders/surface_view.frag):
-  /// 1 depth, 2 normals, 3 object ids.
-  std::uint32_t show = 0;
+  /// Not Lit: the picture's pass shows the surface instead of lighting it
+  /// (shaders/surface_view.frag): depth, normals or object ids.
+  Shown shown = Shown::Lit;
   bool colored = false;  ///< multiply by the vertex colours of binding 2 (the picture's pass only)
   auto operator<=>(const MeshVariant&) const = default;
 };

@@ -43,18 +43,18 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
       extent_(checkedExtent(context, width, height)),
       samples_(checkedSamples(context, samples)),
       depthFormat_(depthAttachmentFormat(context)),
-      color_(context, ImageDesc{width, height, kColorFormat,
-                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                                    VK_IMAGE_USAGE_SAMPLED_BIT,
-                                VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT}),
+      color_(context, DeviceImageDesc{width, height, kColorFormat,
+                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                          VK_IMAGE_USAGE_SAMPLED_BIT,
+                                      VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT}),
       // Not transient: a frame drawn in parts stores and loads them (firstPartPass()).
       multisampled_(samples_ == VK_SAMPLE_COUNT_1_BIT
                         ? nullptr
-                        : std::make_unique<Image>(
-                              context, ImageDesc{width, height, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                                                 samples_, VK_IMAGE_ASPECT_COLOR_BIT})),
-      depth_(context, ImageDesc{width, height, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples_,
-                                VK_IMAGE_ASPECT_DEPTH_BIT}),
+                        : std::make_unique<DeviceImage>(
+                              context, DeviceImageDesc{width, height, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                                                       samples_, VK_IMAGE_ASPECT_COLOR_BIT})),
+      depth_(context, DeviceImageDesc{width, height, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                      samples_, VK_IMAGE_ASPECT_DEPTH_BIT}),
       readback_(context, VkDeviceSize(width) * height * 4,
                 VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Staging),
       renderPass_(makeRenderPass(context.device(), {kColorFormats, depthFormat_, samples_}, PassPart::Whole)),

@@ -11,7 +11,7 @@
 
 #include "gpu/buffer.hpp"
 #include "gpu/context.hpp"
-#include "gpu/image.hpp"
+#include "gpu/device_image.hpp"
 #include "gpu/unique_handle.hpp"
 #include "image/image.hpp"
 
@@ -55,9 +55,9 @@ class OffscreenTarget {
   VkSampleCountFlagBits samples_;
   VkFormat depthFormat_;
   // Destruction runs bottom-up: the framebuffer before the render pass and the images it names.
-  Image color_;                          // single-sample: drawn into, or resolved into with MSAA
-  std::unique_ptr<Image> multisampled_;  // MSAA colour, when samples > 1
-  Image depth_;
+  DeviceImage color_;                          // single-sample: drawn into, or resolved into with MSAA
+  std::unique_ptr<DeviceImage> multisampled_;  // MSAA colour, when samples > 1
+  DeviceImage depth_;
   Buffer readback_;
   UniqueRenderPass renderPass_;
   UniqueRenderPass firstPartPass_;

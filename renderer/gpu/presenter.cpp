@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "gpu/image.hpp"
+#include "gpu/device_image.hpp"
 #include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {

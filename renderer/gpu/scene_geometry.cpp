@@ -193,7 +193,7 @@ SceneGeometry::SceneGeometry(const Context& context, Gathered&& g)
                          VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT)),
       indices_(makeFilled(context, g.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT)) {
   for (const scene::Texture* t : g.textures)
-    textures_.push_back(std::make_unique<Texture>(context, t->width, t->height, t->rgba));
+    textures_.push_back(std::make_unique<DeviceTexture>(context, t->width, t->height, t->rgba));
 }
 
 }  // namespace orbit::gpu

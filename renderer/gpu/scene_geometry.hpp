@@ -22,7 +22,7 @@
 #include "gpu/buffer.hpp"
 #include "gpu/context.hpp"
 #include "gpu/rotate_pass.hpp"
-#include "gpu/texture.hpp"
+#include "gpu/device_texture.hpp"
 #include "math/vertex_transform.hpp"
 #include "scene/mesh.hpp"
 #include "scene/texture.hpp"
@@ -94,7 +94,7 @@ class SceneGeometry {
   std::span<const MeshRange> meshes() const { return meshes_; }
   std::span<const ObjectRange> objects() const { return objects_; }
   std::span<const Draw> draws() const { return draws_; }
-  std::span<const std::unique_ptr<Texture>> textures() const { return textures_; }  ///< each image once
+  std::span<const std::unique_ptr<DeviceTexture>> textures() const { return textures_; }  ///< each image once
   std::span<const TextureBinding> textureBindings() const { return bindings_; }
   /// The instanced posing of every object (rotate_pass.hpp): one block per distinct mesh, object
   /// transforms in slot order.
@@ -132,7 +132,7 @@ class SceneGeometry {
   std::vector<InstanceBlock> blocks_;
   std::uint64_t posedCount_ = 0;
   mutable std::optional<std::vector<math::AffineTransform>> posedWith_;  // see posedWith()
-  std::vector<std::unique_ptr<Texture>> textures_;
+  std::vector<std::unique_ptr<DeviceTexture>> textures_;
   std::vector<TextureBinding> bindings_;
   Buffer source_;
   Buffer posed_;

@@ -9,7 +9,7 @@ namespace {
 constexpr VkFormat kColorFormats[2] = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_UINT};
 constexpr VkDeviceSize kSurfaceTexel = 16, kIdTexel = 4;
 
-ImageDesc colorDesc(std::uint32_t width, std::uint32_t height, VkFormat format) {
+DeviceImageDesc colorDesc(std::uint32_t width, std::uint32_t height, VkFormat format) {
   return {width,
           height,
           format,
@@ -25,8 +25,8 @@ SurfaceTarget::SurfaceTarget(const Context& context, std::uint32_t width, std::u
       depthFormat_(depthAttachmentFormat(context)),
       surface_(context, colorDesc(width, height, kColorFormats[0])),
       id_(context, colorDesc(width, height, kColorFormats[1])),
-      depth_(context, ImageDesc{width, height, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_DEPTH_BIT}),
+      depth_(context, DeviceImageDesc{width, height, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                      VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_DEPTH_BIT}),
       readback_(context, VkDeviceSize(width) * height * (kSurfaceTexel + kIdTexel), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                 MemoryUse::Staging) {
   for (const PassPart part : {PassPart::Whole, PassPart::First, PassPart::Next})

@@ -11,7 +11,7 @@
 
 #include "gpu/buffer.hpp"
 #include "gpu/context.hpp"
-#include "gpu/image.hpp"
+#include "gpu/device_image.hpp"
 #include "gpu/render_pass.hpp"
 #include "gpu/unique_handle.hpp"
 #include "image/surface_maps.hpp"
@@ -41,9 +41,9 @@ class SurfaceTarget {
  private:
   VkExtent2D extent_;
   VkFormat depthFormat_;
-  Image surface_;  // RGBA32F: normal xyz, depth
-  Image id_;       // R32_UINT
-  Image depth_;
+  DeviceImage surface_;  // RGBA32F: normal xyz, depth
+  DeviceImage id_;       // R32_UINT
+  DeviceImage depth_;
   Buffer readback_;             // the surface image's texels, then the ids'
   UniqueRenderPass passes_[3];  // by PassPart
   UniqueFramebuffer framebuffer_;

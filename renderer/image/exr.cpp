@@ -150,6 +150,6 @@ ExrImage decodeExr(std::span<const std::uint8_t> bytes, const std::string& name)
   }
 }
 
-ExrImage readExr(const std::string& path) { return decodeExr(readFileBytes(path, "an EXR file"), path); }
+ExrImage readExr(const std::string& path) { return decodeExr(readFileBytes(path, "EXR file"), path); }
 
 }  // namespace orbit::image

@@ -1,10 +1,9 @@
 #pragma once
 // 32-bit float OpenEXR files (Debian's libopenexr-dev), in memory: one part, scanlines, the
 // channels named by the caller (depth maps: "Z"; normal maps: "X", "Y", "Z"), rows top first
-// (EXR's increasing-y line order), with one of OpenEXR's lossless compressions. For the
-// Stanford bunny's 1024x1024 depth and normal maps (bench/surface_notes.md), against 4.2 and
-// 12.6 MB raw: RLE 2.7 and 3.5 MB in about 20 and 40 ms; ZIP (zlib level 1, 16 rows a block)
-// 1.0 and 3.3 MB in about 55 and 165 ms; none 3 and 13 ms.
+// (EXR's increasing-y line order), with one of OpenEXR's lossless compressions: RLE (the
+// default: fast, about half the raw size of smooth maps), ZIP (zlib level 1, 16 rows a block:
+// smallest, slowest) or none. Sizes and times of each: bench/surface_notes.md.
 //
 // Errors: bad or truncated EXR data is an orbit::InputError whose one-line message starts with
 // the name of the file; a file past the pixel limit is refused before its pixels are allocated.

@@ -256,7 +256,7 @@ Image decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
   return image;
 }
 
-Image readPng(const std::string& path) { return decodePng(readFileBytes(path, "a PNG file"), path); }
+Image readPng(const std::string& path) { return decodePng(readFileBytes(path, "PNG file"), path); }
 
 std::vector<std::uint8_t> encodeGray16Png(std::uint32_t width, std::uint32_t height,
                                           std::span<const std::uint16_t> values, int zlibLevel) {
@@ -285,7 +285,7 @@ Gray16Image decodeGray16Png(std::span<const std::uint8_t> bytes, const std::stri
   return image;
 }
 
-Gray16Image readGray16Png(const std::string& path) { return decodeGray16Png(readFileBytes(path, "a PNG file"), path); }
+Gray16Image readGray16Png(const std::string& path) { return decodeGray16Png(readFileBytes(path, "PNG file"), path); }
 
 void writePngFile(const std::string& path, const Image& image, const PngOptions& options) {
   base::writeOutput(path, encodePng(image, options));

@@ -24,14 +24,13 @@ namespace orbit::image {
 struct PngOptions {
   /// true: 8-bit RGBA (colour type 6). false: 8-bit RGB (colour type 2), alpha dropped.
   bool alpha = false;
-  /// zlib level, 0 (stored, no compression) to 9 (smallest, slowest). 1 is the fast default:
-  /// about 10 ms for 1024x1024 RGB; level 6 makes rendered pictures about a third smaller at
-  /// nearly four times the time.
+  /// zlib level, 0 (stored, no compression) to 9 (smallest, slowest). 1 is the fast default;
+  /// level 6 makes rendered pictures about a third smaller at several times the time
+  /// (bench/surface_notes.md).
   int zlibLevel = 1;
   /// zlib's run-length strategy (Z_RLE) instead of its default: for maps of flat regions and
-  /// smooth gradients (the normal PNG) both faster and smaller (1024x1024 bunny normals: 43
-  /// against 56 ms, 335 against 391 kB); for rendered pictures no faster. 16-bit grey PNGs always
-  /// use it (the bunny's mask: 10 against 16 ms, 7 against 19 kB).
+  /// smooth gradients (the normal PNG) both faster and smaller; for rendered pictures no
+  /// faster. 16-bit grey PNGs always use it.
   bool runLengths = false;
 };
 

@@ -24,5 +24,6 @@ set_source_files_properties(vertex_transform.cpp PROPERTIES COMPILE_OPTIONS "-O3
 # trivially copyable and matrix copies in hot loops go through the stack (measured 2.8x slower
 # compositions). Every value here is initialized explicitly instead.
 orbit_layer(orbit_math ALLOWED "no Vulkan, GLFW, ImGui or CLI11"
+            USES base
             FORBID_INCLUDES "${ORBIT_NO_GPU_INCLUDES}"
             FORBID_LINKS Vulkan::Vulkan ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

@@ -1,9 +1,10 @@
-# orbit_render: the headless frame pipeline that every command shares: load a scene and its
-# meshes, prepare the GPU side (and the memory policy), frame the camera, apply the command
-# line's overrides, plan sequences, write frames and poses. No window, no ImGui, no CLI11.
+# orbit_render: the headless frame pipeline that every front end shares: load a scene and its
+# meshes, prepare the GPU side (and the memory policy), frame the camera, make the frame
+# renderer, render a picture or a sequence (output folder, resume, frame loop), write frames and
+# poses. It takes typed options: the command line's strings are parsed in cli/. No window, no
+# ImGui, no CLI11.
 add_library(orbit_render STATIC
   rotation_spec.cpp
-  overrides.cpp
   gltf_camera.cpp
   align_posing.cpp
   scene_posing.cpp
@@ -14,6 +15,11 @@ add_library(orbit_render STATIC
   sequence_plan.cpp
   pose_files.cpp
   surface_outputs.cpp
+  frame_files.cpp
+  frame_renderer.cpp
+  still_render.cpp
+  output_folder.cpp
+  sequence_runner.cpp
   frame_writer.cpp
   heap_tuning.cpp)
 add_library(orbit::render ALIAS orbit_render)
@@ -22,5 +28,6 @@ target_link_libraries(orbit_render
   PUBLIC orbit::base orbit::math orbit::camera orbit::align orbit::scene orbit::image orbit::gpu
   PRIVATE nlohmann_json::nlohmann_json orbit_warnings)
 orbit_layer(orbit_render ALLOWED "every library below it, but no window system, ImGui or CLI11"
+            USES base math camera align image scene gpu
             FORBID_INCLUDES "${ORBIT_NO_WINDOW_OR_CLI_INCLUDES}"
             FORBID_LINKS ${ORBIT_WINDOW_LIBRARIES} CLI11::CLI11)

@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "base/error.hpp"
+#include "camera/node_pose.hpp"
 #include "math/quaternion.hpp"
 #include "render/frame_setup.hpp"
 #include "render/scene_posing.hpp"
@@ -21,15 +22,26 @@ bool isIndex(const std::string& text) {
          std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
-std::string listed(const std::vector<scene::GltfCamera>& cameras) {
+std::string listed(const std::vector<GltfCamera>& cameras) {
   if (cameras.empty()) return "it places none";
   std::string text = "it has";
-  for (const scene::GltfCamera& c : cameras)
+  for (const GltfCamera& c : cameras)
     text += " " + std::to_string(c.index) + (c.name.empty() ? "" : " '" + c.name + "'");
   return text;
 }
 
 }  // namespace
+
+std::vector<GltfCamera> gltfCameras(const scene::GltfAsset& asset, const std::vector<math::Mat4>& worlds) {
+  std::vector<GltfCamera> cameras;
+  for (std::size_t i = 0; i < asset.nodes.size(); ++i) {
+    const scene::GltfNode& node = asset.nodes[i];
+    if (node.camera < 0) continue;
+    const scene::GltfCameraModel& c = scene::perspectiveCamera(asset, node);
+    cameras.push_back({c.name, node.camera, c.yfov, camera::nodeCameraPose(worlds[i], asset.file + ": " + node.path)});
+  }
+  return cameras;
+}
 
 GltfCameraPath::GltfCameraPath(const scene::Scene& scene, const std::string& choice, const std::string& option) {
   const auto entry = std::find_if(scene.meshes.begin(), scene.meshes.end(),
@@ -40,8 +52,8 @@ GltfCameraPath::GltfCameraPath(const scene::Scene& scene, const std::string& cho
   animation_ = scene::chooseAnimation(*asset_, entry->animation,
                                       animationOption(std::size_t(entry - scene.meshes.begin())));
   // Checked at rest: every camera the scene places is perspective and placeable.
-  const std::vector<scene::GltfCamera> cameras = scene::gltfCameras(*asset_, scene::nodeWorlds(*asset_, nullptr, 0.0));
-  const auto found = std::find_if(cameras.begin(), cameras.end(), [&choice](const scene::GltfCamera& c) {
+  const std::vector<GltfCamera> cameras = gltfCameras(*asset_, scene::nodeWorlds(*asset_, nullptr, 0.0));
+  const auto found = std::find_if(cameras.begin(), cameras.end(), [&choice](const GltfCamera& c) {
     return isIndex(choice) ? c.index == std::stoi(choice) : c.name == choice;
   });
   if (found == cameras.end())
@@ -59,7 +71,7 @@ camera::Pose GltfCameraPath::at(double time) const {
   // The camera's pose in the file's world, then the file's world into the scene's: p' = s·R·p + t
   // for positions, R·C for the orientation.
   const std::vector<math::Mat4> worlds = scene::nodeWorlds(*asset_, animation_, time);
-  const camera::Pose local = scene::gltfCameraPose(*asset_, node_, worlds[node_]);
+  const camera::Pose local = camera::nodeCameraPose(worlds[node_], asset_->file + ": " + asset_->nodes[node_].path);
   const math::RigidTransform place = instanceTransform(entry_, time);
   const math::Quat r = math::normalize(place.rotation);
   camera::Pose pose;

@@ -1,5 +1,5 @@
 #pragma once
-// A camera of the scene's glTF file (scene/gltf_loader.hpp's gltfCameras), placed in the world
+// A camera of the scene's glTF file (its node places it: gltfCameras below), placed in the world
 // as the scene places the file: the camera node's world pose at a scene time (its entry's
 // animation moves it), then the mesh entry's scale, rotation (and spin) and position. Its
 // vertical field of view is kept; its aspectRatio, znear and zfar are not (the picture's size
@@ -10,12 +10,26 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "camera/camera_geometry.hpp"
 #include "scene/gltf_asset.hpp"
 #include "scene/scene.hpp"
 
 namespace orbit::render {
+
+/// A perspective camera a node of the scene places.
+struct GltfCamera {
+  std::string name;   ///< the camera's name (may be empty)
+  int index = 0;      ///< in the file's cameras
+  double yfov = 0;    ///< vertical field of view, radians
+  camera::Pose pose;  ///< from its node's world matrix (its scale left out)
+};
+
+/// The perspective cameras the scene's nodes place, in node order, posed by `worlds`
+/// (scene::nodeWorlds()). A camera that is not perspective (scene::perspectiveCamera()) or a node
+/// matrix that mirrors or shears (camera::nodeCameraPose()) is an InputError.
+std::vector<GltfCamera> gltfCameras(const scene::GltfAsset& asset, const std::vector<math::Mat4>& worlds);
 
 /// The camera `choice` names (its name, or its index in the file's cameras) of the scene's first
 /// glTF mesh entry, read once and posed at any time. Throws InputError when the scene has no glTF

@@ -2,10 +2,9 @@
 // Memory policy for rendering processes (glibc on Linux). lavapipe keeps its images and buffers
 // in malloc'd memory, and a single-frame render touches tens of megabytes of it for the first
 // time (a 1024x1024 4x MSAA colour and depth target alone is 32 MiB): on this kind of virtual
-// machine every first touch of a 4 KiB page is a costly fault, and the faults took about half of
-// an `orbit render` of the Stanford bunny. Measured (bench/render_vs_f3d.py, docs/performance.md): one malloc
-// arena for all threads and a heap region the kernel may back with 2 MiB transparent huge pages
-// cut the bunny at 1024x1024 from about 560 to about 400 ms.
+// machine every first touch of a 4 KiB page is a costly fault. One malloc arena for all threads
+// and a heap region the kernel may back with 2 MiB transparent huge pages take most of those
+// faults away (the figures: docs/performance.md, measured by bench/render_vs_f3d.py).
 
 namespace orbit::render {
 

@@ -1,7 +1,6 @@
 #include "render/pose_files.hpp"
 
 #include <filesystem>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -9,27 +8,6 @@
 #include "base/output_file.hpp"
 
 namespace orbit::render {
-PoseFormats parsePoseFormats(const std::string& text) {
-  PoseFormats f;
-  if (text == "none") return f;
-  std::stringstream in(text);
-  std::string item;
-  bool any = false;
-  while (std::getline(in, item, ',')) {
-    any = true;
-    if (item == "colmap") {
-      f.colmap = true;
-    } else if (item == "nerf") {
-      f.nerf = true;
-    } else {
-      throw InputError("--poses '" + text + "': expected colmap, nerf, colmap,nerf or none");
-    }
-  }
-  if (!any || text.back() == ',')
-    throw InputError("--poses '" + text + "': expected colmap, nerf, colmap,nerf or none");
-  return f;
-}
-
 void writePoseFiles(const std::string& directory, const PoseFormats& formats, const camera::Intrinsics& intrinsics,
                     std::span<const camera::PosedImage> images, std::optional<double> depthUnitScale) {
   const std::filesystem::path dir(directory);

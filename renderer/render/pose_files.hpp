@@ -18,9 +18,6 @@ struct PoseFormats {
   bool nerf = false;
 };
 
-/// "colmap", "nerf", "colmap,nerf" (either order) or "none". Throws InputError otherwise.
-PoseFormats parsePoseFormats(const std::string& text);
-
 /// Writes the chosen files under `directory` (which must exist; colmap/ is created), each
 /// atomically. Throws std::runtime_error naming the file on failure.
 void writePoseFiles(const std::string& directory, const PoseFormats& formats, const camera::Intrinsics& intrinsics,

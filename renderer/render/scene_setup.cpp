@@ -103,7 +103,7 @@ SceneSetup setUpScene(const scene::Scene& scene, const ContextFactory& makeConte
   record(overlapped, base::millisecondsSince(start));
 
   // Before anything per object is gathered or allocated: a scene of 20,000 teapots is refused
-  // here in milliseconds, not after gigabytes (issue 12).
+  // before anything large is allocated, not after gigabytes.
   start = Clock::now();
   const std::vector<gpu::GeometryObject> objects = geometryObjects(scene, loaded);
   setup.memory = checkMemory(*setup.context, objects, scene.render, surfacePass);

@@ -15,7 +15,7 @@
 namespace orbit::render {
 
 std::vector<double> clockTimes(double start, double end, double fps, const std::string& what) {
-  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("--fps must be a positive number");
+  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("the frame rate must be a positive number");
   // A frame a float rounding short of the end counts: glTF stores key times as floats, so 1.3 s
   // is 1.2999999523 there, and 13 intervals at 10 fps must not become 12. The slack is a few
   // float ULPs of the times, in frames, and never a hundredth of a frame.
@@ -23,7 +23,7 @@ std::vector<double> clockTimes(double start, double end, double fps, const std::
   const double slack = std::min(0.01, std::max(1e-9, 4.0 * 1.1920929e-7 * std::max(std::abs(start), std::abs(end)) * fps));
   const double intervals = std::floor(exact + slack);
   if (!(intervals < 1e6))
-    throw InputError("--fps " + std::to_string(fps) + " over the " + what + "'s " + std::to_string(end - start) +
+    throw InputError("a frame rate of " + std::to_string(fps) + " frames/s over the " + what + "'s " + std::to_string(end - start) +
                      " s makes more than 1000000 frames");
   std::vector<double> times;
   for (std::size_t k = 0; k <= static_cast<std::size_t>(std::max(intervals, 0.0)); ++k)
@@ -74,7 +74,7 @@ SequencePlan viewsPlan(const scene::Scene& scene, const SceneExtent& extent, cam
   return plan;
 }
 
-camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<std::string>& interp) {
+camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<camera::OrientationMethod>& interp) {
   if (!scene.flythrough) throw InputError("the scene has no \"flythrough\" section to follow");
   const scene::Flythrough& f = *scene.flythrough;
   std::vector<camera::Keyframe> keys;
@@ -95,12 +95,13 @@ camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<
     }
     keys.push_back(key);
   }
-  return camera::FlythroughPath(std::move(keys), camera::OrientationMethod::parse(interp.value_or(f.interp)),
+  return camera::FlythroughPath(std::move(keys), interp ? *interp : camera::OrientationMethod::parse(f.interp),
                                 camera::parsePositionInterp(f.positionInterp));
 }
 
-SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::optional<std::string>& interp) {
-  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("--fps must be a positive number");
+SequencePlan flythroughPlan(const scene::Scene& scene, double fps,
+                            const std::optional<camera::OrientationMethod>& interp) {
+  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("the frame rate must be a positive number");
   const camera::FlythroughPath path = scenePath(scene, interp);
   SequencePlan plan;
   plan.fovY = math::radians(scene.camera.fovDeg);
@@ -109,23 +110,11 @@ SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::op
   return plan;
 }
 
-FrameRange parseFrameRange(const std::string& text, std::size_t count) {
-  const std::size_t colon = text.find(':');
-  const auto bad = [&](const std::string& why) { return InputError("--frames-range '" + text + "': " + why); };
-  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
-    throw bad("expected A:B (frames A to B-1), A: or :B");
-  const auto whole = [&](const std::string& part, std::size_t fallback) -> std::size_t {
-    if (part.empty()) return fallback;
-    if (part.find_first_not_of("0123456789") != std::string::npos) throw bad("'" + part + "' is not a whole number");
-    // More digits than any sequence has frames (at most 1000000): past the end, whatever it is.
-    if (part.size() > 12) return std::numeric_limits<std::size_t>::max();
-    return static_cast<std::size_t>(std::stoull(part));
-  };
-  FrameRange r;
-  r.begin = whole(text.substr(0, colon), 0);
-  r.end = std::min(whole(text.substr(colon + 1), count), count);
-  if (r.begin >= count) throw bad("starts at or past the end of the sequence's " + std::to_string(count) + " frames");
-  if (r.begin >= r.end) throw bad("is empty");
+FrameRange resolveFrameRange(const FrameRangeRequest& request, std::size_t count) {
+  const FrameRange r{request.begin, std::min(request.end.value_or(count), count)};
+  if (r.begin >= count)
+    throw FrameRangeError("starts at or past the end of the sequence's " + std::to_string(count) + " frames");
+  if (r.begin >= r.end) throw FrameRangeError("is empty");
   return r;
 }
 

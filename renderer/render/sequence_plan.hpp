@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.hpp"
 #include "camera/camera_geometry.hpp"
 #include "camera/flythrough_path.hpp"
 #include "camera/view_sampling.hpp"
@@ -38,7 +39,7 @@ struct SequencePlan {
 
 /// Frame times on a clock: start + k/fps for k = 0, 1, ... up to the last not past `end`
 /// (floor((end - start)·fps) + 1 frames; a frame short of `end` by a few float roundings of the
-/// times counts, as glTF's float key times round, up to a hundredth of a frame). Throws InputError for an fps that is not positive or
+/// times counts, as glTF's float key times round, up to a hundredth of a frame). Throws InputError for a frame rate that is not positive or
 /// that makes more than 1000000 frames; `what` names the span in that message.
 std::vector<double> clockTimes(double start, double end, double fps, const std::string& what);
 
@@ -58,14 +59,15 @@ SequencePlan stillCameraPlan(const scene::Scene& scene, const SceneExtent& exten
 SequencePlan viewsPlan(const scene::Scene& scene, const SceneExtent& extent, camera::ViewSamplingOptions options);
 
 /// The scene's fly-through sampled at `fps` (> 0), with the orientation interpolation `interp`
-/// ("slerp", "squad", "euler:SEQ") when given instead of the scene's. Throws InputError when the
+/// when given instead of the scene's. Throws InputError when the
 /// scene has no flythrough section or a look_at key looks at its own position.
-SequencePlan flythroughPlan(const scene::Scene& scene, double fps, const std::optional<std::string>& interp);
+SequencePlan flythroughPlan(const scene::Scene& scene, double fps,
+                            const std::optional<camera::OrientationMethod>& interp);
 
 /// The scene's fly-through as a camera path (look_at keys resolved with the camera's up axis),
 /// with `interp` instead of the scene's orientation interpolation when given. Throws
 /// InputError when the scene has none or a look_at key looks at its own position.
-camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<std::string>& interp);
+camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<camera::OrientationMethod>& interp);
 
 /// A half-open slice [begin, end) of a sequence's frames.
 struct FrameRange {
@@ -73,10 +75,22 @@ struct FrameRange {
   std::size_t end = 0;
 };
 
-/// "A:B" (frames A to B - 1), "A:" (A to the end) or ":B"; B past the end is cut to `count`,
-/// so that a job array can give every task the same slice length. Throws InputError for other
-/// text, A >= B, or A at or past the end.
-FrameRange parseFrameRange(const std::string& text, std::size_t count);
+/// A slice asked for: frames begin..end-1, or to the sequence's end when there is no end.
+struct FrameRangeRequest {
+  std::size_t begin = 0;
+  std::optional<std::size_t> end;
+};
+
+/// A slice that does not fit the sequence it slices.
+class FrameRangeError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// The slice `request` of a sequence of `count` frames. An end past the sequence's is cut to
+/// `count`, so that a job array can give every task the same slice length. Throws
+/// FrameRangeError when it starts at or past the end, or is empty.
+FrameRange resolveFrameRange(const FrameRangeRequest& request, std::size_t count);
 
 /// "frame_0000.png" for frame 0.
 std::string frameFileName(std::size_t index);

@@ -12,14 +12,13 @@
 #include "image/exr.hpp"
 #include "image/image.hpp"
 #include "image/png.hpp"
-#include "render/rotation_spec.hpp"
+#include "render/frame_files.hpp"
 
 namespace orbit::render {
 namespace {
 
 constexpr double kPngMax = 65535.0;
 
-std::string sibling(const std::string& colorPath, const std::string& suffix) { return siblingPath(colorPath, suffix); }
 
 std::string formatNumber(double v) {
   char text[64];
@@ -79,69 +78,17 @@ std::vector<std::uint8_t> maskPng(const image::SurfaceMaps& maps) {
 
 }  // namespace
 
-std::string siblingPath(const std::string& colorPath, const std::string& suffix) {
-  const std::filesystem::path p(colorPath);
-  return (p.parent_path() / (p.stem().string() + suffix)).string();
-}
-
-OutputSet parseOutputs(const std::string& text) {
-  OutputSet set;
-  bool color = false;
-  std::stringstream in(text);
-  std::string item;
-  const std::string known = " (known: color, depth, normal, mask)";
-  while (std::getline(in, item, ',')) {
-    bool* flag = item == "color"    ? &color
-                 : item == "depth"  ? &set.depth
-                 : item == "normal" ? &set.normal
-                 : item == "mask"   ? &set.mask
-                                    : nullptr;
-    if (flag == nullptr) throw InputError("--outputs '" + text + "': unknown output '" + item + "'" + known);
-    if (*flag) throw InputError("--outputs '" + text + "': '" + item + "' is named twice");
-    *flag = true;
-  }
-  if (text.empty() || text.back() == ',') throw InputError("--outputs '" + text + "': an empty name" + known);
-  return set;
-}
-
-SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const Choice& depth, const Choice& normals,
-                                   const Choice& depthPngScale, const Choice& exrCompression) {
-  SurfaceOptions o;
-  o.outputs = outputs;
-  // An option for an output that is not written would be silently ignored: refused instead.
-  const auto needs = [](const Choice& option, bool on, const char* name, const char* output) {
-    if (option && !on)
-      throw InputError(std::string(name) + " needs the " + output + " output (--outputs color," + output + ")");
-  };
-  needs(depth, outputs.depth, "--depth", "depth");
-  needs(depthPngScale, outputs.depth, "--depth-png-scale", "depth");
-  needs(normals, outputs.normal, "--normals", "normal");
-  needs(exrCompression, outputs.depth || outputs.normal, "--exr-compression", "depth");
-  if (exrCompression) o.exrCompression = image::parseExrCompression(*exrCompression, "--exr-compression");
-  if (depth && *depth != "axis" && *depth != "ray") throw InputError("--depth '" + *depth + "': expected axis or ray");
-  if (normals && *normals != "world" && *normals != "camera")
-    throw InputError("--normals '" + *normals + "': expected world or camera");
-  o.rayDepth = depth == "ray";
-  o.cameraNormals = normals == "camera";
-  if (depthPngScale) {
-    const double s = parseNumber(*depthPngScale, "--depth-png-scale");
-    if (!(s > 0.0)) throw InputError("--depth-png-scale '" + *depthPngScale + "': expected a positive number");
-    o.depthPngScale = s;
-  }
-  return o;
-}
-
 void checkSurfaceLimits(const SurfaceOptions& options, double farPlane, const camera::Intrinsics& intrinsics,
                         std::size_t meshCount) {
   if (options.outputs.mask && meshCount > 65535)
-    throw InputError("--outputs mask: the scene has " + std::to_string(meshCount) +
+    throw InputError("object-id masks: the scene has " + std::to_string(meshCount) +
                      " meshes, more than a 16-bit mask can tell apart (65535)");
   if (!options.depthPngScale) return;
   const double scale = *options.depthPngScale;
   const double corner = std::hypot(1.0, intrinsics.cx / intrinsics.fx, intrinsics.cy / intrinsics.fy);
   const double farthest = options.rayDepth ? farPlane * corner : farPlane;
   if (std::round(farthest * scale) > kPngMax)
-    throw InputError("--depth-png-scale " + formatNumber(scale) + ": depths here reach " + formatNumber(farthest) +
+    throw InputError("a depth PNG scale of " + formatNumber(scale) + ": depths here reach " + formatNumber(farthest) +
                      (options.rayDepth ? " scene units (the far plane, along the corner's ray), and "
                                        : " scene units (the far plane), and ") +
                      formatNumber(farthest * scale) + " is past the 16-bit PNG's 65535; at most " +
@@ -150,23 +97,23 @@ void checkSurfaceLimits(const SurfaceOptions& options, double farPlane, const ca
 
 std::vector<std::string> framePaths(const std::string& colorPath, const SurfaceOptions& options) {
   std::vector<std::string> paths{colorPath};
-  if (options.outputs.depth) paths.push_back(sibling(colorPath, ".depth.exr"));
-  if (options.outputs.depth && options.depthPngScale) paths.push_back(sibling(colorPath, ".depth.png"));
+  if (options.outputs.depth) paths.push_back(framePath(colorPath, FrameFile::DepthExr));
+  if (options.outputs.depth && options.depthPngScale) paths.push_back(framePath(colorPath, FrameFile::DepthPng));
   if (options.outputs.normal) {
-    paths.push_back(sibling(colorPath, ".normal.exr"));
-    paths.push_back(sibling(colorPath, ".normal.png"));
+    paths.push_back(framePath(colorPath, FrameFile::NormalExr));
+    paths.push_back(framePath(colorPath, FrameFile::NormalPng));
   }
-  if (options.outputs.mask) paths.push_back(sibling(colorPath, ".mask.png"));
+  if (options.outputs.mask) paths.push_back(framePath(colorPath, FrameFile::MaskPng));
   return paths;
 }
 
 std::string depthFileFor(const std::string& colorFile, const SurfaceOptions& options) {
   if (!options.outputs.depth) return {};
-  return sibling(colorFile, options.depthPngScale ? ".depth.png" : ".depth.exr");
+  return framePath(colorFile, options.depthPngScale ? FrameFile::DepthPng : FrameFile::DepthExr);
 }
 
 std::string maskFileFor(const std::string& colorFile, const SurfaceOptions& options) {
-  return options.outputs.mask ? sibling(colorFile, ".mask.png") : std::string();
+  return options.outputs.mask ? framePath(colorFile, FrameFile::MaskPng) : std::string();
 }
 
 std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const image::SurfaceMaps& maps,
@@ -176,9 +123,9 @@ std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const 
   if (out.depth) {
     const image::ExrChannelView z{"Z", maps.texels.data() + 3, 4};
     files.push_back(
-        {sibling(colorPath, ".depth.exr"), image::encodeExr(maps.width, maps.height, {&z, 1}, options.exrCompression)});
+        {framePath(colorPath, FrameFile::DepthExr), image::encodeExr(maps.width, maps.height, {&z, 1}, options.exrCompression)});
     if (options.depthPngScale) {
-      const std::string path = sibling(colorPath, ".depth.png");
+      const std::string path = framePath(colorPath, FrameFile::DepthPng);
       files.push_back({path, depthPng(maps, *options.depthPngScale, path)});
     }
   }
@@ -190,10 +137,10 @@ std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const 
     const image::ExrChannelView xyz[3] = {
         {"X", normals, stride}, {"Y", normals + 1, stride}, {"Z", normals + 2, stride}};
     files.push_back(
-        {sibling(colorPath, ".normal.exr"), image::encodeExr(maps.width, maps.height, xyz, options.exrCompression)});
-    files.push_back({sibling(colorPath, ".normal.png"), normalPng(maps, normals, stride)});
+        {framePath(colorPath, FrameFile::NormalExr), image::encodeExr(maps.width, maps.height, xyz, options.exrCompression)});
+    files.push_back({framePath(colorPath, FrameFile::NormalPng), normalPng(maps, normals, stride)});
   }
-  if (out.mask) files.push_back({sibling(colorPath, ".mask.png"), maskPng(maps)});
+  if (out.mask) files.push_back({framePath(colorPath, FrameFile::MaskPng), maskPng(maps)});
   return files;
 }
 

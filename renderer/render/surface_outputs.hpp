@@ -19,6 +19,7 @@
 #include "camera/pose_export.hpp"
 #include "image/exr.hpp"
 #include "image/surface_maps.hpp"
+#include "render/frame_files.hpp"
 #include "scene/scene.hpp"
 
 namespace orbit::render {
@@ -30,35 +31,14 @@ struct OutputSet {
   bool surface() const { return depth || normal || mask; }
 };
 
-/// How the surface outputs are written (the command line's --depth, --normals, --depth-png-scale).
+/// How the surface outputs are written.
 struct SurfaceOptions {
   OutputSet outputs;
-  bool rayDepth = false;                ///< --depth ray: distance along each pixel's ray, not the optical axis
-  bool cameraNormals = false;           ///< --normals camera: Orbit's camera axes (x right, y up, z backward)
-  std::optional<double> depthPngScale;  ///< --depth-png-scale S (> 0): also the 16-bit PNG
-  image::ExrCompression exrCompression = image::ExrCompression::Rle;  ///< --exr-compression
+  bool rayDepth = false;                ///< distance along each pixel's ray, not the optical axis
+  bool cameraNormals = false;           ///< Orbit's camera axes (x right, y up, z backward)
+  std::optional<double> depthPngScale;  ///< S (> 0): also the 16-bit PNG of round(depth·S)
+  image::ExrCompression exrCompression = image::ExrCompression::Rle;  ///< of the EXR files
 };
-
-/// "color", "depth", "normal", "mask", comma-separated, each at most once, in any order; colour is
-/// always written, so "depth" alone means colour and depth. Throws InputError naming the
-/// unknown or repeated output.
-OutputSet parseOutputs(const std::string& text);
-
-/// An option as typed, or nothing when it was not given.
-using Choice = std::optional<std::string>;
-
-/// The command line's --depth (axis|ray, default axis), --normals (world|camera, default world),
-/// --depth-png-scale (a positive number; none by default) and --exr-compression (none|rle|zip,
-/// default rle) with `outputs`. Throws InputError for other values, and for an option given
-/// without its output (--depth or --depth-png-scale without depth, --normals without normal,
-/// --exr-compression without either): it would do nothing.
-SurfaceOptions parseSurfaceOptions(const OutputSet& outputs, const Choice& depth = std::nullopt,
-                                   const Choice& normals = std::nullopt, const Choice& depthPngScale = std::nullopt,
-                                   const Choice& exrCompression = std::nullopt);
-
-/// "frame_0000.png" and ".depth.exr" into "frame_0000.depth.exr": a file beside the colour
-/// frame, in its folder, named after it.
-std::string siblingPath(const std::string& colorPath, const std::string& suffix);
 
 /// Refuses, before anything is drawn, a --depth-png-scale that could overflow: every axis depth
 /// the frames can hold is below `farPlane` (the largest far plane of the frames), and every ray

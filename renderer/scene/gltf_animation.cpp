@@ -36,7 +36,7 @@ std::vector<math::Mat4> nodeWorlds(const GltfAsset& asset, const GltfAnimation* 
   };
   std::vector<Parts> parts(asset.nodes.size());
   for (std::size_t i = 0; i < asset.nodes.size(); ++i)
-    parts[i] = {asset.nodes[i].translation, asset.nodes[i].scale, asset.nodes[i].rotation, false};
+    parts[i] = {.t = asset.nodes[i].translation, .s = asset.nodes[i].scale, .r = asset.nodes[i].rotation};
   if (animation) {
     for (const GltfChannel& c : animation->channels) {
       Parts& p = parts.at(c.node);

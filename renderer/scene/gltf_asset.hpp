@@ -2,7 +2,8 @@
 // A glTF 2.0 scene as plain data, read once by the loader (scene/gltf_loader.hpp) and posed at
 // any time by the animator (scene/gltf_animation.hpp), as Filament's gltfio separates them: the
 // nodes of one scene with their local transforms, the meshes they place (in the node's own
-// space), the cameras and the animations. Nothing here knows tinygltf or Vulkan.
+// space), the cameras as the file gives them (their nodes place them: camera/node_pose.hpp turns
+// a node's matrix into a camera pose) and the animations. Nothing here knows tinygltf or Vulkan.
 //
 // Conventions: rotations are the project's (w, x, y, z); glTF's [x, y, z, w] was converted by
 // the loader. A node's local transform is T·R·S, or its `matrix` (a node with a matrix is never
@@ -53,8 +54,11 @@ struct GltfAnimation {
 /// orthographic camera still loads as a mesh).
 struct GltfCameraModel {
   std::string name;
-  std::string type;   ///< "perspective" or "orthographic"
-  double yfov = 0.0;  ///< vertical field of view, radians (perspective)
+  std::string type;          ///< "perspective" or "orthographic"
+  double yfov = 0.0;         ///< vertical field of view, radians (perspective)
+  double aspectRatio = 0.0;  ///< width / height, 0 when the file leaves it to the viewport
+  double znear = 0.0;        ///< distance to the near plane
+  double zfar = 0.0;         ///< distance to the far plane, 0 for none (an infinite projection)
 };
 
 struct GltfAsset {

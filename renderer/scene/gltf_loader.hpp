@@ -12,40 +12,32 @@
 // OBJ's Kd), so baseColorFactor is encoded here. glTF's texture coordinates have v = 0 at the
 // top of the image, OBJ's at the bottom: v is flipped here, so that the renderer's OBJ rule holds.
 //
-// Cameras: loadGltfCameras() gives each perspective camera's pose (glTF cameras look down -Z
-// with +Y up, as Orbit's) and vertical field of view.
+// Cameras are kept as the file gives them (GltfAsset::cameras, placed by their nodes);
+// perspectiveCamera() checks one, and camera/node_pose.hpp turns its node's world matrix into a
+// camera pose.
 //
 // Supported: indexed and non-indexed primitives; POSITION, NORMAL (computed, area-weighted, when
-// absent), TEXCOORD_0 (float or normalized integers); baseColorFactor, and baseColorTexture
-// from a file beside the glTF or an image embedded in it (decoded into LoadedMesh::textures).
+// absent), the TEXCOORD_n that the base colour texture's texCoord names (TEXCOORD_0 by default;
+// float or normalized integers); baseColorFactor, and baseColorTexture from a file beside the
+// glTF or an image embedded in it (decoded into LoadedMesh::textures).
 // Animations: translation, rotation and scale channels with STEP, LINEAR and CUBICSPLINE samplers
 // (morph-target weights are skipped with a warning). COLOR_0 (VEC3 or VEC4; float or normalized
 // 8- and 16-bit integers) as vertex colours; a texture's sampler (filters, wrapping).
 //
-// Errors are InputErrors "<file>: <JSON path>: ..." (gltf_accessors.hpp reads every accessor
-// with its own checks): an index out of range, a cycle or a node with two parents, a zero or
+// The reading is split by concern (scene/gltf_reading.hpp lists the steps). Errors are
+// InputErrors "<file>: <JSON path>: ..." (gltf_accessors.hpp reads every accessor with its own
+// checks): an index out of range, a cycle or a node with two parents, a zero or
 // non-finite quaternion, a primitive mode other than TRIANGLES (named), no scene, no triangles.
 // A rotation that is not of unit length is normalized with a warning.
 
 #include <optional>
 #include <span>
 #include <string>
-#include <vector>
 
-#include "camera/camera_geometry.hpp"
 #include "scene/gltf_asset.hpp"
-#include "scene/mesh.hpp"
-#include "scene/obj_loader.hpp"  // LoadedMesh
+#include "scene/loaded_mesh.hpp"
 
 namespace orbit::scene {
-
-/// A perspective camera a node of the scene places.
-struct GltfCamera {
-  std::string name;   ///< the camera's name (may be empty)
-  int index = 0;      ///< in the file's cameras
-  double yfov = 0;    ///< vertical field of view, radians
-  camera::Pose pose;  ///< from its node's world matrix (its scale left out)
-};
 
 /// True for a path ending in .gltf or .glb (any case).
 bool isGltfPath(const std::string& path);
@@ -66,20 +58,9 @@ LoadedMesh bakeGltf(const GltfAsset& asset, const GltfAnimation* animation = nul
 /// bakeGltf(loadGltfAsset(path, scene)): the scene at rest.
 LoadedMesh loadGltf(const std::string& path, std::optional<int> scene = std::nullopt);
 
-/// The perspective cameras the scene's nodes place, in node order, posed by `worlds`
-/// (nodeWorlds()). A camera that is not perspective or a node matrix that mirrors or shears is an
-/// InputError.
-std::vector<GltfCamera> gltfCameras(const GltfAsset& asset, const std::vector<math::Mat4>& worlds);
-
-/// The pose of the camera node `node` (into asset.nodes) whose world matrix is `world`. Throws
-/// InputError for a matrix that mirrors, shears or is singular.
-camera::Pose gltfCameraPose(const GltfAsset& asset, std::size_t node, const math::Mat4& world);
-
-/// The perspective cameras the nodes of the scene place, in the order the nodes are met. A
-/// camera that is not perspective, or a node matrix that mirrors, is an InputError.
-std::vector<GltfCamera> loadGltfCameras(const std::string& path, std::optional<int> scene = std::nullopt);
-std::vector<GltfCamera> parseGltfCameras(std::span<const unsigned char> bytes, const std::string& name,
-                                         const std::string& folder, std::optional<int> scene = std::nullopt);
+/// The camera that `node` (a node of asset.nodes with a camera) places, checked: one that is not
+/// perspective, or whose yfov is not in (0, pi), is an InputError naming cameras[N].
+const GltfCameraModel& perspectiveCamera(const GltfAsset& asset, const GltfNode& node);
 
 /// bakeGltf(parseGltfAsset(...)).
 LoadedMesh parseGltf(std::span<const unsigned char> bytes, const std::string& name, const std::string& folder,

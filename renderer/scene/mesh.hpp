@@ -71,8 +71,7 @@ std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
 
 /// Reorders the triangles (never the vertices, nor what any triangle is) for the rasterizer:
 /// grouped by material, and within each material in meshoptimizer's vertex-cache order, so that
-/// fewer vertices are shaded more than once (bench/draw_notes.md: 16 % of the bunny's draw at
-/// one sample, for about 18 ms of loading).
+/// fewer vertices are shaded more than once (what it saves and costs: bench/draw_notes.md).
 void optimizeTriangleOrder(Mesh& mesh);
 
 /// True when the triangles, given as three welded vertex ids each (ids below vertexCount; ids

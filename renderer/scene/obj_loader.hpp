@@ -3,24 +3,16 @@
 // positions, normals and texture coordinates; smooth area-weighted normals when the file has
 // none; per-face materials (Kd, map_Kd) from the .mtl files it names.
 
+#include <cstdint>
 #include <filesystem>
-#include <map>
 #include <string>
 #include <vector>
 
-#include "scene/mesh.hpp"
-#include "scene/texture.hpp"
+#include <glm/vec3.hpp>
+
+#include "scene/loaded_mesh.hpp"
 
 namespace orbit::scene {
-
-struct LoadedMesh {
-  Mesh mesh;
-  /// Textures decoded already (a glTF file's embedded images), by the materials' diffuseTexture
-  /// names ("model.glb#images[0]"); others are files, read by the caller.
-  std::map<std::string, Texture> textures;
-  /// tinyobjloader's warnings, one line each (a missing .mtl is one), for the caller to print.
-  std::vector<std::string> warnings;
-};
 
 /// Loads `path`. Throws InputError naming the file when it is missing, a directory, not
 /// readable as OBJ, has no triangles, or has indices out of range.

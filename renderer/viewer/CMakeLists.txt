@@ -15,5 +15,6 @@ target_link_libraries(orbit_viewer PUBLIC orbit::render PRIVATE glfw PkgConfig::
 # Vulkan structs are written {sType} with the rest zero-initialized, the API's idiom.
 set_source_files_properties(overlay.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 orbit_layer(orbit_viewer ALLOWED "render and below, GLFW and ImGui, but not CLI11"
+            USES base math camera align image scene gpu render
             FORBID_INCLUDES "(CLI/)"
             FORBID_LINKS CLI11::CLI11)

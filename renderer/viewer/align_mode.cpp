@@ -19,11 +19,9 @@ bool isObj(const std::string& path) {
   return ext == ".obj";
 }
 
-align::IcpOptions optionsFor(const std::string& method) {
-  if (method != "icp" && method != "icp-plane")
-    throw InputError("--align-method '" + method + "': expected icp or icp-plane");
+align::IcpOptions optionsFor(align::Method method) {
   align::IcpOptions o;
-  o.method = method == "icp" ? align::Method::PointToPoint : align::Method::PointToPlane;
+  o.method = method;
   o.criteria.maxIterations = 1000;  // the user decides when to stop pressing N
   return o;
 }
@@ -32,7 +30,7 @@ align::IcpOptions optionsFor(const std::string& method) {
 
 scene::Scene alignmentScene(const std::string& source, const std::string& target) {
   for (const std::string* path : {&source, &target})
-    if (!isObj(*path)) throw InputError("--align '" + *path + "': the viewer shows OBJ meshes (.obj)");
+    if (!isObj(*path)) throw InputError("'" + *path + "': the viewer registers OBJ meshes (.obj) only");
   scene::Scene scene = scene::sceneForObj(target);
   scene.meshes.front().color = glm::vec3(0.75f, 0.75f, 0.78f);
   scene::MeshInstance moving;
@@ -42,7 +40,7 @@ scene::Scene alignmentScene(const std::string& source, const std::string& target
   return scene;
 }
 
-Alignment::Alignment(const std::string& source, const std::string& target, const std::string& method)
+Alignment::Alignment(const std::string& source, const std::string& target, align::Method method)
     : source_(scene::loadPointCloud(source)),
       target_(scene::loadPointCloud(target)),
       run_(source_.points, target_.points, target_.normals, optionsFor(method), render::cpuFloatPoser(source_.points)) {}

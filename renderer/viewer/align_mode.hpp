@@ -20,8 +20,8 @@ scene::Scene alignmentScene(const std::string& source, const std::string& target
 
 class Alignment {
  public:
-  /// Reads both files' points (scene/point_cloud.hpp); `method` "icp" or "icp-plane".
-  Alignment(const std::string& source, const std::string& target, const std::string& method);
+  /// Reads both files' points (scene/point_cloud.hpp), to register by `method`.
+  Alignment(const std::string& source, const std::string& target, align::Method method);
 
   /// One more iteration; false once ICP has stopped.
   bool step();

@@ -9,7 +9,7 @@ bool ShownState::sameView(const ShownState& o) const {
 
 bool ShownState::operator==(const ShownState& o) const {
   return sameView(o) && readout == o.readout && turntable == o.turntable && playing == o.playing &&
-         sequence == o.sequence && showing == o.showing;
+         sequence == o.sequence && shown == o.shown;
 }
 
 FrameDraw FrameQuality::next(const ShownState& next, bool mustDraw) {

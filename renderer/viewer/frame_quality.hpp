@@ -1,5 +1,5 @@
 #pragma once
-// What the viewer draws next (issue 13): nothing while what it shows stays the same, a cheap
+// What the viewer draws next: nothing while what it shows stays the same, a cheap
 // frame (one sample) while the view moves (the camera, the scene's time or the window's size
 // changes: a drag, a fly-to, playback, a resize), and the full-quality frame as soon as it
 // settles, one frame after the last move. Other changes (the readout, its Euler sequence, the
@@ -11,6 +11,7 @@
 #include <vulkan/vulkan.h>
 
 #include "camera/camera_geometry.hpp"
+#include "gpu/shown.hpp"
 #include "math/euler.hpp"
 
 namespace orbit::viewer {
@@ -22,7 +23,7 @@ struct ShownState {
   bool readout = true, turntable = false, playing = false;
   math::EulerSequence sequence{};
   VkExtent2D extent{};
-  int showing = 0;  ///< what the picture shows (viewer_input.hpp's Showing)
+  gpu::Shown shown = gpu::Shown::Lit;  ///< what the picture shows
   bool operator==(const ShownState& o) const;
   /// The camera, the scene's time and the size are the same: nothing moved.
   bool sameView(const ShownState& o) const;

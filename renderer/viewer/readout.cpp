@@ -41,7 +41,7 @@ std::vector<std::string> readoutLines(const ReadoutState& s) {
     lines.push_back("gimbal lock near: in " + s.sequence.name() +
                     " the first and third axes almost line up, so those two angles are ill-defined");
   lines.push_back(std::string(s.turntable ? "turntable" : "arcball") + (s.playing ? ", playing" : ""));
-  if (s.showing != "lit") lines.push_back("showing " + s.showing + " (V: next)");
+  if (s.shown != "lit") lines.push_back("showing " + s.shown + " (V: next)");
   lines.push_back(format("frame %.1f ms (%.0f frames/s)", s.frameMs, s.frameMs > 0.0 ? 1000.0 / s.frameMs : 0.0, 0.0));
   if (!s.quality.empty()) lines.push_back("drawn with " + s.quality);
   lines.insert(lines.end(), s.extra.begin(), s.extra.end());

@@ -20,7 +20,7 @@ struct ReadoutState {
   bool turntable = false;
   bool playing = false;
   double frameMs = 0.0;
-  std::string showing = "lit";  ///< what the picture shows (V)
+  std::string shown = "lit";  ///< what the picture shows (V): viewer_input.hpp's shownName
   std::string quality;          ///< how the frame was drawn, e.g. "4 samples", "1 sample at 75 % size while moving"
   std::vector<std::string> extra;  ///< lines a mode adds at the end (orbit view --align's registration)
 };

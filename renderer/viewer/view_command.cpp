@@ -14,9 +14,9 @@
 #include "gpu/offscreen_renderer.hpp"
 #include "gpu/presenter.hpp"
 #include "image/png.hpp"
+#include "render/frame_renderer.hpp"
 #include "render/frame_setup.hpp"
 #include "render/median.hpp"
-#include "render/scene_loading.hpp"
 #include "render/scene_setup.hpp"
 #include "render/sequence_plan.hpp"
 #include "base/error.hpp"
@@ -50,7 +50,7 @@ ShownState shownState(const ViewerInput& input, VkExtent2D extent) {
           input.playing(),
           input.eulerSequence(),
           extent,
-          static_cast<int>(input.showing())};
+          input.shown()};
 }
 
 /// Where the viewer starts and the limits of its camera: framed as `orbit render` frames it.
@@ -86,8 +86,8 @@ struct FramesInFlightDrained {
 
 // While the view moves, frames are drawn with one sample at this fraction of the window's width
 // and height (56 % of its pixels), and the presenter's blit scales them up with linear
-// filtering: the bunny at 1280x720 drew in 26 ms at full size on lavapipe, too slow for 30
-// frames/s once presenting is added (bench/viewer_fps.py). The settled frame is full size.
+// filtering, so that a moving view keeps its frame rate on a CPU device (bench/viewer_fps.py and
+// docs/performance.md have the figures). The settled frame is full size.
 constexpr double kMovingScale = 0.75;
 
 /// The full-quality renderer (screenshots and settled frames, with the scene's edge filter), and
@@ -102,17 +102,17 @@ VkExtent2D movingExtent(VkExtent2D full) {
   return {scaled(full.width), scaled(full.height)};
 }
 
-ViewRenderers makeViewRenderers(const gpu::Context& context, const render::SceneSetup& setup, const scene::Scene& scene,
-                                VkExtent2D extent) {
-  const auto make = [&](VkExtent2D size, std::uint32_t samples) {
-    auto renderer =
-        std::make_unique<gpu::OffscreenRenderer>(context, *setup.geometry, size.width, size.height, samples);
-    renderer->preparePipelines(render::frameLightCount(scene));
-    return renderer;
-  };
-  ViewRenderers r{make(extent, scene.render.samples), make(movingExtent(extent), 1)};
-  r.full->setEdgeFilter(scene.render.edgeFilter);
-  return r;
+ViewRenderers makeViewRenderers(const render::SceneSetup& setup, const scene::Scene& scene, VkExtent2D extent) {
+  render::FrameTarget full = render::sceneTarget(scene);
+  full.width = extent.width;
+  full.height = extent.height;
+  render::FrameTarget moving = full;
+  const VkExtent2D cheap = movingExtent(extent);
+  moving.width = cheap.width;
+  moving.height = cheap.height;
+  moving.samples = 1;
+  moving.edgeFilter = false;
+  return {render::makeFrameRenderer(setup, scene, full), render::makeFrameRenderer(setup, scene, moving)};
 }
 
 /// How the readout and --timings name a frame drawn while moving: "1 sample at 75 % size".
@@ -127,7 +127,7 @@ ReadoutState readoutState(const ViewerInput& input, double frameMs, const std::s
   readout.turntable = input.controller().mode() == camera::OrbitMode::Turntable;
   readout.playing = input.playing();
   readout.frameMs = frameMs;
-  readout.showing = showingName(input.showing());
+  readout.shown = shownName(input.shown());
   readout.quality = quality;
   return readout;
 }
@@ -169,7 +169,7 @@ bool waitUntilShown(const Window& window) {
 /// finish before anything they read goes.
 class ViewLoop {
  public:
-  ViewLoop(const ViewArgs& args, const scene::Scene& scene, const render::SceneSetup& setup, Window& window,
+  ViewLoop(const ViewOptions& args, const scene::Scene& scene, const render::SceneSetup& setup, Window& window,
            std::optional<ScriptPlayer>& player, std::optional<camera::FlythroughPath> flythrough,
            std::optional<Alignment>& alignment)
       : args_(args),
@@ -181,7 +181,7 @@ class ViewLoop {
         player_(player),
         requested_(window.framebufferSize()),
         presenter_(*setup.context, requested_),
-        renderers_(makeViewRenderers(*setup.context, setup, scene, presenter_.extent())),
+        renderers_(makeViewRenderers(setup, scene, presenter_.extent())),
         overlay_(std::make_unique<Overlay>(window, *setup.context, presenter_)),
         overlayPass_(presenter_.overlayPass()),
         drained_(presenter_),
@@ -237,7 +237,7 @@ class ViewLoop {
     if (!presenter_.resize(now)) return false;  // minimized meanwhile: wait for the restore
     requested_ = now;
     recreated_ = true;  // a new swapchain shows nothing yet, even at the same size
-    renderers_ = makeViewRenderers(*setup_.context, setup_, scene_, presenter_.extent());
+    renderers_ = makeViewRenderers(setup_, scene_, presenter_.extent());
     input_.setViewport(viewportOf(presenter_.extent()));
     if (presenter_.overlayPass() != overlayPass_) {  // a new format: the readout's pipeline too
       overlay_.reset();
@@ -277,8 +277,7 @@ class ViewLoop {
     const render::CameraView view =
         render::cameraView(input_.pose(), math::radians(scene_.camera.fovDeg), aspect, setup_.swept);
     gpu::FrameParams params = render::frameParams(scene_, posing_, view, input_.sceneTime());
-    static_assert(static_cast<int>(gpu::Shown::Mask) == static_cast<int>(Showing::Mask));  // the same order
-    params.shown = static_cast<gpu::Shown>(input_.showing());
+    params.shown = input_.shown();
     if (params.shown != gpu::Shown::Lit) params.clear = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // as the maps' background
     // The depth's grey spans the scene's own bounding sphere, nearer than the swept one's planes.
     const camera::DepthRange grey = camera::depthRange(input_.pose(), setup_.extent.center, setup_.extent.radius);
@@ -315,7 +314,7 @@ class ViewLoop {
     ++timings_.frames;
   }
 
-  const ViewArgs& args_;
+  const ViewOptions& args_;
   const scene::Scene& scene_;
   const render::SceneSetup& setup_;
   render::ScenePosing posing_;  // setup_'s, with the source of --align moved as ICP goes
@@ -340,14 +339,9 @@ class ViewLoop {
 
 }  // namespace
 
-void runView(const ViewArgs& args) {
-  if (!args.align.empty() && !args.scene.empty())
-    throw InputError("--align SOURCE TARGET makes the scene: leave out SCENE ('" + args.scene + "')");
-  scene::Scene scene = args.align.empty() ? render::loadScene(args.scene)
-                                          : alignmentScene(args.align.at(0), args.align.at(1));
-  render::applyOverrides(scene, args.overrides);
+void runView(const scene::Scene& scene, const ViewOptions& args) {
   std::optional<Alignment> alignment;
-  if (!args.align.empty()) alignment.emplace(args.align[0], args.align[1], args.alignMethod);
+  if (!args.align.empty()) alignment.emplace(args.align.at(0), args.align.at(1), args.alignMethod);
   std::optional<ScriptPlayer> player;
   if (args.script) player.emplace(loadScript(*args.script));
   std::optional<camera::FlythroughPath> flythrough;
@@ -362,7 +356,7 @@ void runView(const ViewArgs& args) {
       scene,
       [&] {
         const GlfwLibrary& glfw = glfwLibrary.emplace();
-        const std::string title = "orbit view - " + (args.scene.empty() ? std::string("default scene") : args.scene);
+        const std::string title = "orbit view - " + args.title;
         Window& window = windowSlot.emplace(glfw, static_cast<int>(scene.render.width),
                                             static_cast<int>(scene.render.height), title);
         options.instanceExtensions = glfw.requiredInstanceExtensions();

@@ -11,21 +11,23 @@
 #include <vector>
 #include <string>
 
-#include "cli/render_command.hpp"
+#include "align/estimation.hpp"
+#include "scene/scene.hpp"
 
 namespace orbit::viewer {
 
-struct ViewArgs {
-  std::string scene;  ///< empty: the built-in default scene
-  std::optional<std::string> script;
-  render::RenderOverrides overrides;
-  std::string device;
+struct ViewOptions {
+  std::string title;  ///< what the window's title names: the scene's file, or "default scene"
+  std::optional<std::string> script;  ///< a script to play instead of the window's input (view_script.hpp)
+  std::string device;  ///< the device to pick (gpu::contextOptionsFromEnvironment)
   bool timings = false;  ///< frames drawn and frames/s on stderr at the end
-  /// --align SOURCE TARGET (two OBJ files): the viewer shows both, N steps ICP.
+  /// SOURCE and TARGET of the registration the viewer steps (align_mode.hpp), when the scene is
+  /// alignmentScene()'s: N steps ICP.
   std::vector<std::string> align;
-  std::string alignMethod = "icp";  ///< icp or icp-plane
+  align::Method alignMethod = align::Method::PointToPoint;
 };
 
-void runView(const ViewArgs& args);
+/// Opens the window on `scene` (overrides applied) and runs it until it is closed.
+void runView(const scene::Scene& scene, const ViewOptions& options);
 
 }  // namespace orbit::viewer

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "base/error.hpp"
-#include "render/rotation_spec.hpp"
+#include "base/number_text.hpp"
 #include "scene/text_file.hpp"
 
 namespace orbit::viewer {
@@ -21,7 +21,7 @@ std::vector<std::string> words(const std::string& line) {
 }
 
 std::size_t wholeNumber(const std::string& text, const std::string& what, std::size_t lo) {
-  const double v = render::parseNumber(text, what);
+  const double v = base::parseNumber(text, what);
   if (v != std::floor(v) || v < double(lo) || v > 1e6)
     throw InputError(what + " must be a whole number from " + std::to_string(lo) + " to 1000000, got '" + text + "'");
   return static_cast<std::size_t>(v);
@@ -32,7 +32,7 @@ void expectCount(const std::vector<std::string>& w, std::size_t lo, std::size_t 
 }
 
 double pixel(const std::string& text, const char* what) {
-  const double v = render::parseNumber(text, what);
+  const double v = base::parseNumber(text, what);
   if (std::abs(v) > 1e6)
     throw InputError(std::string(what) + " '" + text + "' is not a pixel position (|v| <= 1000000)");
   return v;
@@ -98,7 +98,7 @@ ScriptCommand parseLine(const std::vector<std::string>& w) {
   if (verb == "scroll") {
     expectCount(w, 2, 2, "scroll DY");
     c.kind = ScriptCommand::Kind::Scroll;
-    c.amount = render::parseNumber(w[1], "DY");
+    c.amount = base::parseNumber(w[1], "DY");
   } else if (verb == "wait") {
     expectCount(w, 2, 2, "wait FRAMES");
     c.kind = ScriptCommand::Kind::Wait;

@@ -42,15 +42,15 @@ std::optional<Key> keyFromName(const std::string& name) {
   return std::nullopt;
 }
 
-const char* showingName(Showing showing) {
-  switch (showing) {
-    case Showing::Depth:
+const char* shownName(gpu::Shown shown) {
+  switch (shown) {
+    case gpu::Shown::Depth:
       return "depth";
-    case Showing::Normal:
+    case gpu::Shown::Normal:
       return "normals";
-    case Showing::Mask:
+    case gpu::Shown::Mask:
       return "object ids";
-    case Showing::Lit:
+    case gpu::Shown::Lit:
       break;
   }
   return "lit";
@@ -130,20 +130,7 @@ void ViewerInput::key(Key key, Modifiers modifiers) {
       controller_.jumpTo(settings_.home);
       break;
     case Key::Space:
-      if (!settings_.flythrough) {
-        if (!settings_.animation) break;
-        if (!animationTime_) animationTime_ = settings_.animation->first;
-        animating_ = !animating_;
-        break;
-      }
-      if (playing_) {
-        playing_ = false;  // paused: the camera stays on the path until it is moved
-      } else {
-        flight_.reset();
-        if (!playbackTime_ || *playbackTime_ >= settings_.flythrough->endTime())
-          playbackTime_ = settings_.flythrough->startTime();
-        playing_ = true;
-      }
+      togglePlayback();
       break;
     case Key::E:
       euler_ = (euler_ + 1) % math::allEulerSequences().size();
@@ -155,7 +142,7 @@ void ViewerInput::key(Key key, Modifiers modifiers) {
       screenshot_ = true;
       break;
     case Key::V:
-      showing_ = static_cast<Showing>((static_cast<int>(showing_) + 1) % 4);
+      shown_ = static_cast<gpu::Shown>((static_cast<std::uint32_t>(shown_) + 1) % 4);
       break;
     case Key::N:
       ++steps_;
@@ -166,6 +153,23 @@ void ViewerInput::key(Key key, Modifiers modifiers) {
       break;
     default:
       break;
+  }
+}
+
+void ViewerInput::togglePlayback() {
+  if (!settings_.flythrough) {  // the glTF animation, when there is one
+    if (!settings_.animation) return;
+    if (!animationTime_) animationTime_ = settings_.animation->first;
+    animating_ = !animating_;
+    return;
+  }
+  if (playing_) {
+    playing_ = false;  // paused: the camera stays on the path until it is moved
+  } else {
+    flight_.reset();
+    if (!playbackTime_ || *playbackTime_ >= settings_.flythrough->endTime())
+      playbackTime_ = settings_.flythrough->startTime();
+    playing_ = true;
   }
 }
 

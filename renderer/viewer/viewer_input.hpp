@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 
+#include "gpu/shown.hpp"
 #include "camera/flythrough_path.hpp"
 #include "camera/orbit_controller.hpp"
 #include "math/euler.hpp"
@@ -24,12 +25,10 @@ namespace orbit::viewer {
 
 enum class MouseButton { Left, Right, Middle };
 
-/// What the picture shows, V cycling through them: the lit scene, then what `--outputs depth`,
-/// `normal` and `mask` write (the depth as grey, the normal PNG's colours, a colour an id).
-enum class Showing { Lit, Depth, Normal, Mask };
-
-/// "lit", "depth", "normals", "object ids".
-const char* showingName(Showing showing);
+/// What the picture shows (gpu/shown.hpp), V cycling through them: the lit scene, then what
+/// `--outputs depth`, `normal` and `mask` write (the depth as grey, the normal PNG's colours, a
+/// colour an id). Its name in the readout: "lit", "depth", "normals", "object ids".
+const char* shownName(gpu::Shown shown);
 
 enum class Key {
   T,
@@ -95,7 +94,7 @@ class ViewerInput {
   bool playing() const { return playing_ || animating_; }
   const math::EulerSequence& eulerSequence() const;
   bool readoutVisible() const { return readout_; }
-  Showing showing() const { return showing_; }
+  gpu::Shown shown() const { return shown_; }
   /// True once after P: the caller writes a screenshot.
   bool takeScreenshotRequest();
   /// How many times N was pressed since the last call: the caller runs as many registration
@@ -104,6 +103,8 @@ class ViewerInput {
   bool quitRequested() const { return quit_; }
 
  private:
+  /// Space: plays or pauses the fly-through, or else the glTF animation.
+  void togglePlayback();
   void startFlight(const camera::Bookmark& to);
   /// Leaves the fly-through where it is: the orbit controller takes over from the path's camera
   /// (any camera input does this; Space only pauses).
@@ -126,7 +127,7 @@ class ViewerInput {
   bool animating_ = false;
   std::size_t euler_ = 0;  ///< index into math::allEulerSequences()
   bool readout_ = true;
-  Showing showing_ = Showing::Lit;
+  gpu::Shown shown_ = gpu::Shown::Lit;
   bool screenshot_ = false;
   int steps_ = 0;
   bool quit_ = false;

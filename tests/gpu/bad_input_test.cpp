@@ -516,7 +516,7 @@ std::vector<Row> table() {
        {"'depth' is named twice"}},
       {"outputs_depth_png_scale_overflows",
        {"views", "-o", "@/v", "--count", "2", "--size", "32x32", "--outputs", "depth", "--depth-png-scale", "1e6"},
-       kBadInput, {"--depth-png-scale 1e+06", "past the 16-bit PNG's 65535"}},
+       kBadInput, {"a depth PNG scale of 1e+06", "past the 16-bit PNG's 65535"}},
       {"outputs_depth_png_scale_without_depth", {"render", "-o", "@/o.png", "--depth-png-scale", "1000"}, kBadInput,
        {"--depth-png-scale needs the depth output"}},
       {"outputs_depth_png_scale_not_positive",

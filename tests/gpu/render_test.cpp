@@ -19,7 +19,7 @@
 #include "image/compare.hpp"
 #include "image/png.hpp"
 #include "image/quality.hpp"
-#include "render/overrides.hpp"
+#include <cstdio>
 #include "render_support.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/scene_json.hpp"
@@ -147,9 +147,9 @@ TEST_F(Render, ExplicitOrientationIsTheCameraToWorldRotation) {
   };
   for (const Case& c : cases) {
     scene::Scene s = markerScene();
-    render::RenderOverrides o;
-    o.orientation = c.q;
-    render::applyOverrides(s, o);
+    double q[4];
+    ASSERT_EQ(std::sscanf(c.q.c_str(), "%lf,%lf,%lf,%lf", &q[0], &q[1], &q[2], &q[3]), 4);
+    s.camera.orientation = glm::normalize(orbit::math::Quat(q[0], q[1], q[2], q[3]));  // w,x,y,z
     expectMarkersWhereTheGeometrySays(renderScene(context(), s), c.axes, "orientation " + c.q);
   }
 }

@@ -1,19 +1,30 @@
-// Soak: a 1,000-frame 256x256 `orbit turntable` holds its resident memory flat, the same within
-// 2 MiB after frame 100 and after frame 1,000 (the process reports both with --timings, read
-// from /proc/self/statm). Nothing may grow per frame: not the frames' pixels and PNG buffers,
-// nor the encoding threads, the command buffers, or the timing records.
+// Soak: a 1,000-frame 256x256 `orbit turntable` keeps nothing per frame: not the frames' pixels
+// and PNG buffers, nor the encoding threads, the command buffers, or the timing records.
 //
-// CTest runs this test alone (tests/gpu/CMakeLists.txt): lavapipe allocates about 4 MiB more
-// once, the first time two frames overlap in its rasterizer, which happens within the first 20
-// frames on an idle machine but was seen as late as frame 500 beside other tests. The resident
-// size is flat after that (sampled at every power of two up to frame 1,000 while writing this).
+// What a sequence keeps per frame is measured from the process's resident memory
+// (/proc/<pid>/statm), sampled while it runs against the frames it has written: the growth per
+// frame in each of five equal windows from frame 100 to frame 1,000, and the median of the five.
+// A leak grows every window, so it moves the median; a one-time allocation (lavapipe takes a few
+// MiB once, the first time two frames overlap in its rasterizer, which can come late on a loaded
+// machine) or release falls in one window and moves it alone. The same measurement of this
+// test's own loop proves both: a few KiB kept a frame are reported, a one-time 6 MiB is not.
+//
+// CTest runs this test alone (tests/gpu/CMakeLists.txt).
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "orbit_process.hpp"
 #include "temp_dir.hpp"
@@ -34,45 +45,147 @@ constexpr bool kAddressSanitizer = false;
 constexpr bool kAddressSanitizer = false;
 #endif
 
-/// The MiB after frame `frame` in the line "resident memory (MiB) after frame 1: a, 100: b, N: c".
-std::optional<double> residentAfter(const std::string& err, std::size_t frame) {
-  const std::string header = "resident memory (MiB) after frame";
-  const std::size_t at = err.find(header);
-  if (at == std::string::npos) return std::nullopt;
-  std::istringstream line(err.substr(at + header.size(), err.find('\n', at) - at - header.size()));
-  for (std::string item; std::getline(line, item, ',');) {
-    std::size_t n = 0;
-    double mib = 0.0;
-    if (std::sscanf(item.c_str(), " %zu: %lf", &n, &mib) == 2 && n == frame) return mib;
+constexpr std::size_t kFrames = 1000;
+constexpr std::size_t kFrom = 100;  ///< the first frames pay for caches and pools
+/// The most a sequence may keep per frame. Under AddressSanitizer its allocator's own blocks and
+/// shadow memory come and go with the driver's big allocations, so a little more is allowed.
+constexpr double kKeptLimitKiB = kAddressSanitizer ? 2.0 : 1.0;
+
+/// Resident memory after some frames of a sequence.
+struct Sample {
+  std::size_t frames = 0;
+  double residentKiB = 0.0;
+};
+
+/// The resident size of process `pid` in KiB, or nothing once it has ended (a process that has
+/// exited and not yet been waited for reads 0). It allocates nothing, so that sampling this
+/// process does not grow it (under AddressSanitizer freed blocks stay resident a while).
+std::optional<double> residentKiB(pid_t pid) {
+  char path[64], text[128] = {};
+  std::snprintf(path, sizeof path, "/proc/%d/statm", static_cast<int>(pid));
+  const int fd = open(path, O_RDONLY);
+  if (fd < 0) return std::nullopt;
+  const ssize_t n = read(fd, text, sizeof text - 1);
+  close(fd);
+  unsigned long totalPages = 0, residentPages = 0;
+  if (n <= 0 || std::sscanf(text, "%lu %lu", &totalPages, &residentPages) != 2 || residentPages == 0) {
+    return std::nullopt;
   }
-  return std::nullopt;
+  return static_cast<double>(residentPages) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1024.0;
 }
 
-TEST(Soak, AThousandFrameTurntableHoldsItsResidentMemoryFlat) {
+/// What a sequence keeps per frame, in KiB: the median over five equal windows from frame
+/// `from` to frame `to` of the resident growth per frame between a window's first and last
+/// samples (`samples` in the order taken). Nothing when a window's samples span less than half
+/// of it.
+std::optional<double> keptPerFrameKiB(const std::vector<Sample>& samples, std::size_t from, std::size_t to) {
+  constexpr std::size_t kWindows = 5;
+  std::vector<double> perFrame;
+  for (std::size_t w = 0; w < kWindows; ++w) {
+    const std::size_t begin = from + (to - from) * w / kWindows, end = from + (to - from) * (w + 1) / kWindows;
+    const Sample *first = nullptr, *last = nullptr;
+    for (const Sample& s : samples) {
+      if (s.frames < begin || s.frames > end) continue;
+      if (first == nullptr) first = &s;
+      last = &s;
+    }
+    if (first == nullptr || 2 * (last->frames - first->frames) < end - begin) return std::nullopt;
+    perFrame.push_back((last->residentKiB - first->residentKiB) / static_cast<double>(last->frames - first->frames));
+  }
+  std::nth_element(perFrame.begin(), perFrame.begin() + kWindows / 2, perFrame.end());
+  return perFrame[kWindows / 2];
+}
+
+/// How many frames of a sequence are in `folder` (frame_0000.png on; the output writer's
+/// temporary files start with a dot).
+std::size_t framesWritten(const fs::path& folder) {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
+    const std::string name = e.path().filename().string();
+    n += name.starts_with("frame_") && name.ends_with(".png") ? 1 : 0;
+  }
+  return n;
+}
+
+struct Sampled {
+  int exitStatus = -1;
+  std::string err;
+  std::vector<Sample> samples;
+};
+
+/// Runs `argv` and samples its resident memory against the frames in `folder` until it ends.
+Sampled runSampled(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+                   const fs::path& folder, const fs::path& errPath) {
+  const pid_t pid = orbit::testing::spawnInBackground(argv, env, errPath.string());
+  Sampled run;
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    const std::size_t frames = framesWritten(folder);
+    if (const std::optional<double> kib = residentKiB(pid)) run.samples.push_back({frames, *kib});
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  run.exitStatus = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.err = orbit::testing::readFile(errPath);
+  return run;
+}
+
+TEST(Soak, AThousandFrameTurntableKeepsNothingPerFrame) {
   orbit::testing::TempDir dir("orbit-soak");
   const fs::path out = dir.path() / "frames";
   // AddressSanitizer's quarantine keeps freed memory resident on purpose (up to 256 MiB, to
   // catch late uses); without it the sanitizer build measures what the program keeps.
   std::vector<std::string> env = orbit::testing::kOrbitEnvironment;
   env.push_back("ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:quarantine_size_mb=0");
-  const orbit::testing::ProcessResult r = orbit::testing::runProcess(
-      {ORBIT_EXECUTABLE, "turntable", "--frames", "1000", "--size", "256x256", "-o", out.string(), "-q", "--timings"},
-      std::nullopt, env);
+  const Sampled r = runSampled({ORBIT_EXECUTABLE, "turntable", "--frames", std::to_string(kFrames), "--size",
+                                "256x256", "-o", out.string(), "-q", "--timings"},
+                               env, out, dir.path() / "stderr.txt");
   ASSERT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_TRUE(fs::exists(out / "frame_0999.png"));
-  const std::optional<double> at100 = residentAfter(r.err, 100), at1000 = residentAfter(r.err, 1000);
-  ASSERT_TRUE(at100 && at1000) << "no resident memory line in:\n" << r.err;
-  std::printf("resident memory: %.2f MiB after frame 100, %.2f MiB after frame 1000\n", *at100, *at1000);
-  // Lavapipe allocates about 4 MiB once, the first time two frames overlap in its rasterizer;
-  // on a loaded machine that came after frame 100 (3.94 MiB, in a sanitizer run beside two
-  // builds). A leak of 8 KiB a frame would still grow 7 MiB over these 900 frames.
-  EXPECT_LE(*at1000 - *at100, kAddressSanitizer ? 5.0 : 2.0) << r.err;
-  // Shrinking is no leak, and under AddressSanitizer it is its allocator's doing: its shadow
-  // memory and large blocks come and go with the driver's big allocations (the sanitizer build
-  // measured 513 MiB after frame 100 and 492 after frame 1,000). Elsewhere flat means flat.
+  EXPECT_NE(r.err.find("resident memory (MiB) after frame"), std::string::npos) << r.err;
+  const std::optional<double> kept = keptPerFrameKiB(r.samples, kFrom, kFrames);
+  ASSERT_TRUE(kept) << r.samples.size() << " samples do not cover frames " << kFrom << " to " << kFrames;
+  std::printf("kept per frame: %.3f KiB (median of five windows, %zu samples)\n", *kept, r.samples.size());
+  EXPECT_LE(*kept, kKeptLimitKiB) << r.err;
+  // Shrinking is no leak, and under AddressSanitizer it is its allocator's doing (see
+  // kKeptLimitKiB). Elsewhere flat means flat.
   if (!kAddressSanitizer) {
-    EXPECT_GE(*at1000 - *at100, -2.0) << r.err;
+    EXPECT_GE(*kept, -kKeptLimitKiB) << r.err;
   }
+}
+
+/// The measurement of this process's own loop of `kFrames` frames, each of which keeps
+/// `leakKiB` (written, so resident) in `kept`, and at frame 500 once `onceKiB`.
+std::optional<double> keptByOwnLoop(std::size_t leakKiB, std::size_t onceKiB,
+                                    std::vector<std::unique_ptr<char[]>>& kept) {
+  const auto keep = [&kept](std::size_t kib) {
+    kept.push_back(std::make_unique_for_overwrite<char[]>(kib * 1024));
+    std::memset(kept.back().get(), 0x5a, kib * 1024);
+  };
+  std::vector<Sample> samples;
+  samples.reserve(kFrames);
+  for (std::size_t frame = 1; frame <= kFrames; ++frame) {
+    if (leakKiB > 0) keep(leakKiB);
+    if (frame == 500 && onceKiB > 0) keep(onceKiB);
+    if (const std::optional<double> kib = residentKiB(getpid())) samples.push_back({frame, *kib});
+  }
+  return keptPerFrameKiB(samples, kFrom, kFrames);
+}
+
+TEST(Soak, TheMeasurementReportsAFewKiBKeptPerFrame) {
+  std::vector<std::unique_ptr<char[]>> kept;  // freed at the end: kept, not lost
+  const std::optional<double> perFrame = keptByOwnLoop(4, 0, kept);
+  ASSERT_TRUE(perFrame);
+  EXPECT_GT(*perFrame, kKeptLimitKiB);
+  EXPECT_GE(*perFrame, 3.0);  // most of the 4 KiB
+}
+
+TEST(Soak, TheMeasurementIgnoresAOneTimeAllocation) {
+  std::vector<std::unique_ptr<char[]>> kept;
+  const std::optional<double> perFrame = keptByOwnLoop(0, 6 * 1024, kept);
+  ASSERT_TRUE(perFrame);
+  EXPECT_LE(*perFrame, kKeptLimitKiB);
+  EXPECT_GE(*perFrame, -kKeptLimitKiB);
 }
 
 }  // namespace soak_test

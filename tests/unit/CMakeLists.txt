@@ -40,7 +40,8 @@ orbit_layer(orbit_unit_tests ALLOWED "the libraries up to render" FORBID_LINKS $
 orbit_gtest(orbit_front_unit_tests unit
   frame_quality_test.cpp
   viewer_input_test.cpp
-  cli_pieces_test.cpp)
+  cli_pieces_test.cpp
+  cli_options_test.cpp)
 target_link_libraries(orbit_front_unit_tests PRIVATE orbit_viewer orbit_cli)
 # Real meshes, when ../shared is beside the checkout; the tests that need them skip otherwise.
 target_compile_definitions(orbit_unit_tests PRIVATE ORBIT_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")

@@ -22,6 +22,8 @@
 #include "base/error.hpp"
 #include "gltf_builder.hpp"
 #include "image/png.hpp"
+#include "render/gltf_camera.hpp"
+#include "scene/gltf_animation.hpp"
 #include "scene/gltf_loader.hpp"
 #include "temp_dir.hpp"
 
@@ -335,8 +337,9 @@ TEST(Gltf, ABinaryChunkWithAnEmptyBufferAndAShearedCameraAreRefused) {
             {"nodes", {{{"children", {1}}, {"scale", {1, 3, 1}}}, {{"camera", 0}, {"rotation", {sx, 0, 0, cw}}}}},
             {"scenes", {{{"nodes", {0}}}}}};
   const auto cameras = [](const std::string& t) {
-    return orbit::scene::parseGltfCameras(std::span(reinterpret_cast<const unsigned char*>(t.data()), t.size()),
-                                          "c.gltf", ".");
+    const orbit::scene::GltfAsset asset =
+        orbit::scene::parseGltfAsset(std::span(reinterpret_cast<const unsigned char*>(t.data()), t.size()), "c.gltf", ".");
+    return orbit::render::gltfCameras(asset, orbit::scene::nodeWorlds(asset, nullptr, 0.0));
   };
   EXPECT_THROW(cameras(d.dump()), InputError);
   d["nodes"][0]["scale"] = {2, 2, 2};  // uniform: fine, and the camera's pose leaves it out

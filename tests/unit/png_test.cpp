@@ -397,9 +397,9 @@ TEST(PngDecode, DamagedDataIsRejectedNamingTheFile) {
 TEST(PngDecode, MissingFileAndDirectory) {
   TempDir dir;
   const std::string missing = dir.file("nothing.png");
-  EXPECT_EQ(messageOf<orbit::InputError>([&] { readPng(missing); }), missing + ": no such file");
+  EXPECT_EQ(messageOf<orbit::InputError>([&] { readPng(missing); }), missing + ": PNG file does not exist");
   EXPECT_EQ(messageOf<orbit::InputError>([&] { readPng(dir.path().string()); }),
-            dir.path().string() + " is a directory, not a PNG file");
+            dir.path().string() + ": is a directory, not a PNG file");
 }
 
 }  // namespace png_test

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "base/error.hpp"
+#include "base/number_text.hpp"
 #include "math/quaternion.hpp"
 #include "render/rotation_spec.hpp"
 #include "rotation_testing.hpp"
@@ -14,7 +15,7 @@ namespace rotation_spec_test {
 
 using orbit::InputError;
 using orbit::math::Quat;
-using orbit::render::parseNumber;
+using orbit::base::parseNumber;
 using orbit::render::parseRotationSpec;
 using orbit::testing::rotationDiff;
 

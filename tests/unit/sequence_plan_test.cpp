@@ -84,9 +84,9 @@ TEST(FlythroughPlan, SamplesTheKeysAtTheFrameRateFromFirstToLast) {
 
 TEST(FlythroughPlan, InterpOptionReplacesTheScenesBetweenKeysOnly) {
   const scene::Scene s = scene::defaultScene();
-  const SequencePlan slerp = flythroughPlan(s, 4.0, std::string("slerp"));
-  const SequencePlan squad = flythroughPlan(s, 4.0, std::string("squad"));
-  const SequencePlan euler = flythroughPlan(s, 4.0, std::string("euler:zyx"));
+  const SequencePlan slerp = flythroughPlan(s, 4.0, camera::OrientationMethod::parse("slerp"));
+  const SequencePlan squad = flythroughPlan(s, 4.0, camera::OrientationMethod::parse("squad"));
+  const SequencePlan euler = flythroughPlan(s, 4.0, camera::OrientationMethod::parse("euler:zyx"));
   ASSERT_EQ(slerp.frames.size(), squad.frames.size());
   double apart = 0.0;
   for (std::size_t k = 0; k < slerp.frames.size(); ++k) {
@@ -99,7 +99,7 @@ TEST(FlythroughPlan, InterpOptionReplacesTheScenesBetweenKeysOnly) {
     apart = std::max(apart, a);
   }
   EXPECT_GT(apart, 1e-3) << "squad and slerp should differ between the keys";
-  EXPECT_THROW(flythroughPlan(s, 4.0, std::string("lerp")), InputError);
+  EXPECT_THROW(flythroughPlan(s, 4.0, camera::OrientationMethod::parse("lerp")), InputError);
 }
 
 TEST(FlythroughPlan, BadInput) {
@@ -115,47 +115,12 @@ TEST(FlythroughPlan, BadInput) {
   EXPECT_THROW(flythroughPlan(s, 1.0, std::nullopt), InputError);
 }
 
-TEST(FrameRange, HalfOpenSlicesCutToTheSequence) {
-  using Range = std::pair<std::size_t, std::size_t>;
-  const auto range = [](const std::string& text) {
-    const FrameRange r = parseFrameRange(text, 10);
-    return Range(r.begin, r.end);
-  };
-  EXPECT_EQ(range("2:5"), Range(2, 5));
-  EXPECT_EQ(range(":3"), Range(0, 3));
-  EXPECT_EQ(range("7:"), Range(7, 10));
-  EXPECT_EQ(range(":"), Range(0, 10));
-  EXPECT_EQ(range("8:12"), Range(8, 10));                    // a job array's last slice
-  EXPECT_EQ(range("3:12345678901234567890"), Range(3, 10));  // more digits than any sequence: its end
-  try {
-    parseFrameRange("1234567890123:", 10);
-    ADD_FAILURE() << "a start past the end was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("starts at or past the end"), std::string::npos) << e.what();
-  }
-  for (const char* bad : {"3:2", "4:4", "10:", "12:20", "a:b", "1:2:3", "", "5", "-1:2", "1.5:3", " 1:2"})
-    EXPECT_THROW(parseFrameRange(bad, 10), InputError) << bad;
-}
-
 TEST(FrameNames, FourDigitsAndMoreWhenNeeded) {
   EXPECT_EQ(frameFileName(0), "frame_0000.png");
   EXPECT_EQ(frameFileName(42), "frame_0042.png");
   EXPECT_EQ(frameFileName(12345), "frame_12345.png");
 }
 
-TEST(PoseFormats, NamesAndErrors) {
-  const auto f = [](const std::string& t) {
-    const PoseFormats p = parsePoseFormats(t);
-    return std::pair(p.colmap, p.nerf);
-  };
-  EXPECT_EQ(f("colmap,nerf"), std::pair(true, true));
-  EXPECT_EQ(f("nerf,colmap"), std::pair(true, true));
-  EXPECT_EQ(f("colmap"), std::pair(true, false));
-  EXPECT_EQ(f("nerf"), std::pair(false, true));
-  EXPECT_EQ(f("none"), std::pair(false, false));
-  for (const char* bad : {"", "ply", "colmap,", ",nerf", "COLMAP"})
-    EXPECT_THROW(parsePoseFormats(bad), InputError) << bad;
-}
 
 
 }  // namespace sequence_plan_test

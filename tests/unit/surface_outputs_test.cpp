@@ -36,6 +36,17 @@ std::uint32_t bits(float f) {
   return b;
 }
 
+/// Surface options as the command line's parser would give them (cli/output_options.hpp).
+render::SurfaceOptions surface(render::OutputSet outputs, bool rayDepth, bool cameraNormals,
+                               std::optional<double> depthPngScale) {
+  render::SurfaceOptions o;
+  o.outputs = outputs;
+  o.rayDepth = rayDepth;
+  o.cameraNormals = cameraNormals;
+  o.depthPngScale = depthPngScale;
+  return o;
+}
+
 TEST(Exr, RoundTripsFloatsBitForBitWithInfinityAndStridedChannels) {
   const std::uint32_t w = 37, h = 5;  // odd sizes, fewer rows than a ZIP block
   std::vector<float> z(w * h), xyz(3 * w * h);
@@ -115,39 +126,9 @@ TEST(Gray16Png, RoundTripsEveryValueAndRefusesOtherPngs) {
   EXPECT_THROW(image::encodeGray16Png(2, 2, std::vector<std::uint16_t>(3)), std::invalid_argument);
 }
 
-TEST(SurfaceOutputs, ParsesOutputListsAndRefusesUnknownOrRepeatedNames) {
-  const render::OutputSet all = render::parseOutputs("mask,color,normal,depth");
-  EXPECT_TRUE(all.depth && all.normal && all.mask);
-  EXPECT_FALSE(render::parseOutputs("color").surface());
-  const render::OutputSet depth = render::parseOutputs("depth");  // colour is always written
-  EXPECT_TRUE(depth.depth && !depth.normal && !depth.mask);
-  for (const char* bad : {"", "color,", ",depth", "albedo", "color,depth,depth", "Depth"})
-    EXPECT_THROW(render::parseOutputs(bad), InputError) << bad;
-  for (const char* scale : {"0", "-2", "inf", "nan", "12mm", "0x10", ""})
-    EXPECT_THROW(render::parseSurfaceOptions(all, std::nullopt, std::nullopt, scale), InputError) << scale;
-  EXPECT_THROW(render::parseSurfaceOptions(all, "z"), InputError);
-  EXPECT_THROW(render::parseSurfaceOptions(all, "axis", "object"), InputError);
-  EXPECT_THROW(render::parseSurfaceOptions(all, "axis", "world", std::nullopt, "piz"), InputError);
-  // An option for an output that is not written is refused: it would do nothing.
-  const render::OutputSet mask = render::parseOutputs("mask");
-  EXPECT_THROW(render::parseSurfaceOptions(mask, std::nullopt, std::nullopt, "1000"), InputError);
-  EXPECT_THROW(render::parseSurfaceOptions(mask, "ray"), InputError);
-  EXPECT_THROW(render::parseSurfaceOptions(mask, std::nullopt, "camera"), InputError);
-  EXPECT_THROW(render::parseSurfaceOptions(mask, std::nullopt, std::nullopt, std::nullopt, "zip"), InputError);
-  EXPECT_NO_THROW(
-      render::parseSurfaceOptions(render::parseOutputs("normal"), std::nullopt, "world", std::nullopt, "zip"));
-  const render::SurfaceOptions defaults = render::parseSurfaceOptions(all);
-  EXPECT_FALSE(defaults.rayDepth || defaults.cameraNormals || defaults.depthPngScale);
-  EXPECT_EQ(defaults.exrCompression, image::ExrCompression::Rle);
-  const render::SurfaceOptions o = render::parseSurfaceOptions(all, "ray", "camera", "250", "none");
-  EXPECT_TRUE(o.rayDepth && o.cameraNormals);
-  EXPECT_EQ(o.depthPngScale, 250.0);
-  EXPECT_EQ(o.exrCompression, image::ExrCompression::None);
-}
-
 TEST(SurfaceOutputs, RefusesADepthScaleThatCouldOverflowAndTooManyMeshesForAMask) {
   render::SurfaceOptions o =
-      render::parseSurfaceOptions(render::parseOutputs("depth,mask"), "axis", std::nullopt, "1000");
+      surface({.depth = true, .mask = true}, false, false, 1000.0);
   // 400x300 at fx = fy = 200: the corner's ray is sqrt(1 + 1 + 0.75²) = 1.60 times its axis depth.
   orbit::camera::Intrinsics k;
   k.width = 400;
@@ -169,14 +150,14 @@ TEST(SurfaceOutputs, RefusesADepthScaleThatCouldOverflowAndTooManyMeshesForAMask
 
 TEST(SurfaceOutputs, NamesEveryFileAfterTheColourFrame) {
   const render::SurfaceOptions o =
-      render::parseSurfaceOptions(render::parseOutputs("color,depth,normal,mask"), "axis", "world", "1000");
+      surface({.depth = true, .normal = true, .mask = true}, false, false, 1000.0);
   EXPECT_EQ(
       render::framePaths("out/frame_0007.png", o),
       (std::vector<std::string>{"out/frame_0007.png", "out/frame_0007.depth.exr", "out/frame_0007.depth.png",
                                 "out/frame_0007.normal.exr", "out/frame_0007.normal.png", "out/frame_0007.mask.png"}));
   EXPECT_EQ(render::depthFileFor("frame_0007.png", o), "frame_0007.depth.png");
   EXPECT_EQ(render::maskFileFor("frame_0007.png", o), "frame_0007.mask.png");
-  const render::SurfaceOptions exr = render::parseSurfaceOptions(render::parseOutputs("depth"));
+  const render::SurfaceOptions exr = surface({.depth = true}, false, false, std::nullopt);
   EXPECT_EQ(render::depthFileFor("frame_0007.png", exr), "frame_0007.depth.exr");
   EXPECT_EQ(render::maskFileFor("frame_0007.png", exr), "");
 }
@@ -197,7 +178,7 @@ TEST(SurfaceOutputs, EncodesDepthNormalsAndIdsAsTheHeaderStates) {
   // The camera turned 90° about +y: its x axis (right) is world -z, its z axis (backward) world +x.
   const orbit::math::Quat camera = glm::angleAxis(M_PI / 2, glm::dvec3(0, 1, 0));
   const render::SurfaceOptions o =
-      render::parseSurfaceOptions(render::parseOutputs("depth,normal,mask"), "axis", "camera", "1000");
+      surface({.depth = true, .normal = true, .mask = true}, false, true, 1000.0);
   const std::vector<render::EncodedFile> files = render::encodeSurfaceFiles("d/f.png", maps, camera, o);
   ASSERT_EQ(files.size(), 5u);
   EXPECT_EQ(files[0].path, "d/f.depth.exr");
@@ -228,7 +209,7 @@ TEST(SurfaceOutputs, ADepthPastTheScaleIsAnErrorNeverAClip) {
   image::SurfaceMaps maps = handMadeMaps();
   maps.texels[15] = 70.0f;  // pixel 3's depth: 70000 at 1000 per unit
   const render::SurfaceOptions o =
-      render::parseSurfaceOptions(render::parseOutputs("depth"), "axis", std::nullopt, "1000");
+      surface({.depth = true}, false, false, 1000.0);
   try {
     render::encodeSurfaceFiles("f.png", maps, orbit::math::Quat(1, 0, 0, 0), o);
     ADD_FAILURE() << "no error";

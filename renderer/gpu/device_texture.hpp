@@ -6,22 +6,22 @@
 #include <span>
 
 #include "gpu/context.hpp"
-#include "gpu/image.hpp"
+#include "gpu/device_image.hpp"
 #include "gpu/unique_handle.hpp"
 #include "scene/mesh.hpp"
 
 namespace orbit::gpu {
 
-class Texture {
+class DeviceTexture {
  public:
   /// Uploads width x height RGBA8 pixels (waits for the copy). Throws InputError when the size
   /// is zero, past maxImageDimension2D or does not match the pixel count.
-  Texture(const Context& context, std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgba);
+  DeviceTexture(const Context& context, std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgba);
 
   VkImageView view() const { return image_.view(); }
 
  private:
-  Image image_;
+  DeviceImage image_;
 };
 
 /// A sampler for `sampling`'s filters and wrapping, without mipmaps (it clamps to level 0).

@@ -1,18 +1,18 @@
-#include "render/overrides.hpp"
+#include "cli/render_overrides.hpp"
 
 #include <sstream>
 #include <vector>
 
 #include "base/error.hpp"
-#include "render/rotation_spec.hpp"
+#include "base/number_text.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/scene_json.hpp"
 
-namespace orbit::render {
+namespace orbit::cli {
 namespace {
 
 double parseFinite(const std::string& text, const std::string& option) {
-  return parseNumber(text, option);  // rejects NaN, infinity and trailing garbage
+  return base::parseNumber(text, option);  // rejects NaN, infinity and trailing garbage
 }
 
 std::uint32_t parseSide(const std::string& text, const std::string& whole) {
@@ -38,9 +38,8 @@ std::vector<double> parseList(const std::string& text, const std::string& option
     throw InputError(option + " '" + text + "': expected " + std::to_string(count) + " comma-separated numbers");
   return values;
 }
-}  // namespace
-
-void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
+/// --size, --aa or --samples, --background.
+void applyPictureOverrides(scene::Scene& scene, const RenderOverrides& o) {
   if (o.size) {
     const std::size_t x = o.size->find_first_of("xX");
     if (x == std::string::npos) throw InputError("--size '" + *o.size + "': expected WxH, e.g. 1024x768");
@@ -67,6 +66,10 @@ void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
       scene.background = glm::vec4(parseHexColor(*o.background), 1.0f);
     }
   }
+}
+
+/// --azimuth, --elevation, --distance, --orientation.
+void applyCameraOverrides(scene::Scene& scene, const RenderOverrides& o) {
   if (o.azimuth) scene.camera.azimuthDeg = parseFinite(*o.azimuth, "--azimuth");
   if (o.elevation) {
     const double e = parseFinite(*o.elevation, "--elevation");
@@ -86,8 +89,12 @@ void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
       throw InputError("--orientation '" + *o.orientation + "': a zero quaternion is no rotation");
     scene.camera.orientation = glm::normalize(c);
   }
+}
+
+/// --gltf-scene and --animation: every glTF mesh entry's.
+void applyGltfOverrides(scene::Scene& scene, const RenderOverrides& o) {
   if (o.gltfScene) {
-    const auto n = static_cast<int>(parseWholeNumber(*o.gltfScene, "--gltf-scene", 0, 2147483647));
+    const auto n = static_cast<int>(base::parseWholeNumber(*o.gltfScene, "--gltf-scene", 0, 2147483647));
     bool any = false;
     for (scene::MeshInstance& instance : scene.meshes)
       if (scene::isGltfPath(instance.source)) {
@@ -107,4 +114,19 @@ void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
   }
 }
 
-}  // namespace orbit::render
+}  // namespace
+
+void applyOverrides(scene::Scene& scene, const RenderOverrides& o) {
+  applyPictureOverrides(scene, o);
+  applyCameraOverrides(scene, o);
+  applyGltfOverrides(scene, o);
+}
+
+void refuseCameraOverrides(const RenderOverrides& o, const std::string& camera) {
+  if (o.azimuth || o.elevation || o.distance || o.orientation)
+    throw InputError("--camera '" + camera +
+                     "' places the camera: leave out --azimuth, --elevation, "
+                     "--distance and --orientation");
+}
+
+}  // namespace orbit::cli

@@ -1,4 +1,4 @@
-#include "gpu/texture.hpp"
+#include "gpu/device_texture.hpp"
 
 #include <cstring>
 #include <string>
@@ -12,8 +12,8 @@ namespace orbit::gpu {
 namespace {
 
 /// The image a texture of width x height RGBA8 pixels needs, once the size has been checked.
-ImageDesc textureDesc(const Context& context, std::uint32_t width, std::uint32_t height,
-                      std::span<const std::uint8_t> rgba) {
+DeviceImageDesc textureDesc(const Context& context, std::uint32_t width, std::uint32_t height,
+                            std::span<const std::uint8_t> rgba) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   const std::uint32_t max = context.properties().limits.maxImageDimension2D;
   if (width == 0 || height == 0 || width > max || height > max)
@@ -21,17 +21,18 @@ ImageDesc textureDesc(const Context& context, std::uint32_t width, std::uint32_t
   if (rgba.size() != std::size_t(width) * height * 4)
     throw InputError("texture of " + size + " pixels: expected " + std::to_string(std::size_t(width) * height * 4) +
                      " bytes, got " + std::to_string(rgba.size()));
-  return ImageDesc{width,
-                   height,
-                   VK_FORMAT_R8G8B8A8_SRGB,
-                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                   VK_SAMPLE_COUNT_1_BIT,
-                   VK_IMAGE_ASPECT_COLOR_BIT};
+  return DeviceImageDesc{width,
+                         height,
+                         VK_FORMAT_R8G8B8A8_SRGB,
+                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                         VK_SAMPLE_COUNT_1_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT};
 }
 
 }  // namespace
 
-Texture::Texture(const Context& context, std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgba)
+DeviceTexture::DeviceTexture(const Context& context, std::uint32_t width, std::uint32_t height,
+                             std::span<const std::uint8_t> rgba)
     : image_(context, textureDesc(context, width, height, rgba)) {
   Buffer staging(context, rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Staging);
   std::memcpy(staging.mapped(), rgba.data(), rgba.size());

@@ -1,11 +1,11 @@
-#include "gpu/image.hpp"
+#include "gpu/device_image.hpp"
 
 #include "gpu/memory.hpp"
 #include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {
 
-Image::Image(const Context& context, const ImageDesc& desc) {
+DeviceImage::DeviceImage(const Context& context, const DeviceImageDesc& desc) {
   VkDevice device = context.device();
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;

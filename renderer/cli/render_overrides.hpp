@@ -7,7 +7,7 @@
 
 #include "scene/scene.hpp"
 
-namespace orbit::render {
+namespace orbit::cli {
 
 /// The render and camera options every rendering command shares, as typed; empty when not given.
 struct RenderOverrides {
@@ -26,4 +26,7 @@ struct RenderOverrides {
 /// Applies the overrides to the scene. Throws InputError naming the option and the value.
 void applyOverrides(scene::Scene& scene, const RenderOverrides& overrides);
 
-}  // namespace orbit::render
+/// --camera (a glTF camera) with an option that places the camera otherwise: InputError.
+void refuseCameraOverrides(const RenderOverrides& overrides, const std::string& camera);
+
+}  // namespace orbit::cli

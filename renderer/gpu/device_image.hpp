@@ -11,7 +11,7 @@
 
 namespace orbit::gpu {
 
-struct ImageDesc {
+struct DeviceImageDesc {
   std::uint32_t width = 1;
   std::uint32_t height = 1;
   VkFormat format = VK_FORMAT_R8G8B8A8_SRGB;
@@ -20,10 +20,10 @@ struct ImageDesc {
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
 };
 
-class Image {
+class DeviceImage {
  public:
   /// Device-local, optimal tiling, one mip level, one layer. Throws GpuError on failure.
-  Image(const Context& context, const ImageDesc& desc);
+  DeviceImage(const Context& context, const DeviceImageDesc& desc);
 
   VkImage get() const { return image_.get(); }
   VkImageView view() const { return view_.get(); }
