@@ -8,7 +8,8 @@ std::unique_ptr<const TransformationEstimation> makeEstimation(Method method, bo
                                                                std::span<const math::Vec3> targetNormals,
                                                                std::size_t targetPoints) {
   switch (method) {
-    case Method::PointToPoint: return std::make_unique<const PointToPoint>(scale);
+    case Method::PointToPoint:
+      return std::make_unique<const PointToPoint>(scale);
     case Method::PointToPlane:
       if (scale) throw OptionError(Option::Scale, "point-to-plane ICP solves for a rotation and a translation only");
       if (targetNormals.size() != targetPoints)

@@ -121,8 +121,8 @@ bool IcpRun::step(const IterationObserver& observer) {
     result_.stopped = std::string("degenerate pairs: ") + e.what();
     return false;
   }
-  const Iteration it{s.now.fit.rmse, s.now.fit.fitness, s.now.pairs.size(), s.now.posingMs, s.now.queryMs,
-                     msSince(start)};
+  const Iteration it{s.now.fit.rmse, s.now.fit.fitness, s.now.pairs.size(),
+                     s.now.posingMs, s.now.queryMs,     msSince(start)};
   result_.history.push_back(it);
   result_.transform = next;
   ++result_.iterations;

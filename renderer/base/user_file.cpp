@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -15,6 +16,12 @@ namespace orbit::base {
 namespace {
 
 constexpr std::size_t kBlock = 1 << 16;
+
+/// "a scene file", "an OBJ file": the kind with its article, by its first letter.
+std::string withArticle(const std::string& kind) {
+  const bool vowel = !kind.empty() && std::string_view("aeiouAEIOU").find(kind.front()) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + kind;
+}
 
 /// ": REASON" for the errno a failed call left, or nothing.
 std::string reason() { return errno != 0 ? std::string(": ") + std::strerror(errno) : std::string(); }
@@ -27,7 +34,7 @@ std::ifstream openUserFile(const std::string& path, const UserFile& file) {
   // Checked first: a directory opens as a stream that reads nothing, which would pass for an
   // empty file.
   if (ec || !fs::exists(st)) throw InputError(path + ": " + file.kind + " does not exist");
-  if (fs::is_directory(st)) throw InputError(path + ": is a directory, not a " + file.kind);
+  if (fs::is_directory(st)) throw InputError(path + ": is a directory, not " + withArticle(file.kind));
   if (file.regularOnly && !fs::is_regular_file(st)) throw InputError(path + ": is not a regular file");
   errno = 0;
   std::ifstream in(path, std::ios::binary);

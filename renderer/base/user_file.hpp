@@ -4,7 +4,7 @@
 // size can be read whole or streamed. Every error is an InputError that starts with the path:
 //
 //   PATH: KIND does not exist
-//   PATH: is a directory, not a KIND
+//   PATH: is a directory, not a KIND                  ("an" before a vowel: "an OBJ file")
 //   PATH: is not a regular file                        (with regularOnly; a pipe passes otherwise)
 //   PATH: cannot open the KIND for reading: REASON
 //   PATH: error while reading the KIND: REASON

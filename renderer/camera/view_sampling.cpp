@@ -72,7 +72,7 @@ ViewSampling parseViewSampling(std::string_view name) {
   if (name == "fibonacci") return ViewSampling::Fibonacci;
   if (name == "uniform") return ViewSampling::Uniform;
   if (name == "grid") return ViewSampling::Grid;
-  throw InputError("--sampling '" + std::string(name) + "': expected fibonacci, uniform or grid");
+  throw InputError("view sampling '" + std::string(name) + "': expected fibonacci, uniform or grid");
 }
 
 std::vector<SampledView> sampleViews(const ViewSamplingOptions& o) {

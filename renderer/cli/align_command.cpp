@@ -19,8 +19,8 @@
 #include "align/normals.hpp"
 #include "align/option_error.hpp"
 #include "base/error.hpp"
-#include "base/number_text.hpp"
 #include "base/input_files.hpp"
+#include "base/number_text.hpp"
 #include "base/output_file.hpp"
 #include "base/stopwatch.hpp"
 #include "cli/rotation_commands.hpp"
@@ -172,10 +172,14 @@ std::span<const math::Vec3> targetNormals(const IcpSettings& settings, const sce
 /// An option ICP refused, as the command line spells it.
 InputError flagged(const align::OptionError& e) {
   switch (e.option()) {
-    case align::Option::Trim: return InputError("--trim " + e.rule());
-    case align::Option::MaxDistance: return InputError("--max-distance " + e.rule());
-    case align::Option::MaxIterations: return InputError("--max-iterations " + e.rule());
-    case align::Option::Scale: return InputError("--scale: " + e.rule());
+    case align::Option::Trim:
+      return InputError("--trim " + e.rule());
+    case align::Option::MaxDistance:
+      return InputError("--max-distance " + e.rule());
+    case align::Option::MaxIterations:
+      return InputError("--max-iterations " + e.rule());
+    case align::Option::Scale:
+      return InputError("--scale: " + e.rule());
     case align::Option::TargetNormals:
       return InputError(e.rule() + " (an OBJ with faces or vn, x y z nx ny nz lines, or --estimate-normals K)");
   }

@@ -22,8 +22,8 @@
 #include "cli/rotate_benchmark.hpp"
 #include "cli/rotation_commands.hpp"
 #include "cli/sequence_command.hpp"
-#include "gpu/context.hpp"
 #include "cli/view_command.hpp"
+#include "gpu/context.hpp"
 
 namespace orbit::cli {
 namespace {
@@ -104,7 +104,8 @@ void addSurfaceOptions(CLI::App& cmd, SurfaceArgs& s) {
                  "Lossless compression of the EXR maps: rle (default), zip (smaller, slower) or none");
 }
 
-/// What turntable and flythrough share: SCENE, -o DIR, the render options and the sequence ones.
+/// What the sequence commands (turntable, flythrough, views) share: SCENE, -o DIR, the render options
+/// and the sequence ones; views places its own cameras, so `cameraOptions` false leaves theirs out.
 void addSequenceOptions(CLI::App& cmd, SequenceArgs& a, bool cameraOptions = true) {
   cmd.add_option("SCENE", a.scene, "A scene file (.json), an OBJ file, or nothing for the built-in default scene");
   cmd.add_option("-o,--output", a.output, "Directory for frame_0000.png onward and the poses (created when missing)")

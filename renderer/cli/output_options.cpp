@@ -90,7 +90,7 @@ render::FrameRangeRequest parseFrameRange(const std::string& text) {
   const auto whole = [&](const std::string& part) -> std::optional<std::size_t> {
     if (part.empty()) return std::nullopt;
     if (part.find_first_not_of("0123456789") != std::string::npos) throw bad("'" + part + "' is not a whole number");
-    // More digits than any sequence has frames (at most 1000000): past the end, whatever it is.
+    // More digits than any sequence has frames (kMaxFrames): past the end, whatever it is.
     if (part.size() > 12) return std::numeric_limits<std::size_t>::max();
     return static_cast<std::size_t>(std::stoull(part));
   };
@@ -98,7 +98,28 @@ render::FrameRangeRequest parseFrameRange(const std::string& text) {
   r.begin = whole(text.substr(0, colon)).value_or(0);
   r.end = whole(text.substr(colon + 1));
   if (r.end && r.begin >= *r.end) throw bad("is empty");
+  if (r.begin >= render::kMaxFrames)  // past any sequence's end, whatever its length: before any work
+    throw bad("starts past the end of any sequence (" + std::to_string(render::kMaxFrames) + " frames at most)");
   return r;
+}
+
+InputError flagged(const render::OptionError& e, const TypedOptions& typed) {
+  const auto say = [&e](const char* flag, const Choice& text) {
+    return InputError(std::string(flag) + (text ? " '" + *text + "'" : std::string()) + ": " + e.rule());
+  };
+  switch (e.option()) {
+    case render::Option::FrameRange:
+      return say("--frames-range", typed.framesRange);
+    case render::Option::FrameRate:
+      return say("--fps", typed.fps);
+    case render::Option::DepthPngScale:
+      return say("--depth-png-scale", typed.depthPngScale);
+    case render::Option::MaskOutput:
+      return say("--outputs", typed.outputs);
+    case render::Option::GltfCamera:
+      return say("--camera", typed.camera);
+  }
+  return e;
 }
 
 }  // namespace orbit::cli

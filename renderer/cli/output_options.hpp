@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "base/error.hpp"
+#include "render/option_error.hpp"
 #include "render/pose_files.hpp"
 #include "render/sequence_plan.hpp"
 #include "render/surface_outputs.hpp"
@@ -48,13 +50,22 @@ render::PoseFormats parsePoseFormats(const std::string& text);
 /// (render::resolveFrameRange).
 render::FrameRangeRequest parseFrameRange(const std::string& text);
 
-/// Runs `work`; a render::FrameRangeError it throws is told as a fault of --frames-range `text`.
+/// What the command line typed for each option render/ may refuse once it knows more
+/// (render/option_error.hpp): empty when the option was not given.
+struct TypedOptions {
+  Choice framesRange, fps, depthPngScale, outputs, camera;
+};
+
+/// A render::OptionError as the command line spells it: "--flag 'typed': rule".
+InputError flagged(const render::OptionError& e, const TypedOptions& typed);
+
+/// Runs `work`, telling a render::OptionError it throws as the flag's fault.
 template <class Work>
-void withFrameRangeFlag(const std::optional<std::string>& text, Work&& work) {
+void withFlags(const TypedOptions& typed, Work&& work) {
   try {
     work();
-  } catch (const render::FrameRangeError& e) {
-    throw InputError("--frames-range '" + text.value_or("") + "': " + e.what());
+  } catch (const render::OptionError& e) {
+    throw flagged(e, typed);
   }
 }
 

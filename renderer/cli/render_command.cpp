@@ -30,14 +30,18 @@ void runRender(const RenderArgs& args) {
   options.time = base::parseNumber(args.time, "--time");
   scene::Scene scene = render::loadScene(args.scene);
   applyOverrides(scene, args.overrides);
+  TypedOptions typed;
+  typed.depthPngScale = args.surface.depthPngScale;
+  typed.outputs = args.surface.outputs;
+  typed.camera = args.camera;
   if (args.camera) {
     refuseCameraOverrides(args.overrides, *args.camera);
-    render::useGltfCamera(scene, *args.camera, options.time);
+    withFlags(typed, [&] { render::useGltfCamera(scene, *args.camera, options.time); });
   }
   options.output = args.output.empty() ? defaultOutputPath(args.scene) : args.output;
   if (options.output == "-" && options.surface.outputs.surface())
     throw InputError("-o -: the depth, normal and mask outputs need a file name to be written beside");
-  render::renderStill(scene, options, {{"scene parsing", base::millisecondsSince(start)}});
+  withFlags(typed, [&] { render::renderStill(scene, options, {{"scene parsing", base::millisecondsSince(start)}}); });
 }
 
 }  // namespace orbit::cli

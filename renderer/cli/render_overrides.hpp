@@ -1,6 +1,7 @@
 #pragma once
-// The render and camera options every rendering command (render, turntable, flythrough, view)
-// takes on the command line, and how they override the scene (docs/design.md, "The orbit command").
+// The render and camera options every rendering command (render, turntable, flythrough, views,
+// view) takes on the command line, as typed, and how they override the scene (docs/design.md,
+// "The orbit command"). Every message names the flag and quotes what was typed.
 
 #include <optional>
 #include <string>

@@ -67,11 +67,16 @@ camera::OrientationMethod interpolation(const std::string& text) {
   }
 }
 
-/// Runs `work` with the sequence's progress line, a slice that does not fit told as --frames-range's fault.
+/// Runs `work` with the sequence's progress line; an option render/ refuses is told as its flag's fault.
 template <class Work>
 void runWithProgress(const SequenceArgs& args, Work&& work) {
   ProgressLine progress(args.quiet, args.output);
-  withFrameRangeFlag(args.framesRange, [&] { work(progress); });
+  const TypedOptions typed{args.framesRange, args.fps, args.surface.depthPngScale, args.surface.outputs, args.camera};
+  try {
+    withFlags(typed, [&] { work(progress); });
+  } catch (const render::SequenceInterrupted& e) {
+    throw Interrupted(e.signal(), std::string(e.what()) + " (--resume renders the rest)");
+  }
 }
 
 }  // namespace
@@ -79,7 +84,7 @@ void runWithProgress(const SequenceArgs& args, Work&& work) {
 void runTurntable(const SequenceArgs& args) {
   scene::Scene scene = commandScene(args);
   const std::optional<std::size_t> frames =
-      args.frames ? std::optional<std::size_t>(base::parseWholeNumber(*args.frames, "--frames", 1, 1'000'000))
+      args.frames ? std::optional<std::size_t>(base::parseWholeNumber(*args.frames, "--frames", 1, render::kMaxFrames))
                   : std::nullopt;
   const double fps = positiveFps(args.fps);
   const render::SequenceOptions options = sequenceOptions(args);
@@ -94,8 +99,8 @@ void runFlythrough(const SequenceArgs& args) {
     refuseCameraOverrides(args.overrides, *args.camera);
     if (args.interp) throw InputError("--interp: a glTF camera (--camera) moves as its animation says");
   }
-  const std::optional<camera::OrientationMethod> interp = args.interp ? std::optional(interpolation(*args.interp))
-                                                                       : std::nullopt;
+  const std::optional<camera::OrientationMethod> interp =
+      args.interp ? std::optional(interpolation(*args.interp)) : std::nullopt;
   const render::SequenceOptions options = sequenceOptions(args);
   runWithProgress(args, [&](ProgressLine& p) {
     if (args.camera) {
@@ -128,8 +133,12 @@ void parseViewDistance(const std::string& text, camera::ViewSamplingOptions& o) 
 
 camera::ViewSamplingOptions viewSamplingOptions(const ViewsArgs& v) {
   camera::ViewSamplingOptions o;
-  o.method = camera::parseViewSampling(v.sampling);
-  o.count = static_cast<std::size_t>(base::parseWholeNumber(v.count, "--count", 1, 1'000'000));
+  try {
+    o.method = camera::parseViewSampling(v.sampling);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--sampling: ") + e.what());
+  }
+  o.count = static_cast<std::size_t>(base::parseWholeNumber(v.count, "--count", 1, render::kMaxFrames));
   const auto [e0, e1] = parseRange(v.elevation, "--elevation", false);
   if (e0 < -90.0 || e1 > 90.0) throw InputError("--elevation '" + v.elevation + "': from -90 to 90 degrees");
   if (e0 > e1) throw InputError("--elevation '" + v.elevation + "': MIN is above MAX");

@@ -18,7 +18,7 @@ namespace orbit::gpu {
 
 struct ContextOptions {
   bool validation = false;  ///< Khronos validation layer, messages to stderr
-  std::string device;       ///< --device NAME|INDEX; empty: pick by type
+  std::string device;       ///< a device's index or part of its name; empty: pick by type
   /// Treat device-local memory as if the host could not see it, so that uploads and downloads
   /// go through staging buffers as on a discrete GPU: lets tests run that path on lavapipe.
   bool forceStaging = false;

@@ -2,8 +2,8 @@
 
 #include <array>
 
-#include "gpu/embedded_shaders.hpp"
 #include "gpu/device_image.hpp"
+#include "gpu/embedded_shaders.hpp"
 #include "gpu/vulkan_error.hpp"
 
 namespace orbit::gpu {

@@ -21,8 +21,8 @@
 
 #include "gpu/buffer.hpp"
 #include "gpu/context.hpp"
-#include "gpu/rotate_pass.hpp"
 #include "gpu/device_texture.hpp"
+#include "gpu/rotate_pass.hpp"
 #include "math/vertex_transform.hpp"
 #include "scene/mesh.hpp"
 #include "scene/texture.hpp"

@@ -1,6 +1,6 @@
 #pragma once
-// How close a picture is to a reference, for choosing antialiasing by measured quality: PSNR and SSIM over 8-bit images (image.hpp), and the box filter that turns a render at
-// k times the size into a many-sample reference.
+// How close a picture is to a reference, for choosing antialiasing by measured quality: PSNR and SSIM over 8-bit images
+// (image.hpp), and the box filter that turns a render at k times the size into a many-sample reference.
 //
 // Both metrics compare the stored (sRGB-encoded) values, as a viewer sees them; alpha is
 // ignored. PSNR = 10 log10(255^2 / MSE), MSE over R, G and B of every pixel (+infinity for equal

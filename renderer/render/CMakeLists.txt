@@ -1,8 +1,8 @@
 # orbit_render: the headless frame pipeline that every front end shares: load a scene and its
 # meshes, prepare the GPU side (and the memory policy), frame the camera, make the frame
 # renderer, render a picture or a sequence (output folder, resume, frame loop), write frames and
-# poses. It takes typed options: the command line's strings are parsed in cli/. No window, no
-# ImGui, no CLI11.
+# poses. It takes typed options: the command line's flags are parsed in cli/ (the rotation SPEC,
+# a notation every front end shares, is read here). No window, no ImGui, no CLI11.
 add_library(orbit_render STATIC
   rotation_spec.cpp
   gltf_camera.cpp

@@ -1,6 +1,6 @@
 #pragma once
 // The one table of a frame's files: the colour PNG, and beside it, named after it, the surface
-// outputs (surface_outputs.hpp). Writing, --resume's whole-file check and the clean-up of a
+// outputs (surface_outputs.hpp). Writing, a resumed run's whole-file check and the clean-up of a
 // killed run's temporary files all read their names and encodings from here.
 
 #include <array>

@@ -15,8 +15,8 @@ FrameTarget sceneTarget(const scene::Scene& scene) {
 
 std::unique_ptr<gpu::OffscreenRenderer> makeFrameRenderer(const SceneSetup& setup, const scene::Scene& scene,
                                                           const FrameTarget& target) {
-  auto renderer = std::make_unique<gpu::OffscreenRenderer>(*setup.context, *setup.geometry, target.width,
-                                                           target.height, target.samples, target.posing);
+  auto renderer = std::make_unique<gpu::OffscreenRenderer>(*setup.context, *setup.geometry, target.width, target.height,
+                                                           target.samples, target.posing);
   renderer->setEdgeFilter(target.edgeFilter);
   renderer->setSurfacePass(target.surfacePass, target.rayDepth);
   renderer->preparePipelines(frameLightCount(scene));

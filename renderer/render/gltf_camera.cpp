@@ -10,6 +10,7 @@
 #include "camera/node_pose.hpp"
 #include "math/quaternion.hpp"
 #include "render/frame_setup.hpp"
+#include "render/option_error.hpp"
 #include "render/scene_posing.hpp"
 #include "scene/gltf_animation.hpp"
 #include "scene/gltf_loader.hpp"
@@ -43,22 +44,22 @@ std::vector<GltfCamera> gltfCameras(const scene::GltfAsset& asset, const std::ve
   return cameras;
 }
 
-GltfCameraPath::GltfCameraPath(const scene::Scene& scene, const std::string& choice, const std::string& option) {
+GltfCameraPath::GltfCameraPath(const scene::Scene& scene, const std::string& choice) {
   const auto entry = std::find_if(scene.meshes.begin(), scene.meshes.end(),
                                   [](const scene::MeshInstance& m) { return scene::isGltfPath(m.source); });
-  if (entry == scene.meshes.end()) throw InputError(option + " '" + choice + "': the scene has no glTF mesh");
+  if (entry == scene.meshes.end()) throw OptionError(Option::GltfCamera, "the scene has no glTF mesh");
   entry_ = *entry;
   asset_ = std::make_shared<const scene::GltfAsset>(scene::loadGltfAsset(entry->source, entry->gltfScene));
-  animation_ = scene::chooseAnimation(*asset_, entry->animation,
-                                      animationOption(std::size_t(entry - scene.meshes.begin())));
+  animation_ =
+      scene::chooseAnimation(*asset_, entry->animation, animationOption(std::size_t(entry - scene.meshes.begin())));
   // Checked at rest: every camera the scene places is perspective and placeable.
   const std::vector<GltfCamera> cameras = gltfCameras(*asset_, scene::nodeWorlds(*asset_, nullptr, 0.0));
   const auto found = std::find_if(cameras.begin(), cameras.end(), [&choice](const GltfCamera& c) {
     return isIndex(choice) ? c.index == std::stoi(choice) : c.name == choice;
   });
   if (found == cameras.end())
-    throw InputError(option + " '" + choice + "': " + entry->source + " has no camera of that name or number (" +
-                     listed(cameras) + ")");
+    throw OptionError(Option::GltfCamera,
+                      entry->source + " has no camera of that name or number (" + listed(cameras) + ")");
   fovY_ = found->yfov;
   for (std::size_t n = 0; n < asset_->nodes.size(); ++n)
     if (asset_->nodes[n].camera == found->index) {

@@ -32,12 +32,12 @@ struct GltfCamera {
 std::vector<GltfCamera> gltfCameras(const scene::GltfAsset& asset, const std::vector<math::Mat4>& worlds);
 
 /// The camera `choice` names (its name, or its index in the file's cameras) of the scene's first
-/// glTF mesh entry, read once and posed at any time. Throws InputError when the scene has no glTF
-/// mesh or the file no such camera (the message lists the cameras it has), or when `option`'s
-/// camera is not a perspective one.
+/// glTF mesh entry, read once and posed at any time. Throws OptionError (Option::GltfCamera) when
+/// the scene has no glTF mesh or the file no such camera (the message lists the cameras it has),
+/// InputError when a camera is not a perspective one.
 class GltfCameraPath {
  public:
-  GltfCameraPath(const scene::Scene& scene, const std::string& choice, const std::string& option = "--camera");
+  GltfCameraPath(const scene::Scene& scene, const std::string& choice);
 
   /// The camera's world pose at scene time `time`.
   camera::Pose at(double time) const;

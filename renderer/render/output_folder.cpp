@@ -49,7 +49,7 @@ bool isWholeFile(const fs::path& path, std::uint32_t width, std::uint32_t height
 }  // namespace
 
 void checkOutputFolder(const std::string& dir) {
-  if (dir.empty()) throw InputError("an output folder is required");
+  if (dir.empty()) throw InternalError("a sequence was given no output folder");
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw std::runtime_error("cannot write frames to " + dir + ": it is not a directory");

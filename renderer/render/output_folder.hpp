@@ -16,7 +16,7 @@ namespace orbit::render {
 
 /// Checks, before any GPU work, that `dir` exists or can be made: the nearest folder that exists
 /// on its path must be a writable folder. Nothing is created yet. Throws runtime errors naming
-/// the folder; InputError for an empty name.
+/// the folder (InternalError for an empty name: the front end asks for one).
 void checkOutputFolder(const std::string& dir);
 
 /// Makes `dir` (and its parents) when missing.

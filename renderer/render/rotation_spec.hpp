@@ -1,5 +1,6 @@
 #pragma once
-// The rotation SPEC of the command line (docs/design.md, "The orbit command"):
+// The rotation SPEC, a one-word notation for a rotation in any form, as `orbit rotation`, `orbit
+// slerp` and `orbit align --init` take it (docs/design.md, "The orbit command"):
 //   quat:w,x,y,z                      scalar first; normalized
 //   matrix:r00,r01,r02,r10,...,r22    row by row; projected onto the nearest rotation
 //   axis-angle:x,y,z,DEG              degrees

@@ -11,9 +11,7 @@
 
 namespace orbit::render {
 
-std::string animationOption(std::size_t entry) {
-  return "animation (meshes[" + std::to_string(entry) + "], or --animation)";
-}
+std::string animationOption(std::size_t entry) { return "animation (meshes[" + std::to_string(entry) + "])"; }
 
 ScenePosing::ScenePosing(const scene::Scene& scene, const LoadedMeshes& loaded) : entries_(scene.meshes) {
   std::map<std::size_t, int> rigOf;  // entry -> rig

@@ -15,16 +15,17 @@
 namespace orbit::render {
 
 std::vector<double> clockTimes(double start, double end, double fps, const std::string& what) {
-  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("the frame rate must be a positive number");
+  if (!(fps > 0.0) || !std::isfinite(fps)) throw OptionError(Option::FrameRate, "must be a positive number");
   // A frame a float rounding short of the end counts: glTF stores key times as floats, so 1.3 s
   // is 1.2999999523 there, and 13 intervals at 10 fps must not become 12. The slack is a few
   // float ULPs of the times, in frames, and never a hundredth of a frame.
   const double exact = (end - start) * fps;
-  const double slack = std::min(0.01, std::max(1e-9, 4.0 * 1.1920929e-7 * std::max(std::abs(start), std::abs(end)) * fps));
+  const double slack =
+      std::min(0.01, std::max(1e-9, 4.0 * 1.1920929e-7 * std::max(std::abs(start), std::abs(end)) * fps));
   const double intervals = std::floor(exact + slack);
-  if (!(intervals < 1e6))
-    throw InputError("a frame rate of " + std::to_string(fps) + " frames/s over the " + what + "'s " + std::to_string(end - start) +
-                     " s makes more than 1000000 frames");
+  if (!(intervals < double(kMaxFrames)))
+    throw OptionError(Option::FrameRate, "over the " + what + "'s " + std::to_string(end - start) +
+                                             " s makes more than " + std::to_string(kMaxFrames) + " frames");
   std::vector<double> times;
   for (std::size_t k = 0; k <= static_cast<std::size_t>(std::max(intervals, 0.0)); ++k)
     times.push_back(start + double(k) / fps);
@@ -61,15 +62,16 @@ SequencePlan stillCameraPlan(const scene::Scene& scene, const SceneExtent& exten
 SequencePlan viewsPlan(const scene::Scene& scene, const SceneExtent& extent, camera::ViewSamplingOptions options) {
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const camera::Bookmark start = orbitView(scene.camera, extent, aspect);
-  if (options.minDistance == 0.0 && options.maxDistance == 0.0) options.minDistance = options.maxDistance = start.distance;
+  if (options.minDistance == 0.0 && options.maxDistance == 0.0)
+    options.minDistance = options.maxDistance = start.distance;
   SequencePlan plan;
   plan.fovY = math::radians(scene.camera.fovDeg);
   const math::Vec3 up = glm::normalize(scene.camera.up);
   for (const camera::SampledView& v : camera::sampleViews(options)) {
     const math::Quat facing = camera::orbitOrientation(v.azimuth, v.elevation, up);
     const math::Quat roll = math::toQuat(math::AxisAngle{{0.0, 0.0, 1.0}, v.roll});  // about the camera's own z
-    plan.frames.push_back(
-        {0.0, camera::orbitPose(start.target + v.targetOffset, v.distance, math::normalize(math::multiply(facing, roll)))});
+    plan.frames.push_back({0.0, camera::orbitPose(start.target + v.targetOffset, v.distance,
+                                                  math::normalize(math::multiply(facing, roll)))});
   }
   return plan;
 }
@@ -101,7 +103,7 @@ camera::FlythroughPath scenePath(const scene::Scene& scene, const std::optional<
 
 SequencePlan flythroughPlan(const scene::Scene& scene, double fps,
                             const std::optional<camera::OrientationMethod>& interp) {
-  if (!(fps > 0.0) || !std::isfinite(fps)) throw InputError("the frame rate must be a positive number");
+  if (!(fps > 0.0) || !std::isfinite(fps)) throw OptionError(Option::FrameRate, "must be a positive number");
   const camera::FlythroughPath path = scenePath(scene, interp);
   SequencePlan plan;
   plan.fovY = math::radians(scene.camera.fovDeg);
@@ -113,8 +115,9 @@ SequencePlan flythroughPlan(const scene::Scene& scene, double fps,
 FrameRange resolveFrameRange(const FrameRangeRequest& request, std::size_t count) {
   const FrameRange r{request.begin, std::min(request.end.value_or(count), count)};
   if (r.begin >= count)
-    throw FrameRangeError("starts at or past the end of the sequence's " + std::to_string(count) + " frames");
-  if (r.begin >= r.end) throw FrameRangeError("is empty");
+    throw OptionError(Option::FrameRange,
+                      "starts at or past the end of the sequence's " + std::to_string(count) + " frames");
+  if (r.begin >= r.end) throw OptionError(Option::FrameRange, "is empty");
   return r;
 }
 

@@ -18,14 +18,17 @@
 #include <string>
 #include <vector>
 
-#include "base/error.hpp"
 #include "camera/camera_geometry.hpp"
 #include "camera/flythrough_path.hpp"
 #include "camera/view_sampling.hpp"
 #include "render/frame_setup.hpp"
+#include "render/option_error.hpp"
 #include "scene/scene.hpp"
 
 namespace orbit::render {
+
+/// The most frames (or views) one sequence may have.
+inline constexpr std::size_t kMaxFrames = 1'000'000;
 
 struct SequenceFrame {
   double time = 0.0;  ///< scene time, seconds
@@ -39,8 +42,9 @@ struct SequencePlan {
 
 /// Frame times on a clock: start + k/fps for k = 0, 1, ... up to the last not past `end`
 /// (floor((end - start)·fps) + 1 frames; a frame short of `end` by a few float roundings of the
-/// times counts, as glTF's float key times round, up to a hundredth of a frame). Throws InputError for a frame rate that is not positive or
-/// that makes more than 1000000 frames; `what` names the span in that message.
+/// times counts, as glTF's float key times round, up to a hundredth of a frame). Throws
+/// OptionError (Option::FrameRate) for a frame rate that is not positive or that makes more than
+/// kMaxFrames frames; `what` names the span in that message.
 std::vector<double> clockTimes(double start, double end, double fps, const std::string& what);
 
 /// `frames` views around the scene (frames >= 1). `times`: the scene time of each frame (a
@@ -81,15 +85,9 @@ struct FrameRangeRequest {
   std::optional<std::size_t> end;
 };
 
-/// A slice that does not fit the sequence it slices.
-class FrameRangeError : public InputError {
- public:
-  using InputError::InputError;
-};
-
 /// The slice `request` of a sequence of `count` frames. An end past the sequence's is cut to
-/// `count`, so that a job array can give every task the same slice length. Throws
-/// FrameRangeError when it starts at or past the end, or is empty.
+/// `count`, so that a job array can give every task the same slice length. Throws OptionError
+/// (Option::FrameRange) when it starts at or past the end, or is empty.
 FrameRange resolveFrameRange(const FrameRangeRequest& request, std::size_t count);
 
 /// "frame_0000.png" for frame 0.

@@ -28,7 +28,7 @@ std::vector<std::string> framePathsOf(const fs::path& dir, std::size_t k, const 
   return framePaths((dir / frameFileName(k)).string(), surface);
 }
 
-/// What the frame loop measured, for --timings.
+/// What the frame loop measured, for the timings report.
 struct FrameRun {
   // Kept only for --timings, so that a long sequence's memory stays flat without it.
   std::vector<gpu::FrameTimings> timings;
@@ -116,10 +116,10 @@ FrameRun renderFramesOrSayHowFar(const FrameLoop& loop, const std::vector<std::s
     return renderFrames(loop, todo);
   } catch (const Interrupted& e) {
     loop.writer.settle();
-    throw Interrupted(e.signal(), std::string("interrupted by ") + base::signalName(e.signal()) + "; " +
-                                      std::to_string(loop.writer.written()) + " of the " +
-                                      std::to_string(todo.size()) +
-                                      " frames of this run are written, each whole (--resume renders the rest)");
+    throw SequenceInterrupted(e.signal(), std::string("interrupted by ") + base::signalName(e.signal()) + "; " +
+                                              std::to_string(loop.writer.written()) + " of the " +
+                                              std::to_string(todo.size()) +
+                                              " frames of this run are written, each whole");
   }
 }
 
@@ -158,7 +158,8 @@ std::vector<std::size_t> framesToRender(const scene::Scene& scene, const Sequenc
   std::vector<std::size_t> todo;
   if (options.resume) removeStaleTemporaries(dir, range);
   for (std::size_t k = range.begin; k < range.end; ++k)
-    if (!options.resume || !isWholeFrame(framePathsOf(dir, k, options.surface), scene.render.width, scene.render.height))
+    if (!options.resume ||
+        !isWholeFrame(framePathsOf(dir, k, options.surface), scene.render.width, scene.render.height))
       todo.push_back(k);
   for (const std::size_t k : todo)
     for (const std::string& path : framePathsOf(dir, k, options.surface)) base::resolveOutput(path);
@@ -186,7 +187,8 @@ void runSequence(const scene::Scene& scene, const SequenceOptions& options, cons
   const std::size_t count = plan.frames.size();
   const FrameRange range = options.range ? resolveFrameRange(*options.range, count) : FrameRange{0, count};
   checkSurfaceLimits(surface, farthestDepth(scene, setup, plan),
-                     camera::pinholeIntrinsics(scene.render.width, scene.render.height, plan.fovY), scene.meshes.size());
+                     camera::pinholeIntrinsics(scene.render.width, scene.render.height, plan.fovY),
+                     scene.meshes.size());
   // The targets before the folder: a size the device cannot hold leaves nothing behind.
   const auto start = std::chrono::steady_clock::now();
   FrameTarget target = sceneTarget(scene);
@@ -216,42 +218,52 @@ void runSequence(const scene::Scene& scene, const SequenceOptions& options, cons
 void runTurntable(const scene::Scene& scene, const SequenceOptions& options, std::optional<std::size_t> frames,
                   double fps, SequenceProgress& progress) {
   // 36 frames, or as many as the animation's clock gives when the scene plays one.
-  runSequence(scene, options, [frames, fps](const scene::Scene& s, const SceneSetup& setup) {
-    const std::vector<double> times = animationClock(setup, fps);
-    return turntablePlan(s, setup.extent, frames.value_or(times.empty() ? 36 : times.size()), times);
-  }, progress);
+  runSequence(
+      scene, options,
+      [frames, fps](const scene::Scene& s, const SceneSetup& setup) {
+        const std::vector<double> times = animationClock(setup, fps);
+        return turntablePlan(s, setup.extent, frames.value_or(times.empty() ? 36 : times.size()), times);
+      },
+      progress);
 }
 
 void runFlythrough(const scene::Scene& scene, const SequenceOptions& options, double fps,
                    const std::optional<camera::OrientationMethod>& interp, SequenceProgress& progress) {
   // A fly-through does not depend on the meshes: checked before any GPU work.
   if (scene.flythrough) flythroughPlan(scene, fps, interp);
-  runSequence(scene, options, [&](const scene::Scene& s, const SceneSetup& setup) {
-    if (s.flythrough) return flythroughPlan(s, fps, interp);
-    const std::vector<double> times = animationClock(setup, fps);
-    if (times.empty())
-      throw InputError("the scene has no \"flythrough\" section to follow and plays no glTF animation");
-    return stillCameraPlan(s, setup.extent, times);
-  }, progress);
+  runSequence(
+      scene, options,
+      [&](const scene::Scene& s, const SceneSetup& setup) {
+        if (s.flythrough) return flythroughPlan(s, fps, interp);
+        const std::vector<double> times = animationClock(setup, fps);
+        if (times.empty())
+          throw InputError("the scene has no \"flythrough\" section to follow and plays no glTF animation");
+        return stillCameraPlan(s, setup.extent, times);
+      },
+      progress);
 }
 
 void runGltfCameraFlythrough(const scene::Scene& scene, const SequenceOptions& options, const std::string& camera,
                              double fps, SequenceProgress& progress) {
   const GltfCameraPath path(scene, camera);
-  runSequence(scene, options, [&](const scene::Scene&, const SceneSetup& setup) {
-    const std::vector<double> times = animationClock(setup, fps);
-    SequencePlan plan;
-    plan.fovY = path.fovY();
-    for (const double t : times.empty() ? std::vector<double>{0.0} : times) plan.frames.push_back({t, path.at(t)});
-    return plan;
-  }, progress);
+  runSequence(
+      scene, options,
+      [&](const scene::Scene&, const SceneSetup& setup) {
+        const std::vector<double> times = animationClock(setup, fps);
+        SequencePlan plan;
+        plan.fovY = path.fovY();
+        for (const double t : times.empty() ? std::vector<double>{0.0} : times) plan.frames.push_back({t, path.at(t)});
+        return plan;
+      },
+      progress);
 }
 
 void runViews(const scene::Scene& scene, const SequenceOptions& options, const camera::ViewSamplingOptions& sampling,
               SequenceProgress& progress) {
-  runSequence(scene, options, [&sampling](const scene::Scene& s, const SceneSetup& setup) {
-    return viewsPlan(s, setup.extent, sampling);
-  }, progress);
+  runSequence(
+      scene, options,
+      [&sampling](const scene::Scene& s, const SceneSetup& setup) { return viewsPlan(s, setup.extent, sampling); },
+      progress);
 }
 
 }  // namespace orbit::render

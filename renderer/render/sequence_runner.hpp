@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 
+#include "base/error.hpp"
 #include "camera/view_sampling.hpp"
 #include "render/pose_files.hpp"
 #include "render/scene_setup.hpp"
@@ -37,6 +38,14 @@ class SequenceProgress {
   virtual void finish() = 0;
 };
 
+/// A run stopped by a signal between frames (or between a large frame's draw parts): the frames
+/// it wrote are whole, the one in flight was renamed into place whole or removed, and the pose
+/// files are right; a resumed run renders the rest.
+class SequenceInterrupted : public Interrupted {
+ public:
+  using Interrupted::Interrupted;
+};
+
 struct SequenceOptions {
   std::string output;  ///< the folder (created when missing)
   PoseFormats poses{true, true};
@@ -50,8 +59,9 @@ struct SequenceOptions {
 /// The frames of a run, planned once the scene is loaded (its extent and animations known).
 using Planner = std::function<SequencePlan(const scene::Scene&, const SceneSetup&)>;
 
-/// Renders the frames `planner` plans. Throws InputError (the folder, a slice that does not
-/// fit: FrameRangeError), Interrupted, or runtime errors.
+/// Renders the frames `planner` plans. Throws InputError (an option that does not fit what was
+/// planned is an OptionError: render/option_error.hpp), Interrupted (SequenceInterrupted once
+/// frames are being written), or runtime errors.
 void runSequence(const scene::Scene& scene, const SequenceOptions& options, const Planner& planner,
                  SequenceProgress& progress);
 

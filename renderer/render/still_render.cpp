@@ -39,7 +39,8 @@ std::vector<EncodedFile> encodeStill(const scene::Scene& scene, const StillOptio
   }
   if (options.surface.outputs.mask) {
     const std::string json = objectsJson(scene);
-    files.push_back({siblingPath(options.output, ".objects.json"), std::vector<std::uint8_t>(json.begin(), json.end())});
+    files.push_back(
+        {siblingPath(options.output, ".objects.json"), std::vector<std::uint8_t>(json.begin(), json.end())});
   }
   start = Clock::now();
   image::PngOptions png;
@@ -60,7 +61,8 @@ void renderStill(const scene::Scene& scene, const StillOptions& options, StageTi
   for (const std::string& path : outputs) base::resolveOutput(path);  // again: textures and .mtl files are inputs too
   const double aspect = double(scene.render.width) / double(scene.render.height);
   const CameraView view = resolveCamera(scene.camera, setup.extent, aspect);
-  checkSurfaceLimits(surface, view.depth.far, camera::pinholeIntrinsics(scene.render.width, scene.render.height, view.fovY),
+  checkSurfaceLimits(surface, view.depth.far,
+                     camera::pinholeIntrinsics(scene.render.width, scene.render.height, view.fovY),
                      scene.meshes.size());
 
   auto start = Clock::now();
@@ -73,7 +75,8 @@ void renderStill(const scene::Scene& scene, const StillOptions& options, StageTi
 
   gpu::FrameTimings frame;
   const image::Image picture = renderer->render(frameParams(scene, setup.posing, view, options.time), &frame);
-  stages.emplace_back(std::string("posing (") + (options.posing == gpu::Posing::Cpu ? "cpu" : "gpu") + ")", frame.poseMs);
+  stages.emplace_back(std::string("posing (") + (options.posing == gpu::Posing::Cpu ? "cpu" : "gpu") + ")",
+                      frame.poseMs);
   stages.emplace_back("draw", frame.drawMs);
   stages.emplace_back("readback", frame.readbackMs);
   const std::vector<EncodedFile> files = encodeStill(scene, options, *renderer, picture, view, stages);

@@ -25,7 +25,7 @@ struct StillOptions {
 
 /// Renders `scene` (its camera already placed) and writes the files atomically. Warnings (a
 /// missing .mtl, an unreadable texture) go to stderr once the files are written. `stages`: what
-/// the caller already spent (scene parsing), reported first with --timings. Throws InputError
+/// the caller already spent (scene parsing), reported first with the timings. Throws InputError
 /// (bad input) or runtime errors.
 void renderStill(const scene::Scene& scene, const StillOptions& options, StageTimings stages = {});
 

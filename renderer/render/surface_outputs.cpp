@@ -13,12 +13,12 @@
 #include "image/image.hpp"
 #include "image/png.hpp"
 #include "render/frame_files.hpp"
+#include "render/option_error.hpp"
 
 namespace orbit::render {
 namespace {
 
 constexpr double kPngMax = 65535.0;
-
 
 std::string formatNumber(double v) {
   char text[64];
@@ -35,7 +35,7 @@ std::vector<std::uint8_t> depthPng(const image::SurfaceMaps& maps, double scale,
     if (!(v <= kPngMax))
       throw InputError(path + ": depth " + formatNumber(maps.depth(i)) + " at pixel (" +
                        std::to_string(i % maps.width) + ", " + std::to_string(i / maps.width) +
-                       ") times --depth-png-scale " + formatNumber(scale) + " is past 65535");
+                       ") times the depth PNG scale " + formatNumber(scale) + " is past 65535");
     values[i] = static_cast<std::uint16_t>(v);
   }
   return image::encodeGray16Png(maps.width, maps.height, values);
@@ -81,18 +81,20 @@ std::vector<std::uint8_t> maskPng(const image::SurfaceMaps& maps) {
 void checkSurfaceLimits(const SurfaceOptions& options, double farPlane, const camera::Intrinsics& intrinsics,
                         std::size_t meshCount) {
   if (options.outputs.mask && meshCount > 65535)
-    throw InputError("object-id masks: the scene has " + std::to_string(meshCount) +
-                     " meshes, more than a 16-bit mask can tell apart (65535)");
+    throw OptionError(Option::MaskOutput, "the scene has " + std::to_string(meshCount) +
+                                              " meshes, more than a 16-bit mask can tell apart (65535)");
   if (!options.depthPngScale) return;
   const double scale = *options.depthPngScale;
   const double corner = std::hypot(1.0, intrinsics.cx / intrinsics.fx, intrinsics.cy / intrinsics.fy);
   const double farthest = options.rayDepth ? farPlane * corner : farPlane;
   if (std::round(farthest * scale) > kPngMax)
-    throw InputError("a depth PNG scale of " + formatNumber(scale) + ": depths here reach " + formatNumber(farthest) +
-                     (options.rayDepth ? " scene units (the far plane, along the corner's ray), and "
-                                       : " scene units (the far plane), and ") +
-                     formatNumber(farthest * scale) + " is past the 16-bit PNG's 65535; at most " +
-                     formatNumber(std::floor(kPngMax / farthest * 1e3) / 1e3) + " fits");
+    throw OptionError(Option::DepthPngScale,
+                      "depths here reach " + formatNumber(farthest) +
+                          (options.rayDepth ? " scene units (the far plane, along the corner's ray), and "
+                                            : " scene units (the far plane), and ") +
+                          formatNumber(scale) + " times that is " + formatNumber(farthest * scale) +
+                          ", past the 16-bit PNG's 65535; at most " +
+                          formatNumber(std::floor(kPngMax / farthest * 1e3) / 1e3) + " fits");
 }
 
 std::vector<std::string> framePaths(const std::string& colorPath, const SurfaceOptions& options) {
@@ -122,8 +124,8 @@ std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const 
   const OutputSet& out = options.outputs;
   if (out.depth) {
     const image::ExrChannelView z{"Z", maps.texels.data() + 3, 4};
-    files.push_back(
-        {framePath(colorPath, FrameFile::DepthExr), image::encodeExr(maps.width, maps.height, {&z, 1}, options.exrCompression)});
+    files.push_back({framePath(colorPath, FrameFile::DepthExr),
+                     image::encodeExr(maps.width, maps.height, {&z, 1}, options.exrCompression)});
     if (options.depthPngScale) {
       const std::string path = framePath(colorPath, FrameFile::DepthPng);
       files.push_back({path, depthPng(maps, *options.depthPngScale, path)});
@@ -136,8 +138,8 @@ std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const 
     const std::size_t stride = options.cameraNormals ? 3 : 4;
     const image::ExrChannelView xyz[3] = {
         {"X", normals, stride}, {"Y", normals + 1, stride}, {"Z", normals + 2, stride}};
-    files.push_back(
-        {framePath(colorPath, FrameFile::NormalExr), image::encodeExr(maps.width, maps.height, xyz, options.exrCompression)});
+    files.push_back({framePath(colorPath, FrameFile::NormalExr),
+                     image::encodeExr(maps.width, maps.height, xyz, options.exrCompression)});
     files.push_back({framePath(colorPath, FrameFile::NormalPng), normalPng(maps, normals, stride)});
   }
   if (out.mask) files.push_back({framePath(colorPath, FrameFile::MaskPng), maskPng(maps)});

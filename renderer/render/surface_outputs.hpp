@@ -1,14 +1,14 @@
 #pragma once
-// The outputs beside a frame's colour PNG (`--outputs color,depth,normal,mask`), from the
+// The outputs beside a frame's colour PNG (depth, normals, object ids: `--outputs`), from the
 // surface pass's maps (image/surface_maps.hpp), and their files, named after the colour frame:
 //   frame_0000.depth.exr   float EXR, channel Z: depth in scene units, +inf where nothing is seen
-//   frame_0000.depth.png   with --depth-png-scale S: 16-bit grey, round(depth·S), 0 = nothing
+//   frame_0000.depth.png   with a depth PNG scale S: 16-bit grey, round(depth·S), 0 = nothing
 //   frame_0000.normal.exr  float EXR, channels X Y Z: unit normals, world space (or camera space)
 //   frame_0000.normal.png  8-bit RGB, round(255·(n·0.5 + 0.5)); black where nothing is seen
 //   frame_0000.mask.png    16-bit grey, object ids: 0 = nothing, 1.. = the scene's mesh entries
 // and objects.json, which maps each id to its mesh entry. Colour is always written: the pose
 // files name it. Everything here is plain CPU work: the sequences do it on their encoding thread
-// (frame_writer.hpp), `orbit render` for its one frame on the main thread.
+// (frame_writer.hpp), a picture (still_render.hpp) for its one frame on the calling thread.
 
 #include <cstdint>
 #include <optional>
@@ -40,7 +40,7 @@ struct SurfaceOptions {
   image::ExrCompression exrCompression = image::ExrCompression::Rle;  ///< of the EXR files
 };
 
-/// Refuses, before anything is drawn, a --depth-png-scale that could overflow: every axis depth
+/// Refuses, before anything is drawn, a depth PNG scale that could overflow: every axis depth
 /// the frames can hold is below `farPlane` (the largest far plane of the frames), and every ray
 /// depth below it times the ray's length at the image's corner (1 / the cosine there, from
 /// `intrinsics`), so S times that must stay within 65535. A scene of more than 65535 meshes

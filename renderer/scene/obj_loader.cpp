@@ -82,7 +82,7 @@ class TextBuffer : public std::streambuf {
 }  // namespace
 
 LoadedMesh loadObj(const std::string& path) {
-  return parseObj(readUserText(path, "OBJ file", true), fs::path(path).parent_path(), "OBJ '" + path + "'");
+  return parseObj(readUserText(path, "OBJ file", /*regularOnly=*/false), fs::path(path).parent_path(), "OBJ '" + path + "'");
 }
 
 namespace {
@@ -314,7 +314,7 @@ ObjPoints parseObjPoints(std::string text, const std::string& what) {
 }
 
 ObjPoints loadObjPoints(const std::string& path) {
-  return parseObjPoints(readUserText(path, "OBJ file", true), "OBJ '" + path + "'");
+  return parseObjPoints(readUserText(path, "OBJ file", /*regularOnly=*/false), "OBJ '" + path + "'");
 }
 
 }  // namespace orbit::scene

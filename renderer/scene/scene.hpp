@@ -53,8 +53,8 @@ struct CameraSettings {
   double elevationDeg = 20.0;
   double fovDeg = 45.0;          ///< vertical, in (0, 180)
   math::Vec3 up{0.0, 1.0, 0.0};  ///< unit length
-  /// The camera-to-world rotation C given directly ("orientation" in the file, or
-  /// --orientation); when set it replaces azimuth and elevation.
+  /// The camera-to-world rotation C given directly ("orientation" in the file, or the command
+  /// line's override); when set it replaces azimuth and elevation.
   std::optional<math::Quat> orientation;
 };
 

@@ -1,10 +1,7 @@
 #include "viewer/align_mode.hpp"
 
-#include <cctype>
 #include <cstdio>
-#include <filesystem>
 
-#include "base/error.hpp"
 #include "math/axis_angle.hpp"
 #include "math/quaternion.hpp"
 #include "render/align_posing.hpp"
@@ -12,12 +9,6 @@
 
 namespace orbit::viewer {
 namespace {
-
-bool isObj(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".obj";
-}
 
 align::IcpOptions optionsFor(align::Method method) {
   align::IcpOptions o;
@@ -29,8 +20,6 @@ align::IcpOptions optionsFor(align::Method method) {
 }  // namespace
 
 scene::Scene alignmentScene(const std::string& source, const std::string& target) {
-  for (const std::string* path : {&source, &target})
-    if (!isObj(*path)) throw InputError("'" + *path + "': the viewer registers OBJ meshes (.obj) only");
   scene::Scene scene = scene::sceneForObj(target);
   scene.meshes.front().color = glm::vec3(0.75f, 0.75f, 0.78f);
   scene::MeshInstance moving;

@@ -14,8 +14,8 @@
 
 namespace orbit::viewer {
 
-/// The scene `--align` shows: the target (entry 0) and the source (entry 1), both OBJ files,
-/// with the default scene's camera, lights and background. Throws InputError for other files.
+/// The scene `--align` shows: the target (entry 0) and the source (entry 1), both OBJ meshes (the
+/// caller checks), with the default scene's camera, lights and background.
 scene::Scene alignmentScene(const std::string& source, const std::string& target);
 
 class Alignment {

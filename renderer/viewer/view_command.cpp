@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "base/error.hpp"
 #include "base/interrupt.hpp"
 #include "base/output_file.hpp"
 #include "base/stopwatch.hpp"
@@ -19,7 +20,6 @@
 #include "render/median.hpp"
 #include "render/scene_setup.hpp"
 #include "render/sequence_plan.hpp"
-#include "base/error.hpp"
 #include "viewer/align_mode.hpp"
 #include "viewer/frame_quality.hpp"
 #include "viewer/overlay.hpp"

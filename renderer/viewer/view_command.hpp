@@ -8,8 +8,8 @@
 // first such name not taken, in the working directory.
 
 #include <optional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "align/estimation.hpp"
 #include "scene/scene.hpp"
@@ -17,10 +17,10 @@
 namespace orbit::viewer {
 
 struct ViewOptions {
-  std::string title;  ///< what the window's title names: the scene's file, or "default scene"
+  std::string title;                  ///< what the window's title names: the scene's file, or "default scene"
   std::optional<std::string> script;  ///< a script to play instead of the window's input (view_script.hpp)
-  std::string device;  ///< the device to pick (gpu::contextOptionsFromEnvironment)
-  bool timings = false;  ///< frames drawn and frames/s on stderr at the end
+  std::string device;                 ///< the device to pick (gpu::contextOptionsFromEnvironment)
+  bool timings = false;               ///< frames drawn and frames/s on stderr at the end
   /// SOURCE and TARGET of the registration the viewer steps (align_mode.hpp), when the scene is
   /// alignmentScene()'s: N steps ICP.
   std::vector<std::string> align;

@@ -508,7 +508,7 @@ std::vector<Row> table() {
       {"views_distance_crossed", {"views", "-o", "@/v", "--count", "3", "--distance", "4:2"}, kBadInput,
        {"--distance '4:2'", "MIN is above MAX"}},
       {"views_unknown_sampling", {"views", "-o", "@/v", "--count", "3", "--sampling", "spiral"}, kBadInput,
-       {"--sampling 'spiral'"}},
+       {"--sampling: view sampling 'spiral'"}},
       // The surface outputs (issue 15): refused before any file.
       {"outputs_unknown_name", {"turntable", "-o", "@/t", "--frames", "2", "--outputs", "color,albedo"}, kBadInput,
        {"--outputs 'color,albedo'", "unknown output 'albedo'"}},
@@ -516,7 +516,7 @@ std::vector<Row> table() {
        {"'depth' is named twice"}},
       {"outputs_depth_png_scale_overflows",
        {"views", "-o", "@/v", "--count", "2", "--size", "32x32", "--outputs", "depth", "--depth-png-scale", "1e6"},
-       kBadInput, {"a depth PNG scale of 1e+06", "past the 16-bit PNG's 65535"}},
+       kBadInput, {"--depth-png-scale '1e6': depths here reach", "past the 16-bit PNG's 65535"}},
       {"outputs_depth_png_scale_without_depth", {"render", "-o", "@/o.png", "--depth-png-scale", "1000"}, kBadInput,
        {"--depth-png-scale needs the depth output"}},
       {"outputs_depth_png_scale_not_positive",
@@ -562,7 +562,7 @@ std::vector<Row> table() {
          t.write("s.json", R"({"meshes": [{"mesh": "m.obj", "animation": "walk"}]})");
        }},
       {"gltf_animation_missing", {"render", "@/a.gltf", "-o", "@/o.png", "--animation", "3"}, kBadInput,
-       {"animation (meshes[0], or --animation) '3': ", "@/a.gltf", " has no animation of that name or number (it has none)"},
+       {"animation (meshes[0]) '3': ", "@/a.gltf", " has no animation of that name or number (it has none)"},
        file("a.gltf", R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
                           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
                           "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAAAA"}],

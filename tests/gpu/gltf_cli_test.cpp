@@ -240,7 +240,7 @@ TEST_F(GltfCli, RenderAtATimeAndWithoutTheAnimationAndATurntableOnItsClock) {
   const ProcessResult missing = orbit({"render", (dir_ / "scene.json").string(), "-o", (dir_ / "x.png").string(),
                                        "--animation", "jump"});
   EXPECT_EQ(missing.exitStatus, 2);
-  EXPECT_NE(missing.err.find("animation (meshes[0], or --animation) 'jump': " + (dir_ / "square.glb").string() +
+  EXPECT_NE(missing.err.find("animation (meshes[0]) 'jump': " + (dir_ / "square.glb").string() +
                              " has no animation of that name or number (it has 0 'sway')"),
             std::string::npos)
       << missing.err;

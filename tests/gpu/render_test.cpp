@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -19,7 +20,6 @@
 #include "image/compare.hpp"
 #include "image/png.hpp"
 #include "image/quality.hpp"
-#include <cstdio>
 #include "render_support.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/scene_json.hpp"

@@ -3,11 +3,12 @@
 //
 // What a sequence keeps per frame is measured from the process's resident memory
 // (/proc/<pid>/statm), sampled while it runs against the frames it has written: the growth per
-// frame in each of five equal windows from frame 100 to frame 1,000, and the median of the five.
-// A leak grows every window, so it moves the median; a one-time allocation (lavapipe takes a few
-// MiB once, the first time two frames overlap in its rasterizer, which can come late on a loaded
-// machine) or release falls in one window and moves it alone. The same measurement of this
-// test's own loop proves both: a few KiB kept a frame are reported, a one-time 6 MiB is not.
+// frame in each of five equal windows from frame 100 to frame 1,000, and the second largest of
+// the five. A leak grows every window from where it starts, so it shows in two windows or more;
+// a one-time allocation (lavapipe takes a few MiB once, the first time two frames overlap in its
+// rasterizer, which can come late on a loaded machine) or release falls in one window and is
+// passed over. The same measurement of this test's own loop proves it: a few KiB kept a frame are
+// reported, also when they start late, and a one-time 6 MiB is not.
 //
 // CTest runs this test alone (tests/gpu/CMakeLists.txt).
 #include <fcntl.h>
@@ -74,10 +75,11 @@ std::optional<double> residentKiB(pid_t pid) {
   return static_cast<double>(residentPages) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1024.0;
 }
 
-/// What a sequence keeps per frame, in KiB: the median over five equal windows from frame
-/// `from` to frame `to` of the resident growth per frame between a window's first and last
-/// samples (`samples` in the order taken). Nothing when a window's samples span less than half
-/// of it.
+/// What a sequence keeps per frame, in KiB: of five equal windows from frame `from` to frame `to`,
+/// each with the resident growth per frame between its first and last samples (`samples` in the
+/// order taken), the second largest. A one-time allocation falls in one window and is passed
+/// over; a leak that lasts two windows or more (from any frame before the last fifth) is not.
+/// Nothing when a window's samples span less than half of it.
 std::optional<double> keptPerFrameKiB(const std::vector<Sample>& samples, std::size_t from, std::size_t to) {
   constexpr std::size_t kWindows = 5;
   std::vector<double> perFrame;
@@ -92,8 +94,8 @@ std::optional<double> keptPerFrameKiB(const std::vector<Sample>& samples, std::s
     if (first == nullptr || 2 * (last->frames - first->frames) < end - begin) return std::nullopt;
     perFrame.push_back((last->residentKiB - first->residentKiB) / static_cast<double>(last->frames - first->frames));
   }
-  std::nth_element(perFrame.begin(), perFrame.begin() + kWindows / 2, perFrame.end());
-  return perFrame[kWindows / 2];
+  std::sort(perFrame.begin(), perFrame.end());
+  return perFrame[kWindows - 2];
 }
 
 /// How many frames of a sequence are in `folder` (frame_0000.png on; the output writer's
@@ -115,8 +117,8 @@ struct Sampled {
 };
 
 /// Runs `argv` and samples its resident memory against the frames in `folder` until it ends.
-Sampled runSampled(const std::vector<std::string>& argv, const std::vector<std::string>& env,
-                   const fs::path& folder, const fs::path& errPath) {
+Sampled runSampled(const std::vector<std::string>& argv, const std::vector<std::string>& env, const fs::path& folder,
+                   const fs::path& errPath) {
   const pid_t pid = orbit::testing::spawnInBackground(argv, env, errPath.string());
   Sampled run;
   int status = 0;
@@ -137,15 +139,15 @@ TEST(Soak, AThousandFrameTurntableKeepsNothingPerFrame) {
   // catch late uses); without it the sanitizer build measures what the program keeps.
   std::vector<std::string> env = orbit::testing::kOrbitEnvironment;
   env.push_back("ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:quarantine_size_mb=0");
-  const Sampled r = runSampled({ORBIT_EXECUTABLE, "turntable", "--frames", std::to_string(kFrames), "--size",
-                                "256x256", "-o", out.string(), "-q", "--timings"},
+  const Sampled r = runSampled({ORBIT_EXECUTABLE, "turntable", "--frames", std::to_string(kFrames), "--size", "256x256",
+                                "-o", out.string(), "-q", "--timings"},
                                env, out, dir.path() / "stderr.txt");
   ASSERT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_TRUE(fs::exists(out / "frame_0999.png"));
   EXPECT_NE(r.err.find("resident memory (MiB) after frame"), std::string::npos) << r.err;
   const std::optional<double> kept = keptPerFrameKiB(r.samples, kFrom, kFrames);
   ASSERT_TRUE(kept) << r.samples.size() << " samples do not cover frames " << kFrom << " to " << kFrames;
-  std::printf("kept per frame: %.3f KiB (median of five windows, %zu samples)\n", *kept, r.samples.size());
+  std::printf("kept per frame: %.3f KiB (the second largest of five windows, %zu samples)\n", *kept, r.samples.size());
   EXPECT_LE(*kept, kKeptLimitKiB) << r.err;
   // Shrinking is no leak, and under AddressSanitizer it is its allocator's doing (see
   // kKeptLimitKiB). Elsewhere flat means flat.
@@ -154,10 +156,10 @@ TEST(Soak, AThousandFrameTurntableKeepsNothingPerFrame) {
   }
 }
 
-/// The measurement of this process's own loop of `kFrames` frames, each of which keeps
+/// The measurement of this process's own loop of `kFrames` frames, each from `leakFrom` on keeping
 /// `leakKiB` (written, so resident) in `kept`, and at frame 500 once `onceKiB`.
 std::optional<double> keptByOwnLoop(std::size_t leakKiB, std::size_t onceKiB,
-                                    std::vector<std::unique_ptr<char[]>>& kept) {
+                                    std::vector<std::unique_ptr<char[]>>& kept, std::size_t leakFrom = 1) {
   const auto keep = [&kept](std::size_t kib) {
     kept.push_back(std::make_unique_for_overwrite<char[]>(kib * 1024));
     std::memset(kept.back().get(), 0x5a, kib * 1024);
@@ -165,7 +167,7 @@ std::optional<double> keptByOwnLoop(std::size_t leakKiB, std::size_t onceKiB,
   std::vector<Sample> samples;
   samples.reserve(kFrames);
   for (std::size_t frame = 1; frame <= kFrames; ++frame) {
-    if (leakKiB > 0) keep(leakKiB);
+    if (leakKiB > 0 && frame >= leakFrom) keep(leakKiB);
     if (frame == 500 && onceKiB > 0) keep(onceKiB);
     if (const std::optional<double> kib = residentKiB(getpid())) samples.push_back({frame, *kib});
   }
@@ -178,6 +180,15 @@ TEST(Soak, TheMeasurementReportsAFewKiBKeptPerFrame) {
   ASSERT_TRUE(perFrame);
   EXPECT_GT(*perFrame, kKeptLimitKiB);
   EXPECT_GE(*perFrame, 3.0);  // most of the 4 KiB
+}
+
+TEST(Soak, TheMeasurementReportsALeakThatStartsLate) {
+  std::vector<std::unique_ptr<char[]>> kept;
+  // From frame 640: the last two of the five windows grow, the first three stay flat.
+  const std::optional<double> perFrame = keptByOwnLoop(8, 0, kept, 640);
+  ASSERT_TRUE(perFrame);
+  EXPECT_GT(*perFrame, kKeptLimitKiB);
+  EXPECT_GE(*perFrame, 6.0);  // most of the 8 KiB
 }
 
 TEST(Soak, TheMeasurementIgnoresAOneTimeAllocation) {

@@ -337,8 +337,8 @@ TEST(Gltf, ABinaryChunkWithAnEmptyBufferAndAShearedCameraAreRefused) {
             {"nodes", {{{"children", {1}}, {"scale", {1, 3, 1}}}, {{"camera", 0}, {"rotation", {sx, 0, 0, cw}}}}},
             {"scenes", {{{"nodes", {0}}}}}};
   const auto cameras = [](const std::string& t) {
-    const orbit::scene::GltfAsset asset =
-        orbit::scene::parseGltfAsset(std::span(reinterpret_cast<const unsigned char*>(t.data()), t.size()), "c.gltf", ".");
+    const orbit::scene::GltfAsset asset = orbit::scene::parseGltfAsset(
+        std::span(reinterpret_cast<const unsigned char*>(t.data()), t.size()), "c.gltf", ".");
     return orbit::render::gltfCameras(asset, orbit::scene::nodeWorlds(asset, nullptr, 0.0));
   };
   EXPECT_THROW(cameras(d.dump()), InputError);

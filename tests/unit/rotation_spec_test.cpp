@@ -14,8 +14,8 @@
 namespace rotation_spec_test {
 
 using orbit::InputError;
-using orbit::math::Quat;
 using orbit::base::parseNumber;
+using orbit::math::Quat;
 using orbit::render::parseRotationSpec;
 using orbit::testing::rotationDiff;
 

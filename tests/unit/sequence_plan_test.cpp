@@ -3,11 +3,14 @@
 // at t0 + k/fps; --frames-range slices, frame names, pose-format names and the progress line.
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
 #include "math/quaternion.hpp"
+#include "render/frame_files.hpp"
+#include "render/output_folder.hpp"
 #include "render/pose_files.hpp"
 #include "render/sequence_plan.hpp"
 #include "scene/default_scene.hpp"
@@ -121,7 +124,31 @@ TEST(FrameNames, FourDigitsAndMoreWhenNeeded) {
   EXPECT_EQ(frameFileName(12345), "frame_12345.png");
 }
 
+TEST(OutputFolder, AFileBelongsToItsFrameByNameWhateverItsKind) {
+  EXPECT_EQ(frameOfFile("frame_0007.png"), std::optional<std::size_t>(7));
+  EXPECT_EQ(frameOfFile("frame_0007.depth.exr"), std::optional<std::size_t>(7));
+  EXPECT_EQ(frameOfFile("frame_0007.depth.png"), std::optional<std::size_t>(7));
+  EXPECT_EQ(frameOfFile("frame_0007.normal.exr"), std::optional<std::size_t>(7));
+  EXPECT_EQ(frameOfFile("frame_0007.normal.png"), std::optional<std::size_t>(7));
+  EXPECT_EQ(frameOfFile("frame_0007.mask.png"), std::optional<std::size_t>(7));
+  EXPECT_EQ(frameOfFile("frame_12345.png"), std::optional<std::size_t>(12345));
+  // Not a frame's file: another suffix, a name frameFileName() never gives, no digits, too many.
+  for (const char* other : {"frame_0007.txt", "frame_0007.png.tmp", "frame_7.png", "frame_.png", "frames.json",
+                            "frame_0000000001.png", "objects.json", "frame_0007.objects.json"})
+    EXPECT_EQ(frameOfFile(other), std::nullopt) << other;
+}
 
+TEST(FrameFiles, OneTableNamesEveryFileBesideTheColourFrame) {
+  EXPECT_EQ(framePath("out/frame_0003.png", FrameFile::DepthPng), "out/frame_0003.depth.png");
+  EXPECT_EQ(siblingPath("out/frame_0003.png", ".objects.json"), "out/frame_0003.objects.json");
+  // The longest suffix that fits decides a file's kind: a mask PNG is 16-bit grey, not colour.
+  EXPECT_EQ(frameFileOf("frame_0003.mask.png")->encoding, FrameEncoding::Gray16Png);
+  EXPECT_EQ(frameFileOf("frame_0003.depth.png")->encoding, FrameEncoding::Gray16Png);
+  EXPECT_EQ(frameFileOf("frame_0003.normal.png")->encoding, FrameEncoding::Rgba8Png);
+  EXPECT_EQ(frameFileOf("frame_0003.png")->encoding, FrameEncoding::Rgba8Png);
+  EXPECT_EQ(frameFileOf("frame_0003.depth.exr")->encoding, FrameEncoding::FloatExr);
+  EXPECT_EQ(frameFileOf("frame_0003.txt"), std::nullopt);
+}
 
 }  // namespace sequence_plan_test
 }  // namespace orbit::render

@@ -127,8 +127,7 @@ TEST(Gray16Png, RoundTripsEveryValueAndRefusesOtherPngs) {
 }
 
 TEST(SurfaceOutputs, RefusesADepthScaleThatCouldOverflowAndTooManyMeshesForAMask) {
-  render::SurfaceOptions o =
-      surface({.depth = true, .mask = true}, false, false, 1000.0);
+  render::SurfaceOptions o = surface({.depth = true, .mask = true}, false, false, 1000.0);
   // 400x300 at fx = fy = 200: the corner's ray is sqrt(1 + 1 + 0.75²) = 1.60 times its axis depth.
   orbit::camera::Intrinsics k;
   k.width = 400;
@@ -149,8 +148,7 @@ TEST(SurfaceOutputs, RefusesADepthScaleThatCouldOverflowAndTooManyMeshesForAMask
 }
 
 TEST(SurfaceOutputs, NamesEveryFileAfterTheColourFrame) {
-  const render::SurfaceOptions o =
-      surface({.depth = true, .normal = true, .mask = true}, false, false, 1000.0);
+  const render::SurfaceOptions o = surface({.depth = true, .normal = true, .mask = true}, false, false, 1000.0);
   EXPECT_EQ(
       render::framePaths("out/frame_0007.png", o),
       (std::vector<std::string>{"out/frame_0007.png", "out/frame_0007.depth.exr", "out/frame_0007.depth.png",
@@ -177,8 +175,7 @@ TEST(SurfaceOutputs, EncodesDepthNormalsAndIdsAsTheHeaderStates) {
   const image::SurfaceMaps maps = handMadeMaps();
   // The camera turned 90° about +y: its x axis (right) is world -z, its z axis (backward) world +x.
   const orbit::math::Quat camera = glm::angleAxis(M_PI / 2, glm::dvec3(0, 1, 0));
-  const render::SurfaceOptions o =
-      surface({.depth = true, .normal = true, .mask = true}, false, true, 1000.0);
+  const render::SurfaceOptions o = surface({.depth = true, .normal = true, .mask = true}, false, true, 1000.0);
   const std::vector<render::EncodedFile> files = render::encodeSurfaceFiles("d/f.png", maps, camera, o);
   ASSERT_EQ(files.size(), 5u);
   EXPECT_EQ(files[0].path, "d/f.depth.exr");
@@ -208,8 +205,7 @@ TEST(SurfaceOutputs, EncodesDepthNormalsAndIdsAsTheHeaderStates) {
 TEST(SurfaceOutputs, ADepthPastTheScaleIsAnErrorNeverAClip) {
   image::SurfaceMaps maps = handMadeMaps();
   maps.texels[15] = 70.0f;  // pixel 3's depth: 70000 at 1000 per unit
-  const render::SurfaceOptions o =
-      surface({.depth = true}, false, false, 1000.0);
+  const render::SurfaceOptions o = surface({.depth = true}, false, false, 1000.0);
   try {
     render::encodeSurfaceFiles("f.png", maps, orbit::math::Quat(1, 0, 0, 0), o);
     ADD_FAILURE() << "no error";

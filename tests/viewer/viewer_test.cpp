@@ -379,8 +379,7 @@ TEST_F(Viewer, AlignStepsIcpWithNUntilTheSourceLiesOnTheTarget) {
   EXPECT_NE(both.err.find("--align SOURCE TARGET makes the scene: leave out SCENE"), std::string::npos) << both.err;
   const ProcessResult points = orbit({"view", "--align", "a.xyz", (dir_ / "target.obj").string()});
   EXPECT_EQ(points.exitStatus, 2);
-  EXPECT_NE(points.err.find("--align 'a.xyz': the viewer registers OBJ meshes (.obj) only"), std::string::npos)
-      << points.err;
+  EXPECT_NE(points.err.find("--align 'a.xyz': the viewer shows OBJ meshes (.obj)"), std::string::npos) << points.err;
 }
 
 TEST_F(Viewer, BadScriptLinesAreNamedBeforeAnyWindowOpens) {
