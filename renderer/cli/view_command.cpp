@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "align/option_error.hpp"
 #include "base/error.hpp"
 #include "render/scene_loading.hpp"
 #include "viewer/align_mode.hpp"
@@ -45,7 +46,11 @@ void runView(const ViewArgs& args) {
   options.script = args.script;
   options.device = args.device;
   options.timings = args.timings;
-  viewer::runView(scene, options);
+  try {
+    viewer::runView(scene, options);
+  } catch (const align::OptionError& e) {  // the registration --align sets up refuses its inputs
+    throw InputError("--align-method " + args.alignMethod + ": " + e.what());
+  }
 }
 
 }  // namespace orbit::cli

@@ -33,15 +33,16 @@ std::vector<std::uint8_t> depthPng(const image::SurfaceMaps& maps, double scale,
     if (maps.id[i] == 0) continue;
     const double v = std::round(double(maps.depth(i)) * scale);
     if (!(v <= kPngMax))
-      throw InputError(path + ": depth " + formatNumber(maps.depth(i)) + " at pixel (" +
-                       std::to_string(i % maps.width) + ", " + std::to_string(i / maps.width) +
-                       ") times the depth PNG scale " + formatNumber(scale) + " is past 65535");
+      throw InternalError(path + ": depth " + formatNumber(maps.depth(i)) + " at pixel (" +
+                          std::to_string(i % maps.width) + ", " + std::to_string(i / maps.width) +
+                          ") times the depth PNG scale " + formatNumber(scale) +
+                          " is past 65535 (checkSurfaceLimits should have refused the scale)");
     values[i] = static_cast<std::uint16_t>(v);
   }
   return image::encodeGray16Png(maps.width, maps.height, values);
 }
 
-/// The normals in the camera's axes (C⁻¹·n), for --normals camera: 3 floats a pixel.
+/// The normals in the camera's axes (C⁻¹·n), when asked for: 3 floats a pixel.
 std::vector<float> cameraNormals(const image::SurfaceMaps& maps, const math::Quat& camera) {
   const glm::mat3 toCamera(glm::mat3_cast(glm::conjugate(glm::normalize(camera))));
   std::vector<float> out(3 * maps.pixels());

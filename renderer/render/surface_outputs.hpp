@@ -63,8 +63,9 @@ struct EncodedFile {
 };
 
 /// The surface files of one frame (all of framePaths() but the colour PNG), encoded from `maps`
-/// seen by a camera of orientation `camera`. Throws InputError when a depth exceeds the PNG's
-/// range after all (checkSurfaceLimits makes that impossible).
+/// seen by a camera of orientation `camera`. Throws InternalError when a depth exceeds the PNG's
+/// range after all (checkSurfaceLimits, called first, makes that impossible): a depth is never
+/// clipped.
 std::vector<EncodedFile> encodeSurfaceFiles(const std::string& colorPath, const image::SurfaceMaps& maps,
                                             const math::Quat& camera, const SurfaceOptions& options);
 

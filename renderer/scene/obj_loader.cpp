@@ -82,7 +82,8 @@ class TextBuffer : public std::streambuf {
 }  // namespace
 
 LoadedMesh loadObj(const std::string& path) {
-  return parseObj(readUserText(path, "OBJ file", /*regularOnly=*/false), fs::path(path).parent_path(), "OBJ '" + path + "'");
+  return parseObj(readUserText(path, "OBJ file", /*regularOnly=*/false), fs::path(path).parent_path(),
+                  "OBJ '" + path + "'");
 }
 
 namespace {

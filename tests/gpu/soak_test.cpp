@@ -4,11 +4,11 @@
 // What a sequence keeps per frame is measured from the process's resident memory
 // (/proc/<pid>/statm), sampled while it runs against the frames it has written: the growth per
 // frame in each of five equal windows from frame 100 to frame 1,000, and the second largest of
-// the five. A leak grows every window from where it starts, so it shows in two windows or more;
+// the five (the median under AddressSanitizer, whose allocator moves memory between windows). A leak grows every window from where it starts, so it shows in two windows or more;
 // a one-time allocation (lavapipe takes a few MiB once, the first time two frames overlap in its
 // rasterizer, which can come late on a loaded machine) or release falls in one window and is
 // passed over. The same measurement of this test's own loop proves it: a few KiB kept a frame are
-// reported, also when they start late, and a one-time 6 MiB is not.
+// reported, also when they start late in the run, and a one-time 6 MiB is not.
 //
 // CTest runs this test alone (tests/gpu/CMakeLists.txt).
 #include <fcntl.h>
@@ -75,19 +75,35 @@ std::optional<double> residentKiB(pid_t pid) {
   return static_cast<double>(residentPages) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1024.0;
 }
 
-/// What a sequence keeps per frame, in KiB: of five equal windows from frame `from` to frame `to`,
-/// each with the resident growth per frame between its first and last samples (`samples` in the
-/// order taken), the second largest. A one-time allocation falls in one window and is passed
-/// over; a leak that lasts two windows or more (from any frame before the last fifth) is not.
-/// Nothing when a window's samples span less than half of it.
-std::optional<double> keptPerFrameKiB(const std::vector<Sample>& samples, std::size_t from, std::size_t to) {
+/// Which of the five windows' growths a measurement reports.
+enum class Rank {
+  /// Passes over one window (a one-time allocation) and catches a leak from any frame before the
+  /// last fifth, less the few frames its size needs (see below).
+  SecondLargest,
+  /// Passes over two windows: also over a release and a regrowth in two others, which
+  /// AddressSanitizer's allocator makes of the driver's big blocks (up to 0.7 MiB a window when
+  /// measured); a leak must then span three windows. The sanitizer build's LeakSanitizer catches
+  /// lost memory there besides.
+  Median,
+};
+/// The rank the real run is held to, by build.
+constexpr Rank kRunRank = kAddressSanitizer ? Rank::Median : Rank::SecondLargest;
+
+/// What a sequence keeps per frame, in KiB: of five equal, half-open windows from frame `from` to
+/// frame `to`, each with the resident growth per frame between its first and last samples
+/// (`samples` in the order taken), the one of `rank`. A one-time allocation falls in one window.
+/// A leak of L KiB a frame from frame s reads L in every window after s and
+/// L·(end of its window - s) / (a window's length) in the window of s. Nothing when a window's
+/// samples span less than half of it.
+std::optional<double> keptPerFrameKiB(const std::vector<Sample>& samples, std::size_t from, std::size_t to,
+                                      Rank rank) {
   constexpr std::size_t kWindows = 5;
   std::vector<double> perFrame;
   for (std::size_t w = 0; w < kWindows; ++w) {
     const std::size_t begin = from + (to - from) * w / kWindows, end = from + (to - from) * (w + 1) / kWindows;
     const Sample *first = nullptr, *last = nullptr;
     for (const Sample& s : samples) {
-      if (s.frames < begin || s.frames > end) continue;
+      if (s.frames < begin || s.frames >= end) continue;  // half-open: no sample counts in two windows
       if (first == nullptr) first = &s;
       last = &s;
     }
@@ -95,7 +111,7 @@ std::optional<double> keptPerFrameKiB(const std::vector<Sample>& samples, std::s
     perFrame.push_back((last->residentKiB - first->residentKiB) / static_cast<double>(last->frames - first->frames));
   }
   std::sort(perFrame.begin(), perFrame.end());
-  return perFrame[kWindows - 2];
+  return perFrame[rank == Rank::SecondLargest ? kWindows - 2 : kWindows / 2];
 }
 
 /// How many frames of a sequence are in `folder` (frame_0000.png on; the output writer's
@@ -145,7 +161,7 @@ TEST(Soak, AThousandFrameTurntableKeepsNothingPerFrame) {
   ASSERT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_TRUE(fs::exists(out / "frame_0999.png"));
   EXPECT_NE(r.err.find("resident memory (MiB) after frame"), std::string::npos) << r.err;
-  const std::optional<double> kept = keptPerFrameKiB(r.samples, kFrom, kFrames);
+  const std::optional<double> kept = keptPerFrameKiB(r.samples, kFrom, kFrames, kRunRank);
   ASSERT_TRUE(kept) << r.samples.size() << " samples do not cover frames " << kFrom << " to " << kFrames;
   std::printf("kept per frame: %.3f KiB (the second largest of five windows, %zu samples)\n", *kept, r.samples.size());
   EXPECT_LE(*kept, kKeptLimitKiB) << r.err;
@@ -156,10 +172,11 @@ TEST(Soak, AThousandFrameTurntableKeepsNothingPerFrame) {
   }
 }
 
-/// The measurement of this process's own loop of `kFrames` frames, each from `leakFrom` on keeping
-/// `leakKiB` (written, so resident) in `kept`, and at frame 500 once `onceKiB`.
+/// The measurement (of `rank`) of this process's own loop of `kFrames` frames, each from `leakFrom`
+/// on keeping `leakKiB` (written, so resident) in `kept`, and at frame 500 once `onceKiB`.
 std::optional<double> keptByOwnLoop(std::size_t leakKiB, std::size_t onceKiB,
-                                    std::vector<std::unique_ptr<char[]>>& kept, std::size_t leakFrom = 1) {
+                                    std::vector<std::unique_ptr<char[]>>& kept, std::size_t leakFrom = 1,
+                                    Rank rank = Rank::SecondLargest) {
   const auto keep = [&kept](std::size_t kib) {
     kept.push_back(std::make_unique_for_overwrite<char[]>(kib * 1024));
     std::memset(kept.back().get(), 0x5a, kib * 1024);
@@ -171,32 +188,41 @@ std::optional<double> keptByOwnLoop(std::size_t leakKiB, std::size_t onceKiB,
     if (frame == 500 && onceKiB > 0) keep(onceKiB);
     if (const std::optional<double> kib = residentKiB(getpid())) samples.push_back({frame, *kib});
   }
-  return keptPerFrameKiB(samples, kFrom, kFrames);
+  return keptPerFrameKiB(samples, kFrom, kFrames, rank);
 }
 
 TEST(Soak, TheMeasurementReportsAFewKiBKeptPerFrame) {
-  std::vector<std::unique_ptr<char[]>> kept;  // freed at the end: kept, not lost
-  const std::optional<double> perFrame = keptByOwnLoop(4, 0, kept);
-  ASSERT_TRUE(perFrame);
-  EXPECT_GT(*perFrame, kKeptLimitKiB);
-  EXPECT_GE(*perFrame, 3.0);  // most of the 4 KiB
+  for (const Rank rank : {Rank::SecondLargest, Rank::Median}) {
+    std::vector<std::unique_ptr<char[]>> kept;  // freed at the end: kept, not lost
+    const std::optional<double> perFrame = keptByOwnLoop(4, 0, kept, 1, rank);
+    ASSERT_TRUE(perFrame);
+    EXPECT_GT(*perFrame, kKeptLimitKiB);
+    EXPECT_GE(*perFrame, 3.0);  // most of the 4 KiB
+  }
 }
 
 TEST(Soak, TheMeasurementReportsALeakThatStartsLate) {
+  // From frame 640, where the fourth window starts: the last two windows grow by 8 KiB a frame.
   std::vector<std::unique_ptr<char[]>> kept;
-  // From frame 640: the last two of the five windows grow, the first three stay flat.
-  const std::optional<double> perFrame = keptByOwnLoop(8, 0, kept, 640);
-  ASSERT_TRUE(perFrame);
-  EXPECT_GT(*perFrame, kKeptLimitKiB);
-  EXPECT_GE(*perFrame, 6.0);  // most of the 8 KiB
+  const std::optional<double> fromAWindow = keptByOwnLoop(8, 0, kept, 640);
+  ASSERT_TRUE(fromAWindow);
+  EXPECT_GE(*fromAWindow, 6.0);  // most of the 8 KiB
+  // From frame 760, inside the fourth window (640 to 820): a third of it leaks, 8·60/180.
+  std::vector<std::unique_ptr<char[]>> keptLater;
+  const std::optional<double> midWindow = keptByOwnLoop(8, 0, keptLater, 760);
+  ASSERT_TRUE(midWindow);
+  EXPECT_GT(*midWindow, kKeptLimitKiB);
+  EXPECT_GE(*midWindow, 2.0);
 }
 
 TEST(Soak, TheMeasurementIgnoresAOneTimeAllocation) {
-  std::vector<std::unique_ptr<char[]>> kept;
-  const std::optional<double> perFrame = keptByOwnLoop(0, 6 * 1024, kept);
-  ASSERT_TRUE(perFrame);
-  EXPECT_LE(*perFrame, kKeptLimitKiB);
-  EXPECT_GE(*perFrame, -kKeptLimitKiB);
+  for (const Rank rank : {Rank::SecondLargest, Rank::Median}) {
+    std::vector<std::unique_ptr<char[]>> kept;
+    const std::optional<double> perFrame = keptByOwnLoop(0, 6 * 1024, kept, 1, rank);
+    ASSERT_TRUE(perFrame);
+    EXPECT_LE(*perFrame, kKeptLimitKiB);
+    EXPECT_GE(*perFrame, -kKeptLimitKiB);
+  }
 }
 
 }  // namespace soak_test

@@ -209,7 +209,7 @@ TEST(SurfaceOutputs, ADepthPastTheScaleIsAnErrorNeverAClip) {
   try {
     render::encodeSurfaceFiles("f.png", maps, orbit::math::Quat(1, 0, 0, 0), o);
     ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
+  } catch (const orbit::InternalError& e) {
     EXPECT_NE(std::string(e.what()).find("f.depth.png: depth 70 at pixel (1, 1)"), std::string::npos) << e.what();
   }
 }

@@ -380,6 +380,10 @@ TEST_F(Viewer, AlignStepsIcpWithNUntilTheSourceLiesOnTheTarget) {
   const ProcessResult points = orbit({"view", "--align", "a.xyz", (dir_ / "target.obj").string()});
   EXPECT_EQ(points.exitStatus, 2);
   EXPECT_NE(points.err.find("--align 'a.xyz': the viewer shows OBJ meshes (.obj)"), std::string::npos) << points.err;
+  const ProcessResult method = orbit({"view", "--align", "a.obj", "b.obj", "--align-method", "icp-sphere"});
+  EXPECT_EQ(method.exitStatus, 2);
+  EXPECT_NE(method.err.find("--align-method 'icp-sphere': expected icp or icp-plane"), std::string::npos)
+      << method.err;
 }
 
 TEST_F(Viewer, BadScriptLinesAreNamedBeforeAnyWindowOpens) {
