@@ -154,7 +154,8 @@ SceneGeometry::Gathered SceneGeometry::gather(std::span<const GeometryObject> ob
       draw.object = o;
       draw.firstIndex = range.firstIndex;
       draw.indexCount = range.indexCount;
-      draw.cullBackFaces = mesh.closed;
+      const std::optional<bool> doubleSided = mesh.materials[range.material].doubleSided;
+      draw.cullBackFaces = doubleSided ? !*doubleSided : mesh.closed;
       draw.colored = !mesh.colors.empty();
       const glm::vec3 srgb = object.color.value_or(mesh.materials[range.material].diffuse);
       draw.linearColor = glm::vec4(image::linearFromSrgb(srgb), 1.0f);

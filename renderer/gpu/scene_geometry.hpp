@@ -46,7 +46,7 @@ struct Draw {
   std::uint32_t indexCount = 0;
   glm::vec4 linearColor{1.0f};
   int texture = -1;            ///< index into SceneGeometry::textureBindings(), -1 for none
-  bool cullBackFaces = false;  ///< the mesh is closed (scene::Mesh::closed)
+  bool cullBackFaces = false;  ///< the material is one-sided, or says nothing and the mesh is closed
   bool colored = false;        ///< the mesh has vertex colours (in colors())
 };
 

@@ -58,7 +58,6 @@ LoadedMesh bake(const GltfAsset& asset, const std::vector<math::Mat4>& worlds) {
   }
   if (out.mesh.indices.empty()) throw InputError(asset.file + ": the scene has no triangles");
   if (out.mesh.materials.empty()) out.mesh.materials.push_back(Material{});
-  out.mesh.closed = isClosed(out.mesh);
   validate(out.mesh, asset.file);
   return out;
 }

@@ -11,6 +11,7 @@ Material gltfMaterial(const tinygltf::Model& model, int material, const std::str
   Material m;
   m.name = "default";
   m.diffuse = glm::vec3(1.0f);  // glTF's default baseColorFactor
+  m.doubleSided = false;        // the default material's, and every material's unless it says
   if (material < 0) return m;
   if (std::size_t(material) >= model.materials.size())
     failAt(file, path + ".material", "material " + std::to_string(material) + " does not exist");
@@ -19,6 +20,7 @@ Material gltfMaterial(const tinygltf::Model& model, int material, const std::str
   const std::vector<double>& f = g.pbrMetallicRoughness.baseColorFactor;
   if (f.size() != 4 || !allFinite(f)) failAt(file, pbr + ".baseColorFactor", "must be 4 finite numbers");
   m.name = g.name;
+  m.doubleSided = g.doubleSided;
   // glTF's colours are linear; materials hold sRGB (as OBJ's Kd).
   const auto srgb = [](double c) { return image::srgbFromLinear(float(std::clamp(c, 0.0, 1.0))); };
   m.diffuse = {srgb(f[0]), srgb(f[1]), srgb(f[2])};

@@ -203,7 +203,6 @@ Mesh MeshBuilder::build(int index, bool mirrored) {
   if (mirrored)
     for (std::size_t t = 0; t + 2 < mesh_.indices.size(); t += 3) std::swap(mesh_.indices[t + 1], mesh_.indices[t + 2]);
   if (mesh_.materials.empty()) mesh_.materials.push_back(Material{});
-  mesh_.closed = !mesh_.indices.empty() && isClosed(mesh_);
   validate(mesh_, file_ + ": meshes[" + std::to_string(index) + "]");
   return std::move(mesh_);
 }

@@ -4,6 +4,7 @@
 // the file or generator (right-handed, counter-clockwise front faces, as docs/design.md's world).
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct Material {
   glm::vec3 diffuse{0.8f, 0.8f, 0.8f};  ///< sRGB, 0..1 (OBJ Kd)
   std::string diffuseTexture;           ///< path of map_Kd, resolved against the .mtl's folder; empty if none
   TextureSampling diffuseSampling;
+  /// glTF's material.doubleSided: false culls the material's back faces, true draws both sides
+  /// (the back's normal turned to the viewer). Unset for OBJ and built-in meshes, whose back
+  /// faces are culled when the mesh is closed (Mesh::closed).
+  std::optional<bool> doubleSided;
 };
 
 /// An axis-aligned box; empty (min > max) until a point is added.
@@ -57,6 +62,7 @@ struct Mesh {
   std::vector<Material> materials;              ///< at least one
   /// Closed and consistently wound (see isClosed()): from outside, no back face can be seen,
   /// so the renderer may cull them. Open meshes (the bunny has holes) are drawn two-sided.
+  /// Materials that say (glTF's doubleSided) decide for themselves; glTF meshes leave it false.
   bool closed = false;
 
   std::size_t triangleCount() const { return indices.size() / 3; }

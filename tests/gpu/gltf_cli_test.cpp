@@ -97,14 +97,17 @@ void animate(Builder& b, int node, const std::string& name, const Vec3Track& tra
          {{"sampler", 1}, {"target", {{"node", node}, {"path", "translation"}}}}}}}};
 }
 
-/// The square (two triangles, normals +z) under one node animated by both tracks.
+/// The square (two triangles, normals +z, two-sided) under one node animated by both tracks.
 std::string animatedSquare() {
   Builder b;
   const float h = float(kHalf);
   const int pos = b.add<float>({-h, -h, 0, h, -h, 0, h, h, 0, -h, h, 0}, orbit::testing::kFloat, "VEC3");
   const int nrm = b.add<float>({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, orbit::testing::kFloat, "VEC3");
   const int idx = b.add<std::uint16_t>({0, 1, 2, 0, 2, 3}, orbit::testing::kU16, "SCALAR");
-  b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", idx}}}}}};
+  // Two-sided: the animation turns its back to the camera in some frames, which must still see it.
+  b.doc["materials"] = {{{"doubleSided", true}}};
+  b.doc["meshes"] = {
+      {{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}, {"indices", idx}, {"material", 0}}}}}};
   b.doc["nodes"] = {{{"mesh", 0}}};
   b.doc["scenes"] = {{{"nodes", {0}}}};
   animate(b, 0, "sway", translationTrack());
@@ -376,6 +379,57 @@ TEST_F(GltfCli, VertexColoursMultiplyTheMaterialAndBlendAcrossTriangles) {
   EXPECT_LT(std::abs(int(white[0]) - int(white[2])), 8) << "the copy without colours is not white";
   EXPECT_LT(std::abs(int(white[0]) - int(white[1])), 8);
   EXPECT_GT(white[1], 60);
+}
+
+TEST_F(GltfCli, DoubleSidedDecidesWhetherABackFaceIsDrawn) {
+  // Two open triangles facing +z (counter-clockwise seen from +z, normals +z): the left one's
+  // material is one-sided (doubleSided false, glTF's default), the right one's two-sided. Seen
+  // from the front both are drawn; from behind only the two-sided one, lit by the headlight as
+  // its back's normal is turned to the viewer, and the surface pass agrees (the mask's id).
+  Builder b;
+  const int left = b.add<float>({-1.6f, -0.6f, 0, -0.2f, -0.6f, 0, -0.9f, 0.6f, 0}, orbit::testing::kFloat, "VEC3");
+  const int right = b.add<float>({0.2f, -0.6f, 0, 1.6f, -0.6f, 0, 0.9f, 0.6f, 0}, orbit::testing::kFloat, "VEC3");
+  const int nrm = b.add<float>({0, 0, 1, 0, 0, 1, 0, 0, 1}, orbit::testing::kFloat, "VEC3");
+  b.doc["materials"] = {{{"name", "one-sided"}}, {{"name", "two-sided"}, {"doubleSided", true}}};
+  b.doc["meshes"] = {{{"primitives",
+                       {{{"attributes", {{"POSITION", left}, {"NORMAL", nrm}}}, {"material", 0}},
+                        {{"attributes", {{"POSITION", right}, {"NORMAL", nrm}}}, {"material", 1}}}}}};
+  b.doc["nodes"] = {{{"mesh", 0}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  temp_.write("sides.gltf", b.text());
+  temp_.write("sides.json", R"({"meshes": [{"mesh": "sides.gltf"}], "background": [0, 0, 0, 1],
+    "camera": {"target": [0, 0, 0], "distance": 5, "elevation_deg": 0, "fov_deg": 40},
+    "render": {"width": 160, "height": 120, "samples": 1}})");
+  const double perUnit = 60.0 / (5.0 * std::tan(glm::radians(20.0)));
+  struct Seen {
+    orbit::image::Image color;
+    orbit::image::Gray16Image mask;
+  };
+  const auto render = [&](const std::string& azimuth) {
+    const fs::path out = dir_ / ("sides-" + azimuth + ".png");
+    const ProcessResult r = orbit({"render", (dir_ / "sides.json").string(), "--azimuth", azimuth, "-o",
+                                   out.string(), "--outputs", "color,mask"});
+    EXPECT_EQ(r.exitStatus, 0) << r.err;
+    return Seen{orbit::image::readPng(out.string()),
+                orbit::image::readGray16Png((dir_ / ("sides-" + azimuth + ".mask.png")).string())};
+  };
+  // The triangles' centroids, (-0.9, -0.2) and (0.9, -0.2), in the picture: from behind (azimuth
+  // 180, the camera on -z) the camera's right is the world's -x.
+  const auto column = [&](double worldX, bool behind) {
+    return static_cast<std::uint32_t>(80 + (behind ? -worldX : worldX) * perUnit);
+  };
+  const auto row = static_cast<std::uint32_t>(60 + 0.2 * perUnit);
+  const auto lit = [](const std::uint8_t* c) { return int(c[0]) + int(c[1]) + int(c[2]) > 120; };
+  const Seen front = render("0"), back = render("180");
+  for (const double x : {-0.9, 0.9}) {
+    EXPECT_TRUE(lit(front.color.pixel(column(x, false), row))) << "seen from the front, x = " << x;
+    EXPECT_EQ(front.mask.values[row * 160 + column(x, false)], 1) << x;
+  }
+  const std::uint8_t* culled = back.color.pixel(column(-0.9, true), row);
+  EXPECT_EQ(int(culled[0]) + int(culled[1]) + int(culled[2]), 0) << "the one-sided back face was drawn";
+  EXPECT_EQ(back.mask.values[row * 160 + column(-0.9, true)], 0);
+  EXPECT_TRUE(lit(back.color.pixel(column(0.9, true), row))) << "the two-sided back face is not lit";
+  EXPECT_EQ(back.mask.values[row * 160 + column(0.9, true)], 1);
 }
 
 }  // namespace gltf_cli_test
