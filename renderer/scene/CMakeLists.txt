@@ -16,6 +16,7 @@ add_library(orbit_scene STATIC
   gltf_meshes.cpp
   gltf_channels.cpp
   gltf_cameras.cpp
+  gltf_unapplied.cpp
   gltf_animation.cpp
   texture.cpp
   json_read.cpp

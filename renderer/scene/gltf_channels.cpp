@@ -42,25 +42,34 @@ void takeKeyBudget(const tinygltf::Model& model, const tinygltf::AnimationSample
 }
 
 /// The sampler's output as rotations: glTF's [x, y, z, w] turned into (w, x, y, z). Key values
-/// are rotations (tangents are not): made unit here, as float storage leaves them only nearly
-/// so; one that is far from unit is also a warning.
+/// are rotations (tangents are not): made unit here, as float storage and exporters leave them
+/// only nearly so; keys further than kUnitTolerance from unit length are one warning for the
+/// sampler, saying how many and how far.
 math::QuatTrack rotationKeys(math::Interpolation interpolation, std::vector<double> times, const AccessorData& values,
                              const std::string& what, std::vector<std::string>& warnings) {
   math::QuatTrack track{interpolation, std::move(times), {}};
   const bool cubic = interpolation == math::Interpolation::CubicSpline;
+  std::size_t keys = 0, off = 0;
+  double farthest = 1.0;
   for (std::size_t k = 0; k < values.count(); ++k) {
     const double* v = &values.values[4 * k];
     math::Quat q(v[3], v[0], v[1], v[2]);  // [x, y, z, w] -> (w, x, y, z)
     const bool keyValue = !cubic || k % 3 == 1;
     const double n = glm::length(q);
     if (keyValue && std::isfinite(n) && n > 0.0) {
-      if (std::abs(n - 1.0) > 1e-6)
-        warnings.push_back(what + ".output: key " + std::to_string(cubic ? k / 3 : k) + " has length " +
-                           std::to_string(n) + ", normalized");
+      ++keys;
+      if (std::abs(n - 1.0) > kUnitTolerance) {
+        ++off;
+        if (std::abs(n - 1.0) > std::abs(farthest - 1.0)) farthest = n;
+      }
       q /= n;
     }
     track.values.push_back(q);
   }
+  if (off > 0)
+    warnings.push_back(what + ".output: " + std::to_string(off) + " of its " + std::to_string(keys) +
+                       " rotation keys are further than " + formatTolerance() + " from unit length (one has length " +
+                       std::to_string(farthest) + "), normalized");
   math::checkTrack(track, what);
   return track;
 }

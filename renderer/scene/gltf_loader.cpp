@@ -82,6 +82,7 @@ GltfAsset parseGltfAsset(std::span<const unsigned char> bytes, const std::string
   readMeshes(model, folder, asset);
   readAnimations(model, nodeOf, asset);
   readCameras(model, asset);
+  warnUnapplied(model, asset.warnings, name);
   return asset;
 }
 

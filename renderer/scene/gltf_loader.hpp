@@ -22,7 +22,10 @@
 // glTF or an image embedded in it (decoded into LoadedMesh::textures).
 // Animations: translation, rotation and scale channels with STEP, LINEAR and CUBICSPLINE samplers
 // (morph-target weights are skipped with a warning). COLOR_0 (VEC3 or VEC4; float or normalized
-// 8- and 16-bit integers) as vertex colours; a texture's sampler (filters, wrapping).
+// 8- and 16-bit integers) as vertex colours; a texture's sampler (filters, wrapping); a
+// material's doubleSided. What a file uses beyond that is one warning naming it
+// (scene/gltf_reading.hpp, warnUnapplied); rotations within kUnitTolerance of unit length are
+// normalized silently.
 //
 // The reading is split by concern (scene/gltf_reading.hpp lists the steps). Errors are
 // InputErrors "<file>: <JSON path>: ..." (gltf_accessors.hpp reads every accessor with its own

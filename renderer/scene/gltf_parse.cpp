@@ -2,6 +2,7 @@
 #include <cctype>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <utility>
 
@@ -13,6 +14,12 @@
 #include "scene/gltf_reading.hpp"
 
 namespace orbit::scene {
+
+std::string formatTolerance() {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", kUnitTolerance);
+  return text;
+}
 namespace {
 
 std::string firstLine(const std::string& text) {
@@ -96,8 +103,9 @@ void readLocalTransform(const tinygltf::Node& node, const std::string& file, Glt
     glm::dquat q(r[3], r[0], r[1], r[2]);  // [x, y, z, w] -> (w, x, y, z)
     const double n = glm::length(q);
     if (n == 0.0) failAt(file, path + ".rotation", "is the zero quaternion, not a rotation");
-    if (std::abs(n - 1.0) > 1e-6)
-      warnings.push_back(file + ": " + path + ".rotation: length " + std::to_string(n) + ", normalized");
+    if (std::abs(n - 1.0) > kUnitTolerance)
+      warnings.push_back(file + ": " + path + ".rotation: length " + std::to_string(n) + ", further than " +
+                         formatTolerance() + " from unit, normalized");
     out.rotation = q / n;
   }
   if (!node.scale.empty()) {

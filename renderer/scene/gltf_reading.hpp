@@ -9,6 +9,7 @@
 //   gltf_meshes.cpp     meshes and their primitives, in their nodes' space
 //   gltf_channels.cpp   animation channels, their keys checked (scene/gltf_animation.hpp plays them)
 //   gltf_cameras.cpp    the cameras the scene's nodes use, as the file gives them
+//   gltf_unapplied.cpp  one warning naming what the file uses that Orbit does not apply
 // Every error is an InputError "<file>: <JSON path>: ..." (failAt, scene/gltf_accessors.hpp).
 
 #include <cstddef>
@@ -33,6 +34,13 @@ inline constexpr std::size_t kMaxGltfVertices = std::size_t{1} << 25, kMaxGltfIn
 inline constexpr std::size_t kMaxGltfKeyNumbers = std::size_t{1} << 24;
 
 bool allFinite(const std::vector<double>& v);
+
+/// How far from unit length a rotation in a file may be and be normalized without a word: float
+/// storage leaves a unit quaternion within about 1e-7 of it, and exporters that round their
+/// components (several Khronos samples) about 1.5e-4; further than this is no rounding.
+inline constexpr double kUnitTolerance = 1e-3;
+/// kUnitTolerance as messages write it: "0.001".
+std::string formatTolerance();
 
 // The asset (gltf_parse.cpp).
 
@@ -85,5 +93,13 @@ void readAnimations(const tinygltf::Model& model, const std::vector<int>& nodeOf
 
 /// The file's cameras that nodes of the scene use.
 void readCameras(const tinygltf::Model& model, GltfAsset& asset);
+
+// What is not applied (gltf_unapplied.cpp).
+
+/// Appends one warning "<file>: not applied: ..." naming what the file uses that Orbit does not
+/// apply, with how many of each: skins (drawn in the bind pose), morph targets, the material
+/// parts that diffuse shading leaves out (normal, occlusion and emissive, metallic-roughness,
+/// alpha modes other than OPAQUE) and the extensions it uses. Nothing for a file that uses none.
+void warnUnapplied(const tinygltf::Model& model, std::vector<std::string>& warnings, const std::string& file);
 
 }  // namespace orbit::scene

@@ -200,6 +200,24 @@ TEST(GltfAnimation, AnimationsAreChosenByNameIndexOrNone) {
   EXPECT_THROW(choose("2"), InputError);
 }
 
+TEST(GltfAnimation, RotationKeysAsExportersRoundThemAreNormalizedSilently) {
+  // 1.5e-4 from unit, as several exporters leave their keys: made unit, no word said.
+  Builder b;
+  const int pos = b.add<float>({1, 0, 0, 0, 1, 0, 0, 0, 0}, kFloat, "VEC3");
+  b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}}}}}}}};
+  b.doc["nodes"] = {{{"mesh", 0}}};
+  b.doc["scenes"] = {{{"nodes", {0}}}};
+  b.doc["animations"] = {{{"samplers", json::array()}, {"channels", json::array()}}};
+  const double off = 1.0 + 1.5e-4;
+  addChannel(b, QuatTrack{Interpolation::Linear, {0.0, 1.0}, {Quat(off, 0, 0, 0), off * axisAngle(40, {0, 1, 0})}}, 0,
+             "rotation");
+  const GltfAsset asset = parse(b.text());
+  EXPECT_TRUE(asset.warnings.empty()) << asset.warnings.front();
+  const Quat q = asset.animations[0].channels[0].rotations.values[1];
+  EXPECT_NEAR(glm::length(q), 1.0, 1e-7);
+  EXPECT_NEAR(q.y, std::sin(glm::radians(20.0)), 1e-6);
+}
+
 TEST(GltfAnimation, NonUnitRotationKeysAreNormalizedWithAWarningAndWeightsAreSkipped) {
   Tracks t;
   Builder b;
@@ -212,10 +230,11 @@ TEST(GltfAnimation, NonUnitRotationKeysAreNormalizedWithAWarningAndWeightsAreSki
   addChannel(b, twice, 0, "rotation");
   b.doc["animations"][0]["channels"].push_back({{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}});
   const GltfAsset asset = parse(b.text());
-  ASSERT_EQ(asset.warnings.size(), 3u);
-  EXPECT_NE(asset.warnings[0].find("anim.gltf: animations[0].samplers[0].output: key 0 has length 2"),
-            std::string::npos);
-  EXPECT_NE(asset.warnings[2].find("animations[0].channels[1]: morph target weights are not played"),
+  ASSERT_EQ(asset.warnings.size(), 2u);  // one for the sampler's keys, whatever their number
+  EXPECT_EQ(asset.warnings[0],
+            "anim.gltf: animations[0].samplers[0].output: 2 of its 2 rotation keys are further than 0.001 from "
+            "unit length (one has length 3.000000), normalized");
+  EXPECT_NE(asset.warnings[1].find("animations[0].channels[1]: morph target weights are not played"),
             std::string::npos);
   EXPECT_EQ(asset.animations[0].channels.size(), 1u);
   const Quat q = asset.animations[0].channels[0].rotations.values[1];

@@ -179,6 +179,37 @@ TEST(Gltf, ANonUnitRotationIsNormalizedWithAWarning) {
   EXPECT_NE(m.warnings[0].find("nodes[0].rotation"), std::string::npos) << m.warnings[0];
 }
 
+TEST(Gltf, WhatIsNotAppliedIsOneWarningNamingEachPartAndItsCount) {
+  // A file that uses nothing Orbit leaves out says nothing.
+  Builder plain = triangle();
+  plain.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 0.5, 0.2, 1}}}}}};
+  plain.doc["meshes"][0]["primitives"][0]["material"] = 0;
+  plain.doc["nodes"] = {{{"mesh", 0}}};
+  plain.doc["scenes"] = {{{"nodes", {0}}}};
+  EXPECT_TRUE(load(plain.text()).warnings.empty());
+  // One of each: a skin on the node, a morph target, materials with a normal texture, emission,
+  // metallic-roughness factors and a BLEND alpha mode, and an extension used.
+  Builder b = triangle();
+  const int moved = b.add<float>({0, 0, 1, 0, 0, 1, 0, 0, 1}, kFloat, "VEC3");
+  b.doc["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", moved}}};
+  b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+  b.doc["images"] = {{{"uri", "normal.png"}}};
+  b.doc["textures"] = {{{"source", 0}}};
+  b.doc["materials"] = {{{"normalTexture", {{"index", 0}}}, {"emissiveFactor", {1, 0, 0}}, {"alphaMode", "BLEND"},
+                         {"pbrMetallicRoughness", {{"metallicFactor", 0.0}}}},
+                        {{"alphaMode", "OPAQUE"}}};
+  b.doc["nodes"] = {{{"mesh", 0}, {"skin", 0}}, {{"name", "bone"}}};
+  b.doc["skins"] = {{{"joints", {1}}}};
+  b.doc["scenes"] = {{{"nodes", {0, 1}}}};
+  b.doc["extensionsUsed"] = {"KHR_materials_unlit"};
+  const LoadedMesh m = load(b.text());
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_EQ(m.warnings[0],
+            "test.gltf: not applied: skins (1 skin, drawn in the bind pose); morph targets (1 primitive, drawn "
+            "without them); normal textures (1 material); emission (1 material); metallic-roughness (1 material); "
+            "alpha mode MASK or BLEND (1 material, drawn opaque); extensions KHR_materials_unlit");
+}
+
 TEST(Gltf, TheDefaultSceneIsShownUnlessAnotherIsChosen) {
   Builder b = triangle();
   b.doc["nodes"] = {{{"mesh", 0}}, {{"mesh", 0}, {"translation", {10, 0, 0}}}};
