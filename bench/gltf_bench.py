@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """glTF against OBJ for the same mesh (issue 16): converts the Stanford bunny's OBJ into a .glb in a
 temporary folder (positions and triangles, as the OBJ has them: both loaders compute the same
-area-weighted normals), then times `orbit render MODEL --size 1024x1024 -o OUT.png --timings` of
-each, interleaved, and prints the medians of the whole command and of the mesh loading stage.
+area-weighted normals; a two-sided material, as the open OBJ is drawn), then times
+`orbit render MODEL --size 1024x1024 -o OUT.png --timings` of each, interleaved, and prints the
+medians of the whole command and of the mesh loading stage.
 Targets: the glTF renders in at most 1.1x the OBJ's time, and loads at least as fast as the OBJ
 parses. The .glb is never committed: it is made here, every run.
   bench/gltf_bench.py [--orbit build/bin/orbit] [--repeat 5] [--model M.obj]"""
@@ -47,7 +48,9 @@ def obj_to_glb(obj, glb):
     doc = {
         "asset": {"version": "2.0", "generator": "bench/gltf_bench.py"},
         "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+        # Two-sided, as the open OBJ is drawn: the same passes for both files.
+        "materials": [{"doubleSided": True}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
         "buffers": [{"byteLength": len(pos) + len(idx)}],
         "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(pos)},
                         {"buffer": 0, "byteOffset": len(pos), "byteLength": len(idx)}],
