@@ -39,8 +39,7 @@ VkSampleCountFlagBits checkedSamples(const Context& context, std::uint32_t sampl
 
 OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, std::uint32_t height,
                                  std::uint32_t samples)
-    : context_(&context),
-      extent_(checkedExtent(context, width, height)),
+    : extent_(checkedExtent(context, width, height)),
       samples_(checkedSamples(context, samples)),
       depthFormat_(depthAttachmentFormat(context)),
       color_(context, DeviceImageDesc{width, height, kColorFormat,

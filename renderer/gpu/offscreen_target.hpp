@@ -50,7 +50,6 @@ class OffscreenTarget {
   image::Image readback() const;
 
  private:
-  const Context* context_;
   VkExtent2D extent_;
   VkSampleCountFlagBits samples_;
   VkFormat depthFormat_;

@@ -15,7 +15,7 @@ namespace {
 constexpr std::array<std::string_view, 4> kNames{"cube", "sphere", "torus", "teapot"};
 
 Mesh withDefaultMaterial(Mesh m) {
-  m.materials = {Material{"default", glm::vec3(0.8f), "", {}}};
+  m.materials = {defaultMaterial()};
   m.triangleMaterial.assign(m.triangleCount(), 0);
   return m;
 }

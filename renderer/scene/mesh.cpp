@@ -5,6 +5,7 @@
 #include <map>
 #include <numeric>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <meshoptimizer.h>
@@ -14,6 +15,15 @@
 #include "base/error.hpp"
 
 namespace orbit::scene {
+
+Material colorMaterial(std::string name, glm::vec3 diffuse) {
+  Material m;
+  m.name = std::move(name);
+  m.diffuse = diffuse;
+  return m;
+}
+
+Material defaultMaterial() { return colorMaterial("default", glm::vec3(0.8f)); }
 
 void Bounds::add(const glm::vec3& p) {
   min = glm::min(min, p);

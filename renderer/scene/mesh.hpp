@@ -38,6 +38,11 @@ struct Material {
   std::optional<bool> doubleSided;
 };
 
+/// A material of `name` and diffuse colour (sRGB) and nothing else: no texture, no side said.
+Material colorMaterial(std::string name, glm::vec3 diffuse);
+/// The grey of meshes that name no material (an OBJ without a .mtl, the built-in meshes).
+Material defaultMaterial();
+
 /// An axis-aligned box; empty (min > max) until a point is added.
 struct Bounds {
   glm::vec3 min{1e30f, 1e30f, 1e30f};

@@ -128,7 +128,7 @@ ObjData readObj(std::string& text, const fs::path& folder, const std::string& wh
 std::uint32_t addMaterials(const ObjData& obj, const fs::path& folder, const std::string& what, LoadedMesh& out) {
   for (std::size_t i = 0; i < obj.materials.size(); ++i) {
     const tinyobj::material_t& m = obj.materials[i];
-    Material mat{m.name, glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]), ""};
+    Material mat = colorMaterial(m.name, glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]));
     if (!m.diffuse_texname.empty()) {
       const fs::path mtlFolder = i < obj.materialFolders.size() ? obj.materialFolders[i] : folder;
       if (const std::optional<fs::path> texture = findTexture(mtlFolder, m.diffuse_texname))
@@ -139,7 +139,7 @@ std::uint32_t addMaterials(const ObjData& obj, const fs::path& folder, const std
     }
     out.mesh.materials.push_back(mat);
   }
-  out.mesh.materials.push_back(Material{"default", glm::vec3(0.8f), ""});
+  out.mesh.materials.push_back(defaultMaterial());
   return static_cast<std::uint32_t>(out.mesh.materials.size() - 1);
 }
 
@@ -302,8 +302,8 @@ ObjPoints parseObjPoints(std::string text, const std::string& what) {
     for (std::size_t t = 0; t + 2 < out.triangles.size(); t += 3) {
       const glm::dvec3 &a = out.positions[out.triangles[t]], &b = out.positions[out.triangles[t + 1]],
                        &c = out.positions[out.triangles[t + 2]];
-      const glm::dvec3 n = glm::cross(b - a, c - a);
-      for (int k = 0; k < 3; ++k) sum[out.triangles[t + std::size_t(k)]] += n;
+      const glm::dvec3 face = glm::cross(b - a, c - a);
+      for (int k = 0; k < 3; ++k) sum[out.triangles[t + std::size_t(k)]] += face;
     }
   }
   // Unit, or zero where it cannot be told (a vertex of no face, vn 0 0 0, faces that cancel).

@@ -220,7 +220,7 @@ Mesh makeTeapot(unsigned detail) {
   const glm::vec3 centre = b.center();
   for (glm::vec3& p : m.positions) p = (p - centre) * scale;
 
-  m.materials = {Material{"default", glm::vec3(0.8f), ""}};
+  m.materials = {defaultMaterial()};
   m.triangleMaterial.assign(m.triangleCount(), 0);
   return m;
 }

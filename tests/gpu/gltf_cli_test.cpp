@@ -401,7 +401,7 @@ TEST_F(GltfCli, DoubleSidedDecidesWhetherABackFaceIsDrawn) {
     "camera": {"target": [0, 0, 0], "distance": 5, "elevation_deg": 0, "fov_deg": 40},
     "render": {"width": 160, "height": 120, "samples": 1}})");
   const double perUnit = 60.0 / (5.0 * std::tan(glm::radians(20.0)));
-  struct Seen {
+  struct Sides {
     orbit::image::Image color;
     orbit::image::Gray16Image mask;
   };
@@ -410,7 +410,7 @@ TEST_F(GltfCli, DoubleSidedDecidesWhetherABackFaceIsDrawn) {
     const ProcessResult r = orbit({"render", (dir_ / "sides.json").string(), "--azimuth", azimuth, "-o",
                                    out.string(), "--outputs", "color,mask"});
     EXPECT_EQ(r.exitStatus, 0) << r.err;
-    return Seen{orbit::image::readPng(out.string()),
+    return Sides{orbit::image::readPng(out.string()),
                 orbit::image::readGray16Png((dir_ / ("sides-" + azimuth + ".mask.png")).string())};
   };
   // The triangles' centroids, (-0.9, -0.2) and (0.9, -0.2), in the picture: from behind (azimuth
@@ -420,7 +420,7 @@ TEST_F(GltfCli, DoubleSidedDecidesWhetherABackFaceIsDrawn) {
   };
   const auto row = static_cast<std::uint32_t>(60 + 0.2 * perUnit);
   const auto lit = [](const std::uint8_t* c) { return int(c[0]) + int(c[1]) + int(c[2]) > 120; };
-  const Seen front = render("0"), back = render("180");
+  const Sides front = render("0"), back = render("180");
   for (const double x : {-0.9, 0.9}) {
     EXPECT_TRUE(lit(front.color.pixel(column(x, false), row))) << "seen from the front, x = " << x;
     EXPECT_EQ(front.mask.values[row * 160 + column(x, false)], 1) << x;

@@ -563,7 +563,7 @@ TEST(TriangleOrder, KeepsEveryTriangleAndItsMaterialGroupsMaterialsAndReusesVert
     std::swap(order[i - 1], order[state % i]);
   }
   Mesh shuffled = m;
-  shuffled.materials.push_back(Material{"second", glm::vec3(0.2f), "", {}});
+  shuffled.materials.push_back(orbit::scene::colorMaterial("second", glm::vec3(0.2f)));
   for (std::size_t t = 0; t < order.size(); ++t) {
     std::copy_n(m.indices.begin() + 3 * order[t], 3, shuffled.indices.begin() + 3 * t);
     shuffled.triangleMaterial[t] = static_cast<std::uint32_t>(t % 2);
