@@ -200,14 +200,20 @@ TEST(GltfAnimation, AnimationsAreChosenByNameIndexOrNone) {
   EXPECT_THROW(choose("2"), InputError);
 }
 
-TEST(GltfAnimation, RotationKeysAsExportersRoundThemAreNormalizedSilently) {
-  // 1.5e-4 from unit, as several exporters leave their keys: made unit, no word said.
+/// A triangle on node 0 and an animation with no channels yet (addChannel adds them).
+Builder oneNodeToAnimate() {
   Builder b;
   const int pos = b.add<float>({1, 0, 0, 0, 1, 0, 0, 0, 0}, kFloat, "VEC3");
   b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}}}}}}}};
   b.doc["nodes"] = {{{"mesh", 0}}};
   b.doc["scenes"] = {{{"nodes", {0}}}};
   b.doc["animations"] = {{{"samplers", json::array()}, {"channels", json::array()}}};
+  return b;
+}
+
+TEST(GltfAnimation, RotationKeysAsExportersRoundThemAreNormalizedSilently) {
+  // 1.5e-4 from unit, as several exporters leave their keys: made unit, no word said.
+  Builder b = oneNodeToAnimate();
   const double off = 1.0 + 1.5e-4;
   addChannel(b, QuatTrack{Interpolation::Linear, {0.0, 1.0}, {Quat(off, 0, 0, 0), off * axisAngle(40, {0, 1, 0})}}, 0,
              "rotation");
@@ -220,12 +226,7 @@ TEST(GltfAnimation, RotationKeysAsExportersRoundThemAreNormalizedSilently) {
 
 TEST(GltfAnimation, NonUnitRotationKeysAreNormalizedWithAWarningAndWeightsAreSkipped) {
   Tracks t;
-  Builder b;
-  const int pos = b.add<float>({1, 0, 0, 0, 1, 0, 0, 0, 0}, kFloat, "VEC3");
-  b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}}}}}}}};
-  b.doc["nodes"] = {{{"mesh", 0}}};
-  b.doc["scenes"] = {{{"nodes", {0}}}};
-  b.doc["animations"] = {{{"samplers", json::array()}, {"channels", json::array()}}};
+  Builder b = oneNodeToAnimate();
   QuatTrack twice{Interpolation::Linear, {0.0, 1.0}, {Quat(2, 0, 0, 0), Quat(0, 0, 3, 0)}};
   addChannel(b, twice, 0, "rotation");
   b.doc["animations"][0]["channels"].push_back({{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}});
